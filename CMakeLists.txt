@@ -1,0 +1,40 @@
+# coopnav: host stack, board firmware (POSIX port) and tests.
+# The ARM firmware is a separate configure with the toolchain in
+# cmake/toolchain-arm-none-eabi.cmake (preset "firmware-arm").
+cmake_minimum_required(VERSION 3.25)
+project(coopnav VERSION 0.1.0 LANGUAGES C CXX ASM)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(CoopnavFlags)
+include(CoopnavModules)
+
+option(COOPNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(COOPNAV_BUILD_HOST "Build the host stack and its tests (off for the ARM firmware build)" ON)
+option(COOPNAV_EIGEN_NO_MALLOC_CHECK "Enable EIGEN_RUNTIME_NO_MALLOC checks (on in debug builds)" ON)
+
+if(COOPNAV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Generated protocol codec (from protocols/coopnav.dbc), used by every side.
+add_subdirectory(protocols)
+# MCU-and-host code: no heap, no exceptions, no RTTI.
+add_subdirectory(shared)
+# Board firmware: portable cores; the POSIX port on host builds, the STM32 port on ARM.
+add_subdirectory(firmware)
+
+if(COOPNAV_BUILD_HOST)
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio highgui)
+  find_package(yaml-cpp REQUIRED)
+  add_subdirectory(host)
+  enable_testing()
+  include(CoopnavTesting)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,33 @@
+# coopnav_add_test(NAME <name> SOURCES <files...> [LIBS <targets...>]
+#                  [LABELS <labels...>] [TIMEOUT <s>] [ARGS <args...>])
+#
+# One CppUTest executable registered with CTest. LABELS default to "unit".
+# CppUTest's own new/delete leak tracker is off (ASan/LSan do that job, and
+# the tracker's macro-redefinition of `new` breaks the standard headers).
+# Debian's CppUTestConfig.cmake points at /usr/lib/include (broken in 4.0-2),
+# so CppUTest is found through pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CPPUTEST REQUIRED IMPORTED_TARGET cpputest)
+
+add_library(coopnav_test_main STATIC ${CMAKE_SOURCE_DIR}/tests/support/cpputest_main.cpp)
+target_link_libraries(coopnav_test_main PUBLIC PkgConfig::CPPUTEST coopnav_warnings)
+target_compile_definitions(coopnav_test_main PUBLIC CPPUTEST_MEM_LEAK_DETECTION_DISABLED)
+target_include_directories(coopnav_test_main PUBLIC ${CMAKE_SOURCE_DIR}/tests/support)
+
+function(coopnav_add_test)
+  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS;ARGS" ${ARGN})
+  if(NOT T_NAME OR NOT T_SOURCES)
+    message(FATAL_ERROR "coopnav_add_test needs NAME and SOURCES")
+  endif()
+  if(NOT T_LABELS)
+    set(T_LABELS unit)
+  endif()
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE coopnav_test_main ${T_LIBS})
+  # -v lists each test; -c colour off for logs.
+  add_test(NAME ${T_NAME} COMMAND ${T_NAME} -v ${T_ARGS})
+  set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+endfunction()

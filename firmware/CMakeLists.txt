@@ -1,0 +1,2 @@
+# Board firmware: portable cores, HAL interfaces and ports.
+coopnav_add_present_subdirectories(hal core ports)

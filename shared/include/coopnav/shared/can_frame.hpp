@@ -1,0 +1,32 @@
+// coopnav/shared/can_frame.hpp — one classic CAN frame, as every layer sees it.
+//
+// Memory: 24 bytes, trivially copyable, no heap. Real-time safe everywhere
+// (MCU ISR, firmware tick, host loop).
+#pragma once
+
+#include <cstdint>
+
+namespace coopnav {
+
+struct CanFrame {
+  static constexpr std::uint8_t kMaxDlc = 8;
+
+  // Flags (bit set).
+  static constexpr std::uint8_t kFlagExtended = 0x01;  // 29-bit identifier
+  static constexpr std::uint8_t kFlagRemote = 0x02;    // RTR frame (no data)
+  static constexpr std::uint8_t kFlagError = 0x04;     // error frame (SocketCAN CAN_ERR_FLAG)
+
+  std::uint32_t id = 0;           // 11-bit (or 29-bit with kFlagExtended) identifier, no flag bits
+  std::uint8_t dlc = 0;           // 0..8
+  std::uint8_t flags = 0;         // kFlag* bits
+  std::uint8_t data[kMaxDlc] = {};
+  std::uint64_t timestamp_ns = 0; // receive time (kernel or simulated clock); 0 when unknown
+
+  constexpr bool is_extended() const noexcept { return (flags & kFlagExtended) != 0; }
+  constexpr bool is_remote() const noexcept { return (flags & kFlagRemote) != 0; }
+  constexpr bool is_error() const noexcept { return (flags & kFlagError) != 0; }
+  // A classic data frame with an 11-bit id: the only kind the protocol layer accepts.
+  constexpr bool is_standard_data() const noexcept { return flags == 0 && id <= 0x7FFu && dlc <= kMaxDlc; }
+};
+
+}  // namespace coopnav

@@ -1,0 +1,1 @@
+coopnav_add_test(NAME test_common SOURCES test_angles.cpp test_camera_model.cpp LIBS coopnav_common)
