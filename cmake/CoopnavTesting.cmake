@@ -31,3 +31,20 @@ function(coopnav_add_test)
   add_test(NAME ${T_NAME} COMMAND ${T_NAME} -v ${T_ARGS})
   set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
 endfunction()
+
+# coopnav_add_benchmark(NAME <name> SOURCES <files...> [LIBS <targets...>])
+#
+# A benchmark executable: prints its figures (and the ratio against the
+# reference implementation it runs in the same process). Not a CTest test;
+# tools/bench builds the release preset and runs every benchmark listed in
+# <build>/benchmarks.txt.
+function(coopnav_add_benchmark)
+  cmake_parse_arguments(B "" "NAME" "SOURCES;LIBS" ${ARGN})
+  add_executable(${B_NAME} ${B_SOURCES})
+  target_link_libraries(${B_NAME} PRIVATE coopnav_warnings ${B_LIBS})
+  set_property(GLOBAL APPEND PROPERTY COOPNAV_BENCHMARKS "$<TARGET_FILE:${B_NAME}>")
+endfunction()
+
+# Hardware-in-the-loop tests (label hil): cmake/CoopnavHil.cmake defines
+# coopnav_add_hil_test(), which runs a test on vcan directly or inside the VM.
+include(CoopnavHil OPTIONAL)

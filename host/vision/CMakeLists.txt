@@ -1,0 +1,13 @@
+# coopnav_vision: sources in src/ are picked up automatically; public headers in
+# include/coopnav/vision/.
+file(GLOB coopnav_vision_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+if(coopnav_vision_SOURCES)
+  add_library(coopnav_vision STATIC ${coopnav_vision_SOURCES})
+  target_include_directories(coopnav_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(coopnav_vision PUBLIC coopnav_common opencv_core opencv_imgproc PRIVATE coopnav_warnings)
+else()  # headers only, so far
+  add_library(coopnav_vision INTERFACE)
+  target_include_directories(coopnav_vision INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(coopnav_vision INTERFACE coopnav_common opencv_core opencv_imgproc)
+endif()
+coopnav_register_host_module(coopnav_vision)
