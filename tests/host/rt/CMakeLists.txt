@@ -1,0 +1,1 @@
+coopnav_add_test(NAME test_rt SOURCES test_deadline.cpp test_latency_histogram.cpp test_rt_setup.cpp LIBS coopnav_rt)
