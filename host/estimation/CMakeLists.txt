@@ -1,13 +1,12 @@
-# coopnav_estimation: sources in src/ are picked up automatically; public headers in
-# include/coopnav/estimation/.
+# coopnav_estimation: odometry motion model and EKF-SLAM on floor lines (thesis §3).
+# Sources in src/ are picked up automatically; public headers in include/coopnav/estimation/.
 file(GLOB coopnav_estimation_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-if(coopnav_estimation_SOURCES)
-  add_library(coopnav_estimation STATIC ${coopnav_estimation_SOURCES})
-  target_include_directories(coopnav_estimation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(coopnav_estimation PUBLIC coopnav_common PRIVATE coopnav_warnings)
-else()  # headers only, so far
-  add_library(coopnav_estimation INTERFACE)
-  target_include_directories(coopnav_estimation INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(coopnav_estimation INTERFACE coopnav_common)
+add_library(coopnav_estimation STATIC ${coopnav_estimation_SOURCES})
+target_include_directories(coopnav_estimation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(coopnav_estimation PUBLIC coopnav_common PRIVATE coopnav_warnings)
+# Debug builds: Eigen's allocation hook, so tests can forbid allocation in the real-time calls
+# (Eigen::internal::set_is_malloc_allowed(false)); it costs nothing while allowed.
+if(COOPNAV_EIGEN_NO_MALLOC_CHECK)
+  target_compile_definitions(coopnav_estimation PUBLIC $<$<CONFIG:Debug>:EIGEN_RUNTIME_NO_MALLOC>)
 endif()
 coopnav_register_host_module(coopnav_estimation)
