@@ -17,5 +17,5 @@ add_custom_command(
 add_custom_target(coopnav_protocol_codegen DEPENDS ${COOPNAV_PROTOCOL_HEADER})
 
 add_library(coopnav_protocol INTERFACE)
-target_include_directories(coopnav_protocol INTERFACE ${COOPNAV_GENERATED_DIR})
+target_include_directories(coopnav_protocol INTERFACE ${COOPNAV_GENERATED_DIR} ${CMAKE_SOURCE_DIR}/shared/include)
 add_dependencies(coopnav_protocol coopnav_protocol_codegen)

@@ -1,0 +1,1 @@
+"""coopnav DBC -> C++ codec generator (Python standard library only)."""
