@@ -1,0 +1,88 @@
+// coopnav/ir/ir_link.hpp — the humanoid's IR link: an IRTrans client on its
+// own (non-real-time) thread, fed by the real-time loop through a lock-free
+// ring.
+//
+// The loop calls request(command) each cycle (real-time safe: one push into an
+// SPSC ring, no system call). The IR thread keeps the latest requested command
+// and sends it to the IRTrans server ("Asnd robosapien,<command>"): at once
+// when it changes, and again every repeat period while it stays the same, so
+// that an IR code lost on its way to the humanoid is made good. Lost
+// connections are retried with exponential backoff; stop() sends `stop` to the
+// humanoid before it closes. The thread never blocks the loop.
+//
+// Memory: fixed after construction (a 64-entry ring, one line buffer).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <thread>
+
+#include "coopnav/ir/ir_codes.hpp"
+#include "coopnav/ir/repeat_scheduler.hpp"
+#include "coopnav/shared/spsc_ring.hpp"
+
+namespace coopnav::ir {
+
+struct IrLinkConfig {
+  std::string host = "127.0.0.1";
+  std::uint16_t port = 21000;
+  std::int64_t repeat_period_ns = 1'000'000'000;   // re-send an unchanged command this often
+  int connect_timeout_ms = 1000;
+  int reply_timeout_ms = 1000;
+  std::int64_t backoff_initial_ns = 100'000'000;   // first retry after a lost connection
+  std::int64_t backoff_max_ns = 2'000'000'000;
+  std::int64_t poll_period_ns = 5'000'000;         // how often the thread looks at the ring
+};
+
+// Snapshot of the link, readable from any thread.
+struct IrLinkStatus {
+  bool connected = false;
+  std::uint64_t commands_sent = 0;      // acknowledged "RESULT OK" by the server
+  std::uint64_t commands_refused = 0;   // "RESULT ERROR" from the server
+  std::uint64_t send_failures = 0;      // write/reply failures (connection dropped)
+  std::uint64_t reconnects = 0;         // successful connects after the first
+  std::uint32_t requests_dropped = 0;   // ring full (the loop outran the thread)
+  int last_errno = 0;
+};
+
+class IrLink {
+ public:
+  explicit IrLink(IrLinkConfig config);
+  ~IrLink();
+  IrLink(const IrLink&) = delete;
+  IrLink& operator=(const IrLink&) = delete;
+
+  // Start-up (not real-time): connects once and starts the thread. Throws
+  // std::runtime_error naming the server and the reason when it cannot be
+  // reached, so a wrong address is a clear error at start, not a silent retry.
+  void start();
+  // Sends `stop` to the humanoid (best effort), then ends the thread. Idempotent.
+  void stop() noexcept;
+
+  // Real-time safe: hands the latest command to the IR thread (latest wins).
+  // Returns false when the ring was full (counted in requests_dropped).
+  bool request(HumanoidCommand command) noexcept { return requests_.push(command); }
+
+  IrLinkStatus status() const noexcept;
+  std::uint16_t port() const noexcept { return config_.port; }
+
+ private:
+  enum class SendOutcome { kAcked, kRefused, kFailed };
+
+  void run() noexcept;
+  bool connect_once(int& error) noexcept;
+  SendOutcome send_command(HumanoidCommand command) noexcept;
+
+  IrLinkConfig config_;
+  SpscRing<HumanoidCommand, 64> requests_;
+  std::thread thread_;
+  std::atomic<bool> stop_requested_{false};
+  int fd_ = -1;
+
+  std::atomic<bool> connected_{false};
+  std::atomic<std::uint64_t> sent_{0}, refused_{0}, failures_{0}, reconnects_{0};
+  std::atomic<int> last_errno_{0};
+};
+
+}  // namespace coopnav::ir

@@ -1,0 +1,191 @@
+#include "coopnav/ir/tcp.hpp"
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netdb.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <utility>
+#include <cstring>
+
+namespace coopnav::ir {
+
+Fd& Fd::operator=(Fd&& other) noexcept {
+  if (this != &other) {
+    reset();
+    fd_ = other.release();
+  }
+  return *this;
+}
+
+void Fd::reset() noexcept {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+}
+
+namespace {
+
+int wait_for(int fd, short events, int timeout_ms) noexcept {
+  pollfd p{fd, events, 0};
+  for (;;) {
+    const int rc = ::poll(&p, 1, timeout_ms);
+    if (rc < 0 && errno == EINTR) continue;
+    if (rc < 0) return -errno;
+    if (rc == 0) return 0;
+    return p.revents;
+  }
+}
+
+}  // namespace
+
+TcpResult tcp_connect(const char* host, std::uint16_t port, int timeout_ms) noexcept {
+  TcpResult result;
+  addrinfo hints{};
+  hints.ai_family = AF_UNSPEC;
+  hints.ai_socktype = SOCK_STREAM;
+  addrinfo* list = nullptr;
+  char service[8];
+  std::snprintf(service, sizeof service, "%u", static_cast<unsigned>(port));
+  const int gai = ::getaddrinfo(host, service, &hints, &list);
+  if (gai != 0) {
+    result.error = EHOSTUNREACH;
+    return result;
+  }
+  result.error = ECONNREFUSED;
+  for (addrinfo* a = list; a != nullptr; a = a->ai_next) {
+    Fd fd(::socket(a->ai_family, a->ai_socktype | SOCK_NONBLOCK | SOCK_CLOEXEC, a->ai_protocol));
+    if (!fd.valid()) {
+      result.error = errno;
+      continue;
+    }
+    int rc = ::connect(fd.get(), a->ai_addr, a->ai_addrlen);
+    if (rc != 0 && errno == EINPROGRESS) {
+      const int ev = wait_for(fd.get(), POLLOUT, timeout_ms);
+      if (ev == 0) {
+        result.error = ETIMEDOUT;
+        continue;
+      }
+      int err = 0;
+      socklen_t len = sizeof err;
+      ::getsockopt(fd.get(), SOL_SOCKET, SO_ERROR, &err, &len);
+      rc = err == 0 ? 0 : -1;
+      errno = err;
+    }
+    if (rc != 0) {
+      result.error = errno;
+      continue;
+    }
+    const int one = 1;
+    ::setsockopt(fd.get(), IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+    result.fd = std::move(fd);
+    result.error = 0;
+    break;
+  }
+  ::freeaddrinfo(list);
+  return result;
+}
+
+TcpResult tcp_listen_loopback(std::uint16_t port, std::uint16_t& bound_port) noexcept {
+  TcpResult result;
+  Fd fd(::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0));
+  if (!fd.valid()) {
+    result.error = errno;
+    return result;
+  }
+  const int one = 1;
+  ::setsockopt(fd.get(), SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(port);
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (::bind(fd.get(), reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0 ||
+      ::listen(fd.get(), 4) != 0) {
+    result.error = errno;
+    return result;
+  }
+  socklen_t len = sizeof addr;
+  ::getsockname(fd.get(), reinterpret_cast<sockaddr*>(&addr), &len);
+  bound_port = ntohs(addr.sin_port);
+  result.fd = std::move(fd);
+  return result;
+}
+
+IoStatus write_all(int fd, std::string_view data, int timeout_ms) noexcept {
+  while (!data.empty()) {
+    const ssize_t n = ::send(fd, data.data(), data.size(), MSG_NOSIGNAL);
+    if (n > 0) {
+      data.remove_prefix(static_cast<std::size_t>(n));
+      continue;
+    }
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
+      const int ev = wait_for(fd, POLLOUT, timeout_ms);
+      if (ev == 0) return IoStatus::kTimeout;
+      if (ev < 0 || (ev & (POLLERR | POLLHUP))) return IoStatus::kClosed;
+      continue;
+    }
+    return (n < 0 && (errno == EPIPE || errno == ECONNRESET)) ? IoStatus::kClosed : IoStatus::kError;
+  }
+  return IoStatus::kOk;
+}
+
+void LineReader::compact() noexcept {
+  if (consumed_ == 0) return;
+  std::memmove(buffer_, buffer_ + consumed_, used_ - consumed_);
+  used_ -= consumed_;
+  consumed_ = 0;
+}
+
+IoStatus LineReader::fill(int fd, int timeout_ms) noexcept {
+  compact();
+  if (used_ == kCapacity) return IoStatus::kTooLong;
+  for (;;) {
+    const ssize_t n = ::recv(fd, buffer_ + used_, kCapacity - used_, 0);
+    if (n > 0) {
+      used_ += static_cast<std::size_t>(n);
+      return IoStatus::kOk;
+    }
+    if (n == 0) return IoStatus::kClosed;
+    if (errno == EINTR) continue;
+    if (errno != EAGAIN && errno != EWOULDBLOCK) return IoStatus::kClosed;
+    const int ev = wait_for(fd, POLLIN, timeout_ms);
+    if (ev == 0) return IoStatus::kTimeout;
+    if (ev < 0) return IoStatus::kError;
+    // POLLIN or POLLHUP/POLLERR: recv tells which.
+  }
+}
+
+IoStatus LineReader::read_line(int fd, std::string_view& line, int timeout_ms) noexcept {
+  for (;;) {
+    const char* begin = buffer_ + consumed_;
+    const void* nl = std::memchr(begin, '\n', used_ - consumed_);
+    if (nl != nullptr) {
+      const std::size_t len = static_cast<std::size_t>(static_cast<const char*>(nl) - begin) + 1;
+      line = std::string_view(begin, len);
+      consumed_ += len;
+      return IoStatus::kOk;
+    }
+    const IoStatus s = fill(fd, timeout_ms);
+    if (s == IoStatus::kTooLong) clear();
+    if (s != IoStatus::kOk) return s;
+  }
+}
+
+IoStatus LineReader::read_exact(int fd, std::size_t n, std::string_view& bytes, int timeout_ms) noexcept {
+  if (n > kCapacity) return IoStatus::kTooLong;
+  while (used_ - consumed_ < n) {
+    const IoStatus s = fill(fd, timeout_ms);
+    if (s != IoStatus::kOk) return s;
+  }
+  bytes = std::string_view(buffer_ + consumed_, n);
+  consumed_ += n;
+  return IoStatus::kOk;
+}
+
+}  // namespace coopnav::ir
