@@ -16,11 +16,18 @@ struct CanFrame {
   static constexpr std::uint8_t kFlagRemote = 0x02;    // RTR frame (no data)
   static constexpr std::uint8_t kFlagError = 0x04;     // error frame (SocketCAN CAN_ERR_FLAG)
 
-  std::uint32_t id = 0;           // 11-bit (or 29-bit with kFlagExtended) identifier, no flag bits
+  static constexpr std::uint32_t kMaxStandardId = 0x7FFu;       // 11 bit
+  static constexpr std::uint32_t kMaxExtendedId = 0x1FFFFFFFu;  // 29 bit
+
+  // 11-bit (or 29-bit with kFlagExtended) identifier, no flag bits. For an
+  // error frame: the error class bits (SocketCAN CAN_ERR_* of can_id).
+  std::uint32_t id = 0;
   std::uint8_t dlc = 0;           // 0..8
   std::uint8_t flags = 0;         // kFlag* bits
   std::uint8_t data[kMaxDlc] = {};
-  std::uint64_t timestamp_ns = 0; // receive time (kernel or simulated clock); 0 when unknown
+  // Receive time: SocketCAN gives the kernel's CLOCK_REALTIME reception time,
+  // the in-process bus its clock (manual or CLOCK_MONOTONIC); 0 when unknown.
+  std::uint64_t timestamp_ns = 0;
 
   constexpr bool is_extended() const noexcept { return (flags & kFlagExtended) != 0; }
   constexpr bool is_remote() const noexcept { return (flags & kFlagRemote) != 0; }

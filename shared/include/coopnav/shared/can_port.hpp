@@ -46,10 +46,19 @@ struct CanCounters {
   std::uint64_t reopens = 0;         // interface reopened after it went down
 };
 
-// One acceptance filter: a frame passes when (frame.id & mask) == (id & mask).
+// One acceptance filter: a data or remote frame passes when
+// (frame.id & mask) == (id & mask) and its identifier format (11/29 bit)
+// equals `extended`. Error frames are not subject to filters (SocketCAN:
+// CAN_RAW_ERR_FILTER decides). `extended` was added after the first draft;
+// `CanFilter{id, mask}` still means an 11-bit filter.
 struct CanFilter {
   std::uint32_t id = 0;
   std::uint32_t mask = 0;
+  bool extended = false;
+
+  constexpr bool matches(const CanFrame& frame) const noexcept {
+    return frame.is_extended() == extended && (frame.id & mask) == (id & mask);
+  }
 };
 
 class CanPort {
@@ -57,10 +66,17 @@ class CanPort {
   static constexpr std::size_t kMaxFilters = 16;
 
   // Queue one frame for transmission, waiting at most timeout_ns for room.
+  // Returns kOk (queued), kQueueFull (no room within the timeout: dropped and
+  // counted in tx_dropped), kBusOff, kInterfaceDown (the port reopens the
+  // interface when it returns), kInvalidArgument (dlc > 8, id out of range,
+  // error flag set), kIoError (anything else).
   virtual CanStatus send(const CanFrame& frame, std::uint64_t timeout_ns) noexcept = 0;
-  // Receive one frame into `out`, waiting at most timeout_ns.
+  // Receive one frame into `out`, waiting at most timeout_ns. Error frames
+  // (kFlagError) are delivered too, and update bus_state(). Returns kOk,
+  // kTimeout (nothing within the timeout), kInterfaceDown, kIoError.
   virtual CanStatus receive(CanFrame& out, std::uint64_t timeout_ns) noexcept = 0;
   // Replace the acceptance filters (count <= kMaxFilters; 0 = accept everything).
+  // Returns kOk or kInvalidArgument (count > kMaxFilters, filters null with count > 0).
   // Not real-time safe on SocketCAN (a syscall); call at configuration time.
   virtual CanStatus set_filters(const CanFilter* filters, std::size_t count) noexcept = 0;
   virtual CanBusState bus_state() const noexcept = 0;

@@ -1,0 +1,29 @@
+// Internal: CLOCK_MONOTONIC in nanoseconds and deadline arithmetic.
+// No allocation, one vDSO call, real-time safe.
+#pragma once
+
+#include <time.h>
+
+#include <cstdint>
+
+namespace coopnav::can::detail {
+
+inline std::uint64_t monotonic_now_ns() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000'000ULL + static_cast<std::uint64_t>(ts.tv_nsec);
+}
+
+// now + timeout, saturating (a huge timeout means "wait for ever").
+inline std::uint64_t deadline_after(std::uint64_t now_ns, std::uint64_t timeout_ns) noexcept {
+  return timeout_ns > UINT64_MAX - now_ns ? UINT64_MAX : now_ns + timeout_ns;
+}
+
+inline timespec to_timespec(std::uint64_t duration_ns) noexcept {
+  timespec ts{};
+  ts.tv_sec = static_cast<time_t>(duration_ns / 1'000'000'000ULL);
+  ts.tv_nsec = static_cast<long>(duration_ns % 1'000'000'000ULL);
+  return ts;
+}
+
+}  // namespace coopnav::can::detail
