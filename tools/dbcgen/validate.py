@@ -107,7 +107,8 @@ def _check_message(db: Database, msg: Message) -> None:
                   "coopnav uses classic CAN with standard ids only")
     for low, high in CANOPEN_RESERVED:
         if low <= msg.frame_id <= high:
-            raise err(f"id 0x{msg.frame_id:03X} is in CANopen's reserved range 0x{low:03X}-0x{high:03X}; "
+            span = f"0x{low:03X}" if low == high else f"range 0x{low:03X}-0x{high:03X}"
+            raise err(f"id 0x{msg.frame_id:03X} is reserved by CANopen ({span}); "
                       "pick an id outside 0x000 and 0x700-0x77F")
     if not 0 <= msg.dlc <= MAX_DLC:
         raise err(f"DLC {msg.dlc}; classic CAN frames carry 0 to 8 bytes")

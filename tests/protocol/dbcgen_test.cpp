@@ -1,0 +1,91 @@
+// tools/dbcgen.py refuses malformed DBC files with `file:line: error: message`
+// and a non-zero exit, and accepts the project's DBC. Runs the real generator
+// (paths from CMake) on the files in tests/protocol/bad/.
+#include <CppUTest/TestHarness.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <string>
+
+namespace {
+
+struct Run {
+  int exit_code = -1;
+  std::string stderr_text;
+};
+
+Run run_generator(const std::string& dbc_path, const std::string& extra = "--check") {
+  // stderr to the pipe, stdout discarded.
+  const std::string command = std::string("'") + COOPNAV_PYTHON + "' '" + COOPNAV_DBCGEN + "' '" + dbc_path + "' " +
+                              extra + " 2>&1 >/dev/null";
+  Run run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  char buffer[512];
+  while (fgets(buffer, sizeof buffer, pipe) != nullptr) run.stderr_text += buffer;
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+std::string bad(const char* name) { return std::string(COOPNAV_BAD_DBC_DIR) + "/" + name; }
+
+// The generator exits 1 and names `file:line:` plus the phrase a person acts on.
+void expect_rejected(const char* file, int line, const char* phrase) {
+  const Run run = run_generator(bad(file));
+  LONGS_EQUAL_TEXT(1, run.exit_code, run.stderr_text.c_str());
+  const std::string where = bad(file) + ":" + std::to_string(line) + ": error: ";
+  STRCMP_CONTAINS(where.c_str(), run.stderr_text.c_str());
+  STRCMP_CONTAINS(phrase, run.stderr_text.c_str());
+}
+
+}  // namespace
+
+TEST_GROUP(DbcgenRejects){};
+
+TEST(DbcgenRejects, BadSignalSyntax) { expect_rejected("bad_sg_syntax.dbc", 6, "bad SG_ syntax"); }
+TEST(DbcgenRejects, OverlappingSignals) { expect_rejected("overlapping_signals.dbc", 7, "overlaps Speed"); }
+TEST(DbcgenRejects, SignalPastTheDlc) { expect_rejected("signal_past_dlc.dbc", 7, "run past the DLC of 2 bytes"); }
+TEST(DbcgenRejects, DuplicateId) { expect_rejected("duplicate_id.dbc", 8, "reuses id 256"); }
+TEST(DbcgenRejects, FamilyMembersThatDiffer) {
+  expect_rejected("family_members_differ.dbc", 9, "signal Speed is defined differently");
+}
+TEST(DbcgenRejects, BigEndianSignal) { expect_rejected("big_endian.dbc", 6, "big-endian (@0) signals are forbidden"); }
+TEST(DbcgenRejects, CanopenHeartbeatRange) { expect_rejected("canopen_reserved_id.dbc", 5, "reserved by CANopen"); }
+TEST(DbcgenRejects, CanopenNmtId) { expect_rejected("canopen_nmt_id.dbc", 5, "reserved by CANopen (0x000)"); }
+TEST(DbcgenRejects, ExtendedId) { expect_rejected("extended_id.dbc", 5, "not an 11-bit standard id"); }
+TEST(DbcgenRejects, RangeWiderThanTheBits) { expect_rejected("range_exceeds_bits.dbc", 6, "16 signed bits hold"); }
+TEST(DbcgenRejects, CommentOverTwoLines) { expect_rejected("multiline_comment.dbc", 8, "unterminated string"); }
+TEST(DbcgenRejects, ValueTableWithoutCppType) { expect_rejected("val_without_type.dbc", 8, "CoopnavEnum"); }
+TEST(DbcgenRejects, FlagsThatAreNotSingleBits) { expect_rejected("flags_not_single_bit.dbc", 10, "3 is not"); }
+TEST(DbcgenRejects, ValueTableOfUnknownMessage) { expect_rejected("unknown_message.dbc", 8, "message id 300"); }
+TEST(DbcgenRejects, MultiplexedSignal) { expect_rejected("multiplexed.dbc", 6, "multiplexed signals"); }
+
+TEST(DbcgenRejects, MissingFile) {
+  const Run run = run_generator(bad("no_such_file.dbc"));
+  LONGS_EQUAL(1, run.exit_code);
+  STRCMP_CONTAINS("cannot read the DBC", run.stderr_text.c_str());
+}
+
+TEST_GROUP(DbcgenAccepts){};
+
+TEST(DbcgenAccepts, TheProjectDbc) {
+  const Run run = run_generator(COOPNAV_PROJECT_DBC);
+  LONGS_EQUAL_TEXT(0, run.exit_code, run.stderr_text.c_str());
+  STRCMP_EQUAL("", run.stderr_text.c_str());
+}
+
+TEST(DbcgenAccepts, MarkdownListsEveryMessage) {
+  const std::string command = std::string("'") + COOPNAV_PYTHON + "' '" + COOPNAV_DBCGEN + "' '" +
+                              COOPNAV_PROJECT_DBC + "' --markdown -";
+  FILE* pipe = popen(command.c_str(), "r");
+  CHECK(pipe != nullptr);
+  std::string text;
+  char buffer[512];
+  while (fgets(buffer, sizeof buffer, pipe) != nullptr) text += buffer;
+  LONGS_EQUAL(0, pclose(pipe));
+  STRCMP_CONTAINS("| 0x001 | EMERGENCY_STOP | 1 | event |", text.c_str());
+  STRCMP_CONTAINS("| 0x182 | WHEEL_R_ODOM | 8 | 10 | WHEEL_R | `WheelOdometry` | 2 |", text.c_str());
+  STRCMP_CONTAINS("`velocity_setpoint_rad_s`", text.c_str());
+}
