@@ -210,6 +210,12 @@ class _Parser:
         self.current = msg
 
     def comment(self, lineno: int, text: str) -> None:
+        body = text[text.find('"') + 1:text.rfind('"')] if text.count('"') >= 2 else ""
+        if ";" in body or '\\"' in body:
+            # candied 2.2 (the interop reference) deletes the first ';' and every '"' of a
+            # comment; keep comments portable.
+            raise DbcError(self.path, lineno, "a CM_ comment may not contain ';' or '\\\"' (DBC tools such as "
+                           "candied mangle them); use ',' or '.' instead")
         tok = _Tokens(self.path, lineno, text)
         tok.take("CM_")
         target = tok.peek()
