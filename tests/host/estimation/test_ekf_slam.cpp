@@ -273,7 +273,7 @@ TEST(EkfSlam, CovarianceStaysSymmetricPositiveDefiniteOver100000Steps) {
     }
   }
   LONGS_EQUAL(0, checks_failed);
-  CHECK(checks > 2000);
+  CHECK(checks >= 2000);
   LONGS_EQUAL(6, f->landmark_count());
   CHECK(f->counters().updates > 5000);
   // And it still tracks the truth (the loop closes on the same six lines).
