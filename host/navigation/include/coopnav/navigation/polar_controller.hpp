@@ -1,0 +1,67 @@
+// coopnav/navigation/polar_controller.hpp — position control of the wheeled
+// robot in polar coordinates (thesis §1.4.1, after [Vieira 2005]): the
+// controlled variables are the distance s to the reference point and the
+// heading error θ towards it, each with a PI controller; the result (v, ω) is
+// turned into wheel angular velocities within the boards' limits.
+//
+// Near the reference (s < arrive_radius) the robot turns to the reference
+// heading, if one is given, instead of driving. When a wheel command would
+// exceed the limit both wheels are scaled by the same factor (the path's
+// curvature is kept) and the integrators stop (clamping anti-windup).
+//
+// Memory: a few doubles. update() is O(1), noexcept, no allocation: real-time safe.
+#pragma once
+
+#include <optional>
+
+#include "coopnav/estimation/pose2d.hpp"
+
+namespace coopnav::navigation {
+
+struct PolarControllerParams {
+  double kp_distance_1_s = 0.8;      // v = kp s + ki ∫s   (m/s per m)
+  double ki_distance_1_s2 = 0.05;
+  double kp_heading_1_s = 2.0;       // ω = kp θ + ki ∫θ   (rad/s per rad)
+  double ki_heading_1_s2 = 0.1;
+  double max_speed_m_s = 0.3;
+  double max_wheel_rad_s = 10.0;     // the wheel boards' velocity limit
+  double wheel_radius_m = 0.05;
+  double wheel_base_m = 0.30;
+  double arrive_radius_m = 0.03;     // closer than this: align the heading, do not drive
+  double drive_heading_limit_rad = 1.2;  // |θ| above this: turn on the spot first
+};
+
+struct WheelCommand {
+  double left_rad_s = 0.0;
+  double right_rad_s = 0.0;
+  bool saturated = false;
+};
+
+struct PolarTarget {
+  double x_m = 0.0, y_m = 0.0;
+  std::optional<double> yaw_rad;  // final heading, if it matters
+};
+
+class PolarController {
+ public:
+  explicit PolarController(const PolarControllerParams& params) noexcept : p_(params) {}
+
+  // One control period of dt_s: from the robot's pose to wheel commands.
+  WheelCommand update(const estimation::Pose2D& T_world_robot, const PolarTarget& target, double dt_s) noexcept;
+  // Zeroes the integrators (a new reference).
+  void reset() noexcept { int_distance_ = int_heading_ = 0.0; }
+  bool arrived(const estimation::Pose2D& T_world_robot, const PolarTarget& target, double yaw_tolerance_rad) const noexcept;
+
+  const PolarControllerParams& params() const noexcept { return p_; }
+
+ private:
+  PolarControllerParams p_;
+  double int_distance_ = 0.0;
+  double int_heading_ = 0.0;
+};
+
+// Unicycle (v, ω) -> wheel angular velocities (differential drive), scaled
+// together so that neither exceeds max_wheel_rad_s.
+WheelCommand to_wheels(double v_m_s, double omega_rad_s, const PolarControllerParams& p) noexcept;
+
+}  // namespace coopnav::navigation

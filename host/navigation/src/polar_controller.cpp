@@ -1,0 +1,60 @@
+#include "coopnav/navigation/polar_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "coopnav/common/angles.hpp"
+
+namespace coopnav::navigation {
+
+WheelCommand to_wheels(double v_m_s, double omega_rad_s, const PolarControllerParams& p) noexcept {
+  WheelCommand w;
+  const double half_base = 0.5 * p.wheel_base_m;
+  w.right_rad_s = (v_m_s + omega_rad_s * half_base) / p.wheel_radius_m;
+  w.left_rad_s = (v_m_s - omega_rad_s * half_base) / p.wheel_radius_m;
+  const double peak = std::max(std::abs(w.right_rad_s), std::abs(w.left_rad_s));
+  if (peak > p.max_wheel_rad_s) {
+    const double k = p.max_wheel_rad_s / peak;
+    w.right_rad_s *= k;
+    w.left_rad_s *= k;
+    w.saturated = true;
+  }
+  return w;
+}
+
+bool PolarController::arrived(const estimation::Pose2D& T_world_robot, const PolarTarget& target,
+                              double yaw_tolerance_rad) const noexcept {
+  const double s = std::hypot(target.x_m - T_world_robot.x_m, target.y_m - T_world_robot.y_m);
+  if (s >= p_.arrive_radius_m) return false;
+  return !target.yaw_rad || std::abs(wrap_angle(*target.yaw_rad - T_world_robot.yaw_rad)) <= yaw_tolerance_rad;
+}
+
+WheelCommand PolarController::update(const estimation::Pose2D& T_world_robot, const PolarTarget& target,
+                                     double dt_s) noexcept {
+  const double dx = target.x_m - T_world_robot.x_m;
+  const double dy = target.y_m - T_world_robot.y_m;
+  const double s = std::hypot(dx, dy);
+  double v = 0.0;
+  double heading_error = 0.0;
+  if (s >= p_.arrive_radius_m) {
+    heading_error = wrap_angle(std::atan2(dy, dx) - T_world_robot.yaw_rad);
+    if (std::abs(heading_error) < p_.drive_heading_limit_rad) {
+      // Drive: the speed falls with the heading error so the robot does not swing wide.
+      v = (p_.kp_distance_1_s * s + p_.ki_distance_1_s2 * int_distance_) * std::cos(heading_error);
+      v = std::clamp(v, 0.0, p_.max_speed_m_s);
+    }
+  } else if (target.yaw_rad) {
+    heading_error = wrap_angle(*target.yaw_rad - T_world_robot.yaw_rad);
+  }
+  const double omega = p_.kp_heading_1_s * heading_error + p_.ki_heading_1_s2 * int_heading_;
+  WheelCommand w = to_wheels(v, omega, p_);
+  const bool speed_limited = v >= p_.max_speed_m_s;
+  if (!w.saturated) {
+    if (!speed_limited && s >= p_.arrive_radius_m) int_distance_ += s * dt_s;
+    int_heading_ += heading_error * dt_s;
+  }
+  if (s < p_.arrive_radius_m) int_distance_ = 0.0;
+  return w;
+}
+
+}  // namespace coopnav::navigation
