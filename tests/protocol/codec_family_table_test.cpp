@@ -82,6 +82,14 @@ TEST(ProtocolTable, IdsAreSortedUniqueStandardAndOutsideCanopen) {
   STRCMP_EQUAL("EMERGENCY_STOP", kMessages[0].name);
 }
 
+TEST(ProtocolTable, BootloaderRangeIsFreeOfApplicationMessages) {
+  LONGS_EQUAL(0x680, kBootloaderIdMin);
+  LONGS_EQUAL(0x6FF, kBootloaderIdMax);
+  for (const MessageInfo& info : kMessages) {
+    CHECK_TEXT(info.id < kBootloaderIdMin || info.id > kBootloaderIdMax, info.name);
+  }
+}
+
 TEST(ProtocolTable, FindMessageReturnsEachRow) {
   for (const MessageInfo& info : kMessages) {
     POINTERS_EQUAL(&info, find_message(info.id));

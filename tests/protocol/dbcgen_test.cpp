@@ -61,6 +61,7 @@ TEST(DbcgenRejects, ValueTableWithoutCppType) { expect_rejected("val_without_typ
 TEST(DbcgenRejects, FlagsThatAreNotSingleBits) { expect_rejected("flags_not_single_bit.dbc", 10, "3 is not"); }
 TEST(DbcgenRejects, ValueTableOfUnknownMessage) { expect_rejected("unknown_message.dbc", 8, "message id 300"); }
 TEST(DbcgenRejects, SemicolonInComment) { expect_rejected("semicolon_in_comment.dbc", 8, "may not contain ';'"); }
+TEST(DbcgenRejects, IdInTheBootloaderRange) { expect_rejected("bootloader_id.dbc", 5, "reserved for the bootloader"); }
 TEST(DbcgenRejects, MultiplexedSignal) { expect_rejected("multiplexed.dbc", 6, "multiplexed signals"); }
 
 TEST(DbcgenRejects, MissingFile) {

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from .model import Database, Signal
 from .naming import constant
+from .validate import bootloader_range
 from .units import Field, Unit, int_limits, make_units, node_of
 from . import cpp_prelude
 
@@ -315,6 +316,12 @@ def generate(db: Database, source_name: str) -> str:
     for node, node_id in sorted(db.node_ids.items(), key=lambda kv: kv[1]):
         out(f"inline constexpr std::uint8_t {constant('NODE_' + node)} = {node_id};  // BU_ {node}")
     out("")
+    span = bootloader_range(db)
+    if span is not None:
+        out("// Ids the bootloader owns (CoopnavBootloaderIdMin/Max); no application message uses them.")
+        out(f"inline constexpr std::uint32_t kBootloaderIdMin = 0x{span[0]:03X}u;")
+        out(f"inline constexpr std::uint32_t kBootloaderIdMax = 0x{span[1]:03X}u;")
+        out("")
     _emit_value_types(out, units)
     for unit in units:
         _emit_struct(out, unit)

@@ -87,6 +87,9 @@ class Database:
     messages: list[Message] = field(default_factory=list)
     attribute_defs: dict[str, AttributeDef] = field(default_factory=dict)
     comment: str = ""
+    # Global INT attributes CoopnavBootloaderIdMin/Max: ids kept free for the bootloader.
+    bootloader_ids: dict[str, int] = field(default_factory=dict)
+    bootloader_line: int = 0
 
     def message(self, frame_id: int) -> Message | None:
         for msg in self.messages:

@@ -314,6 +314,9 @@ class _Parser:
             target.flags_type = str(value)
         elif name == "CoopnavNodeId" and isinstance(target, str):
             self.db.node_ids[target] = need_int(value)
+        elif name in ("CoopnavBootloaderIdMin", "CoopnavBootloaderIdMax") and target is None:
+            self.db.bootloader_ids[name] = need_int(value)
+            self.db.bootloader_line = lineno
 
     def values(self, lineno: int, text: str) -> None:
         tok = _Tokens(self.path, lineno, text)

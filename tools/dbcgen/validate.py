@@ -178,6 +178,29 @@ def _check_value_types(db: Database) -> None:
                 raise DbcError(db.path, sig.values_line, f"VAL_ names of {msg.name}.{sig.name} collide as C++ names")
 
 
+def bootloader_range(db: Database) -> tuple[int, int] | None:
+    ids = db.bootloader_ids
+    if not ids:
+        return None
+    return ids["CoopnavBootloaderIdMin"], ids["CoopnavBootloaderIdMax"]
+
+
+def _check_bootloader_range(db: Database) -> None:
+    if db.bootloader_ids and len(db.bootloader_ids) != 2:
+        raise DbcError(db.path, db.bootloader_line, "set both CoopnavBootloaderIdMin and CoopnavBootloaderIdMax")
+    span = bootloader_range(db)
+    if span is None:
+        return
+    low, high = span
+    if not 0 < low <= high <= MAX_STANDARD_ID:
+        raise DbcError(db.path, db.bootloader_line, f"bootloader id range 0x{low:03X}-0x{high:03X} must be "
+                       "a non-empty range of 11-bit ids above 0")
+    for msg in db.messages:
+        if low <= msg.frame_id <= high:
+            raise DbcError(db.path, msg.line, f"message {msg.name}: id 0x{msg.frame_id:03X} is inside the range "
+                           f"0x{low:03X}-0x{high:03X} reserved for the bootloader (CoopnavBootloaderIdMin/Max)")
+
+
 def validate(db: Database) -> Database:
     ids: dict[int, Message] = {}
     names: dict[str, Message] = {}
@@ -189,6 +212,7 @@ def validate(db: Database) -> Database:
             raise DbcError(db.path, msg.line, f"message name {msg.name} is used twice (line {names[msg.name].line})")
         ids[msg.frame_id], names[msg.name] = msg, msg
         _check_message(db, msg)
+    _check_bootloader_range(db)
     if not db.messages:
         raise DbcError(db.path, 1, "no messages (BO_) in the file")
     _check_families(db)
