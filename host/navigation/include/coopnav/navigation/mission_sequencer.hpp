@@ -1,0 +1,75 @@
+// coopnav/navigation/mission_sequencer.hpp — runs a mission leg by leg and
+// says, each period, what the humanoid and the wheeled robot should do.
+//
+// Straight legs: the reference P_F moves along the leg at a nominal speed
+// slower than the humanoid's walk, never more than a lead distance ahead of
+// the humanoid's own progress (so a humanoid that had to stop is not left
+// behind), up to the leg's end; the leg is done when the humanoid is there.
+// Turn legs, the curve manoeuvre of thesis §4.5: the humanoid stands; an
+// intermediate heading, at most one step beyond the previous one towards the
+// final heading, becomes its reference; when it is reached the wheeled robot
+// is sent to a pose ≥ 90° to the marker (the follower's P_D), and when the
+// robot is there and sees the marker again, the next step follows, until the
+// final heading. At the end the humanoid turns to the path's final heading.
+//
+// Memory: a pointer to the MissionPath and a few scalars. update() is O(legs)
+// at most, noexcept, no allocation: real-time safe.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "coopnav/common/angles.hpp"
+#include "coopnav/estimation/pose2d.hpp"
+#include "coopnav/navigation/humanoid_navigator.hpp"
+#include "coopnav/navigation/mission_path.hpp"
+
+namespace coopnav::navigation {
+
+struct SequencerParams {
+  double reference_speed_m_s = 0.05;
+  double reference_lead_max_m = 0.25;
+  double leg_done_m = 0.06;
+  double curve_step_rad = kPi / 6;   // 30° per step of the curve manoeuvre
+  double heading_done_rad = 0.07;    // 4°
+};
+
+enum class MissionPhase : std::uint8_t { kStraight, kCurveTurn, kCurveReposition, kFinalAlign, kDone };
+
+enum class HumanoidAction : std::uint8_t { kFollowReference, kTurnTo, kStop };
+
+struct MissionDirective {
+  MissionPhase phase = MissionPhase::kStraight;
+  std::size_t leg = 0;
+  HumanoidAction humanoid = HumanoidAction::kStop;
+  PathReference reference;        // kFollowReference
+  double target_yaw_rad = 0.0;    // kTurnTo
+  bool reposition_robot = false;  // true in the one period the robot is to be sent to P_D
+};
+
+class MissionSequencer {
+ public:
+  MissionSequencer(const MissionPath& path, const SequencerParams& params) noexcept : path_(path), p_(params) {}
+
+  // One period of dt_s. `robot_ready`: the wheeled robot is following and sees the marker.
+  MissionDirective update(double dt_s, const estimation::Pose2D& T_world_humanoid, bool robot_ready) noexcept;
+
+  MissionPhase phase() const noexcept { return phase_; }
+  bool done() const noexcept { return phase_ == MissionPhase::kDone; }
+  double reference_progress_m() const noexcept { return along_m_; }
+
+ private:
+  void next_leg(const estimation::Pose2D& T_world_humanoid) noexcept;
+  void begin_curve_step(double from_yaw_rad) noexcept;
+
+  const MissionPath& path_;
+  SequencerParams p_;
+  MissionPhase phase_ = MissionPhase::kStraight;
+  std::size_t leg_ = 0;
+  bool started_ = false;
+  double along_m_ = 0.0;           // P_F's position along the current straight leg
+  double curve_target_yaw_ = 0.0;  // final heading of the current turn leg
+  double step_yaw_ = 0.0;          // intermediate heading of the current step
+};
+
+}  // namespace coopnav::navigation
