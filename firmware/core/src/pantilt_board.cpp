@@ -34,6 +34,12 @@ PanTiltConfigStatus PanTiltBoard::configure(const PanTiltConfig& config, bool wa
   return status;
 }
 
+void PanTiltBoard::configure_failed(bool watchdog_reset) noexcept {
+  PanTiltConfig invalid;
+  invalid.command_timeout_ms = 0;  // an invalid record: configure() latches the fault
+  configure(invalid, watchdog_reset);
+}
+
 void PanTiltBoard::tick() noexcept {
   if (state_ == BoardState::kBoot) return;
   ++ticks_;

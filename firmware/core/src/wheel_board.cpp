@@ -31,6 +31,12 @@ WheelConfigStatus WheelBoard::configure(const WheelConfig& config, bool watchdog
   return status;
 }
 
+void WheelBoard::configure_failed(bool watchdog_reset) noexcept {
+  WheelConfig invalid;
+  invalid.command_timeout_ms = 0;  // an invalid record: configure() latches the fault
+  configure(invalid, watchdog_reset);
+}
+
 void WheelBoard::tick() noexcept {
   if (state_ == BoardState::kBoot) return;
   ++ticks_;

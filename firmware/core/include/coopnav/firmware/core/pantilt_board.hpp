@@ -49,6 +49,10 @@ class PanTiltBoard {
   // kInvalidConfig and the servos stay off.
   PanTiltConfigStatus configure(const PanTiltConfig& config, bool watchdog_reset) noexcept;
 
+  // The stored configuration could not be read (corrupt record): FAULT with
+  // kInvalidConfig under the default node id, outputs off, still reporting.
+  void configure_failed(bool watchdog_reset) noexcept;
+
   void tick() noexcept;
 
   BoardState state() const noexcept { return state_; }

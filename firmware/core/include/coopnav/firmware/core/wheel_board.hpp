@@ -59,6 +59,10 @@ class WheelBoard {
   // `watchdog_reset`: the last reset was the hardware watchdog (ErrorFlags bit3).
   WheelConfigStatus configure(const WheelConfig& config, bool watchdog_reset) noexcept;
 
+  // The stored configuration could not be read (corrupt record): FAULT with
+  // kInvalidConfig under the default node id, outputs off, still reporting.
+  void configure_failed(bool watchdog_reset) noexcept;
+
   // One 1 kHz control period.
   void tick() noexcept;
 

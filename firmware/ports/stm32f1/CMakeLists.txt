@@ -1,0 +1,36 @@
+# STM32F103 port (cross build only): two images, wheel (nodes 1/2) and
+# pan-tilt (node 3), each an .elf plus .bin and .hex, linked at 0x0800 2000
+# after the 8 KiB bootloader reservation (linker/stm32f103x8_app.ld).
+# Every build prints text/data/bss and fails when an image does not fit its
+# 55 KiB + 1 KiB config flash area or 20 KiB RAM, or links malloc/_sbrk.
+set(COOPNAV_STM32_LDSCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/linker/stm32f103x8_app.ld)
+set(COOPNAV_STM32_FLASH_BYTES 56320)  # 55 KiB: the application area minus its config page
+set(COOPNAV_STM32_RAM_BYTES 20480)
+set(COOPNAV_STM32_STACK_BYTES 2048)    # _stack_size in the linker script
+
+file(GLOB COOPNAV_STM32_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(coopnav_stm32f1 STATIC ${COOPNAV_STM32_SOURCES})
+target_include_directories(coopnav_stm32f1 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(coopnav_stm32f1 PUBLIC coopnav_firmware_core coopnav_shared PRIVATE coopnav_freestanding)
+
+function(coopnav_stm32_image name main_source)
+  add_executable(${name} ${main_source})
+  set_target_properties(${name} PROPERTIES SUFFIX ".elf")
+  target_link_libraries(${name} PRIVATE coopnav_stm32f1 coopnav_firmware_core coopnav_shared coopnav_freestanding)
+  target_link_options(${name} PRIVATE -T${COOPNAV_STM32_LDSCRIPT} -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${name}.map
+                      -Wl,--print-memory-usage)
+  set_target_properties(${name} PROPERTIES LINK_DEPENDS ${COOPNAV_STM32_LDSCRIPT})
+  add_custom_command(TARGET ${name} POST_BUILD
+    COMMAND ${CMAKE_OBJCOPY} -O binary $<TARGET_FILE:${name}> ${CMAKE_CURRENT_BINARY_DIR}/${name}.bin
+    COMMAND ${CMAKE_OBJCOPY} -O ihex $<TARGET_FILE:${name}> ${CMAKE_CURRENT_BINARY_DIR}/${name}.hex
+    COMMAND ${CMAKE_SIZE} --format=berkeley $<TARGET_FILE:${name}>
+    COMMAND ${CMAKE_COMMAND} -DELF=$<TARGET_FILE:${name}> -DMAP=${CMAKE_CURRENT_BINARY_DIR}/${name}.map
+            -DSIZE=${CMAKE_SIZE} -DFLASH_BYTES=${COOPNAV_STM32_FLASH_BYTES} -DRAM_BYTES=${COOPNAV_STM32_RAM_BYTES}
+            -DSTACK_BYTES=${COOPNAV_STM32_STACK_BYTES} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_image.cmake
+    BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/${name}.bin ${CMAKE_CURRENT_BINARY_DIR}/${name}.hex
+    COMMENT "${name}: .bin, .hex, size and heap check"
+    VERBATIM)
+endfunction()
+
+coopnav_stm32_image(coopnav_wheel_board_stm32 ${CMAKE_CURRENT_SOURCE_DIR}/app/main_wheel.cpp)
+coopnav_stm32_image(coopnav_pantilt_board_stm32 ${CMAKE_CURRENT_SOURCE_DIR}/app/main_pantilt.cpp)
