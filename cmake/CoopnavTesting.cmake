@@ -14,6 +14,12 @@ target_link_libraries(coopnav_test_main PUBLIC PkgConfig::CPPUTEST coopnav_warni
 target_compile_definitions(coopnav_test_main PUBLIC CPPUTEST_MEM_LEAK_DETECTION_DISABLED)
 target_include_directories(coopnav_test_main PUBLIC ${CMAKE_SOURCE_DIR}/tests/support)
 
+# Counting allocations of one thread (tests/support/allocation_counter.hpp):
+# link into a test that proves a path does not allocate.
+add_library(coopnav_allocation_counter OBJECT ${CMAKE_SOURCE_DIR}/tests/support/allocation_counter.cpp)
+target_include_directories(coopnav_allocation_counter PUBLIC ${CMAKE_SOURCE_DIR}/tests/support)
+target_link_libraries(coopnav_allocation_counter PRIVATE coopnav_warnings)
+
 function(coopnav_add_test)
   cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS;ARGS" ${ARGN})
   if(NOT T_NAME OR NOT T_SOURCES)

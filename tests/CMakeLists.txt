@@ -1,6 +1,6 @@
 # Tests mirror the source tree; each folder registers its own executables with
 # coopnav_add_test() (cmake/CoopnavTesting.cmake) and labels them.
 coopnav_add_present_subdirectories(
-  shared protocol firmware
+  support shared protocol firmware
   host
   hil interop bench fuzz)
