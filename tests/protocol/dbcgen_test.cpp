@@ -6,6 +6,11 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <map>
+#include <vector>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 namespace {
@@ -29,11 +34,41 @@ Run run_generator(const std::string& dbc_path, const std::string& extra = "--che
   return run;
 }
 
-std::string bad(const char* name) { return std::string(COOPNAV_BAD_DBC_DIR) + "/" + name; }
+std::string bad(const std::string& name) { return std::string(COOPNAV_BAD_DBC_DIR) + "/" + name; }
+
+// Every file of tests/protocol/bad/ checked once, all generator processes started
+// together (Python start-up dominates; this keeps the test fast on a busy machine).
+const std::map<std::string, Run>& bad_runs() {
+  static const std::map<std::string, Run> runs = [] {
+    std::vector<std::pair<std::string, FILE*>> pipes;
+    for (const auto& entry : std::filesystem::directory_iterator(COOPNAV_BAD_DBC_DIR)) {
+      if (entry.path().extension() != ".dbc") continue;
+      const std::string name = entry.path().filename().string();
+      const std::string command = std::string("'") + COOPNAV_PYTHON + "' '" + COOPNAV_DBCGEN + "' '" + bad(name) +
+                                  "' --check 2>&1 >/dev/null";
+      pipes.emplace_back(name, popen(command.c_str(), "r"));
+    }
+    std::map<std::string, Run> out;
+    for (auto& [name, pipe] : pipes) {
+      Run run;
+      if (pipe != nullptr) {
+        char buffer[512];
+        while (fgets(buffer, sizeof buffer, pipe) != nullptr) run.stderr_text += buffer;
+        const int status = pclose(pipe);
+        run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      }
+      out[name] = run;
+    }
+    return out;
+  }();
+  return runs;
+}
 
 // The generator exits 1 and names `file:line:` plus the phrase a person acts on.
 void expect_rejected(const char* file, int line, const char* phrase) {
-  const Run run = run_generator(bad(file));
+  const auto found = bad_runs().find(file);
+  CHECK_TEXT(found != bad_runs().end(), file);
+  const Run& run = found->second;
   LONGS_EQUAL_TEXT(1, run.exit_code, run.stderr_text.c_str());
   const std::string where = bad(file) + ":" + std::to_string(line) + ": error: ";
   STRCMP_CONTAINS(where.c_str(), run.stderr_text.c_str());
@@ -64,6 +99,14 @@ TEST(DbcgenRejects, SemicolonInComment) { expect_rejected("semicolon_in_comment.
 TEST(DbcgenRejects, IdInTheBootloaderRange) { expect_rejected("bootloader_id.dbc", 5, "reserved for the bootloader"); }
 TEST(DbcgenRejects, MultiplexedSignal) { expect_rejected("multiplexed.dbc", 6, "multiplexed signals"); }
 
+TEST(DbcgenRejects, EveryFileInTheBadFolder) {
+  CHECK(bad_runs().size() >= 17);
+  for (const auto& [name, run] : bad_runs()) {
+    LONGS_EQUAL_TEXT(1, run.exit_code, name.c_str());
+    STRCMP_CONTAINS((bad(name) + ":").c_str(), run.stderr_text.c_str());
+  }
+}
+
 TEST(DbcgenRejects, MissingFile) {
   const Run run = run_generator(bad("no_such_file.dbc"));
   LONGS_EQUAL(1, run.exit_code);
@@ -90,4 +133,19 @@ TEST(DbcgenAccepts, MarkdownListsEveryMessage) {
   STRCMP_CONTAINS("| 0x001 | EMERGENCY_STOP | 1 | event |", text.c_str());
   STRCMP_CONTAINS("| 0x182 | WHEEL_R_ODOM | 8 | 10 | WHEEL_R | `WheelOdometry` | 2 |", text.c_str());
   STRCMP_CONTAINS("`velocity_setpoint_rad_s`", text.c_str());
+}
+
+TEST(DbcgenAccepts, DocsHoldTheCurrentMessageList) {
+  const std::string command = std::string("'") + COOPNAV_PYTHON + "' '" + COOPNAV_DBCGEN + "' '" +
+                              COOPNAV_PROJECT_DBC + "' --markdown -";
+  FILE* pipe = popen(command.c_str(), "r");
+  CHECK(pipe != nullptr);
+  std::string table;
+  char buffer[512];
+  while (fgets(buffer, sizeof buffer, pipe) != nullptr) table += buffer;
+  LONGS_EQUAL(0, pclose(pipe));
+  std::ifstream doc(COOPNAV_PROTOCOL_DOC);
+  const std::string text((std::istreambuf_iterator<char>(doc)), std::istreambuf_iterator<char>());
+  // Out of date: run tools/dbcgen.py protocols/coopnav.dbc --markdown - and paste it into docs/protocol.md.
+  CHECK_TEXT(text.find(table) != std::string::npos, "docs/protocol.md: the message list is not the DBC's");
 }

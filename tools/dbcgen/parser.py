@@ -206,6 +206,10 @@ class _Parser:
             raise DbcError(self.path, lineno, "bad BO_ syntax; expected BO_ <id> <NAME>: <dlc> <Transmitter>")
         msg = Message(frame_id=int(match.group("id")), name=match.group("name"),
                       dlc=int(match.group("dlc")), transmitter=match.group("tx"), line=lineno)
+        if msg.name == "VECTOR__INDEPENDENT_SIG_MSG":
+            # CANdb++'s holder of signals that belong to no message: not a frame.
+            self.current = Message(frame_id=-1, name=msg.name, dlc=msg.dlc, transmitter="", line=lineno)
+            return
         self.db.messages.append(msg)
         self.current = msg
 
