@@ -96,7 +96,9 @@ SocketCanPort::OpenResult SocketCanPort::open_socket() noexcept {
             setsockopt(fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof(err_mask)) == 0 &&
             set_int_option(fd, SOL_SOCKET, SO_TIMESTAMPNS, 1) && set_int_option(fd, SOL_SOCKET, SO_RXQ_OVFL, 1);
   if (ok && config_.receive_buffer_bytes > 0) {
-    ok = set_int_option(fd, SOL_SOCKET, SO_RCVBUF, config_.receive_buffer_bytes);
+    // SO_RCVBUFFORCE (CAP_NET_ADMIN) may exceed net.core.rmem_max; else SO_RCVBUF, capped by it.
+    ok = set_int_option(fd, SOL_SOCKET, SO_RCVBUFFORCE, config_.receive_buffer_bytes) ||
+         set_int_option(fd, SOL_SOCKET, SO_RCVBUF, config_.receive_buffer_bytes);
   }
   if (!ok) {
     last_errno_ = errno;

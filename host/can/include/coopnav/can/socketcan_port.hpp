@@ -40,7 +40,9 @@ struct SocketCanConfig {
   bool loopback = true;                       // CAN_RAW_LOOPBACK
   std::uint32_t error_mask = 0x1FFFFFFFu;     // CAN_RAW_ERR_FILTER (CAN_ERR_MASK: all classes)
   std::uint64_t reopen_interval_ns = 100'000'000;  // between reopen attempts while down
-  int receive_buffer_bytes = 0;               // SO_RCVBUF; 0 = kernel default
+  // Socket receive buffer (SO_RCVBUFFORCE when privileged, else SO_RCVBUF,
+  // capped by net.core.rmem_max; the kernel doubles the value); 0 = default.
+  int receive_buffer_bytes = 0;
 };
 
 class SocketCanPort final : public CanPort {
