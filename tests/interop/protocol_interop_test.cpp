@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <random>
@@ -111,12 +112,19 @@ struct Fixture {
   std::string log_path;
   Json candied;
   std::string log2long;
+  std::string error;  // why the fixture could not be built; empty when it was
 };
 
 // Built once: writes the log, runs candied and log2long on it.
 const Fixture& fixture() {
   static const Fixture fixture = [] {
     Fixture f;
+    try {
+    const std::filesystem::path candied_dir = std::filesystem::path(COOPNAV_DECODE_SCRIPT).parent_path() /
+                                              "node_modules" / "candied";
+    if (!std::filesystem::exists(candied_dir)) {
+      throw std::runtime_error(candied_dir.string() + " is missing: run tools/npm-install tests/interop");
+    }
     f.frames = make_frames();
     f.log_path = std::string(COOPNAV_INTEROP_WORK_DIR) + "/protocol_interop.log";
     std::ofstream log(f.log_path);
@@ -129,6 +137,9 @@ const Fixture& fixture() {
     f.candied = parse_json(run(std::string("'") + COOPNAV_NODE + "' '" + COOPNAV_DECODE_SCRIPT + "' '" +
                                COOPNAV_PROJECT_DBC + "' '" + f.log_path + "'"));
     f.log2long = run(std::string("'") + COOPNAV_LOG2LONG + "' < '" + f.log_path + "'");
+    } catch (const std::exception& e) {
+      f.error = e.what();
+    }
     return f;
   }();
   return fixture;
@@ -143,7 +154,11 @@ const Json* candied_message(std::uint32_t id) {
 
 }  // namespace
 
-TEST_GROUP(CandiedInterop){};
+TEST_GROUP(CandiedInterop) {
+  void setup() override {
+    if (!fixture().error.empty()) FAIL(fixture().error.c_str());
+  }
+};
 
 TEST(CandiedInterop, ParsesTheDbcWithoutErrors) {
   const Json& errors = fixture().candied.at("errors");
@@ -210,7 +225,11 @@ TEST(CandiedInterop, DecodesEveryFrameWithinOneLsbOfOurDecoder) {
   }
 }
 
-TEST_GROUP(CanUtilsInterop){};
+TEST_GROUP(CanUtilsInterop) {
+  void setup() override {
+    if (!fixture().error.empty()) FAIL(fixture().error.c_str());
+  }
+};
 
 TEST(CanUtilsInterop, Log2longReadsTheSameIdsAndData) {
   std::vector<CanFrame> read;
