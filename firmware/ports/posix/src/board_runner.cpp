@@ -1,0 +1,64 @@
+// POSIX board runner; see board_runner.hpp.
+#include "coopnav/firmware/posix/board_runner.hpp"
+
+#include <stdexcept>
+
+namespace coopnav::firmware::posix {
+namespace {
+
+constexpr double kPeriodS = 0.001;
+
+}  // namespace
+
+BoardRunner::BoardRunner(const BoardOptions& options, CanPort& can) : options_(options) {
+  if (options.type == BoardType::kWheel) {
+    wheel_plant_ = std::make_unique<plant::WheelPlant>(options.motor, options.encoder);
+    wheel_ = std::make_unique<WheelBoard>(WheelBoardHal{can, *wheel_plant_, *wheel_plant_, watchdog_});
+    if (wheel_->configure(options.wheel, watchdog_.caused_last_reset()) != WheelConfigStatus::kOk) {
+      throw std::runtime_error("the wheel board refused its configuration");
+    }
+  } else {
+    pantilt_plant_ = std::make_unique<plant::PanTiltPlant>(options.servo);
+    pantilt_ = std::make_unique<PanTiltBoard>(PanTiltBoardHal{can, *pantilt_plant_, watchdog_});
+    if (pantilt_->configure(options.pantilt, watchdog_.caused_last_reset()) != PanTiltConfigStatus::kOk) {
+      throw std::runtime_error("the pan-tilt board refused its configuration");
+    }
+  }
+}
+
+BoardRunner::~BoardRunner() = default;
+
+BoardState BoardRunner::state() const noexcept { return wheel_ ? wheel_->state() : pantilt_->state(); }
+
+void BoardRunner::step() noexcept {
+  const std::int64_t start = monotonic_ns();
+  if (wheel_) {
+    wheel_->tick();
+  } else {
+    pantilt_->tick();
+  }
+  const std::int64_t elapsed = monotonic_ns() - start;
+  if (wheel_plant_) wheel_plant_->step(kPeriodS);
+  if (pantilt_plant_) pantilt_plant_->step(kPeriodS);
+  if (stats_.ticks == 0 || elapsed < stats_.min_ns) stats_.min_ns = elapsed;
+  if (elapsed > stats_.max_ns) stats_.max_ns = elapsed;
+  ++stats_.ticks;
+  sum_ns_ += static_cast<double>(elapsed);
+  stats_.mean_ns = sum_ns_ / static_cast<double>(stats_.ticks);
+}
+
+void BoardRunner::run(double duration_s) noexcept {
+  watchdog_.start(options_.watchdog_ms);
+  tick_.restart();
+  const auto limit = static_cast<std::uint64_t>(duration_s * 1000.0 + 0.5);
+  for (;;) {
+    if (duration_s > 0.0 && tick_.ticks() >= limit) break;
+    if (tick_.wait_next() == hal::TickStatus::kStopped) break;
+    if (tick_.last_lateness_ns() > stats_.max_lateness_ns) stats_.max_lateness_ns = tick_.last_lateness_ns();
+    step();
+  }
+  watchdog_.disarm();
+  stats_.missed_deadlines = tick_.missed_ticks();
+}
+
+}  // namespace coopnav::firmware::posix
