@@ -1,0 +1,109 @@
+// coopnav/sim/scenario.hpp — scenario files (YAML): the floor, the robot's start
+// and path, the floor camera, the odometry error model and the filter settings
+// of one simulated run. Lengths in metres, angles in degrees CCW from the world
+// x-axis in the file (radians in these types).
+//
+// Keys (all required unless marked optional; see docs/slam.md for an example):
+//   seed                                   integer
+//   floor: lines: [{rho_m, alpha_deg}...]  or  grid: {spacing_x_m, spacing_y_m,
+//          count_x, count_y, origin_x_m, origin_y_m, rotation_deg}
+//          line_width_m, tile_gray, line_gray (optional appearance)
+//   robot: start: {x_m, y_m, yaw_deg}
+//          path: [{forward_m: d} | {rotate_deg: a} | {arc: {radius_m, angle_deg}}]
+//          step_m, step_deg (optional: largest motion per iteration)
+//   camera_floor: {width_px, height_px, hfov_deg, mount: {x_m, y_m, z_m, pitch_deg},
+//          noise_sigma_gray, supersample, threshold (optional)}
+//   odometry: {wheel_radius_m, baseline_m, ticks_per_rev, wheel_radius_right_error,
+//          wheel_radius_left_error, baseline_error, slip_sigma, noise_gain (optional)}
+//   filter: (optional) {sigma_rho_m, sigma_alpha_deg, initial_sigma_xy_m, initial_sigma_yaw_deg}
+// Unknown, missing or mistyped keys throw ScenarioError naming the key and its
+// line. Top-level sections are parsed one by one (scenario.cpp), so a later
+// issue adds `mission` and `humanoid` by adding a section parser and a member.
+//
+// NOT real-time code: parsing allocates and throws (start-up configuration).
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "coopnav/estimation/pose2d.hpp"
+#include "coopnav/sim/floor_renderer.hpp"
+
+namespace coopnav::sim {
+
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct PathSegment {
+  enum class Kind { kForward, kRotate, kArc };
+  Kind kind = Kind::kForward;
+  double forward_m = 0.0;  // kForward (negative: backwards)
+  double angle_rad = 0.0;  // kRotate (in place) and kArc (CCW positive)
+  double radius_m = 0.0;   // kArc (> 0)
+};
+
+struct FloorSpec {
+  std::vector<FloorLine> lines;  // world frame, canonical; a grid is expanded here
+  FloorAppearance appearance;
+};
+
+struct RobotSpec {
+  estimation::Pose2D start;       // T_world_robot at the start (unknown to the filter)
+  std::vector<PathSegment> path;
+  double step_m = 0.03;           // an iteration moves at most this far ...
+  double step_rad = 0.1047;       // ... or turns at most this much (6°)
+};
+
+struct CameraMount {               // floor camera on the robot (robot frame: x forward, y left, z up)
+  double x_m = 0.0, y_m = 0.0, z_m = 0.3;
+  double pitch_rad = 1.5708;       // downward tilt of the optical axis from the horizontal
+};
+
+struct CameraFloorSpec {
+  int width_px = 160;
+  int height_px = 120;
+  double hfov_rad = 1.0;           // horizontal field of view (pinhole, no distortion)
+  CameraMount mount;
+  double noise_sigma_gray = 0.0;   // pixel noise, 0..255 scale
+  int supersample = 2;
+  int threshold = 128;             // off-line binarisation threshold (thesis §3.4.1)
+};
+
+struct OdometrySpec {
+  double wheel_radius_m = 0.03;    // nominal (what the filter and odometry assume)
+  double baseline_m = 0.25;
+  int ticks_per_rev = 2048;        // encoder quantisation
+  double wheel_radius_right_error = 0.0;  // true = nominal * (1 + error)
+  double wheel_radius_left_error = 0.0;
+  double baseline_error = 0.0;
+  double slip_sigma = 0.0;         // relative per-iteration wheel slip, standard deviation
+  double noise_gain = 0.0;         // M_R = M_L of Eq. 3.17 for the filter (0: derived, see slam_experiment)
+};
+
+struct FilterSpec {
+  double sigma_rho_m = 0.004;
+  double sigma_alpha_rad = 0.0087;
+  double initial_sigma_xy_m = 1e-4;
+  double initial_sigma_yaw_rad = 1e-4;
+};
+
+struct Scenario {
+  std::string source;  // file name (for messages)
+  std::uint32_t seed = 1;
+  FloorSpec floor;
+  RobotSpec robot;
+  CameraFloorSpec camera_floor;
+  OdometrySpec odometry;
+  FilterSpec filter;
+};
+
+// Parses YAML text; `source` names it in error messages ("file.yaml:12: ...").
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source);
+// Reads and parses a file. Throws ScenarioError (also when the file cannot be read).
+Scenario load_scenario(const std::string& path);
+
+}  // namespace coopnav::sim

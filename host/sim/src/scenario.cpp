@@ -1,0 +1,294 @@
+#include "coopnav/sim/scenario.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+#include <string_view>
+
+#include <yaml-cpp/yaml.h>
+
+#include "coopnav/common/angles.hpp"
+
+namespace coopnav::sim {
+namespace {
+
+// Reads typed values out of one YAML document, naming the key and line on error.
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
+    throw ScenarioError(source_ + ":" + std::to_string(at.Mark().line + 1) + ": key '" + key + "': " + what);
+  }
+
+  void expect_map(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsMap()) fail(node, key, "expected a mapping");
+  }
+
+  // Every key of `map` must be one of `allowed`.
+  void check_keys(const YAML::Node& map, const std::string& key, std::initializer_list<std::string_view> allowed) const {
+    expect_map(map, key);
+    for (const auto& kv : map) {
+      const std::string name = kv.first.Scalar();
+      bool known = false;
+      for (std::string_view a : allowed) known = known || a == name;
+      if (!known) {
+        std::string list;
+        for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        fail(kv.first, join(key, name.c_str()), "unknown key (allowed here: " + list + ")");
+      }
+    }
+  }
+
+  YAML::Node require(const YAML::Node& map, const std::string& key, const char* name) const {
+    const YAML::Node n = map[name];
+    if (!n) fail(map, join(key, name), "missing");
+    return n;
+  }
+
+  double number(const YAML::Node& map, const std::string& key, const char* name) const {
+    return to_number(require(map, key, name), join(key, name));
+  }
+  double number_or(const YAML::Node& map, const std::string& key, const char* name, double fallback) const {
+    const YAML::Node n = map[name];
+    return n ? to_number(n, join(key, name)) : fallback;
+  }
+  int integer(const YAML::Node& map, const std::string& key, const char* name) const {
+    return to_integer(require(map, key, name), join(key, name));
+  }
+  int integer_or(const YAML::Node& map, const std::string& key, const char* name, int fallback) const {
+    const YAML::Node n = map[name];
+    return n ? to_integer(n, join(key, name)) : fallback;
+  }
+
+  double to_number(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "expected a number");
+    double v = 0.0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::BadConversion&) {
+      fail(n, key, "expected a number, got '" + n.Scalar() + "'");
+    }
+    if (!std::isfinite(v)) fail(n, key, "expected a finite number, got '" + n.Scalar() + "'");
+    return v;
+  }
+  int to_integer(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "expected an integer");
+    try {
+      return n.as<int>();
+    } catch (const YAML::BadConversion&) {
+      fail(n, key, "expected an integer, got '" + n.Scalar() + "'");
+    }
+  }
+
+  // Value checks after a successful read.
+  void positive(const YAML::Node& map, const std::string& key, const char* name, double v) const {
+    if (!(v > 0.0)) fail(map[name], join(key, name), "must be > 0");
+  }
+  void in_range(const YAML::Node& map, const std::string& key, const char* name, double v, double lo, double hi) const {
+    if (!(v >= lo && v <= hi))
+      fail(map[name], join(key, name), "must be in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(v));
+  }
+
+  static std::string join(const std::string& key, const char* name) { return key.empty() ? name : key + "." + name; }
+
+ private:
+  static std::string fmt(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  }
+  std::string source_;
+};
+
+std::vector<FloorLine> parse_lines(const Reader& r, const YAML::Node& lines) {
+  if (!lines.IsSequence()) r.fail(lines, "floor.lines", "expected a list of {rho_m, alpha_deg}");
+  std::vector<FloorLine> out;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string key = "floor.lines[" + std::to_string(i) + "]";
+    const YAML::Node l = lines[i];
+    r.check_keys(l, key, {"rho_m", "alpha_deg"});
+    out.push_back(canonical_line({r.number(l, key, "rho_m"), deg_to_rad(r.number(l, key, "alpha_deg"))}));
+  }
+  if (out.empty()) r.fail(lines, "floor.lines", "needs at least one line");
+  return out;
+}
+
+FloorGrid parse_grid(const Reader& r, const YAML::Node& g) {
+  const std::string key = "floor.grid";
+  r.check_keys(g, key, {"spacing_x_m", "spacing_y_m", "count_x", "count_y", "origin_x_m", "origin_y_m", "rotation_deg"});
+  FloorGrid grid;
+  grid.spacing_x_m = r.number(g, key, "spacing_x_m");
+  grid.spacing_y_m = r.number(g, key, "spacing_y_m");
+  grid.count_x = r.integer(g, key, "count_x");
+  grid.count_y = r.integer(g, key, "count_y");
+  grid.origin_x_m = r.number(g, key, "origin_x_m");
+  grid.origin_y_m = r.number(g, key, "origin_y_m");
+  grid.rotation_rad = deg_to_rad(r.number(g, key, "rotation_deg"));
+  r.positive(g, key, "spacing_x_m", grid.spacing_x_m);
+  r.positive(g, key, "spacing_y_m", grid.spacing_y_m);
+  r.in_range(g, key, "count_x", grid.count_x, 0, 1000);
+  r.in_range(g, key, "count_y", grid.count_y, 0, 1000);
+  if (grid.count_x + grid.count_y == 0) r.fail(g, key, "needs at least one line");
+  return grid;
+}
+
+FloorSpec parse_floor(const Reader& r, const YAML::Node& f) {
+  r.check_keys(f, "floor", {"lines", "grid", "line_width_m", "tile_gray", "line_gray"});
+  FloorSpec spec;
+  const bool has_lines = static_cast<bool>(f["lines"]), has_grid = static_cast<bool>(f["grid"]);
+  if (has_lines == has_grid) r.fail(f, "floor.lines", "give exactly one of 'floor.lines' and 'floor.grid'");
+  spec.lines = has_lines ? parse_lines(r, f["lines"]) : grid_lines(parse_grid(r, f["grid"]));
+  spec.appearance.line_width_m = r.number_or(f, "floor", "line_width_m", spec.appearance.line_width_m);
+  r.positive(f, "floor", "line_width_m", spec.appearance.line_width_m);
+  const double tile = r.number_or(f, "floor", "tile_gray", 0.85), line = r.number_or(f, "floor", "line_gray", 0.15);
+  r.in_range(f, "floor", "tile_gray", tile, 0.0, 1.0);
+  r.in_range(f, "floor", "line_gray", line, 0.0, 1.0);
+  spec.appearance.tile_bgr = cv::Vec3f::all(static_cast<float>(tile));
+  spec.appearance.line_bgr = cv::Vec3f::all(static_cast<float>(line));
+  return spec;
+}
+
+PathSegment parse_segment(const Reader& r, const YAML::Node& s, const std::string& key) {
+  r.check_keys(s, key, {"forward_m", "rotate_deg", "arc"});
+  if (s.size() != 1) r.fail(s, key, "each path entry has exactly one of forward_m, rotate_deg, arc");
+  PathSegment seg;
+  if (s["forward_m"]) {
+    seg.kind = PathSegment::Kind::kForward;
+    seg.forward_m = r.number(s, key, "forward_m");
+  } else if (s["rotate_deg"]) {
+    seg.kind = PathSegment::Kind::kRotate;
+    seg.angle_rad = deg_to_rad(r.number(s, key, "rotate_deg"));
+  } else {
+    const std::string akey = key + ".arc";
+    const YAML::Node a = s["arc"];
+    r.check_keys(a, akey, {"radius_m", "angle_deg"});
+    seg.kind = PathSegment::Kind::kArc;
+    seg.radius_m = r.number(a, akey, "radius_m");
+    seg.angle_rad = deg_to_rad(r.number(a, akey, "angle_deg"));
+    r.positive(a, akey, "radius_m", seg.radius_m);
+  }
+  return seg;
+}
+
+RobotSpec parse_robot(const Reader& r, const YAML::Node& n) {
+  r.check_keys(n, "robot", {"start", "path", "step_m", "step_deg"});
+  RobotSpec spec;
+  const YAML::Node start = r.require(n, "robot", "start");
+  r.check_keys(start, "robot.start", {"x_m", "y_m", "yaw_deg"});
+  spec.start = {r.number(start, "robot.start", "x_m"), r.number(start, "robot.start", "y_m"),
+                wrap_angle(deg_to_rad(r.number(start, "robot.start", "yaw_deg")))};
+  const YAML::Node path = r.require(n, "robot", "path");
+  if (!path.IsSequence() || path.size() == 0) r.fail(path, "robot.path", "expected a non-empty list");
+  for (std::size_t i = 0; i < path.size(); ++i)
+    spec.path.push_back(parse_segment(r, path[i], "robot.path[" + std::to_string(i) + "]"));
+  spec.step_m = r.number_or(n, "robot", "step_m", spec.step_m);
+  spec.step_rad = deg_to_rad(r.number_or(n, "robot", "step_deg", rad_to_deg(spec.step_rad)));
+  r.positive(n, "robot", "step_m", spec.step_m);
+  r.positive(n, "robot", "step_deg", spec.step_rad);
+  return spec;
+}
+
+CameraFloorSpec parse_camera(const Reader& r, const YAML::Node& n) {
+  const std::string key = "camera_floor";
+  r.check_keys(n, key, {"width_px", "height_px", "hfov_deg", "mount", "noise_sigma_gray", "supersample", "threshold"});
+  CameraFloorSpec c;
+  c.width_px = r.integer(n, key, "width_px");
+  c.height_px = r.integer(n, key, "height_px");
+  r.in_range(n, key, "width_px", c.width_px, 8, 4096);
+  r.in_range(n, key, "height_px", c.height_px, 8, 4096);
+  const double hfov_deg = r.number(n, key, "hfov_deg");
+  r.in_range(n, key, "hfov_deg", hfov_deg, 1.0, 170.0);
+  c.hfov_rad = deg_to_rad(hfov_deg);
+  const YAML::Node m = r.require(n, key, "mount");
+  r.check_keys(m, key + ".mount", {"x_m", "y_m", "z_m", "pitch_deg"});
+  c.mount.x_m = r.number(m, key + ".mount", "x_m");
+  c.mount.y_m = r.number(m, key + ".mount", "y_m");
+  c.mount.z_m = r.number(m, key + ".mount", "z_m");
+  r.positive(m, key + ".mount", "z_m", c.mount.z_m);
+  const double pitch_deg = r.number(m, key + ".mount", "pitch_deg");
+  r.in_range(m, key + ".mount", "pitch_deg", pitch_deg, 1.0, 90.0);
+  c.mount.pitch_rad = deg_to_rad(pitch_deg);
+  c.noise_sigma_gray = r.number_or(n, key, "noise_sigma_gray", 0.0);
+  r.in_range(n, key, "noise_sigma_gray", c.noise_sigma_gray, 0.0, 100.0);
+  c.supersample = r.integer_or(n, key, "supersample", c.supersample);
+  r.in_range(n, key, "supersample", c.supersample, 1, 8);
+  c.threshold = r.integer_or(n, key, "threshold", c.threshold);
+  r.in_range(n, key, "threshold", c.threshold, 0, 255);
+  return c;
+}
+
+OdometrySpec parse_odometry(const Reader& r, const YAML::Node& n) {
+  const std::string key = "odometry";
+  r.check_keys(n, key, {"wheel_radius_m", "baseline_m", "ticks_per_rev", "wheel_radius_right_error",
+                        "wheel_radius_left_error", "baseline_error", "slip_sigma", "noise_gain"});
+  OdometrySpec o;
+  o.wheel_radius_m = r.number(n, key, "wheel_radius_m");
+  o.baseline_m = r.number(n, key, "baseline_m");
+  o.ticks_per_rev = r.integer(n, key, "ticks_per_rev");
+  o.wheel_radius_right_error = r.number(n, key, "wheel_radius_right_error");
+  o.wheel_radius_left_error = r.number(n, key, "wheel_radius_left_error");
+  o.baseline_error = r.number(n, key, "baseline_error");
+  o.slip_sigma = r.number(n, key, "slip_sigma");
+  o.noise_gain = r.number_or(n, key, "noise_gain", 0.0);
+  r.positive(n, key, "wheel_radius_m", o.wheel_radius_m);
+  r.positive(n, key, "baseline_m", o.baseline_m);
+  r.in_range(n, key, "ticks_per_rev", o.ticks_per_rev, 1, 1 << 24);
+  r.in_range(n, key, "wheel_radius_right_error", o.wheel_radius_right_error, -0.5, 0.5);
+  r.in_range(n, key, "wheel_radius_left_error", o.wheel_radius_left_error, -0.5, 0.5);
+  r.in_range(n, key, "baseline_error", o.baseline_error, -0.5, 0.5);
+  r.in_range(n, key, "slip_sigma", o.slip_sigma, 0.0, 0.5);
+  r.in_range(n, key, "noise_gain", o.noise_gain, 0.0, 1.0);
+  return o;
+}
+
+FilterSpec parse_filter(const Reader& r, const YAML::Node& n) {
+  const std::string key = "filter";
+  r.check_keys(n, key, {"sigma_rho_m", "sigma_alpha_deg", "initial_sigma_xy_m", "initial_sigma_yaw_deg"});
+  FilterSpec f;
+  f.sigma_rho_m = r.number_or(n, key, "sigma_rho_m", f.sigma_rho_m);
+  f.sigma_alpha_rad = deg_to_rad(r.number_or(n, key, "sigma_alpha_deg", rad_to_deg(f.sigma_alpha_rad)));
+  f.initial_sigma_xy_m = r.number_or(n, key, "initial_sigma_xy_m", f.initial_sigma_xy_m);
+  f.initial_sigma_yaw_rad = deg_to_rad(r.number_or(n, key, "initial_sigma_yaw_deg", rad_to_deg(f.initial_sigma_yaw_rad)));
+  r.positive(n, key, "sigma_rho_m", f.sigma_rho_m);
+  r.positive(n, key, "sigma_alpha_deg", f.sigma_alpha_rad);
+  r.positive(n, key, "initial_sigma_xy_m", f.initial_sigma_xy_m);
+  r.positive(n, key, "initial_sigma_yaw_deg", f.initial_sigma_yaw_rad);
+  return f;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source) {
+  const Reader r(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  // Sections of this issue; `mission` and `humanoid` are reserved for the simulator issue.
+  r.check_keys(root, "", {"seed", "floor", "robot", "camera_floor", "odometry", "filter"});
+  Scenario s;
+  s.source = source;
+  const int seed = r.integer(root, "", "seed");
+  r.in_range(root, "", "seed", seed, 0, 2147483647);
+  s.seed = static_cast<std::uint32_t>(seed);
+  s.floor = parse_floor(r, r.require(root, "", "floor"));
+  s.robot = parse_robot(r, r.require(root, "", "robot"));
+  s.camera_floor = parse_camera(r, r.require(root, "", "camera_floor"));
+  s.odometry = parse_odometry(r, r.require(root, "", "odometry"));
+  if (root["filter"]) s.filter = parse_filter(r, root["filter"]);
+  return s;
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError(path + ": cannot open the scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), path);
+}
+
+}  // namespace coopnav::sim
