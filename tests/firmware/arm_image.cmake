@@ -27,3 +27,9 @@ set_tests_properties(test_fw_image_check_rejects_heap PROPERTIES LABELS unit TIM
                      PASS_REGULAR_EXPRESSION "'malloc' is in the link map")
 set_tests_properties(test_fw_image_check_rejects_oversize PROPERTIES LABELS unit TIMEOUT 30
                      PASS_REGULAR_EXPRESSION "application area has[ \t\r\n]+1024 B")
+
+# tools/flash: the exact openocd command of --dry-run, and refusals.
+add_test(NAME test_fw_flash_tool
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/scripts/test_flash_tool.sh ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/flash_tool $<TARGET_FILE:test_fw_encoder>)
+set_tests_properties(test_fw_flash_tool PROPERTIES LABELS unit TIMEOUT 30)
