@@ -14,7 +14,7 @@ printf '\x7fELF\x01\x01\x01\x00\x00\x00\x00\x00\x00\x00\x00\x00\x02\x00\x28\x00\
 out=$("$repo/tools/flash" --dry-run "$arm")
 # Compare after un-quoting both with the shell, so the test checks the words openocd gets.
 eval "got_words=($out)"
-want_words=(openocd -f interface/stlink.cfg -f target/stm32f1x.cfg -c "adapter speed 1000" -c "program $arm verify reset exit")
+want_words=(openocd -f interface/stlink.cfg -f target/stm32f1x.cfg -c "adapter speed 1000" -c "program {$arm} verify reset exit")
 [[ ${#got_words[@]} -eq ${#want_words[@]} ]] || fail "word count: got '$out'"
 for i in "${!want_words[@]}"; do
   [[ "${got_words[$i]}" == "${want_words[$i]}" ]] || fail "word $i: got '${got_words[$i]}', want '${want_words[$i]}'"
