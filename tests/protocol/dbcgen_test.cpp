@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <vector>
+#include <sstream>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -36,28 +36,46 @@ Run run_generator(const std::string& dbc_path, const std::string& extra = "--che
 
 std::string bad(const std::string& name) { return std::string(COOPNAV_BAD_DBC_DIR) + "/" + name; }
 
-// Every file of tests/protocol/bad/ checked once, all generator processes started
-// together (Python start-up dominates; this keeps the test fast on a busy machine).
+std::string unescape(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\\' && i + 1 < text.size()) {
+      out += text[i + 1] == 'n' ? '\n' : text[i + 1];
+      ++i;
+    } else {
+      out += text[i];
+    }
+  }
+  return out;
+}
+
+// Every file of tests/protocol/bad/ checked once through the generator's main() in a
+// single Python process (dbcgen_batch.py): one interpreter start-up for the whole suite.
 const std::map<std::string, Run>& bad_runs() {
   static const std::map<std::string, Run> runs = [] {
-    std::vector<std::pair<std::string, FILE*>> pipes;
+    std::string command = std::string("'") + COOPNAV_PYTHON + "' '" + COOPNAV_DBCGEN_BATCH + "' '" + COOPNAV_DBCGEN +
+                          "'";
     for (const auto& entry : std::filesystem::directory_iterator(COOPNAV_BAD_DBC_DIR)) {
-      if (entry.path().extension() != ".dbc") continue;
-      const std::string name = entry.path().filename().string();
-      const std::string command = std::string("'") + COOPNAV_PYTHON + "' '" + COOPNAV_DBCGEN + "' '" + bad(name) +
-                                  "' --check 2>&1 >/dev/null";
-      pipes.emplace_back(name, popen(command.c_str(), "r"));
+      if (entry.path().extension() == ".dbc") command += " '" + entry.path().string() + "'";
     }
     std::map<std::string, Run> out;
-    for (auto& [name, pipe] : pipes) {
+    FILE* pipe = popen(command.c_str(), "r");
+    if (pipe == nullptr) return out;
+    std::string text;
+    char buffer[4096];
+    std::size_t n = 0;
+    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) text.append(buffer, n);
+    pclose(pipe);
+    std::istringstream lines(text);
+    std::string line;
+    while (std::getline(lines, line)) {
+      const std::size_t tab1 = line.find('\t');
+      const std::size_t tab2 = line.find('\t', tab1 + 1);
+      if (tab1 == std::string::npos || tab2 == std::string::npos) continue;
       Run run;
-      if (pipe != nullptr) {
-        char buffer[512];
-        while (fgets(buffer, sizeof buffer, pipe) != nullptr) run.stderr_text += buffer;
-        const int status = pclose(pipe);
-        run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      out[name] = run;
+      run.exit_code = std::stoi(line.substr(tab1 + 1, tab2 - tab1 - 1));
+      run.stderr_text = unescape(line.substr(tab2 + 1));
+      out[line.substr(0, tab1)] = run;
     }
     return out;
   }();
@@ -107,6 +125,12 @@ TEST(DbcgenRejects, EveryFileInTheBadFolder) {
   }
 }
 
+TEST(DbcgenRejects, RealCommandLineExitsWithStatusOne) {
+  const Run run = run_generator(bad("overlapping_signals.dbc"));
+  LONGS_EQUAL_TEXT(1, run.exit_code, run.stderr_text.c_str());
+  STRCMP_CONTAINS((bad("overlapping_signals.dbc") + ":7: error: ").c_str(), run.stderr_text.c_str());
+}
+
 TEST(DbcgenRejects, MissingFile) {
   const Run run = run_generator(bad("no_such_file.dbc"));
   LONGS_EQUAL(1, run.exit_code);
@@ -121,31 +145,36 @@ TEST(DbcgenAccepts, TheProjectDbc) {
   STRCMP_EQUAL("", run.stderr_text.c_str());
 }
 
+namespace {
+
+// `dbcgen.py coopnav.dbc --markdown -`, run once.
+const std::string& markdown() {
+  static const std::string text = [] {
+    const std::string command = std::string("'") + COOPNAV_PYTHON + "' '" + COOPNAV_DBCGEN + "' '" +
+                                COOPNAV_PROJECT_DBC + "' --markdown -";
+    std::string out;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (pipe == nullptr) return out;
+    char buffer[512];
+    while (fgets(buffer, sizeof buffer, pipe) != nullptr) out += buffer;
+    if (pclose(pipe) != 0) out.clear();
+    return out;
+  }();
+  return text;
+}
+
+}  // namespace
+
 TEST(DbcgenAccepts, MarkdownListsEveryMessage) {
-  const std::string command = std::string("'") + COOPNAV_PYTHON + "' '" + COOPNAV_DBCGEN + "' '" +
-                              COOPNAV_PROJECT_DBC + "' --markdown -";
-  FILE* pipe = popen(command.c_str(), "r");
-  CHECK(pipe != nullptr);
-  std::string text;
-  char buffer[512];
-  while (fgets(buffer, sizeof buffer, pipe) != nullptr) text += buffer;
-  LONGS_EQUAL(0, pclose(pipe));
-  STRCMP_CONTAINS("| 0x001 | EMERGENCY_STOP | 1 | event |", text.c_str());
-  STRCMP_CONTAINS("| 0x182 | WHEEL_R_ODOM | 8 | 10 | WHEEL_R | `WheelOdometry` | 2 |", text.c_str());
-  STRCMP_CONTAINS("`velocity_setpoint_rad_s`", text.c_str());
+  STRCMP_CONTAINS("| 0x001 | EMERGENCY_STOP | 1 | event |", markdown().c_str());
+  STRCMP_CONTAINS("| 0x182 | WHEEL_R_ODOM | 8 | 10 | WHEEL_R | `WheelOdometry` | 2 |", markdown().c_str());
+  STRCMP_CONTAINS("`velocity_setpoint_rad_s`", markdown().c_str());
 }
 
 TEST(DbcgenAccepts, DocsHoldTheCurrentMessageList) {
-  const std::string command = std::string("'") + COOPNAV_PYTHON + "' '" + COOPNAV_DBCGEN + "' '" +
-                              COOPNAV_PROJECT_DBC + "' --markdown -";
-  FILE* pipe = popen(command.c_str(), "r");
-  CHECK(pipe != nullptr);
-  std::string table;
-  char buffer[512];
-  while (fgets(buffer, sizeof buffer, pipe) != nullptr) table += buffer;
-  LONGS_EQUAL(0, pclose(pipe));
+  CHECK(!markdown().empty());
   std::ifstream doc(COOPNAV_PROTOCOL_DOC);
   const std::string text((std::istreambuf_iterator<char>(doc)), std::istreambuf_iterator<char>());
   // Out of date: run tools/dbcgen.py protocols/coopnav.dbc --markdown - and paste it into docs/protocol.md.
-  CHECK_TEXT(text.find(table) != std::string::npos, "docs/protocol.md: the message list is not the DBC's");
+  CHECK_TEXT(text.find(markdown()) != std::string::npos, "docs/protocol.md: the message list is not the DBC's");
 }

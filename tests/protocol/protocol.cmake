@@ -22,6 +22,20 @@ coopnav_add_test(NAME test_protocol_dbcgen
 target_compile_definitions(test_protocol_dbcgen PRIVATE
   COOPNAV_PYTHON="${COOPNAV_PYTHON}"
   COOPNAV_DBCGEN="${COOPNAV_DBCGEN}"
+  COOPNAV_DBCGEN_BATCH="${CMAKE_CURRENT_SOURCE_DIR}/dbcgen_batch.py"
   COOPNAV_PROJECT_DBC="${COOPNAV_DBC}"
   COOPNAV_BAD_DBC_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad"
   COOPNAV_PROTOCOL_DOC="${CMAKE_SOURCE_DIR}/docs/protocol.md")
+
+# The generated header compiled for the boards' MCU (Cortex-M3) with the firmware's flags.
+find_program(COOPNAV_ARM_GXX arm-none-eabi-g++)
+if(COOPNAV_ARM_GXX)
+  add_test(NAME test_protocol_arm_compile
+    COMMAND ${COOPNAV_ARM_GXX} -std=c++20 -Os -mcpu=cortex-m3 -mthumb
+      -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror -fno-exceptions -fno-rtti
+      -I${COOPNAV_GENERATED_DIR} -I${CMAKE_SOURCE_DIR}/shared/include
+      -c ${CMAKE_CURRENT_SOURCE_DIR}/freestanding_probe.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/freestanding_probe_arm.o)
+  set_tests_properties(test_protocol_arm_compile PROPERTIES LABELS unit TIMEOUT 120)
+else()
+  message(STATUS "arm-none-eabi-g++ not found: test_protocol_arm_compile not registered")
+endif()
