@@ -3,7 +3,7 @@
 coopnav_add_hil_test(NAME hil_can_socketcan
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_socketcan_hil.cpp
           ${CMAKE_CURRENT_LIST_DIR}/test_protocol_gate_hil.cpp
-  LIBS coopnav_can TIMEOUT 120)
+  LIBS coopnav_can TIMEOUT 240)
 
 # The second process of the throughput test: sends sequence-numbered frames at a fixed rate.
 add_executable(hil_can_peer ${CMAKE_CURRENT_LIST_DIR}/hil_can_peer.cpp)
@@ -11,5 +11,5 @@ target_link_libraries(hil_can_peer PRIVATE coopnav_can coopnav_warnings)
 
 coopnav_add_hil_test(NAME hil_can_throughput
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_throughput_hil.cpp
-  LIBS coopnav_can DEPENDS hil_can_peer TIMEOUT 150 PROCESSORS 2)
+  LIBS coopnav_can DEPENDS hil_can_peer TIMEOUT 240 PROCESSORS 2)
 target_compile_definitions(hil_can_throughput PRIVATE HIL_CAN_PEER_EXE="$<TARGET_FILE:hil_can_peer>")

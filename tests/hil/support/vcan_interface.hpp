@@ -1,9 +1,10 @@
 // tests/hil/support/vcan_interface.hpp — a vcan interface owned by a test:
-// created with a unique name (`ip link add dev cnv<pid>_<n> type vcan`,
-// brought up) and deleted in the destructor, so it goes away when the test
-// fails too. Interfaces left by a crashed test process (its pid is gone) are
-// deleted when the next one is created. Test support code: throws
-// std::runtime_error with ip's message when the interface cannot be made.
+// created with a unique name (as `ip link add dev cnv<pid>_<n> up type vcan`
+// would, through rtnetlink: no process started) and deleted in the
+// destructor, so it goes away when the test fails too. Interfaces left by
+// a crashed test process (its pid is gone) are deleted when the next one is
+// created. Test support code: throws
+// std::runtime_error with the kernel's answer when the interface cannot be made.
 #pragma once
 
 #include <string>

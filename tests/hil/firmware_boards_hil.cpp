@@ -1,0 +1,237 @@
+// HIL: the real board firmware (coopnav-board, POSIX port) on vcan — two wheel
+// boards and a pan-tilt board as separate processes, a host-side client that
+// commands them and reads their telemetry with kernel timestamps, candump
+// recording each session.
+#include <CppUTest/TestHarness.h>
+
+#include <cmath>
+#include <exception>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "coopnav/protocol.hpp"
+#include "firmware_session.hpp"
+
+using coopnav::CanFrame;
+using coopnav::hil::firmware::pantilt_command;
+using coopnav::hil::firmware::Received;
+using coopnav::hil::firmware::Session;
+using coopnav::hil::firmware::velocity_command;
+namespace proto = coopnav::proto;
+
+namespace {
+
+constexpr double kCommandPeriodS = 0.02;  // the host sends commands at 50 Hz
+constexpr double kControlPeriodMs = 1.0;
+constexpr double kTimeoutMs = 100.0;
+
+proto::WheelOdometry odometry_of(const Received& r) {
+  proto::WheelOdometry odometry;
+  std::uint8_t node = 0;
+  CHECK(decode(r.frame, odometry, node) == proto::DecodeStatus::kOk);
+  return odometry;
+}
+
+proto::PantiltStatus pantilt_of(const Received& r) {
+  proto::PantiltStatus status;
+  CHECK(decode(r.frame, status) == proto::DecodeStatus::kOk);
+  return status;
+}
+
+double mean_velocity(const std::vector<Received>& frames) {
+  double sum = 0.0;
+  for (const Received& r : frames) sum += static_cast<double>(odometry_of(r).measured_velocity_rad_s);
+  return frames.empty() ? 0.0 : sum / static_cast<double>(frames.size());
+}
+
+// Frames per second over a window, from the first to the last timestamp.
+double rate_hz(const std::vector<Received>& frames) {
+  if (frames.size() < 2) return 0.0;
+  return static_cast<double>(frames.size() - 1) / (frames.back().t_s - frames.front().t_s);
+}
+
+void check_rate(const char* what, const std::vector<Received>& frames, double cycle_ms) {
+  const double expected = 1000.0 / cycle_ms;
+  const double measured = rate_hz(frames);
+  std::printf("%s: %.2f Hz (DBC %.1f Hz)\n", what, measured, expected);
+  CHECK_TEXT(std::fabs(measured - expected) <= 0.1 * expected,
+             (std::string(what) + " rate outside ±10 % of the DBC cycle time").c_str());
+}
+
+void start_three_boards(Session& session) {
+  session.start_board({"--type", "wheel", "--node", "1", "--on-timeout", "brake"});
+  session.start_board({"--type", "wheel", "--node", "2", "--on-timeout", "brake"});
+  session.start_board({"--type", "pantilt", "--slew", "2"});
+  session.wait_for_boards(2);
+}
+
+// Set-up failures of the session (exceptions) become test failures.
+template <typename Body>
+void guarded(Body body) {
+  try {
+    body();
+  } catch (const std::exception& error) {
+    FAIL(error.what());
+  }
+}
+
+}  // namespace
+
+TEST_GROUP(FirmwareHil) {};
+
+TEST(FirmwareHil, WheelVelocitiesConvergeAndStopWithinTheWatchdogBound) {
+  guarded([] {
+    Session session("firmware_wheels");
+    start_three_boards(session);
+    std::uint8_t counter = 0;
+    session.run(1.5, kCommandPeriodS, [&](double) {
+      session.send(velocity_command(proto::kNodeWheelL, 5.0F, counter));
+      session.send(velocity_command(proto::kNodeWheelR, -3.0F, counter));
+      ++counter;
+    });
+    // The host's last command: the last command frame seen on the bus.
+    const auto left_commands = session.frames_of(proto::WheelVelocityCmd::kIds[0]);
+    const auto right_commands = session.frames_of(proto::WheelVelocityCmd::kIds[1]);
+    CHECK(!left_commands.empty() && !right_commands.empty());
+    const double end_of_commands = session.now_s();
+    session.run(0.6, 1.0, [](double) {});
+    const double lateness_us = session.stop_boards();
+
+    // Converged: the last 0.5 s of commanding, mean measured velocity within 3 %.
+    const double v_left = mean_velocity(session.frames_of(proto::WheelOdometry::kIds[0], end_of_commands - 0.5, end_of_commands));
+    const double v_right = mean_velocity(session.frames_of(proto::WheelOdometry::kIds[1], end_of_commands - 0.5, end_of_commands));
+    std::printf("measured velocity: left %.3f rad/s (cmd 5), right %.3f rad/s (cmd -3)\n", v_left, v_right);
+    DOUBLES_EQUAL(5.0, v_left, 0.15);
+    DOUBLES_EQUAL(-3.0, v_right, 0.09);
+
+    // Stop latency: from the last command to the odometry frame reporting
+    // TIMEOUT (sent in the tick the watchdog expires) with zero duty. Bound:
+    // timeout + one control period + the worst wake-up lateness the boards
+    // measured (the OS scheduling delay of that tick, not the firmware's).
+    const double bound_ms = kTimeoutMs + kControlPeriodMs + lateness_us / 1000.0;
+    for (int wheel = 0; wheel < 2; ++wheel) {
+      const double last_command = (wheel == 0 ? left_commands : right_commands).back().t_s;
+      double stop_ms = -1.0;
+      double zero_speed_s = -1.0;
+      for (const Received& r : session.frames_of(proto::WheelOdometry::kIds[wheel], last_command)) {
+        const proto::WheelOdometry odometry = odometry_of(r);
+        if (stop_ms < 0 && odometry.state == proto::BoardState::kTimeout) {
+          stop_ms = (r.t_s - last_command) * 1000.0;
+          DOUBLES_EQUAL(0.0, static_cast<double>(odometry.pwm_duty), 1e-9);
+        }
+        if (stop_ms >= 0 && zero_speed_s < 0 && std::fabs(odometry.measured_velocity_rad_s) < 0.05F) {
+          zero_speed_s = r.t_s - last_command;
+        }
+      }
+      std::printf("wheel %d: watchdog stop latency %.2f ms (bound %.2f ms = %g + %g + lateness %.2f), "
+                  "wheel at rest %.3f s after the last command\n",
+                  wheel + 1, stop_ms, bound_ms, kTimeoutMs, kControlPeriodMs, lateness_us / 1000.0, zero_speed_s);
+      CHECK(stop_ms >= kTimeoutMs - kControlPeriodMs);
+      CHECK(stop_ms <= bound_ms);
+      CHECK(zero_speed_s > 0.0);
+    }
+  });
+}
+
+TEST(FirmwareHil, TelemetryRatesMatchTheDbcCycleTimes) {
+  guarded([] {
+    Session session("firmware_rates");
+    start_three_boards(session);
+    const double from = session.now_s();
+    session.run(2.0, 1.0, [](double) {});
+    const double to = session.now_s();
+    session.stop_boards();
+    for (int i = 0; i < 2; ++i) {
+      const auto odometry = session.frames_of(proto::WheelOdometry::kIds[i], from, to);
+      check_rate(proto::WheelOdometry::kNames[i], odometry, proto::WheelOdometry::kCycleTimeMs);
+      for (std::size_t k = 1; k < odometry.size(); ++k) {  // no frame lost: sequence +1 each
+        UNSIGNED_LONGS_EQUAL(static_cast<std::uint8_t>(odometry_of(odometry[k - 1]).sequence + 1),
+                             odometry_of(odometry[k]).sequence);
+      }
+    }
+    for (std::size_t i = 0; i < proto::Heartbeat::kMemberCount; ++i) {
+      check_rate(proto::Heartbeat::kNames[i], session.frames_of(proto::Heartbeat::kIds[i], from, to),
+                 proto::Heartbeat::kCycleTimeMs);
+    }
+    check_rate("PANTILT_STATUS", session.frames_of(proto::PantiltStatus::kId, from, to), proto::PantiltStatus::kCycleTimeMs);
+  });
+}
+
+TEST(FirmwareHil, PanTiltReachesCommandedAnglesAtTheSlewLimit) {
+  guarded([] {
+    Session session("firmware_pantilt");
+    session.start_board({"--type", "pantilt", "--slew", "2", "--servo-speed", "5"});
+    session.wait_for_boards(1);
+    const double start = session.now_s();
+    session.run(1.0, kCommandPeriodS, [&](double) { session.send(pantilt_command(0.8F, -0.4F)); });
+    session.stop_boards();
+    const auto status = session.frames_of(proto::PantiltStatus::kId, start);
+    // Slew: least-squares slope of the reported pan angle against the kernel
+    // timestamps while it travels 0.1..0.7 rad (robust to delivery jitter).
+    double n = 0, st = 0, sa = 0, stt = 0, sta = 0;
+    double reached_s = -1.0;
+    for (const Received& r : status) {
+      const proto::PantiltStatus s = pantilt_of(r);
+      const auto pan = static_cast<double>(s.pan_current_rad);
+      if (pan > 0.1 && pan < 0.7) {
+        n += 1;
+        st += r.t_s;
+        sa += pan;
+        stt += r.t_s * r.t_s;
+        sta += r.t_s * pan;
+      }
+      if (reached_s < 0 && std::fabs(s.pan_current_rad - 0.8F) < 0.002F && std::fabs(s.tilt_current_rad + 0.4F) < 0.002F) {
+        reached_s = r.t_s - start;
+      }
+    }
+    CHECK(n >= 5);
+    const double slew = (n * sta - st * sa) / (n * stt - st * st);
+    std::printf("pan slew %.3f rad/s (limit 2, %g status frames), commanded angles reached after %.3f s\n", slew, n,
+                reached_s);
+    DOUBLES_EQUAL(2.0, slew, 0.2);
+    CHECK(reached_s > 0.0 && reached_s < 0.8 / 2.0 + 0.15);
+    const proto::PantiltStatus last = pantilt_of(status.back());
+    DOUBLES_EQUAL(0.8, static_cast<double>(last.pan_commanded_rad), 0.001);
+    CHECK(last.state == proto::BoardState::kRunning);
+  });
+}
+
+TEST(FirmwareHil, WheelBoardKeepsRunningWhenFloodedWithBadFrames) {
+  guarded([] {
+    Session session("firmware_flood");
+    session.start_board({"--type", "wheel", "--node", "1"});
+    session.wait_for_boards(1);
+    std::vector<CanFrame> junk;
+    CanFrame wrong_dlc = velocity_command(proto::kNodeWheelL, 20.0F, 0);
+    wrong_dlc.dlc = 2;
+    CanFrame out_of_range = velocity_command(proto::kNodeWheelL, 1.0F, 0);
+    out_of_range.data[1] = 0x80;  // -32.768 rad/s: outside [-30, 30]
+    CanFrame unknown;
+    unknown.id = 0x105;
+    unknown.dlc = 8;
+    junk = {wrong_dlc, out_of_range, unknown};
+    std::uint8_t counter = 0;
+    auto command = [&](double) { session.send(velocity_command(proto::kNodeWheelL, 4.0F, counter++)); };
+    session.run(1.0, kCommandPeriodS, command);
+    const double flood_from = session.now_s();
+    session.flood(1.5, junk, kCommandPeriodS, command);
+    const double flood_to = session.now_s();
+    session.stop_boards();
+    const auto odometry = session.frames_of(proto::WheelOdometry::kIds[0], flood_from, flood_to);
+    std::size_t junk_sent = 0;
+    for (const Received& r : session.frames()) junk_sent += (r.frame.id == 0x105 || r.frame.dlc == 2) ? 1 : 0;
+    std::printf("flood: %zu bad frames seen on the bus in %.2f s\n", junk_sent, flood_to - flood_from);
+    CHECK(junk_sent > 500);
+    check_rate("WHEEL_L_ODOM during the flood", odometry, proto::WheelOdometry::kCycleTimeMs);
+    for (const Received& r : odometry) CHECK(odometry_of(r).state == proto::BoardState::kRunning);
+    DOUBLES_EQUAL(4.0, mean_velocity(session.frames_of(proto::WheelOdometry::kIds[0], flood_to - 0.5, flood_to)), 0.12);
+    // The heartbeat counts the rejected frames (saturating at 255).
+    const auto heartbeats = session.frames_of(proto::Heartbeat::kIds[0], flood_from, flood_to);
+    CHECK(!heartbeats.empty());
+    proto::Heartbeat heartbeat;
+    std::uint8_t node = 0;
+    CHECK(decode(heartbeats.back().frame, heartbeat, node) == proto::DecodeStatus::kOk);
+    UNSIGNED_LONGS_EQUAL(255, heartbeat.bad_frames);
+  });
+}
