@@ -26,7 +26,7 @@ namespace coopnav::firmware::posix {
 class PosixTickSource final : public hal::TickSource {
  public:
   static constexpr std::int64_t kPeriodNs = 1'000'000'000 / kTickHz;
-  static constexpr std::uint32_t kMaxCatchUpTicks = 20;
+  static constexpr std::uint32_t kMaxCatchUpTicks = 200;  // 200 ms of stall are caught up
 
   PosixTickSource() noexcept;
   hal::TickStatus wait_next() noexcept override;
