@@ -23,7 +23,17 @@ from dbcgen.validate import validate  # noqa: E402
 
 
 def _write(path: str, text: str) -> None:
-    """Writes only when the content changes (keeps dependent objects up to date)."""
+    """Writes only when the content changes (keeps dependent objects up to date).
+
+    '-' is stdout; an existing non-regular file (a pipe, /dev/null) is written in place.
+    """
+    if path == "-":
+        sys.stdout.write(text)
+        return
+    if os.path.exists(path) and not os.path.isfile(path):
+        with open(path, "w", encoding="utf-8") as out:
+            out.write(text)
+        return
     try:
         with open(path, encoding="utf-8") as existing:
             if existing.read() == text:
@@ -40,7 +50,7 @@ def _write(path: str, text: str) -> None:
 def main(argv: list[str]) -> int:
     ap = argparse.ArgumentParser(description="Generate coopnav/protocol.hpp from a DBC file.")
     ap.add_argument("dbc", help="the DBC file (protocols/coopnav.dbc)")
-    ap.add_argument("-o", "--output", help="write the C++ header here")
+    ap.add_argument("-o", "--output", help="write the C++ header here ('-' = stdout)")
     ap.add_argument("--markdown", help="write the markdown message table here ('-' = stdout)")
     ap.add_argument("--check", action="store_true", help="only check the DBC")
     args = ap.parse_args(argv)
@@ -63,9 +73,7 @@ def main(argv: list[str]) -> int:
     name = os.path.basename(args.dbc)
     if args.output:
         _write(args.output, emit_cpp.generate(db, name))
-    if args.markdown == "-":
-        sys.stdout.write(emit_markdown.generate(db, name))
-    elif args.markdown:
+    if args.markdown:
         _write(args.markdown, emit_markdown.generate(db, name))
     return 0
 

@@ -1,7 +1,7 @@
 """Writes coopnav/protocol.hpp: the constexpr codec of every message."""
 from __future__ import annotations
 
-from .model import Database, Signal
+from .model import Database
 from .naming import constant
 from .validate import bootloader_range
 from .units import Field, Unit, int_limits, make_units, node_of

@@ -84,6 +84,7 @@ class Database:
     version: str = ""
     nodes: list[str] = field(default_factory=list)
     node_ids: dict[str, int] = field(default_factory=dict)
+    node_id_lines: dict[str, int] = field(default_factory=dict)
     messages: list[Message] = field(default_factory=list)
     attribute_defs: dict[str, AttributeDef] = field(default_factory=dict)
     comment: str = ""

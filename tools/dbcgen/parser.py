@@ -318,6 +318,7 @@ class _Parser:
             target.flags_type = str(value)
         elif name == "CoopnavNodeId" and isinstance(target, str):
             self.db.node_ids[target] = need_int(value)
+            self.db.node_id_lines[target] = lineno
         elif name in ("CoopnavBootloaderIdMin", "CoopnavBootloaderIdMax") and target is None:
             self.db.bootloader_ids[name] = need_int(value)
             self.db.bootloader_line = lineno

@@ -219,5 +219,5 @@ def validate(db: Database) -> Database:
     _check_value_types(db)
     for node, node_id in db.node_ids.items():
         if not 0 <= node_id <= 15:
-            raise DbcError(db.path, 1, f"node {node} has CoopnavNodeId {node_id}; node ids are 0..15 (one nibble)")
+            raise DbcError(db.path, db.node_id_lines.get(node, 1), f"node {node} has CoopnavNodeId {node_id}; node ids are 0..15 (one nibble)")
     return db
