@@ -17,3 +17,7 @@ coopnav_add_test(NAME test_floor_hough
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_floor_hough.cpp
   LIBS coopnav_vision coopnav_floor_renderer_for_tests coopnav_warnings opencv_imgproc
   LABELS unit TIMEOUT 120)
+coopnav_add_test(NAME test_floor_homography
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_floor_homography.cpp
+  LIBS coopnav_vision coopnav_warnings opencv_calib3d
+  LABELS unit TIMEOUT 60)
