@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "allocation_counter.hpp"
 #include "can_utils.hpp"
 #include "coopnav/can/socketcan_port.hpp"
 #include "vcan_interface.hpp"
@@ -233,6 +234,25 @@ TEST(SocketCanHil, FiltersSurviveAReopen) {
   cansend(vcan.name(), "181#02");
   CHECK(port.receive(f, kWait_ns) == CanStatus::kOk);
   UNSIGNED_LONGS_EQUAL(0x181, f.id);
+}
+
+TEST(SocketCanHil, SendReceiveAndErrorFramesDoNotAllocate) {
+  SocketCanPort other;
+  CHECK(other.open(vcan.c_name()) == CanStatus::kOk);
+  cansend(vcan.name(), "20000040#0000000000000000");  // waits in the queue (starting cansend allocates)
+  CanFrame f = data_frame(0x181, {1, 2, 3, 4, 5, 6, 7, 8});
+  bool all_ok = true;
+  const std::size_t before = coopnav::test::allocation_count();
+  all_ok &= other.receive(f, kWait_ns) == CanStatus::kOk && f.is_error();
+  for (int i = 0; i < 100; ++i) {
+    all_ok &= port.send(f.is_error() ? data_frame(0x181, {1}) : f, kWait_ns) == CanStatus::kOk;
+    all_ok &= other.receive(f, kWait_ns) == CanStatus::kOk;
+  }
+  all_ok &= other.receive(f, 1'000'000) == CanStatus::kTimeout;
+  (void)other.counters();
+  const std::size_t after = coopnav::test::allocation_count();
+  CHECK(all_ok);
+  UNSIGNED_LONGS_EQUAL(before, after);
 }
 
 TEST_GROUP(SocketCanHilOpen) {};
