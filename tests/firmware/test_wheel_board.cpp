@@ -99,9 +99,15 @@ TEST(WheelBoard, TimeoutBrakesWhenConfiguredTo) {
   config.timeout_action = TimeoutAction::kBrake;
   board.configure(config, false);
   command(5.0F);
-  ticks(100);
+  ticks(99);
+  t::drain_sent(can);
+  ticks(1);
   CHECK(board.state() == BoardState::kTimeout);
   CHECK(motor.mode() == hal::MotorMode::kBrake);
+  // The TIMEOUT report of that tick already carries the zero duty.
+  const t::SentFrames sent = t::drain_sent(can);
+  CHECK(sent.last_odometry.state == BoardState::kTimeout);
+  DOUBLES_EQUAL(0.0, static_cast<double>(sent.last_odometry.pwm_duty), 0.0);
 }
 
 TEST(WheelBoard, NextValidCommandResumesAfterTimeout) {

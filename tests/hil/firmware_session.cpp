@@ -147,12 +147,14 @@ double Session::stop_boards() {
   stopped_ = true;
   double worst_us = 0.0;
   const std::regex lateness("max wake-up lateness ([0-9.]+) us");
+  const std::regex missed("missed deadlines ([0-9]+)");
   for (auto& board : boards_) {
     board->signal(SIGTERM);
     if (!board->wait(std::chrono::seconds(3)).exited) board->stop(std::chrono::seconds(1));
     std::smatch match;
     const std::string& out = board->output();
     if (std::regex_search(out, match, lateness)) worst_us = std::max(worst_us, std::stod(match[1].str()));
+    if (std::regex_search(out, match, missed)) missed_deadlines_ += std::stoull(match[1].str());
     std::printf("%s", out.c_str());
   }
   return worst_us;

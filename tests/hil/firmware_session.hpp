@@ -49,6 +49,9 @@ class Session {
   // Stops the boards (SIGTERM) and returns the largest wake-up lateness (µs)
   // they reported in their --stats line.
   double stop_boards();
+  // Deadlines the boards skipped (could not catch up), summed, after stop_boards():
+  // non-zero means the platform did not give them real time.
+  std::uint64_t missed_deadlines() const { return missed_deadlines_; }
   const std::string& interface_name() const { return vcan_.name(); }
 
  private:
@@ -64,6 +67,7 @@ class Session {
   std::uint64_t t0_realtime_ns_ = 0;
   std::chrono::steady_clock::time_point t0_;
   bool stopped_ = false;
+  std::uint64_t missed_deadlines_ = 0;
 };
 
 CanFrame velocity_command(std::uint8_t node, float velocity_rad_s, std::uint8_t counter);

@@ -47,7 +47,13 @@ void PanTiltBoard::tick() noexcept {
   drain_rx();
   if (state_ == BoardState::kRunning && command_watchdog_.expired()) enter(BoardState::kTimeout);
   apply_output();
-  if (status_period_.due()) send_status();
+  if (state_changed_) {
+    state_changed_ = false;
+    send_status();
+    status_period_.restart();
+  } else if (status_period_.due()) {
+    send_status();
+  }
   if (heartbeat_period_.due()) {
     check_bus();
     send_heartbeat();
@@ -97,8 +103,7 @@ void PanTiltBoard::handle(const RxMessage& message) noexcept {
 void PanTiltBoard::enter(BoardState next) noexcept {
   if (next == state_) return;
   state_ = next;
-  send_status();
-  status_period_.restart();
+  state_changed_ = true;  // reported at the end of this tick, with the outputs it set
 }
 
 void PanTiltBoard::apply_output() noexcept {

@@ -49,7 +49,13 @@ void WheelBoard::tick() noexcept {
   if (hal_.motor.over_current()) latch(error_flag::kOverCurrent);
   if (state_ == BoardState::kRunning && command_watchdog_.expired()) enter(BoardState::kTimeout);
   apply_output();
-  if (odometry_period_.due()) send_odometry();
+  if (state_changed_) {
+    state_changed_ = false;
+    send_odometry();             // report the change at once ...
+    odometry_period_.restart();  // ... and keep the 10 ms cycle from here
+  } else if (odometry_period_.due()) {
+    send_odometry();
+  }
   if (heartbeat_period_.due()) {
     check_bus();
     send_heartbeat();
@@ -99,8 +105,7 @@ void WheelBoard::enter(BoardState next) noexcept {
   }
   if (next == BoardState::kTimeout && config_.timeout_action == TimeoutAction::kBrake) loop_.reset(0.0F);
   state_ = next;
-  send_odometry();  // report the change at once ...
-  odometry_period_.restart();  // ... and keep the 10 ms cycle from here
+  state_changed_ = true;  // reported at the end of this tick, with the outputs it set
 }
 
 void WheelBoard::latch(std::uint8_t flags) noexcept {

@@ -98,7 +98,8 @@ void PosixWatchdog::disarm() noexcept {
 }
 
 void PosixWatchdog::kick() noexcept {
-  if (active_) timer_settime(timer_, 0, &interval_, nullptr);
+  if (!active_) return;
+  if (kicks_++ % kKickDivider == 0) timer_settime(timer_, 0, &interval_, nullptr);
 }
 
 }  // namespace coopnav::firmware::posix

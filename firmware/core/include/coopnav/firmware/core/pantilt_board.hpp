@@ -88,6 +88,7 @@ class PanTiltBoard {
   std::uint8_t flags_ = 0;
   std::uint8_t status_sequence_ = 0;
   bool config_valid_ = false;
+  bool state_changed_ = false;
   bool outputs_enabled_ = false;
   std::uint64_t ticks_ = 0;
   std::uint64_t tx_failures_ = 0;

@@ -12,7 +12,8 @@
 // next valid command resumes RUNNING); ESTOP (EMERGENCY_STOP: output off in the
 // same tick, latched until CLEAR_ERRORS); FAULT (encoder stall, over-current or
 // invalid configuration, latched until CLEAR_ERRORS). Every state change sends
-// an odometry/status frame at once and restarts the 10 ms odometry cycle.
+// an odometry/status frame at the end of the tick it happens in (with the
+// output that tick applied) and restarts the 10 ms odometry cycle.
 //
 // Memory: about 0.7 KiB inline (the velocity estimator's history), no heap.
 // tick() is O(kMaxRxFramesPerTick + 1), noexcept, allocation free and real-time
@@ -104,6 +105,7 @@ class WheelBoard {
   std::uint8_t error_flags_ = 0;
   std::uint8_t odometry_sequence_ = 0;
   bool config_valid_ = false;
+  bool state_changed_ = false;
   float target_rad_s_ = 0.0F;
   float duty_ = 0.0F;
   std::uint64_t ticks_ = 0;

@@ -10,8 +10,10 @@
 // the loop. wait_next() is the loop's only blocking call; no heap.
 //
 // PosixWatchdog: a POSIX timer (timer_create, CLOCK_MONOTONIC) re-armed by
-// every kick(); if it fires, the process aborts — the POSIX equivalent of an
-// IWDG reset. kick() is one timer_settime() call: allocation free.
+// every kKickDivider-th kick() (every 10 ms at 1 kHz: one system call per 10
+// ticks, not per tick); if it fires, the process aborts — the POSIX
+// equivalent of an IWDG reset. The effective timeout is therefore between
+// timeout - 9 ms and timeout. kick() is allocation free.
 #pragma once
 
 #include <atomic>
@@ -55,6 +57,8 @@ class PosixWatchdog final : public hal::Watchdog {
   PosixWatchdog& operator=(const PosixWatchdog&) = delete;
 
   // Creates the timer (start-up). A failure leaves the watchdog inactive.
+  static constexpr std::uint32_t kKickDivider = 10;
+
   void start(std::uint32_t timeout_ms) noexcept override;
   void kick() noexcept override;
   bool caused_last_reset() const noexcept override { return false; }  // a process has no reset history
@@ -65,6 +69,7 @@ class PosixWatchdog final : public hal::Watchdog {
  private:
   timer_t timer_{};
   itimerspec interval_{};
+  std::uint32_t kicks_ = 0;
   bool active_ = false;
 };
 
