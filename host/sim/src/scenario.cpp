@@ -245,8 +245,10 @@ OdometrySpec parse_odometry(const Reader& r, const YAML::Node& n) {
 
 FilterSpec parse_filter(const Reader& r, const YAML::Node& n) {
   const std::string key = "filter";
-  r.check_keys(n, key, {"sigma_rho_m", "sigma_alpha_deg", "initial_sigma_xy_m", "initial_sigma_yaw_deg"});
+  r.check_keys(n, key, {"sigma_image_px", "sigma_rho_m", "sigma_alpha_deg", "initial_sigma_xy_m", "initial_sigma_yaw_deg"});
   FilterSpec f;
+  f.sigma_image_px = r.number_or(n, key, "sigma_image_px", f.sigma_image_px);
+  r.positive(n, key, "sigma_image_px", f.sigma_image_px);
   f.sigma_rho_m = r.number_or(n, key, "sigma_rho_m", f.sigma_rho_m);
   f.sigma_alpha_rad = deg_to_rad(r.number_or(n, key, "sigma_alpha_deg", rad_to_deg(f.sigma_alpha_rad)));
   f.initial_sigma_xy_m = r.number_or(n, key, "initial_sigma_xy_m", f.initial_sigma_xy_m);

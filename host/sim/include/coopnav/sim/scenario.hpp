@@ -15,7 +15,7 @@
 //          noise_sigma_gray, supersample, threshold (optional)}
 //   odometry: {wheel_radius_m, baseline_m, ticks_per_rev, wheel_radius_right_error,
 //          wheel_radius_left_error, baseline_error, slip_sigma, noise_gain (optional)}
-//   filter: (optional) {sigma_rho_m, sigma_alpha_deg, initial_sigma_xy_m, initial_sigma_yaw_deg}
+//   filter: (optional) {sigma_image_px, sigma_rho_m, sigma_alpha_deg, initial_sigma_xy_m, initial_sigma_yaw_deg}
 // Unknown, missing or mistyped keys throw ScenarioError naming the key and its
 // line. Top-level sections are parsed one by one (scenario.cpp), so a later
 // issue adds `mission` and `humanoid` by adding a section parser and a member.
@@ -85,8 +85,9 @@ struct OdometrySpec {
 };
 
 struct FilterSpec {
-  double sigma_rho_m = 0.004;
-  double sigma_alpha_rad = 0.0087;
+  double sigma_image_px = 0.5;     // line end points' uncertainty across the image line
+  double sigma_rho_m = 0.002;      // added floor terms of Q
+  double sigma_alpha_rad = 0.0035;
   double initial_sigma_xy_m = 1e-4;
   double initial_sigma_yaw_rad = 1e-4;
 };

@@ -1,0 +1,100 @@
+// coopnav/sim/slam_experiment.hpp — the thesis experiment (§3.5, Table 3.2)
+// in simulation: the robot follows the scenario's path (DiffDriveTruth), each
+// iteration the EKF predicts with the encoder odometry, and the floor camera's
+// frame goes through threshold -> Hough -> image-to-floor conversion (host/vision)
+// -> association and updates (host/estimation). The filter starts at (0, 0, 0):
+// the true start pose is only used afterwards, to correct the map into the
+// world frame for comparison ("Corrigido" of Table 3.2).
+//
+// NOT real-time code as a whole (construction allocates, results are vectors),
+// though the per-frame vision + EKF part it drives runs on preallocated buffers.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "coopnav/estimation/ekf_slam.hpp"
+#include "coopnav/sim/floor_camera.hpp"
+#include "coopnav/sim/scenario.hpp"
+#include "coopnav/vision/floor_lines.hpp"
+#include "coopnav/vision/hough.hpp"
+
+namespace coopnav::sim {
+
+struct StepRecord {
+  int iteration = 0;
+  estimation::Pose2D truth_world;     // T_world_robot
+  estimation::Pose2D truth_filter;    // the same pose in the filter's frame (true start = origin)
+  estimation::Pose2D estimate;        // EKF, filter frame
+  estimation::Pose2D odometry_only;   // dead reckoning of the same encoder data, filter frame
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  double nees = 0.0;                  // robot-pose NEES (3 dof)
+  int lines_detected = 0;
+  int landmarks = 0;
+};
+
+struct LandmarkResult {
+  estimation::Line2D truth_world;
+  bool found = false;                 // some landmark was matched to this line
+  estimation::Line2D estimate_filter; // in the filter's frame ("Calculado")
+  estimation::Line2D estimate_world;  // corrected with the true start pose ("Corrigido")
+  double rho_error_m = 0.0;
+  double alpha_error_rad = 0.0;
+};
+
+struct ExperimentResult {
+  std::uint32_t seed = 0;
+  std::vector<StepRecord> steps;
+  std::vector<LandmarkResult> landmarks;  // one per true floor line
+  int spurious_landmarks = 0;             // estimated landmarks matching no true line
+  double max_rho_error_m = 0.0;           // over found lines; +inf if a line was never found
+  double max_alpha_error_rad = 0.0;
+  double robot_position_rmse_m = 0.0;
+  double odometry_only_position_rmse_m = 0.0;
+  double nees_mean = 0.0;
+  estimation::EkfSlamCounters counters;
+  std::size_t hough_lines_dropped = 0;
+  std::size_t conversions_rejected = 0;
+};
+
+// Filter configuration derived from a scenario (nominal geometry, M of Eq. 3.17, Q).
+estimation::EkfSlamConfig filter_config(const Scenario& scenario);
+
+class SlamExperiment {
+ public:
+  // Allocates the camera, images, Hough accumulator and filter. kFloorTexture
+  // covers the path's neighbourhood (the nominal path +- 1 m).
+  SlamExperiment(const Scenario& scenario, FloorImageMode mode);
+  ~SlamExperiment();
+
+  // One complete run with `seed` (slip and pixel noise). `progress` (optional)
+  // is called after each iteration with (done, total).
+  ExperimentResult run(std::uint32_t seed, const std::function<void(int, int)>& progress = {});
+
+  const Scenario& scenario() const noexcept { return scenario_; }
+  const FloorCamera& camera() const noexcept { return *camera_; }
+
+ private:
+  int process_frame(const estimation::Pose2D& T_world_robot, std::uint32_t noise_seed, ExperimentResult& r);
+  Eigen::Matrix2d line_covariance(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
+                                  const vision::RobotFloorLine& line) const;
+
+  Scenario scenario_;
+  std::unique_ptr<FloorCamera> camera_;
+  std::unique_ptr<vision::HoughDetector> hough_;
+  std::unique_ptr<estimation::EkfSlam> filter_;
+  Eigen::Matrix3d H_image_floor_, H_floor_image_;
+  cv::Mat gray_, binary_;
+};
+
+// Matches estimated landmarks (filter frame) to the true lines after correcting
+// them with the true start pose; fills landmarks, spurious_landmarks and the max errors.
+void evaluate_map(const std::vector<estimation::Line2D>& estimated_filter, const estimation::Pose2D& true_start,
+                  const std::vector<FloorLine>& truth_world, ExperimentResult& result);
+
+}  // namespace coopnav::sim
