@@ -21,3 +21,7 @@ coopnav_add_test(NAME test_floor_homography
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_floor_homography.cpp
   LIBS coopnav_vision coopnav_warnings opencv_calib3d
   LABELS unit TIMEOUT 60)
+coopnav_add_test(NAME test_floor_lines
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_floor_lines.cpp
+  LIBS coopnav_vision coopnav_floor_renderer_for_tests coopnav_warnings opencv_imgproc
+  LABELS unit TIMEOUT 120)
