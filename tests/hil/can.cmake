@@ -3,6 +3,7 @@
 coopnav_add_hil_test(NAME hil_can_socketcan
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_socketcan_hil.cpp
           ${CMAKE_CURRENT_LIST_DIR}/test_protocol_gate_hil.cpp
+          ${CMAKE_CURRENT_LIST_DIR}/test_vcan_interface_hil.cpp
           ${CMAKE_SOURCE_DIR}/tests/host/can/allocation_counter.cpp
   LIBS coopnav_can TIMEOUT 240)
 target_include_directories(hil_can_socketcan PRIVATE ${CMAKE_SOURCE_DIR}/tests/host/can)
@@ -15,3 +16,8 @@ coopnav_add_hil_test(NAME hil_can_throughput
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_throughput_hil.cpp
   LIBS coopnav_can DEPENDS hil_can_peer TIMEOUT 240 PROCESSORS 2)
 target_compile_definitions(hil_can_throughput PRIVATE HIL_CAN_PEER_EXE="$<TARGET_FILE:hil_can_peer>")
+
+# The support library's parts that need no vcan (child processes, candump parser): a unit test.
+coopnav_add_test(NAME test_hil_support
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_hil_support.cpp
+  LIBS coopnav_hil_support TIMEOUT 60)
