@@ -35,7 +35,7 @@ const char* to_string(RhombusReject r) noexcept {
 }
 
 RhombusDetector::RhombusDetector(const RhombusDetectorConfig& config)
-    : config_(config), pairs_(kMaxRhombusColumns), labels_(kMaxRhombusColumns) {
+    : config_(config), pairs_(kMaxRhombusColumns) {
   config_.max_attempts = std::clamp(config_.max_attempts, 1, kMaxRhombusAttemptsPerFrame);
   config_.scan.step_px = std::max(config_.scan.step_px, 1);
   config_.grid_step_px = std::max(config_.grid_step_px, 1);
@@ -92,8 +92,7 @@ bool RhombusDetector::attempt(const cv::Mat& image, const Eigen::Vector2d& seed,
     ++capacity_exceeded_;
   } else if (s == EdgeScanStatus::kSeedOutside) {
     last_reject_ = RhombusReject::kNoMemberPixel;
-  } else if (!fit_rhombus_edge_lines(std::span<const BoundaryPair>(pairs_.data(), count), config_.lines,
-                                     std::span<std::uint8_t>(labels_), edges)) {
+  } else if (!fit_rhombus_edge_lines(std::span<const BoundaryPair>(pairs_.data(), count), config_.lines, edges)) {
     last_reject_ = RhombusReject::kTooFewColumns;
   } else {
     ok = validate(count, edges);

@@ -1,35 +1,36 @@
 #include "coopnav/vision/rhombus_edge_lines.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace coopnav::vision {
 namespace {
 
-constexpr std::uint8_t kUpperRightBit = 1;  // label bit set: U_i belongs to L^U_R (else L^U_L)
-constexpr std::uint8_t kLowerRightBit = 2;  // label bit set: D_i belongs to L^D_R (else L^D_L)
+constexpr int kRefitPasses = 2;
 
 const Eigen::Vector2d& point_of(const BoundaryPair& p, bool upper) { return upper ? p.upper_px : p.lower_px; }
 
-// Table 4.2, steps 1–3 (upper, upper = true) or step 4 (lower).
-void assign_points(std::span<const BoundaryPair> pairs, bool upper, std::span<std::uint8_t> labels,
-                   IncrementalLineFit& left, IncrementalLineFit& right) {
+// Table 4.2, steps 1–3 (upper = true) or step 4 (lower). The thesis starts
+// each line from the two outermost points; with Δx = 1 px those are 1 px apart
+// next to a vertex and their line's direction is mostly noise, so here each
+// line starts from the outer quarter of the points (at least two). The
+// remaining points, left to right, join the nearer line, refitted each time.
+void assign_points(std::span<const BoundaryPair> pairs, bool upper, IncrementalLineFit& left,
+                   IncrementalLineFit& right) {
   const std::size_t n = pairs.size();
-  const std::uint8_t right_bit = upper ? kUpperRightBit : kLowerRightBit;
+  const std::size_t quarter = std::max<std::size_t>(2, n / 4);
   left.reset();
   right.reset();
-  left.add(point_of(pairs[0], upper));
-  left.add(point_of(pairs[1], upper));
-  right.add(point_of(pairs[n - 1], upper));
-  right.add(point_of(pairs[n - 2], upper));
-  labels[n - 1] = static_cast<std::uint8_t>(labels[n - 1] | right_bit);
-  labels[n - 2] = static_cast<std::uint8_t>(labels[n - 2] | right_bit);
-  for (std::size_t i = 2; i + 2 < n; ++i) {
+  for (std::size_t i = 0; i < quarter; ++i) {
+    left.add(point_of(pairs[i], upper));
+    right.add(point_of(pairs[n - 1 - i], upper));
+  }
+  for (std::size_t i = quarter; i + quarter < n; ++i) {
     const Eigen::Vector2d& p = point_of(pairs[i], upper);
     if (left.line().distance(p) < right.line().distance(p)) {
       left.add(p);
     } else {
       right.add(p);
-      labels[i] = static_cast<std::uint8_t>(labels[i] | right_bit);
     }
   }
 }
@@ -44,14 +45,13 @@ bool compute_vertices(RhombusEdgeLines& e) {
 }  // namespace
 
 bool fit_rhombus_edge_lines(std::span<const BoundaryPair> pairs, const EdgeLineConfig& config,
-                            std::span<std::uint8_t> labels, RhombusEdgeLines& out) noexcept {
+                            RhombusEdgeLines& out) noexcept {
   const std::size_t n = pairs.size();
-  if (n < kMinRhombusColumns || labels.size() < n) return false;
-  for (std::size_t i = 0; i < n; ++i) labels[i] = 0;
+  if (n < kMinRhombusColumns) return false;
 
   std::array<IncrementalLineFit, 4> fit;
-  assign_points(pairs, true, labels, fit[kUpperLeft], fit[kUpperRight]);
-  assign_points(pairs, false, labels, fit[kLowerLeft], fit[kLowerRight]);
+  assign_points(pairs, true, fit[kUpperLeft], fit[kUpperRight]);
+  assign_points(pairs, false, fit[kLowerLeft], fit[kLowerRight]);
   for (std::size_t e = 0; e < 4; ++e) {
     out.lines[e] = fit[e].line();
     out.point_count[e] = fit[e].count();
@@ -59,28 +59,29 @@ bool fit_rhombus_edge_lines(std::span<const BoundaryPair> pairs, const EdgeLineC
   }
   if (!compute_vertices(out)) return false;
 
-  // Refit away from the vertices.
-  std::array<IncrementalLineFit, 4> clean;
-  const double top_u = out.vertices_px[kTopVertex].x(), bottom_u = out.vertices_px[kBottomVertex].x();
-  for (std::size_t i = 0; i < n; ++i) {
-    const BoundaryPair& p = pairs[i];
-    if ((p.upper_px - p.lower_px).norm() < config.min_clean_len_px) continue;
-    const double u = p.upper_px.x();
-    if (std::abs(u - top_u) > config.vertex_exclusion_px) {
-      clean[(labels[i] & kUpperRightBit) ? kUpperRight : kUpperLeft].add(p.upper_px);
+  // Refit away from the vertices, each point assigned by the side of the
+  // top (bottom) vertex it lies on; twice, as the vertices move.
+  for (int pass = 0; pass < kRefitPasses; ++pass) {
+    std::array<IncrementalLineFit, 4> clean;
+    const double top_u = out.vertices_px[kTopVertex].x(), bottom_u = out.vertices_px[kBottomVertex].x();
+    for (const BoundaryPair& p : pairs) {
+      if ((p.upper_px - p.lower_px).norm() < config.min_clean_len_px) continue;
+      const double u = p.upper_px.x();
+      if (std::abs(u - top_u) > config.vertex_exclusion_px) clean[u < top_u ? kUpperLeft : kUpperRight].add(p.upper_px);
+      if (std::abs(u - bottom_u) > config.vertex_exclusion_px) {
+        clean[u < bottom_u ? kLowerLeft : kLowerRight].add(p.lower_px);
+      }
     }
-    if (std::abs(u - bottom_u) > config.vertex_exclusion_px) {
-      clean[(labels[i] & kLowerRightBit) ? kLowerRight : kLowerLeft].add(p.lower_px);
+    RhombusEdgeLines refined = out;
+    for (std::size_t e = 0; e < 4; ++e) {
+      if (clean[e].count() < 3) continue;
+      refined.lines[e] = clean[e].line();
+      refined.point_count[e] = clean[e].count();
+      refined.rms_px[e] = clean[e].rms();
     }
+    if (!compute_vertices(refined)) break;
+    out = refined;
   }
-  RhombusEdgeLines refined = out;
-  for (std::size_t e = 0; e < 4; ++e) {
-    if (clean[e].count() < 3) continue;
-    refined.lines[e] = clean[e].line();
-    refined.point_count[e] = clean[e].count();
-    refined.rms_px[e] = clean[e].rms();
-  }
-  if (compute_vertices(refined)) out = refined;
   return true;
 }
 

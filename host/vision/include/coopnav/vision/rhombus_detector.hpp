@@ -99,7 +99,6 @@ class RhombusDetector {
 
   RhombusDetectorConfig config_;
   std::vector<BoundaryPair> pairs_;
-  std::vector<std::uint8_t> labels_;
   std::array<Box, kMaxRhombusAttemptsPerFrame> rejected_{};
   int rejected_count_ = 0;
   int attempts_ = 0;

@@ -1,13 +1,15 @@
 // coopnav/vision/rhombus_edge_lines.hpp — the four edge lines and vertices of
 // the rhombus from the scanned boundary points (thesis Table 4.2).
 //
-// Upper points U_i (left to right): the line L^U_L starts from the two
-// leftmost, L^U_R from the two rightmost; every other U_i joins the nearer of
-// the two lines, which is refitted incrementally. Same for the lower points
+// Upper points U_i (left to right): the line L^U_L starts from the leftmost
+// points, L^U_R from the rightmost (the thesis: the two outermost; here the
+// outer quarter, see the source); every other U_i joins the nearer of the two
+// lines, which is refitted incrementally. Same for the lower points
 // (L^D_L, L^D_R). The vertices are the intersections: left = L^U_L ∩ L^D_L,
 // top = L^U_L ∩ L^U_R, right = L^U_R ∩ L^D_R, bottom = L^D_L ∩ L^D_R.
 //
-// Then one refit (an addition to the thesis, needed for ≤ 0.3 px): each line is
+// Then two refits (an addition to the thesis, needed for ≤ 0.3 px): each point
+// is assigned by the side of the top (bottom) vertex it lies on, and each line
 // refitted from its points minus those near a vertex, where a column crosses
 // two edges and the boundary estimate mixes them: columns shorter than
 // min_clean_len_px (near the left/right vertices) and columns within
@@ -45,9 +47,9 @@ struct RhombusEdgeLines {
   std::array<Eigen::Vector2d, 4> vertices_px;  // indexed by RhombusVertex (perimeter order)
 };
 
-// `labels` is scratch space of at least pairs.size() bytes. Returns false when
-// there are fewer than kMinRhombusColumns pairs or two lines do not intersect.
+// Returns false when there are fewer than kMinRhombusColumns pairs or two
+// lines do not intersect.
 bool fit_rhombus_edge_lines(std::span<const BoundaryPair> pairs, const EdgeLineConfig& config,
-                            std::span<std::uint8_t> labels, RhombusEdgeLines& out) noexcept;
+                            RhombusEdgeLines& out) noexcept;
 
 }  // namespace coopnav::vision
