@@ -2,12 +2,15 @@
 #include "bxcan.hpp"
 
 #include "clock.hpp"
+#include "coopnav/shared/spsc_ring.hpp"
 #include "registers.hpp"
 
 namespace coopnav::stm32f1 {
 namespace {
 
 Bxcan* g_instance = nullptr;
+// FIFO 0 interrupt → receive(): one producer (the ISR), one consumer (the loop).
+SpscRing<CanFrame, Bxcan::kRxRingSize> g_rx;
 
 // 1 Mbit/s from the 36 MHz APB1 clock: prescaler 2 → 18 MHz time quantum
 // clock, 18 tq per bit = 1 (sync) + 13 (BS1) + 4 (BS2): sample point 77.8 %
@@ -109,7 +112,7 @@ CanStatus Bxcan::send(const CanFrame& frame, std::uint64_t /*timeout_ns*/) noexc
 }
 
 CanStatus Bxcan::receive(CanFrame& out, std::uint64_t /*timeout_ns*/) noexcept {
-  return rx_.pop(out) ? CanStatus::kOk : CanStatus::kTimeout;
+  return g_rx.pop(out) ? CanStatus::kOk : CanStatus::kTimeout;
 }
 
 void Bxcan::on_rx_fifo0() noexcept {
@@ -134,7 +137,7 @@ void Bxcan::on_rx_fifo0() noexcept {
       frame.data[4 + i] = static_cast<std::uint8_t>(high >> (8 * i));
     }
     can.RF0R = CAN_RF0R_RFOM0;  // release the FIFO output mailbox
-    if (rx_.push(frame)) rx_frames_ = rx_frames_ + 1;  // a full ring counts its own drops
+    if (g_rx.push(frame)) rx_frames_ = rx_frames_ + 1;  // a full ring counts its own drops
   }
   if ((can.RF0R & CAN_RF0R_FOVR0) != 0) {
     can.RF0R = CAN_RF0R_FOVR0;  // hardware overrun: count and clear
@@ -165,7 +168,7 @@ CanCounters Bxcan::counters() const noexcept {
   counters.tx_frames = tx_frames_;
   counters.rx_frames = rx_frames_;
   counters.tx_dropped = tx_dropped_;
-  counters.rx_dropped = rx_dropped_ + rx_.dropped();
+  counters.rx_dropped = rx_dropped_ + g_rx.dropped();
   counters.bus_off_events = bus_off_events_;
   counters.error_passive_events = error_passive_events_;
   counters.restarts = bus_off_events_;  // ABOM: every bus-off ends in an automatic restart

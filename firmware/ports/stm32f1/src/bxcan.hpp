@@ -9,7 +9,8 @@
 // (MCR.ABOM: the controller rejoins after 128 x 11 recessive bits); the status
 // change interrupt counts bus-off and error-passive events.
 //
-// Memory: ~0.8 KiB (the ring), static, no heap. send/receive/bus_state/
+// Memory: the 0.8 KiB receive ring is a zero-initialised static in .bss (kept
+// out of the object so the object's vptr does not pull it into .data); no heap. send/receive/bus_state/
 // counters: O(1), noexcept, real-time safe (main loop); set_filters: O(n),
 // configuration time. One instance (the ISRs reach it through a pointer).
 #pragma once
@@ -18,7 +19,6 @@
 #include <cstdint>
 
 #include "coopnav/shared/can_port.hpp"
-#include "coopnav/shared/spsc_ring.hpp"
 
 namespace coopnav::stm32f1 {
 
@@ -42,7 +42,6 @@ class Bxcan final : public CanPort {
   void on_status_change() noexcept;
 
  private:
-  SpscRing<CanFrame, kRxRingSize> rx_;
   volatile std::uint32_t rx_frames_ = 0;
   volatile std::uint32_t rx_dropped_ = 0;
   volatile std::uint32_t bus_off_events_ = 0;
