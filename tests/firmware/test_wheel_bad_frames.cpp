@@ -94,6 +94,16 @@ TEST(WheelBadFrames, ExtendedAndRemoteFramesAreCounted) {
   UNSIGNED_LONGS_EQUAL(2, board.rx_counters().not_classic);
 }
 
+TEST(WheelBadFrames, ErrorFramesAreBusStatusNotBadFrames) {
+  CanFrame error;
+  error.id = 0x040;  // CAN_ERR_BUSOFF class, as SocketCAN reports it
+  error.dlc = 8;
+  error.flags = CanFrame::kFlagError;
+  expectRejected(error);
+  UNSIGNED_LONGS_EQUAL(1, board.rx_counters().bus_errors);
+  UNSIGNED_LONGS_EQUAL(0, board.rx_counters().bad_total());
+}
+
 TEST(WheelBadFrames, HeartbeatReportsTheBadFrameCount) {
   CanFrame frame;
   frame.id = 0x107;

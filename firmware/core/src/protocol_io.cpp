@@ -46,6 +46,10 @@ RxKind classify_foreign(const CanFrame& frame, const proto::MessageInfo& info) n
 
 RxMessage classify_frame(const CanFrame& frame, std::uint8_t node_id) noexcept {
   RxMessage message;
+  if (frame.is_error()) {
+    message.kind = RxKind::kBusError;  // bus state reaches the board through CanPort::bus_state()
+    return message;
+  }
   if (!frame.is_standard_data() || frame.is_remote() || frame.is_error() || frame.is_extended()) {
     message.kind = RxKind::kBadNotClassic;
     return message;

@@ -43,7 +43,8 @@ CanStatus FakeCanPort::set_filters(const CanFilter* filters, std::size_t count) 
 }
 
 bool FakeCanPort::passes_filters(const CanFrame& frame) const noexcept {
-  if (filter_count_ == 0) return true;
+  // Error frames bypass the id filters, as on SocketCAN (CAN_RAW_ERR_FILTER).
+  if (filter_count_ == 0 || frame.is_error()) return true;
   for (std::size_t i = 0; i < filter_count_; ++i) {
     if ((frame.id & filters_[i].mask) == (filters_[i].id & filters_[i].mask)) return true;
   }

@@ -22,8 +22,9 @@ enum class RxKind : std::uint8_t {
   kHostHeartbeat,      // HOST_HEARTBEAT
   kWheelVelocity,      // the velocity command for this wheel node
   kPanTiltCommand,     // PANTILT_CMD (pan-tilt node)
+  kBusError,           // an error frame of the port (SocketCAN CAN_ERR_FLAG): bus status, not a bad frame
   // Bad frames: counted, never acted on.
-  kBadNotClassic,      // extended id, remote or error frame
+  kBadNotClassic,      // extended id or remote frame
   kBadUnknownId,       // id not defined by the protocol
   kBadDlc,             // known id, wrong data length
   kBadValue,           // a signal out of its DBC range (or not finite)

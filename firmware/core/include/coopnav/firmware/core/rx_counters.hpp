@@ -1,5 +1,5 @@
 // coopnav/firmware/core/rx_counters.hpp — per-class counters of received
-// frames. Saturating 32-bit counters, 24 bytes, O(1), real-time safe.
+// frames. Saturating 32-bit counters, 28 bytes, O(1), real-time safe.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +15,7 @@ struct RxCounters {
   std::uint32_t unknown_id = 0;   // RxKind::kBadUnknownId
   std::uint32_t bad_dlc = 0;      // RxKind::kBadDlc
   std::uint32_t bad_value = 0;    // RxKind::kBadValue
+  std::uint32_t bus_errors = 0;   // RxKind::kBusError (not bad frames)
 
   void count(RxKind kind) noexcept {
     switch (kind) {
@@ -23,6 +24,7 @@ struct RxCounters {
       case RxKind::kBadUnknownId: bump(unknown_id); break;
       case RxKind::kBadDlc: bump(bad_dlc); break;
       case RxKind::kBadValue: bump(bad_value); break;
+      case RxKind::kBusError: bump(bus_errors); break;
       default: bump(accepted); break;
     }
   }

@@ -1,6 +1,7 @@
 // coopnav/firmware/fake/fake_can_port.hpp — an in-memory CanPort: frames the
 // test (or simulator) injects are received by the board, frames the board
-// sends are kept for inspection. Filters are applied as a controller would.
+// sends are kept for inspection. Filters are applied as SocketCAN does
+// (error frames pass them).
 //
 // Memory: two inline rings of kCapacity frames (~12 KiB), no heap. Every call
 // is O(1) (set_filters O(count)), noexcept, real-time safe. Single-threaded.
