@@ -110,6 +110,25 @@ TEST(WheelBoard, TimeoutBrakesWhenConfiguredTo) {
   DOUBLES_EQUAL(0.0, static_cast<double>(sent.last_odometry.pwm_duty), 0.0);
 }
 
+TEST(WheelBoard, ResumingAfterABrakeStartsTheRampAtTheMeasuredSpeed) {
+  config.timeout_action = TimeoutAction::kBrake;
+  config.velocity_window_ticks = 1;
+  board.configure(config, false);
+  command(5.0F);
+  ticks(100);
+  CHECK(board.state() == BoardState::kTimeout);
+  encoder.advance(2);  // the braked wheel still turns: 2 counts in 1 ms = 6.1 rad/s
+  board.tick();
+  const float measured = board.velocity_rad_s();
+  CHECK(measured > 1.0F);
+  can.inject(t::velocity_command(kNodeWheelLeft, 20.0F));
+  encoder.advance(2);
+  board.tick();
+  CHECK(board.state() == BoardState::kRunning);
+  // The ramp starts from the measured speed, one acceleration step towards 20.
+  DOUBLES_EQUAL(static_cast<double>(board.velocity_rad_s()) + 0.2, static_cast<double>(board.setpoint_rad_s()), 1e-3);
+}
+
 TEST(WheelBoard, NextValidCommandResumesAfterTimeout) {
   command(5.0F);
   ticks(150);

@@ -99,8 +99,9 @@ void WheelBoard::enter(BoardState next) noexcept {
   if (next == state_) return;
   const bool was_driving = state_ == BoardState::kRunning || state_ == BoardState::kTimeout;
   const bool driving = next == BoardState::kRunning || next == BoardState::kTimeout;
-  if (driving && !was_driving) {
-    loop_.reset(velocity_.velocity_rad_s());
+  const bool was_braking = state_ == BoardState::kTimeout && config_.timeout_action == TimeoutAction::kBrake;
+  if (driving && (!was_driving || was_braking)) {
+    loop_.reset(velocity_.velocity_rad_s());  // take over bumplessly from the wheel's actual speed
     stall_.reset();
   }
   if (next == BoardState::kTimeout && config_.timeout_action == TimeoutAction::kBrake) loop_.reset(0.0F);
