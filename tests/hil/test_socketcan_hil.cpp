@@ -35,9 +35,9 @@ CanFrame data_frame(std::uint32_t id, std::initializer_list<std::uint8_t> bytes)
   return f;
 }
 
-std::uint64_t realtime_now_ns() {
+std::uint64_t monotonic_now_ns() {
   timespec ts{};
-  clock_gettime(CLOCK_REALTIME, &ts);
+  clock_gettime(CLOCK_MONOTONIC, &ts);
   return static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000'000ULL + static_cast<std::uint64_t>(ts.tv_nsec);
 }
 
@@ -79,8 +79,8 @@ TEST(SocketCanHil, FramesWeSendAreSeenByCandumpWithTheirIdsAndData) {
   UNSIGNED_LONGS_EQUAL(3, port.counters().tx_frames);
 }
 
-TEST(SocketCanHil, FramesFromCansendReachUsWithKernelTimestamps) {
-  const std::uint64_t before_ns = realtime_now_ns();
+TEST(SocketCanHil, FramesFromCansendReachUsWithMonotonicKernelTimestamps) {
+  const std::uint64_t before_ns = monotonic_now_ns();
   cansend(vcan.name(), "193#0102030405060708");
   CanFrame f;
   CHECK(port.receive(f, kWait_ns) == CanStatus::kOk);
@@ -89,7 +89,7 @@ TEST(SocketCanHil, FramesFromCansendReachUsWithKernelTimestamps) {
   UNSIGNED_LONGS_EQUAL(0x01, f.data[0]);
   UNSIGNED_LONGS_EQUAL(0x08, f.data[7]);
   CHECK(f.timestamp_ns >= before_ns);
-  CHECK(f.timestamp_ns <= realtime_now_ns());
+  CHECK(f.timestamp_ns <= monotonic_now_ns());
   UNSIGNED_LONGS_EQUAL(1, port.counters().rx_frames);
 }
 

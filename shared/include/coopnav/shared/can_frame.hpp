@@ -25,15 +25,16 @@ struct CanFrame {
   std::uint8_t dlc = 0;           // 0..8
   std::uint8_t flags = 0;         // kFlag* bits
   std::uint8_t data[kMaxDlc] = {};
-  // Receive time: SocketCAN gives the kernel's CLOCK_REALTIME reception time,
-  // the in-process bus its clock (manual or CLOCK_MONOTONIC); 0 when unknown.
+  // Receive time, CLOCK_MONOTONIC ns on the host (SocketCAN: the kernel's
+  // reception stamp; in-process bus: delivery time, or its manual simulation
+  // clock); the MCU's own tick clock on the boards; 0 when unknown.
   std::uint64_t timestamp_ns = 0;
 
   constexpr bool is_extended() const noexcept { return (flags & kFlagExtended) != 0; }
   constexpr bool is_remote() const noexcept { return (flags & kFlagRemote) != 0; }
   constexpr bool is_error() const noexcept { return (flags & kFlagError) != 0; }
   // A classic data frame with an 11-bit id: the only kind the protocol layer accepts.
-  constexpr bool is_standard_data() const noexcept { return flags == 0 && id <= 0x7FFu && dlc <= kMaxDlc; }
+  constexpr bool is_standard_data() const noexcept { return flags == 0 && id <= kMaxStandardId && dlc <= kMaxDlc; }
 };
 
 }  // namespace coopnav

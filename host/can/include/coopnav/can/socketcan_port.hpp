@@ -7,9 +7,10 @@
 //   - error frames enabled (CAN_RAW_ERR_FILTER, SocketCanConfig::error_mask):
 //     they are delivered by receive() as frames with kFlagError and drive
 //     bus_state() (error-warning/passive, bus-off, restarted) and counters;
-//   - kernel receive timestamps (SO_TIMESTAMPNS, CLOCK_REALTIME ns) in
-//     CanFrame::timestamp_ns, the kernel's drop counter (SO_RXQ_OVFL) added to
-//     counters().rx_dropped;
+//   - kernel receive timestamps (SO_TIMESTAMPNS) in CanFrame::timestamp_ns,
+//     moved from the kernel's CLOCK_REALTIME to CLOCK_MONOTONIC (the loop's
+//     clock) with the clocks' offset at receive time; the kernel's drop
+//     counter (SO_RXQ_OVFL) added to counters().rx_dropped;
 //   - own frames are not received back (CAN_RAW_RECV_OWN_MSGS off) unless
 //     configured; other sockets of this machine do see them (CAN_RAW_LOOPBACK on);
 //   - ENOBUFS/EAGAIN on send: bounded retry until the caller's timeout
