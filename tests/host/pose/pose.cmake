@@ -4,3 +4,8 @@ coopnav_add_test(NAME test_kamata_p4p
           ${CMAKE_CURRENT_LIST_DIR}/allocation_counter.cpp
   LIBS coopnav_pose coopnav_warnings
   LABELS unit TIMEOUT 120)
+coopnav_add_test(NAME test_humanoid_pose
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_humanoid_pose.cpp
+          ${CMAKE_CURRENT_LIST_DIR}/allocation_counter.cpp
+  LIBS coopnav_pose coopnav_warnings
+  LABELS unit TIMEOUT 120)
