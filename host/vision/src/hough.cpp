@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -12,7 +13,6 @@
 namespace coopnav::vision {
 namespace {
 
-constexpr int kQ = 16;  // fixed-point fraction bits of the cos/sin tables
 constexpr int kMaxImageSidePx = 4096;
 constexpr int kMaxRunBins = 64;  // bound of the half-maximum run walked by refine()
 constexpr int kContrastHalfWindow = 2;  // cells averaged on each side by the contrast test
@@ -43,19 +43,38 @@ HoughDetector::HoughDetector(const HoughConfig& c) : config_(c) {
   require(worst_votes < 65535.0, "rho_resolution_px too coarse for 16-bit vote counters");
 
   rho_bins_ = static_cast<int>(std::lround((2.0 * (c.width_px + c.height_px) + 1.0) / c.rho_resolution_px));
+  require(rho_bins_ <= 65535, "too many rho bins (2 (w + h) / rho_resolution_px must be < 65535)");
   theta_res_rad_ = std::numbers::pi / c.theta_bins;
-  cos_q16_.resize(static_cast<std::size_t>(c.theta_bins));
-  sin_q16_.resize(static_cast<std::size_t>(c.theta_bins));
+  cos_scaled_.resize(static_cast<std::size_t>(c.theta_bins));
+  sin_scaled_.resize(static_cast<std::size_t>(c.theta_bins));
+  row_lo_.resize(static_cast<std::size_t>(c.theta_bins));
+  row_hi_.resize(static_cast<std::size_t>(c.theta_bins));
+  const double centre = 0.5 * (rho_bins_ - 1);
   for (int n = 0; n < c.theta_bins; ++n) {
+    const std::size_t i = static_cast<std::size_t>(n);
     const double theta = n * theta_res_rad_;
-    const double scale = static_cast<double>(1 << kQ) / c.rho_resolution_px;
-    cos_q16_[static_cast<std::size_t>(n)] = static_cast<std::int32_t>(std::lround(std::cos(theta) * scale));
-    sin_q16_[static_cast<std::size_t>(n)] = static_cast<std::int32_t>(std::lround(std::sin(theta) * scale));
+    const double cs = std::cos(theta) / c.rho_resolution_px, sn = std::sin(theta) / c.rho_resolution_px;
+    cos_scaled_[i] = static_cast<float>(cs);
+    sin_scaled_[i] = static_cast<float>(sn);
+    // Cells a pixel can reach at this angle: rho of the image corners, plus a
+    // margin for rounding. Cells outside stay 0 forever, so only this range is
+    // cleared and scanned each frame.
+    const double xs_corner[2] = {0.0, c.width_px - 1.0}, ys_corner[2] = {0.0, c.height_px - 1.0};
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const double x : xs_corner) {
+      for (const double y : ys_corner) {
+        lo = std::min(lo, x * cs + y * sn);
+        hi = std::max(hi, x * cs + y * sn);
+      }
+    }
+    row_lo_[i] = std::max(0, static_cast<int>(std::floor(lo + centre)) - 2);
+    row_hi_[i] = std::min(rho_bins_ - 1, static_cast<int>(std::ceil(hi + centre)) + 2);
   }
   accumulator_.assign(static_cast<std::size_t>(c.theta_bins) * static_cast<std::size_t>(rho_bins_), 0);
   const std::size_t pixels = static_cast<std::size_t>(c.width_px) * static_cast<std::size_t>(c.height_px);
   xs_.resize(pixels);
   ys_.resize(pixels);
+  cells_.resize(pixels);
 }
 
 int HoughDetector::votes(int theta_bin, int rho_bin) const noexcept { return cell(theta_bin, rho_bin); }
@@ -104,22 +123,26 @@ void HoughDetector::collect_set_pixels(const cv::Mat& binary) noexcept {
 }
 
 void HoughDetector::vote() noexcept {
-  std::fill(accumulator_.begin(), accumulator_.end(), std::uint16_t{0});
-  // Eq. 2.9 / 3.18 in fixed point: r = round(x cos + y sin) / rho_res + centre.
-  // Angle-major order keeps one accumulator row (a few kB) hot in L1 while
-  // all pixels vote into it.
-  const std::int32_t offset = (((rho_bins_ - 1) / 2) << kQ) + (1 << (kQ - 1));
+  // Eq. 2.9 / 3.18: r = round(x cos + y sin) / rho_res + centre, in float as
+  // cv::HoughLines does. Angle-major: per angle, one vectorisable pass computes
+  // every set pixel's cell, a second increments them, so the one accumulator
+  // row (a few kB) stays hot in L1.
+  const float centre_plus_half = static_cast<float>((rho_bins_ - 1) / 2) + 0.5f;
   const std::uint16_t* xs = xs_.data();
   const std::uint16_t* ys = ys_.data();
+  std::uint16_t* cells = cells_.data();
   const std::size_t count = pixel_count_;
   for (int n = 0; n < config_.theta_bins; ++n) {
-    std::uint16_t* row = accumulator_.data() + static_cast<std::size_t>(n) * static_cast<std::size_t>(rho_bins_);
-    const std::int32_t c = cos_q16_[static_cast<std::size_t>(n)];
-    const std::int32_t s = sin_q16_[static_cast<std::size_t>(n)];
+    const std::size_t ni = static_cast<std::size_t>(n);
+    std::uint16_t* row = accumulator_.data() + ni * static_cast<std::size_t>(rho_bins_);
+    std::fill(row + row_lo_[ni], row + row_hi_[ni] + 1, std::uint16_t{0});
+    const float c = cos_scaled_[ni], s = sin_scaled_[ni];
+    // The sum is >= 0 here (centre exceeds any |rho| / rho_res), so truncation rounds.
     for (std::size_t i = 0; i < count; ++i) {
-      const std::int32_t r = (xs[i] * c + ys[i] * s + offset) >> kQ;
-      ++row[r];
+      cells[i] = static_cast<std::uint16_t>(static_cast<float>(xs[i]) * c + static_cast<float>(ys[i]) * s +
+                                            centre_plus_half);
     }
+    for (std::size_t i = 0; i < count; ++i) ++row[cells[i]];
   }
 }
 
@@ -203,7 +226,8 @@ void HoughDetector::find_peaks(HoughLines& out) const noexcept {
   const int threshold = config_.vote_threshold;
   for (int n = 0; n < config_.theta_bins; ++n) {
     const std::uint16_t* row = accumulator_.data() + static_cast<std::size_t>(n) * static_cast<std::size_t>(rho_bins_);
-    for (int r = 0; r < rho_bins_; ++r) {
+    const int r_end = row_hi_[static_cast<std::size_t>(n)];
+    for (int r = row_lo_[static_cast<std::size_t>(n)]; r <= r_end; ++r) {
       const int v = row[r];
       if (v <= threshold) continue;
       if (!is_peak(n, r, v) || !passes_contrast(n, r, v)) continue;

@@ -9,11 +9,12 @@
 // (rho_bins - 1) / 2 with rho_bins = round((2 (w + h) + 1) / rho_res).
 //
 // Memory: the accumulator (theta_bins x rho_bins uint16_t, angle-major) and a
-// set-pixel list (w x h x 2 uint16_t) are allocated once by the constructor,
-// e.g. 180 x 1121 x 2 B = 0.4 MB + 1.2 MB at 640 x 480. detect() does not
+// set-pixel list with a cell scratch (w x h x 3 uint16_t) are allocated once by
+// the constructor, e.g. 180 x 1121 x 2 B = 0.4 MB + 1.8 MB at 640 x 480. detect() does not
 // allocate, throw or block: it is real-time safe.
 // Complexity of detect(): O(w h) to collect set pixels + O(set pixels x
-// theta_bins) voting + O(theta_bins x rho_bins) peak search.
+// theta_bins) voting + O(theta_bins x reachable rho bins) clearing and peak
+// search (only the cells a pixel of the image can reach, ~1/3 of rho_bins).
 #pragma once
 
 #include <array>
@@ -82,7 +83,7 @@ class HoughDetector {
   // size, resolution or threshold is out of range: 1 <= w, h <= 4096,
   // rho_resolution_px in [0.1, 64], theta_bins in [8, 3600], vote_threshold >= 1,
   // NMS half-windows >= 1, min_contrast in [0, 1], max_set_fraction in (0, 1],
-  // and the worst-case cell count must fit 16 bits.
+  // and both the worst-case cell count and rho_bins must fit 16 bits.
   explicit HoughDetector(const HoughConfig& config);
 
   // Lines of a binary image (non-zero = set), width_px x height_px, CV_8UC1.
@@ -113,10 +114,12 @@ class HoughDetector {
   HoughConfig config_;
   int rho_bins_ = 0;
   double theta_res_rad_ = 0;
-  std::vector<std::int32_t> cos_q16_;  // cos(theta_n) / rho_res in Q16
-  std::vector<std::int32_t> sin_q16_;
+  std::vector<float> cos_scaled_;  // cos(theta_n) / rho_res
+  std::vector<float> sin_scaled_;
+  std::vector<int> row_lo_, row_hi_;        // reachable rho cells per theta row
   std::vector<std::uint16_t> accumulator_;  // [theta_bin][rho_bin]
   std::vector<std::uint16_t> xs_, ys_;      // set pixels of the frame
+  std::vector<std::uint16_t> cells_;        // per set pixel: its cell in the current row
   std::size_t pixel_count_ = 0;
 };
 
