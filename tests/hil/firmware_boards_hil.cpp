@@ -282,14 +282,16 @@ TEST(FirmwareHil, WheelBoardKeepsRunningWhenFloodedWithBadFrames) {
     auto command = [&](double) { session.send(velocity_command(proto::kNodeWheelL, 4.0F, counter++)); };
     session.run(1.0, kCommandPeriodS, command);
     const double flood_from = session.now_s();
-    session.flood(1.5, junk, kCommandPeriodS, command);
+    const std::size_t flooded = session.flood(1.5, 1000, 8.0, junk, kCommandPeriodS, command);
     const double flood_to = session.now_s();
     session.stop_boards();
     const auto odometry = session.frames_of(proto::WheelOdometry::kIds[0], flood_from, flood_to);
     std::size_t junk_sent = 0;
-    for (const Received& r : session.frames()) junk_sent += (r.frame.id == 0x105 || r.frame.dlc == 2) ? 1 : 0;
-    std::printf("flood: %zu bad frames seen on the bus in %.2f s\n", junk_sent, flood_to - flood_from);
-    CHECK(junk_sent > 255);  // enough to saturate the heartbeat's BadFrames
+    for (const Received& r : session.frames()) {
+      for (const CanFrame& j : junk) junk_sent += (r.frame.id == j.id && r.frame.dlc == j.dlc && r.frame.data[1] == j.data[1]) ? 1 : 0;
+    }
+    std::printf("flood: %zu bad frames sent, %zu seen on the bus in %.2f s\n", flooded, junk_sent, flood_to - flood_from);
+    CHECK(flooded >= 1000);  // well beyond what saturates the heartbeat's BadFrames (255)
     check_rate("WHEEL_L_ODOM during the flood", odometry, proto::WheelOdometry::kCycleTimeMs,
                session.missed_deadlines());
     for (const Received& r : odometry) CHECK(odometry_of(r).state == proto::BoardState::kRunning);

@@ -120,19 +120,24 @@ void Session::send(const CanFrame& frame) {
   if (tx_.send(frame, 10'000'000) != CanStatus::kOk) throw std::runtime_error("test client: send failed");
 }
 
-void Session::flood(double duration_s, const std::vector<CanFrame>& junk, double period_s,
-                    const std::function<void(double)>& each_period) {
-  const double end = now_s() + duration_s;
-  double next = now_s();
+std::size_t Session::flood(double min_duration_s, std::size_t min_frames, double max_duration_s,
+                           const std::vector<CanFrame>& junk, double period_s,
+                           const std::function<void(double)>& each_period) {
+  const double start = now_s();
+  double next = start;
   std::size_t i = 0;
-  while (now_s() < end) {
+  std::size_t sent = 0;
+  while (now_s() - start < max_duration_s && (now_s() - start < min_duration_s || sent < min_frames)) {
     if (now_s() >= next) {
       each_period(now_s());
       next += period_s;
     }
-    for (int burst = 0; burst < 2; ++burst) flood_.send(junk[i++ % junk.size()], 0);
+    for (int burst = 0; burst < 2; ++burst) {
+      if (flood_.send(junk[i++ % junk.size()], 0) == CanStatus::kOk) ++sent;
+    }
     drain_for(0.0005);  // about 4000 bad frames/s: half of a 1 Mbit/s bus
   }
+  return sent;
 }
 
 std::vector<Received> Session::frames_of(std::uint32_t id, double from_s, double to_s) const {

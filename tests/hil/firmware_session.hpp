@@ -37,10 +37,12 @@ class Session {
   // commands) and collecting every frame on the bus.
   void run(double duration_s, double period_s, const std::function<void(double t_s)>& each_period);
   void send(const CanFrame& frame);
-  // Sends raw frames as fast as the queue takes them for `duration_s` from a
-  // third socket, interleaved with `each_period` as run() does.
-  void flood(double duration_s, const std::vector<CanFrame>& junk, double period_s,
-             const std::function<void(double t_s)>& each_period);
+  // Sends `junk` frames round robin from a third socket (about 4000/s when
+  // the machine allows) for at least `min_duration_s` and until `min_frames`
+  // were sent (at most `max_duration_s`), interleaved with `each_period` as
+  // run() does. Returns the number of junk frames sent.
+  std::size_t flood(double min_duration_s, std::size_t min_frames, double max_duration_s,
+                    const std::vector<CanFrame>& junk, double period_s, const std::function<void(double t_s)>& each_period);
 
   double now_s() const;
   const std::vector<Received>& frames() const { return frames_; }
