@@ -151,6 +151,8 @@ TEST(SocketCanHil, InjectedBusOffAndRestartDriveTheBusState) {
   UNSIGNED_LONGS_EQUAL(0x40, f.id);
   CHECK(port.bus_state() == CanBusState::kBusOff);
   UNSIGNED_LONGS_EQUAL(1, port.counters().bus_off_events);
+  CHECK(port.send(data_frame(0x101, {1}), 0) == CanStatus::kBusOff);  // no stale frames queued
+  UNSIGNED_LONGS_EQUAL(1, port.counters().tx_dropped);
   cansend(vcan.name(), "20000004#0020000000000000");  // CAN_ERR_CRTL, TX_PASSIVE
   CHECK(port.receive(f, kWait_ns) == CanStatus::kOk);
   CHECK(port.bus_state() == CanBusState::kErrorPassive);
@@ -158,6 +160,7 @@ TEST(SocketCanHil, InjectedBusOffAndRestartDriveTheBusState) {
   CHECK(port.receive(f, kWait_ns) == CanStatus::kOk);
   CHECK(port.bus_state() == CanBusState::kErrorActive);
   UNSIGNED_LONGS_EQUAL(1, port.counters().restarts);
+  CHECK(port.send(data_frame(0x101, {2}), kWait_ns) == CanStatus::kOk);
   UNSIGNED_LONGS_EQUAL(1, port.counters().error_passive_events);
   UNSIGNED_LONGS_EQUAL(3, port.counters().error_frames);
   UNSIGNED_LONGS_EQUAL(0, port.counters().rx_frames);

@@ -171,6 +171,10 @@ bool SocketCanPort::ensure_open(std::uint64_t now_ns) noexcept {
 CanStatus SocketCanPort::send(const CanFrame& frame, std::uint64_t timeout_ns) noexcept {
   ::can_frame kernel{};
   if (!to_kernel(frame, kernel)) return CanStatus::kInvalidArgument;
+  if (state_ == CanBusState::kBusOff) {  // left on CAN_ERR_RESTARTED (see receive())
+    ++counters_.tx_dropped;
+    return CanStatus::kBusOff;
+  }
   std::uint64_t now = monotonic_now_ns();
   if (!ensure_open(now)) {
     ++counters_.tx_dropped;

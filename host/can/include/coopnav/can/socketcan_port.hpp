@@ -16,6 +16,11 @@
 //   - ENOBUFS/EAGAIN on send: bounded retry until the caller's timeout
 //     (POLLOUT, at most kSendRetrySleepNs between attempts), then the frame is
 //     dropped and counted (tx_dropped) — the loop never blocks longer than asked;
+//   - while bus_state() is kBusOff (a bus-off error frame was received),
+//     send() refuses with kBusOff (dropped, counted) instead of queueing
+//     frames that would go out stale after the restart; a restarted error
+//     frame (CAN_ERR_RESTARTED, e.g. from `restart-ms`) ends it. The state
+//     is learned from received error frames, so keep calling receive();
 //   - an interface that goes down or vanishes gives kInterfaceDown and
 //     bus_state() == kDown, never a crash; the port reopens it (at most once
 //     per reopen_interval_ns) when it is back and up, counting reopens.
