@@ -9,3 +9,7 @@ coopnav_add_test(NAME test_humanoid_pose
           ${CMAKE_CURRENT_LIST_DIR}/allocation_counter.cpp
   LIBS coopnav_pose coopnav_warnings
   LABELS unit TIMEOUT 120)
+coopnav_add_test(NAME test_humanoid_end_to_end
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_humanoid_end_to_end.cpp
+  LIBS coopnav_pose coopnav_vision coopnav_sim coopnav_warnings
+  LABELS unit TIMEOUT 180)
