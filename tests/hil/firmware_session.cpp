@@ -17,9 +17,10 @@
 namespace coopnav::hil::firmware {
 namespace {
 
-std::uint64_t realtime_ns() {
+// CanFrame::timestamp_ns from SocketCanPort is on CLOCK_MONOTONIC (host/can).
+std::uint64_t monotonic_ns() {
   timespec ts{};
-  clock_gettime(CLOCK_REALTIME, &ts);
+  clock_gettime(CLOCK_MONOTONIC, &ts);
   return static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000'000ULL + static_cast<std::uint64_t>(ts.tv_nsec);
 }
 
@@ -40,7 +41,7 @@ Session::Session(std::string name) : name_(std::move(name)) {
   open_port(tx_, vcan_.name());
   open_port(rx_, vcan_.name());
   open_port(flood_, vcan_.name());
-  t0_realtime_ns_ = realtime_ns();
+  t0_monotonic_ns_ = monotonic_ns();
   t0_ = std::chrono::steady_clock::now();
 }
 
@@ -81,7 +82,7 @@ void Session::drain_for(double seconds) {
     const double left = until - now_s();
     if (left <= 0) return;
     if (rx_.receive(frame, static_cast<std::uint64_t>(left * 1e9)) == CanStatus::kOk && !frame.is_error()) {
-      const double t = static_cast<double>(static_cast<std::int64_t>(frame.timestamp_ns - t0_realtime_ns_)) * 1e-9;
+      const double t = static_cast<double>(static_cast<std::int64_t>(frame.timestamp_ns - t0_monotonic_ns_)) * 1e-9;
       frames_.push_back(Received{frame, t});
     }
   }

@@ -20,7 +20,7 @@ namespace coopnav::hil::firmware {
 
 struct Received {
   CanFrame frame;
-  double t_s = 0.0;  // kernel receive time, seconds since the session started
+  double t_s = 0.0;  // kernel receive time (CLOCK_MONOTONIC), seconds since the session started
 };
 
 class Session {
@@ -66,7 +66,7 @@ class Session {
   can::SocketCanPort rx_;
   can::SocketCanPort flood_;
   std::vector<Received> frames_;
-  std::uint64_t t0_realtime_ns_ = 0;
+  std::uint64_t t0_monotonic_ns_ = 0;
   std::chrono::steady_clock::time_point t0_;
   bool stopped_ = false;
   std::uint64_t missed_deadlines_ = 0;
