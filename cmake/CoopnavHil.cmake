@@ -54,6 +54,9 @@ function(coopnav_add_hil_test)
                    --timeout ${T_TIMEOUT} -- $<TARGET_FILE:${T_NAME}> -v ${T_ARGS})
   set_tests_properties(${T_NAME} PROPERTIES LABELS hil TIMEOUT ${ctest_timeout}
                        PROCESSORS ${T_PROCESSORS}
+                       # One HIL test at a time: each may boot a VM, and their
+                       # timing checks must not share two cores with another VM.
+                       RESOURCE_LOCK coopnav_hil
                        FIXTURES_REQUIRED coopnav_vcan_vm_cache)
 endfunction()
 
