@@ -180,10 +180,14 @@ Eigen::Matrix2d SlamExperiment::line_covariance(const Eigen::Vector2d& p0, const
 
 int SlamExperiment::process_frame(const Pose2D& T_world_robot, std::uint32_t noise_seed, ExperimentResult& r) {
   camera_->render(T_world_robot, noise_seed, gray_);
+  return observe(gray_, r);
+}
+
+int SlamExperiment::observe(const cv::Mat& gray, ExperimentResult& r) {
   vision::ThresholdConfig tc;
   tc.threshold = scenario_.camera_floor.threshold;
   tc.polarity = vision::Polarity::kDarkIsSet;
-  if (vision::binarize(gray_, tc, binary_) != vision::ThresholdStatus::kOk) return 0;
+  if (vision::binarize(gray, tc, binary_) != vision::ThresholdStatus::kOk) return 0;
   vision::HoughLines image_lines;
   if (hough_->detect(binary_, image_lines) != vision::HoughStatus::kOk) return 0;
   r.hough_lines_dropped += image_lines.dropped;
@@ -196,8 +200,8 @@ int SlamExperiment::process_frame(const Pose2D& T_world_robot, std::uint32_t noi
     // §3.4.2: two image points of the line -> floor of M -> (ρM, αM).
     Eigen::Vector2d p0, p1;
     vision::RobotFloorLine line;
-    if (!vision::clip_line_to_image(rho_px, theta_rad, gray_.cols, gray_.rows, p0, p1) ||
-        vision::image_line_to_robot_floor(H_floor_image_, rho_px, theta_rad, gray_.cols, gray_.rows, line) !=
+    if (!vision::clip_line_to_image(rho_px, theta_rad, gray.cols, gray.rows, p0, p1) ||
+        vision::image_line_to_robot_floor(H_floor_image_, rho_px, theta_rad, gray.cols, gray.rows, line) !=
             vision::LineConversionStatus::kOk) {
       ++r.conversions_rejected;
       continue;

@@ -76,6 +76,14 @@ class SlamExperiment {
   // is called after each iteration with (done, total).
   ExperimentResult run(std::uint32_t seed, const std::function<void(int, int)>& progress = {});
 
+  // The per-frame pipeline on a given gray image (threshold -> Hough -> refine ->
+  // conversion -> association / update) with the filter in its current state.
+  // Returns the number of lines handed to the filter. For tests of bad frames.
+  int observe(const cv::Mat& gray, ExperimentResult& r);
+  const estimation::EkfSlam& filter() const noexcept { return *filter_; }
+  estimation::EkfSlam& mutable_filter() noexcept { return *filter_; }
+  void reset_filter() noexcept { filter_->reset(); }
+
   const Scenario& scenario() const noexcept { return scenario_; }
   const FloorCamera& camera() const noexcept { return *camera_; }
 

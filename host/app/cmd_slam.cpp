@@ -1,0 +1,235 @@
+// coopnav slam SCENARIO --out DIR [--seed N] [--camera raycast|texture]
+// The thesis's SLAM experiment (§3.5) in simulation; prints Table 3.2 side by
+// side and writes DIR/summary.json, DIR/trajectory.csv and two PNG plots.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <unistd.h>
+
+#include "command.hpp"
+#include "coopnav/common/angles.hpp"
+#include "coopnav/sim/scenario.hpp"
+#include "coopnav/sim/slam_experiment.hpp"
+#include "coopnav/telemetry/csv_writer.hpp"
+#include "coopnav/telemetry/json_writer.hpp"
+#include "coopnav/telemetry/path_plot.hpp"
+
+namespace {
+
+using coopnav::rad_to_deg;
+using coopnav::estimation::Pose2D;
+namespace fs = std::filesystem;
+
+constexpr const char* kUsage =
+    "usage: coopnav slam SCENARIO --out DIR [--seed N] [--camera raycast|texture]\n"
+    "\n"
+    "Runs the EKF-SLAM experiment of the thesis (§3.5) on a simulated floor: the robot\n"
+    "follows the scenario's path, the filter (starting at 0,0,0) uses encoder odometry and\n"
+    "floor lines found by threshold + Hough in the floor camera's images.\n"
+    "\n"
+    "  SCENARIO         a scenario file, or the name of a bundled one (tools/scenarios/NAME.yaml),\n"
+    "                   e.g. thesis-3.5\n"
+    "  --out DIR        output folder (created): summary.json, trajectory.csv,\n"
+    "                   path_world.png (Fig. 3.7 style), map_filter_frame.png (Fig. 3.8 style)\n"
+    "  --seed N         seed of slip and pixel noise (default: the scenario's seed)\n"
+    "  --camera MODE    raycast: the scene renderer (default; slow in debug builds),\n"
+    "                   texture: pre-sampled floor warped by the camera's homography (fast)\n"
+    "\n"
+    "Prints Table 3.2 (real; filter frame; corrected with the true start pose; error).\n";
+
+std::string resolve_scenario(const std::string& arg) {
+  if (fs::exists(arg)) return arg;
+  const std::string file = "tools/scenarios/" + arg + ".yaml";
+  if (fs::exists(file)) return file;
+  // Bundled scenarios next to the source tree the executable was built in.
+  std::error_code ec;
+  fs::path dir = fs::read_symlink("/proc/self/exe", ec).parent_path();
+  for (int i = 0; !ec && i < 6 && !dir.empty(); ++i, dir = dir.parent_path()) {
+    if (fs::exists(dir / file)) return (dir / file).string();
+    if (dir == dir.parent_path()) break;
+  }
+  throw std::runtime_error("no scenario file '" + arg + "' and no bundled scenario '" + file +
+                           "' (give a path to a .yaml file)");
+}
+
+std::uint32_t parse_seed(const std::string& s) {
+  char* end = nullptr;
+  const unsigned long v = std::strtoul(s.c_str(), &end, 10);
+  if (s.empty() || *end != '\0' || v > 0xffffffffUL) throw std::runtime_error("--seed needs a non-negative integer, got '" + s + "'");
+  return static_cast<std::uint32_t>(v);
+}
+
+void print_table(const coopnav::sim::ExperimentResult& r) {
+  std::printf("\nTable 3.2 (thesis layout): landmarks after %zu iterations\n", r.steps.size());
+  std::printf("  %-15s | %-17s | %-17s | %-15s\n", "Real", "Filter frame", "Corrected", "Error");
+  std::printf("  %7s %7s | %8s %8s | %8s %8s | %7s %7s\n", "rho m", "alpha", "rho m", "alpha", "rho m", "alpha", "rho m",
+              "alpha");
+  for (const auto& l : r.landmarks) {
+    if (!l.found) {
+      std::printf("  %7.2f %7.1f | %17s | %17s | %15s\n", l.truth_world.rho_m, rad_to_deg(l.truth_world.alpha_rad),
+                  "not found", "-", "-");
+      continue;
+    }
+    std::printf("  %7.2f %7.1f | %8.3f %8.2f | %8.3f %8.2f | %7.4f %7.2f\n", l.truth_world.rho_m,
+                rad_to_deg(l.truth_world.alpha_rad), l.estimate_filter.rho_m, rad_to_deg(l.estimate_filter.alpha_rad),
+                l.estimate_world.rho_m, rad_to_deg(l.estimate_world.alpha_rad), l.rho_error_m,
+                rad_to_deg(l.alpha_error_rad));
+  }
+  std::printf("\n  max error: %.4f m, %.2f deg   (thesis: 0.05 m, 3 deg; goal: 0.02 m, 1.0 deg)\n", r.max_rho_error_m,
+              rad_to_deg(r.max_alpha_error_rad));
+  std::printf("  robot position RMSE: SLAM %.4f m, odometry only %.4f m (ratio %.2f; goal <= 0.5)\n",
+              r.robot_position_rmse_m, r.odometry_only_position_rmse_m,
+              r.robot_position_rmse_m / std::max(1e-12, r.odometry_only_position_rmse_m));
+  std::printf("  robot pose NEES mean: %.2f (3 dof)\n", r.nees_mean);
+  std::printf("  landmarks: %d in the map, %d spurious, %llu rejected (state full), %llu ambiguous, %llu updates\n",
+              r.steps.empty() ? 0 : r.steps.back().landmarks, r.spurious_landmarks,
+              static_cast<unsigned long long>(r.counters.landmarks_rejected),
+              static_cast<unsigned long long>(r.counters.ambiguous_rejected),
+              static_cast<unsigned long long>(r.counters.updates));
+}
+
+void write_summary(const fs::path& dir, const coopnav::sim::ExperimentResult& r) {
+  coopnav::telemetry::JsonWriter j;
+  j.begin_object().key("landmarks").begin_array();
+  for (const auto& l : r.landmarks) {
+    j.begin_object();
+    j.key("true_rho_m").value(l.truth_world.rho_m);
+    j.key("true_alpha_deg").value(rad_to_deg(l.truth_world.alpha_rad));
+    if (l.found) {
+      j.key("est_rho_m").value(l.estimate_world.rho_m);
+      j.key("est_alpha_deg").value(rad_to_deg(l.estimate_world.alpha_rad));
+    } else {
+      j.key("est_rho_m").null();
+      j.key("est_alpha_deg").null();
+    }
+    j.end_object();
+  }
+  j.end_array();
+  j.key("max_rho_error_m").value(r.max_rho_error_m);
+  j.key("max_alpha_error_deg").value(rad_to_deg(r.max_alpha_error_rad));
+  j.key("robot_position_rmse_m").value(r.robot_position_rmse_m);
+  j.key("odometry_only_position_rmse_m").value(r.odometry_only_position_rmse_m);
+  j.key("nees_mean").value(r.nees_mean);
+  j.key("landmarks_rejected").value(static_cast<long long>(r.counters.landmarks_rejected));
+  j.end_object();
+  coopnav::telemetry::write_text_file((dir / "summary.json").string(), j.str() + "\n");
+}
+
+void write_trajectory(const fs::path& dir, const coopnav::sim::ExperimentResult& r, const Pose2D& start) {
+  coopnav::telemetry::CsvWriter csv({"iteration", "true_x_m", "true_y_m", "true_yaw_deg", "est_x_m", "est_y_m",
+                                     "est_yaw_deg", "odo_x_m", "odo_y_m", "odo_yaw_deg", "filter_est_x_m",
+                                     "filter_est_y_m", "filter_est_yaw_deg", "sigma_x_m", "sigma_y_m", "sigma_yaw_deg",
+                                     "nees", "lines_detected", "landmarks"});
+  for (const auto& s : r.steps) {
+    const Pose2D est = coopnav::estimation::compose(start, s.estimate);  // corrected into the world
+    const Pose2D odo = coopnav::estimation::compose(start, s.odometry_only);
+    csv.row({static_cast<double>(s.iteration), s.truth_world.x_m, s.truth_world.y_m, rad_to_deg(s.truth_world.yaw_rad),
+             est.x_m, est.y_m, rad_to_deg(est.yaw_rad), odo.x_m, odo.y_m, rad_to_deg(odo.yaw_rad), s.estimate.x_m,
+             s.estimate.y_m, rad_to_deg(s.estimate.yaw_rad), std::sqrt(s.covariance(0, 0)), std::sqrt(s.covariance(1, 1)),
+             rad_to_deg(std::sqrt(s.covariance(2, 2))), s.nees, static_cast<double>(s.lines_detected),
+             static_cast<double>(s.landmarks)});
+  }
+  coopnav::telemetry::write_text_file((dir / "trajectory.csv").string(), csv.str());
+}
+
+void write_plots(const fs::path& dir, const coopnav::sim::ExperimentResult& r, const coopnav::sim::Scenario& sc) {
+  using coopnav::telemetry::PathPlot;
+  using coopnav::telemetry::PlotPoint;
+  const Pose2D start = sc.robot.start;
+  std::vector<PlotPoint> truth, est, odo, est_filter;
+  for (const auto& s : r.steps) {
+    truth.push_back({s.truth_world.x_m, s.truth_world.y_m});
+    const Pose2D e = coopnav::estimation::compose(start, s.estimate);
+    const Pose2D o = coopnav::estimation::compose(start, s.odometry_only);
+    est.push_back({e.x_m, e.y_m});
+    odo.push_back({o.x_m, o.y_m});
+    est_filter.push_back({s.estimate.x_m, s.estimate.y_m});
+  }
+  // Fig. 3.7: world frame, true lines and paths.
+  double x0 = 0.0, x1 = 0.0, y0 = 0.0, y1 = 0.0;
+  for (const auto& p : truth) {
+    x0 = std::min(x0, p.x_m);
+    x1 = std::max(x1, p.x_m);
+    y0 = std::min(y0, p.y_m);
+    y1 = std::max(y1, p.y_m);
+  }
+  PathPlot world(x0 - 0.5, x1 + 0.5, y0 - 0.5, y1 + 0.5);
+  world.set_title("world frame: true vs estimated (corrected with the true start)");
+  for (const auto& l : sc.floor.lines) world.add_line(l.rho_m, l.alpha_rad, cv::Scalar(160, 160, 160), 3, "true lines");
+  for (const auto& l : r.landmarks)
+    if (l.found) world.add_line(l.estimate_world.rho_m, l.estimate_world.alpha_rad, cv::Scalar(0, 120, 255), 1, "estimated lines");
+  world.add_path(truth, cv::Scalar(0, 0, 0), 2, "true path");
+  world.add_path(odo, cv::Scalar(200, 0, 200), 1, "odometry only");
+  world.add_path(est, cv::Scalar(0, 160, 0), 2, "EKF-SLAM");
+  world.save_png((dir / "path_world.png").string());
+  // Fig. 3.8: the filter's own frame (start = origin).
+  double fx0 = 0.0, fx1 = 0.0, fy0 = 0.0, fy1 = 0.0;
+  for (const auto& p : est_filter) {
+    fx0 = std::min(fx0, p.x_m);
+    fx1 = std::max(fx1, p.x_m);
+    fy0 = std::min(fy0, p.y_m);
+    fy1 = std::max(fy1, p.y_m);
+  }
+  PathPlot filter(fx0 - 0.7, fx1 + 0.7, fy0 - 0.7, fy1 + 0.7);
+  filter.set_title("filter frame (start at 0, 0, 0): EKF-SLAM map");
+  for (const auto& l : r.landmarks)
+    if (l.found) filter.add_line(l.estimate_filter.rho_m, l.estimate_filter.alpha_rad, cv::Scalar(0, 120, 255), 2, "estimated lines");
+  filter.add_path(est_filter, cv::Scalar(0, 160, 0), 2, "EKF-SLAM path");
+  filter.save_png((dir / "map_filter_frame.png").string());
+}
+
+int slam_main(int argc, char** argv) {
+  std::string scenario_arg, out_dir, seed_arg, camera = "raycast";
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (a == "--out" || a == "--seed" || a == "--camera") {
+      if (i + 1 >= argc) throw std::runtime_error(std::string(a) + " needs a value (see 'coopnav slam --help')");
+      (a == "--out" ? out_dir : a == "--seed" ? seed_arg : camera) = argv[++i];
+    } else if (!a.empty() && a[0] == '-') {
+      throw std::runtime_error("unknown option '" + std::string(a) + "' (see 'coopnav slam --help')");
+    } else if (scenario_arg.empty()) {
+      scenario_arg = a;
+    } else {
+      throw std::runtime_error("more than one SCENARIO given (see 'coopnav slam --help')");
+    }
+  }
+  if (scenario_arg.empty() || out_dir.empty()) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  if (camera != "raycast" && camera != "texture") throw std::runtime_error("--camera must be raycast or texture");
+  const coopnav::sim::Scenario sc = coopnav::sim::load_scenario(resolve_scenario(scenario_arg));
+  const std::uint32_t seed = seed_arg.empty() ? sc.seed : parse_seed(seed_arg);
+  const fs::path dir(out_dir);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create the output folder '" + out_dir + "': " + ec.message());
+
+  std::fprintf(stderr, "slam: %s, seed %u, camera %s\n", sc.source.c_str(), seed, camera.c_str());
+  coopnav::sim::SlamExperiment experiment(
+      sc, camera == "texture" ? coopnav::sim::FloorImageMode::kFloorTexture : coopnav::sim::FloorImageMode::kRayCast);
+  const coopnav::sim::ExperimentResult r = experiment.run(seed, [](int done, int total) {
+    if (done % 25 == 0 || done == total) std::fprintf(stderr, "slam: iteration %d / %d\n", done, total);
+  });
+  print_table(r);
+  write_summary(dir, r);
+  write_trajectory(dir, r, sc.robot.start);
+  write_plots(dir, r, sc);
+  std::printf("\nwrote %s, %s, %s, %s\n", (dir / "summary.json").c_str(), (dir / "trajectory.csv").c_str(),
+              (dir / "path_world.png").c_str(), (dir / "map_filter_frame.png").c_str());
+  return 0;
+}
+
+const coopnav::app::CommandRegistration reg{
+    {"slam", "EKF-SLAM on floor lines: the thesis experiment (Table 3.2) in simulation", &slam_main}};
+
+}  // namespace

@@ -1,0 +1,167 @@
+// Scenario files: the keys of issue 5, and errors that name the key and its line.
+#include <CppUTest/TestHarness.h>
+
+#include <string>
+
+#include "coopnav/common/angles.hpp"
+#include "coopnav/sim/scenario.hpp"
+
+using namespace coopnav;
+using namespace coopnav::sim;
+
+namespace {
+
+const std::string kValid = R"(seed: 7
+floor:
+  lines:
+    - {rho_m: 1.0, alpha_deg: 0}
+    - {rho_m: 2.0, alpha_deg: 90}
+robot:
+  start: {x_m: 1.5, y_m: 0.5, yaw_deg: 90}
+  path:
+    - forward_m: 0.5
+    - rotate_deg: -90
+    - arc: {radius_m: 0.8, angle_deg: 45}
+camera_floor:
+  width_px: 160
+  height_px: 120
+  hfov_deg: 60
+  mount: {x_m: 0.1, y_m: 0.0, z_m: 0.3, pitch_deg: 75}
+odometry:
+  wheel_radius_m: 0.03
+  baseline_m: 0.25
+  ticks_per_rev: 1024
+  wheel_radius_right_error: 0.001
+  wheel_radius_left_error: 0.0
+  baseline_error: 0.01
+  slip_sigma: 0.005
+)";
+
+// Replaces the first occurrence of `from` in the valid scenario.
+std::string with(const std::string& from, const std::string& to) {
+  std::string s = kValid;
+  const std::size_t at = s.find(from);
+  CHECK_TEXT(at != std::string::npos, from.c_str());
+  s.replace(at, from.size(), to);
+  return s;
+}
+
+// The message of the ScenarioError parsing `text` throws ("" if none).
+std::string error_of(const std::string& text) {
+  try {
+    parse_scenario(text, "test.yaml");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool contains(const std::string& haystack, const std::string& needle) { return haystack.find(needle) != std::string::npos; }
+
+}  // namespace
+
+TEST_GROUP(Scenario){};
+
+TEST(Scenario, ParsesEveryKeyOfTheIssue) {
+  const Scenario s = parse_scenario(kValid, "test.yaml");
+  LONGS_EQUAL(7, s.seed);
+  LONGS_EQUAL(2, s.floor.lines.size());
+  DOUBLES_EQUAL(2.0, s.floor.lines[1].rho_m, 1e-12);
+  DOUBLES_EQUAL(kPi / 2, s.floor.lines[1].alpha_rad, 1e-12);
+  DOUBLES_EQUAL(1.5, s.robot.start.x_m, 1e-12);
+  DOUBLES_EQUAL(kPi / 2, s.robot.start.yaw_rad, 1e-12);
+  LONGS_EQUAL(3, s.robot.path.size());
+  CHECK(s.robot.path[0].kind == PathSegment::Kind::kForward);
+  DOUBLES_EQUAL(0.5, s.robot.path[0].forward_m, 1e-12);
+  CHECK(s.robot.path[1].kind == PathSegment::Kind::kRotate);
+  DOUBLES_EQUAL(-kPi / 2, s.robot.path[1].angle_rad, 1e-12);
+  CHECK(s.robot.path[2].kind == PathSegment::Kind::kArc);
+  DOUBLES_EQUAL(0.8, s.robot.path[2].radius_m, 1e-12);
+  DOUBLES_EQUAL(kPi / 4, s.robot.path[2].angle_rad, 1e-12);
+  LONGS_EQUAL(160, s.camera_floor.width_px);
+  DOUBLES_EQUAL(deg_to_rad(75.0), s.camera_floor.mount.pitch_rad, 1e-12);
+  LONGS_EQUAL(1024, s.odometry.ticks_per_rev);
+  DOUBLES_EQUAL(0.01, s.odometry.baseline_error, 1e-12);
+}
+
+TEST(Scenario, GridExpandsIntoLines) {
+  const Scenario s = parse_scenario(
+      with("  lines:\n    - {rho_m: 1.0, alpha_deg: 0}\n    - {rho_m: 2.0, alpha_deg: 90}\n",
+           "  grid: {spacing_x_m: 1.08, spacing_y_m: 0.98, count_x: 3, count_y: 2, origin_x_m: 1.08,"
+           " origin_y_m: 0.98, rotation_deg: 0}\n"),
+      "grid.yaml");
+  LONGS_EQUAL(5, s.floor.lines.size());
+  DOUBLES_EQUAL(1.08, s.floor.lines[0].rho_m, 1e-9);
+  DOUBLES_EQUAL(3.24, s.floor.lines[2].rho_m, 1e-9);
+  DOUBLES_EQUAL(1.96, s.floor.lines[4].rho_m, 1e-9);
+}
+
+TEST(Scenario, MissingKeyIsNamedWithItsLine) {
+  const std::string e = error_of(with("  start: {x_m: 1.5, y_m: 0.5, yaw_deg: 90}", "  start: {x_m: 1.5, y_m: 0.5}"));
+  CHECK_TEXT(contains(e, "robot.start.yaw_deg"), e.c_str());
+  CHECK_TEXT(contains(e, "missing"), e.c_str());
+  CHECK_TEXT(contains(e, "test.yaml:7:"), e.c_str());
+}
+
+TEST(Scenario, MissingSectionIsNamed) {
+  std::string text = kValid;
+  text.erase(text.find("odometry:"));
+  const std::string e = error_of(text);
+  CHECK_TEXT(contains(e, "'odometry'"), e.c_str());
+  CHECK_TEXT(contains(e, "missing"), e.c_str());
+}
+
+TEST(Scenario, MistypedValueIsNamedWithItsLine) {
+  const std::string e = error_of(with("width_px: 160", "width_px: wide"));
+  CHECK_TEXT(contains(e, "camera_floor.width_px"), e.c_str());
+  CHECK_TEXT(contains(e, "wide"), e.c_str());
+  CHECK_TEXT(contains(e, "test.yaml:13:"), e.c_str());
+}
+
+TEST(Scenario, MisspelledKeyIsRejectedWithItsLine) {
+  const std::string e = error_of(with("baseline_m: 0.25", "base_line_m: 0.25"));
+  CHECK_TEXT(contains(e, "odometry.base_line_m"), e.c_str());
+  CHECK_TEXT(contains(e, "unknown key"), e.c_str());
+  CHECK_TEXT(contains(e, "test.yaml:19:"), e.c_str());
+}
+
+TEST(Scenario, PathEntryWithTwoMotionsIsRejected) {
+  const std::string e = error_of(with("    - forward_m: 0.5", "    - {forward_m: 0.5, rotate_deg: 3}"));
+  CHECK_TEXT(contains(e, "robot.path[0]"), e.c_str());
+}
+
+TEST(Scenario, OutOfRangeValueIsRejected) {
+  const std::string e = error_of(with("radius_m: 0.8", "radius_m: -0.8"));
+  CHECK_TEXT(contains(e, "robot.path[2].arc.radius_m"), e.c_str());
+  CHECK_TEXT(contains(e, "> 0"), e.c_str());
+}
+
+TEST(Scenario, LinesAndGridTogetherAreRejected) {
+  const std::string e = error_of(with("floor:\n", "floor:\n  grid: {spacing_x_m: 1, spacing_y_m: 1, count_x: 1, count_y: 1,"
+                                                   " origin_x_m: 0, origin_y_m: 0, rotation_deg: 0}\n"));
+  CHECK_TEXT(contains(e, "exactly one"), e.c_str());
+}
+
+TEST(Scenario, InvalidYamlReportsTheLine) {
+  const std::string e = error_of("seed: 1\nfloor: [unclosed\n");
+  CHECK_TEXT(contains(e, "not valid YAML"), e.c_str());
+}
+
+TEST(Scenario, UnreadableFileIsNamed) {
+  try {
+    load_scenario("/nonexistent/scenario.yaml");
+    FAIL("no exception");
+  } catch (const ScenarioError& e) {
+    CHECK(contains(e.what(), "/nonexistent/scenario.yaml"));
+  }
+}
+
+TEST(Scenario, BundledThesisScenarioHasTheThesisGeometry) {
+  const Scenario s = load_scenario(std::string(COOPNAV_SCENARIO_DIR) + "/thesis-3.5.yaml");
+  LONGS_EQUAL(6, s.floor.lines.size());
+  DOUBLES_EQUAL(3.3, s.robot.start.x_m, 1e-12);
+  DOUBLES_EQUAL(3.1, s.robot.start.y_m, 1e-12);
+  DOUBLES_EQUAL(deg_to_rad(-110.0), s.robot.start.yaw_rad, 1e-12);
+  LONGS_EQUAL(160, s.camera_floor.width_px);
+  LONGS_EQUAL(120, s.camera_floor.height_px);
+}

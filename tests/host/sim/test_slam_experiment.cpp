@@ -1,0 +1,124 @@
+// The thesis experiment (§3.5) as tests: the fast floor camera against the
+// scene renderer, bad frames, and the goals of issue 5 over 20 seeds.
+#include <CppUTest/TestHarness.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "coopnav/common/angles.hpp"
+#include "coopnav/sim/slam_experiment.hpp"
+
+using namespace coopnav;
+using namespace coopnav::sim;
+
+namespace {
+
+constexpr int kSeeds = 20;
+
+Scenario thesis_scenario() { return load_scenario(std::string(COOPNAV_SCENARIO_DIR) + "/thesis-3.5.yaml"); }
+
+// The 20 runs are shared by the goal tests (computed once, ~2-5 s per seed under ASan).
+const std::vector<ExperimentResult>& twenty_runs() {
+  static const std::vector<ExperimentResult> runs = [] {
+    SlamExperiment e(thesis_scenario(), FloorImageMode::kFloorTexture);
+    std::vector<ExperimentResult> r;
+    for (int s = 1; s <= kSeeds; ++s) r.push_back(e.run(static_cast<std::uint32_t>(s)));
+    return r;
+  }();
+  return runs;
+}
+
+}  // namespace
+
+TEST_GROUP(SlamExperiment){};
+
+TEST(SlamExperiment, TextureCameraMatchesTheSceneRenderer) {
+  Scenario s = thesis_scenario();
+  s.camera_floor.noise_sigma_gray = 0.0;
+  FloorCamera reference(s, FloorImageMode::kRayCast);
+  FloorCamera fast(s, FloorImageMode::kFloorTexture, {0.0, 4.0, 0.0, 4.0}, 0.0015);
+  cv::Mat a, b, diff;
+  for (const estimation::Pose2D& p : {estimation::Pose2D{3.2, 3.0, deg_to_rad(-110.0)},
+                                      estimation::Pose2D{2.0, 2.2, deg_to_rad(-135.0)}}) {
+    reference.render(p, 1, a);
+    fast.render(p, 1, b);
+    cv::absdiff(a, b, diff);
+    const double mean_diff = cv::mean(diff)[0];
+    double max_diff = 0.0;
+    cv::minMaxLoc(diff, nullptr, &max_diff);
+    // Differences only at joint edges (bilinear texture vs exact coverage).
+    CHECK_TEXT(mean_diff < 1.5, cv::format("mean |diff| %.2f gray levels", mean_diff).c_str());
+    CHECK_TEXT(max_diff < 60.0, cv::format("max |diff| %.0f gray levels", max_diff).c_str());
+  }
+}
+
+TEST(SlamExperiment, BadFramesYieldNoLandmarkAndNoNan) {
+  SlamExperiment e(thesis_scenario(), FloorImageMode::kFloorTexture);
+  const CameraIntrinsics& k = e.camera().intrinsics();
+  cv::Mat black(k.height_px, k.width_px, CV_8UC1, cv::Scalar(0));
+  cv::Mat white(k.height_px, k.width_px, CV_8UC1, cv::Scalar(255));
+  cv::Mat noise(k.height_px, k.width_px, CV_8UC1);
+  cv::RNG rng(3);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 256);
+  ExperimentResult r;
+  e.reset_filter();
+  for (const cv::Mat* frame : {&black, &white, &noise}) {
+    e.observe(*frame, r);
+    LONGS_EQUAL(0, e.filter().landmark_count());
+    CHECK(e.filter().covariance().allFinite());
+    CHECK(e.filter().mean().allFinite());
+  }
+}
+
+TEST(SlamExperiment, EverySeedMeetsTheMapGoalsAt160x120) {
+  int failures = 0;
+  for (const ExperimentResult& r : twenty_runs()) {
+    const bool ok = r.max_rho_error_m <= 0.02 && rad_to_deg(r.max_alpha_error_rad) <= 1.0;
+    std::printf("\n  seed %2u: max rho error %.4f m, max alpha error %.3f deg, found %zu lines, spurious %d %s",
+                r.seed, r.max_rho_error_m, rad_to_deg(r.max_alpha_error_rad),
+                static_cast<std::size_t>(std::count_if(r.landmarks.begin(), r.landmarks.end(),
+                                                       [](const LandmarkResult& l) { return l.found; })),
+                r.spurious_landmarks, ok ? "" : "<-- FAILS the goal");
+    failures += ok ? 0 : 1;
+  }
+  std::printf("\n");
+  LONGS_EQUAL(0, failures);
+}
+
+TEST(SlamExperiment, EverySeedHalvesTheOdometryOnlyPositionError) {
+  int failures = 0;
+  for (const ExperimentResult& r : twenty_runs()) {
+    const double ratio = r.robot_position_rmse_m / r.odometry_only_position_rmse_m;
+    std::printf("\n  seed %2u: RMSE SLAM %.4f m, odometry only %.4f m, ratio %.2f%s", r.seed, r.robot_position_rmse_m,
+                r.odometry_only_position_rmse_m, ratio, ratio <= 0.5 ? "" : " <-- FAILS the goal");
+    failures += ratio <= 0.5 ? 0 : 1;
+  }
+  std::printf("\n");
+  LONGS_EQUAL(0, failures);
+}
+
+TEST(SlamExperiment, TimeAveragedNeesIsInsideThe95PercentInterval) {
+  // Per step, the NEES averaged over the N = 20 runs is chi-square(3N)/N: its
+  // 95 % two-sided interval is [40.48, 83.30] / 20 (chi-square quantiles, 60 dof).
+  const double lo = 40.482 / kSeeds, hi = 83.298 / kSeeds;
+  const std::vector<ExperimentResult>& runs = twenty_runs();
+  const std::size_t steps = runs.front().steps.size();
+  double sum = 0.0;
+  std::size_t inside = 0;
+  for (std::size_t k = 0; k < steps; ++k) {
+    double avg = 0.0;
+    for (const ExperimentResult& r : runs) avg += r.steps[k].nees / kSeeds;
+    sum += avg;
+    inside += (avg >= lo && avg <= hi) ? 1 : 0;
+  }
+  const double time_avg = sum / static_cast<double>(steps);
+  std::printf("\n  time-averaged NEES %.3f (interval [%.3f, %.3f]), steps inside %.1f %%\n", time_avg, lo, hi,
+              100.0 * static_cast<double>(inside) / static_cast<double>(steps));
+  CHECK(time_avg >= lo);
+  CHECK(time_avg <= hi);
+}
