@@ -1,5 +1,6 @@
 #include "coopnav/pose/pose_refine.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -33,6 +34,9 @@ double reprojection_rms(const ModelPoints& p_marker_m, const ImagePoints& xn,
 double refine_pose_gauss_newton(const ModelPoints& p_marker_m, const ImagePoints& xn,
                                 Eigen::Isometry3d& T_camera_marker, int iterations) noexcept {
   double rms = reprojection_rms(p_marker_m, xn, T_camera_marker);
+  // Levenberg–Marquardt damping: lambda grows after a rejected step and
+  // shrinks after an accepted one; every iteration (accepted or not) counts.
+  double lambda = 1e-3;
   for (int it = 0; it < iterations && std::isfinite(rms); ++it) {
     Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
     Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
@@ -49,7 +53,9 @@ double refine_pose_gauss_newton(const ModelPoints& p_marker_m, const ImagePoints
       H.noalias() += J.transpose() * J;
       g.noalias() += J.transpose() * r;
     }
-    const Eigen::Matrix<double, 6, 1> xi = -H.ldlt().solve(g);
+    Eigen::Matrix<double, 6, 6> damped = H;
+    damped.diagonal() *= 1.0 + lambda;
+    const Eigen::Matrix<double, 6, 1> xi = -damped.ldlt().solve(g);
     if (!xi.allFinite()) break;
     Eigen::Isometry3d candidate = T_camera_marker;
     const double angle_rad = xi.head<3>().norm();
@@ -59,9 +65,13 @@ double refine_pose_gauss_newton(const ModelPoints& p_marker_m, const ImagePoints
     candidate.linear() = dR * T_camera_marker.linear();
     candidate.translation() = dR * T_camera_marker.translation() + xi.tail<3>();
     const double candidate_rms = reprojection_rms(p_marker_m, xn, candidate);
-    if (!(candidate_rms <= rms)) break;
-    T_camera_marker = candidate;
-    rms = candidate_rms;
+    if (candidate_rms <= rms) {
+      T_camera_marker = candidate;
+      rms = candidate_rms;
+      lambda = std::max(lambda * 0.1, 1e-9);
+    } else {
+      lambda *= 10.0;
+    }
   }
   return rms;
 }

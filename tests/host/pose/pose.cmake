@@ -1,6 +1,7 @@
 # Kamata's P4P, the Gauss–Newton refinement and the humanoid's pose (owner: marker).
 coopnav_add_test(NAME test_kamata_p4p
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_kamata_p4p.cpp
+          ${CMAKE_CURRENT_LIST_DIR}/test_pose_refine.cpp
           ${CMAKE_CURRENT_LIST_DIR}/allocation_counter.cpp
   LIBS coopnav_pose coopnav_warnings
   LABELS unit TIMEOUT 120)

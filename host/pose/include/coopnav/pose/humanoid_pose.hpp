@@ -15,7 +15,7 @@
 // coordinates (central differences through the whole chain, 16 extra solves)
 // and J_r (3x3) the analytic derivative with respect to the robot's pose.
 //
-// estimate_humanoid_pose(): O(1) (17 P4P solves), no allocation, no
+// estimate_humanoid_pose(): O(1) (17 P4P solves and refinements), no allocation, no
 // exceptions, real-time safe.
 #pragma once
 
@@ -27,6 +27,7 @@
 
 #include "coopnav/common/camera_model.hpp"
 #include "coopnav/pose/kamata_p4p.hpp"
+#include "coopnav/pose/pose_refine.hpp"
 #include "coopnav/pose/rhombus_marker_model.hpp"
 
 namespace coopnav::pose {
@@ -59,7 +60,7 @@ struct HumanoidPoseSetup {
   MarkerMount marker_mount{};
   RhombusGeometry marker{};
   double vertex_sigma_px = 0.5;  // vertex position noise, for the covariance
-  int refine_iterations = 3;     // Gauss–Newton after Kamata (0: Kamata alone)
+  int refine_iterations = kDefaultRefineIterations;  // Gauss–Newton (LM) after Kamata (0: Kamata alone)
 };
 
 struct HumanoidPoseEstimate {

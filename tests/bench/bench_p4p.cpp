@@ -1,0 +1,167 @@
+// Kamata's P4P (and with Gauss–Newton refinement) vs OpenCV's cv::solvePnP
+// SOLVEPNP_IPPE on the same noisy views of the rhombus marker: position and
+// angle error distributions side by side, time per call, and the ratio.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
+
+#include "coopnav/common/angles.hpp"
+#include "coopnav/common/camera_model.hpp"
+#include "coopnav/pose/kamata_p4p.hpp"
+#include "coopnav/pose/pose_refine.hpp"
+#include "coopnav/pose/rhombus_marker_model.hpp"
+
+using namespace coopnav;
+using namespace coopnav::pose;
+
+namespace {
+
+constexpr int kViews = 5000;
+constexpr int kTimingRepeats = 20;
+
+struct View {
+  Eigen::Isometry3d T_true;
+  std::array<Eigen::Vector2d, 4> px;
+};
+
+// The marker 1..3 m away, anywhere in a 640x480 image, facing the camera within 60°.
+std::vector<View> make_views(const CameraIntrinsics& k, const ModelPoints& model, double sigma_px, std::mt19937& rng) {
+  std::uniform_real_distribution<double> depth(1.0, 3.0), lateral(-0.3, 0.3), tilt(-60.0, 60.0), roll(-20.0, 20.0);
+  std::normal_distribution<double> noise(0.0, sigma_px);
+  std::vector<View> views;
+  while (views.size() < static_cast<std::size_t>(kViews)) {
+    const double z = depth(rng);
+    Eigen::Matrix3d R_facing;
+    R_facing << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+    View v;
+    v.T_true = Eigen::Isometry3d::Identity();
+    v.T_true.linear() = R_facing * Eigen::AngleAxisd(deg_to_rad(tilt(rng)), Eigen::Vector3d::UnitY()).toRotationMatrix() *
+                        Eigen::AngleAxisd(deg_to_rad(tilt(rng) / 2), Eigen::Vector3d::UnitX()).toRotationMatrix() *
+                        Eigen::AngleAxisd(deg_to_rad(roll(rng)), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    v.T_true.translation() = Eigen::Vector3d(lateral(rng) * z, lateral(rng) * z, z);
+    bool ok = true;
+    for (std::size_t i = 0; i < 4 && ok; ++i) {
+      ok = project(k, v.T_true * model[i], v.px[i]);
+      v.px[i] += Eigen::Vector2d(noise(rng), noise(rng));
+    }
+    if (ok) views.push_back(v);
+  }
+  return views;
+}
+
+struct Errors {
+  std::vector<double> position_mm, angle_deg;
+  int failures = 0;
+  void add(const Eigen::Isometry3d& T, const Eigen::Isometry3d& T_true) {
+    position_mm.push_back(1000.0 * (T.translation() - T_true.translation()).norm());
+    angle_deg.push_back(rad_to_deg(Eigen::AngleAxisd(T.linear().transpose() * T_true.linear()).angle()));
+  }
+};
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+}
+
+ImagePoints normalised(const CameraIntrinsics& k, const std::array<Eigen::Vector2d, 4>& px) {
+  ImagePoints x;
+  for (std::size_t i = 0; i < 4; ++i) x[i] = unproject(k, px[i]).head<2>();
+  return x;
+}
+
+template <typename Solve>
+double time_per_call_us(const std::vector<View>& views, Solve&& solve) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int r = 0; r < kTimingRepeats; ++r) {
+    for (const View& v : views) solve(v);
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  return std::chrono::duration<double, std::micro>(t1 - t0).count() / (kTimingRepeats * static_cast<double>(views.size()));
+}
+
+void print_row(const char* name, const Errors& e, double us) {
+  std::printf("  %-22s pos mm: median %7.2f  p90 %7.2f  p99 %8.2f | angle deg: median %6.2f  p90 %6.2f  p99 %7.2f | %7.2f us/call | failures %d\n",
+              name, percentile(e.position_mm, 0.5), percentile(e.position_mm, 0.9), percentile(e.position_mm, 0.99),
+              percentile(e.angle_deg, 0.5), percentile(e.angle_deg, 0.9), percentile(e.angle_deg, 0.99), us, e.failures);
+}
+
+}  // namespace
+
+int main() {
+  CameraIntrinsics k;
+  k.width_px = 640;
+  k.height_px = 480;
+  k.fx = k.fy = 600.0;
+  k.cx = 319.5;
+  k.cy = 239.5;
+  const cv::Matx33d K(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+  const ModelPoints model = rhombus_model_points(RhombusGeometry{});
+  std::vector<cv::Point3d> object;
+  for (const auto& p : model) object.emplace_back(p.x(), p.y(), p.z());
+
+  std::printf("P4P on %d noisy views of a 0.20 x 0.16 m rhombus, 1..3 m, 640x480, f = 600 px\n", kViews);
+  std::mt19937 rng(42);
+  for (const double sigma : {0.5, 1.0}) {
+    const std::vector<View> views = make_views(k, model, sigma, rng);
+    Errors kamata, refined, ippe;
+    for (const View& v : views) {
+      const ImagePoints x = normalised(k, v.px);
+      Eigen::Isometry3d T;
+      if (solve_kamata_p4p(model, x, T) != P4PStatus::kOk) {
+        ++kamata.failures;
+        ++refined.failures;
+      } else {
+        kamata.add(T, v.T_true);
+        refine_pose_gauss_newton(model, x, T);
+        refined.add(T, v.T_true);
+      }
+      std::vector<cv::Point2d> image;
+      for (const auto& p : v.px) image.emplace_back(p.x(), p.y());
+      cv::Vec3d rvec, tvec;
+      if (!cv::solvePnP(object, image, K, cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_IPPE)) {
+        ++ippe.failures;
+        continue;
+      }
+      cv::Matx33d R;
+      cv::Rodrigues(rvec, R);
+      Eigen::Isometry3d Tc = Eigen::Isometry3d::Identity();
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) Tc.linear()(r, c) = R(r, c);
+        Tc.translation()(r) = tvec[r];
+      }
+      ippe.add(Tc, v.T_true);
+    }
+    volatile double sink = 0.0;
+    const double us_kamata = time_per_call_us(views, [&](const View& v) {
+      Eigen::Isometry3d T;
+      solve_kamata_p4p(model, normalised(k, v.px), T);
+      sink = sink + T.translation().z();
+    });
+    const double us_refined = time_per_call_us(views, [&](const View& v) {
+      Eigen::Isometry3d T;
+      const ImagePoints x = normalised(k, v.px);
+      if (solve_kamata_p4p(model, x, T) == P4PStatus::kOk) refine_pose_gauss_newton(model, x, T);
+      sink = sink + T.translation().z();
+    });
+    std::vector<cv::Point2d> image(4);
+    const double us_ippe = time_per_call_us(views, [&](const View& v) {
+      for (std::size_t i = 0; i < 4; ++i) image[i] = cv::Point2d(v.px[i].x(), v.px[i].y());
+      cv::Vec3d rvec, tvec;
+      cv::solvePnP(object, image, K, cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_IPPE);
+      sink = sink + tvec[2];
+    });
+    std::printf("\n sigma = %.1f px\n", sigma);
+    print_row("Kamata", kamata, us_kamata);
+    print_row("Kamata + Gauss-Newton", refined, us_refined);
+    print_row("cv::solvePnP IPPE", ippe, us_ippe);
+    std::printf("  time ratio IPPE / Kamata = %.2f, IPPE / (Kamata + GN) = %.2f\n", us_ippe / us_kamata, us_ippe / us_refined);
+  }
+  return 0;
+}
