@@ -1,0 +1,169 @@
+// coopnav/sim/world.hpp — the world simulator: ground truth, the real board
+// firmware on its physics, both cameras and the IRTrans server, in one process
+// and lock-step simulated time.
+//
+// What it owns:
+//  - the floor lines (scenario), box obstacles, the humanoid (HumanoidModel)
+//    with the rhombus marker on its back, the wheeled robot's true pose
+//    (TrueDiffDrive: true radii/baseline, slip);
+//  - the wheel boards (nodes 1 left, 2 right) and the pan-tilt board (node 3):
+//    the real firmware cores, each on its own node of an in-process CAN bus
+//    (kStepped delivery), each against its plant. The wheel rotation the
+//    motor plants produce from the cores' PWM is what moves the true robot;
+//    the servo plants' angles are what points the marker camera;
+//  - the host's CAN node on the same bus (host_bus_node()): WheelVelocityCmd
+//    and PantiltCmd frames sent there drive the boards, odometry, status and
+//    heartbeats come back there;
+//  - an IRTrans server on 127.0.0.1 (irtrans_port()): the host's real IR
+//    client connects to it; every command is handed to the humanoid at the
+//    simulated time the world receives it.
+//
+// One tick (1 ms, kBoardTickS) of step():
+//   1. bus clock := t; deliver the frames in flight (sent by the host since
+//      the last delivery, or by the boards in the previous tick);
+//   2. answer the IRTrans clients (poll without waiting): commands take effect
+//      in the humanoid from t (plus its latency);
+//   3. tick the boards (L, R, pan-tilt), each core then its plant;
+//   4. move the true robot by the wheels' rotation in this tick; step the humanoid;
+//   5. t += 1 ms.
+// At the end of step() the bus clock is set to the new t and the last tick's
+// frames are delivered, so the host reads everything up to now.
+//
+// Determinism: the same WorldScenario, seed and host inputs (CAN frames sent
+// between steps, IR commands made to arrive with wait_ir_commands() between
+// steps) give bit-identical truth, CAN frames and images. An IR command that
+// arrives while a step runs is handed over at the tick its bytes are read:
+// deterministic only when the host waits for it (wait_ir_commands()).
+//
+// Cameras: render_floor() (gray, the scenario's floor camera on the robot)
+// and render_marker() (BGR, the marker camera on the pan-tilt head) draw the
+// whole scene (floor, obstacles, humanoid and marker) with the shared scene
+// renderer at the current simulated time; pixel noise is seeded from the
+// world seed and the frame's index, so a frame is reproducible.
+//
+// NOT real-time code. Memory: the bus (~80 KiB) and boards inline, the scene
+// (a few planes) and the camera specs on the heap at construction. step():
+// O(ticks), allocation free (a poll() system call per tick). render_*():
+// O(pixels * supersample² * planes), allocate (sim::render). Construction
+// throws std::runtime_error (IRTrans port in use) or std::invalid_argument
+// (a board configuration refused). Single-threaded: call everything from one
+// thread (the host's IR client may run on its own thread; it only talks TCP).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include "coopnav/can/inprocess_bus.hpp"
+#include "coopnav/common/camera_model.hpp"
+#include "coopnav/estimation/pose2d.hpp"
+#include "coopnav/ir/irtrans_server.hpp"
+#include "coopnav/sim/humanoid_model.hpp"
+#include "coopnav/sim/marker_renderer.hpp"
+#include "coopnav/sim/scene_renderer.hpp"
+#include "coopnav/sim/sim_boards.hpp"
+#include "coopnav/sim/world_robot.hpp"
+#include "coopnav/sim/world_spec.hpp"
+
+namespace coopnav::sim {
+
+struct SimWorldOptions {
+  // Template for both wheel boards (node ids and encoder resolution are set
+  // by the world: 1 / 2, the scenario's odometry.ticks_per_rev).
+  SimWheelParams wheel{};
+  SimPanTiltParams pantilt{};
+  bool irtrans = true;               // run the IRTrans server
+  std::uint16_t irtrans_port = 0;    // 0: any free port
+  HumanoidLook humanoid_look{};
+  RhombusMarkerLook marker_look{};
+};
+
+class SimWorld {
+ public:
+  static constexpr std::uint64_t kTickNs = 1'000'000;
+
+  SimWorld(const WorldScenario& scenario, std::uint32_t seed, const SimWorldOptions& options = {});
+  SimWorld(const SimWorld&) = delete;
+  SimWorld& operator=(const SimWorld&) = delete;
+
+  // Advances by round(dt_s / 1 ms) ticks (dt_s >= 0; negative or NaN: none).
+  void step(double dt_s) noexcept;
+  void step_ticks(std::uint64_t ticks) noexcept;
+  std::uint64_t time_ns() const noexcept { return time_ns_; }
+  double time_s() const noexcept { return static_cast<double>(time_ns_) * 1e-9; }
+  std::uint64_t ticks() const noexcept { return time_ns_ / kTickNs; }
+
+  // The host's CAN port on the world's bus (lives as long as the world).
+  CanPort& host_bus_node() noexcept { return *host_node_; }
+  can::InProcessBus& bus() noexcept { return *bus_; }
+
+  // Images at the current time. render_floor: CV_8UC1 of the floor camera;
+  // render_marker: CV_8UC3 BGR of the marker camera. `out` keeps its buffer
+  // when already of the right size and type.
+  void render_floor(cv::Mat& gray);
+  void render_marker(cv::Mat& bgr);
+  std::uint64_t frames_rendered() const noexcept { return frames_; }
+
+  // Ground truth.
+  const estimation::Pose2D& T_world_robot() const noexcept { return robot_.pose(); }
+  const estimation::Pose2D& T_world_humanoid() const noexcept { return humanoid_.pose(); }
+  double pan_rad() const noexcept { return pantilt_->pan_rad(); }
+  double tilt_rad() const noexcept { return pantilt_->tilt_rad(); }
+  Eigen::Isometry3d T_world_floor_camera() const noexcept;
+  Eigen::Isometry3d T_world_marker_camera() const noexcept;
+  Eigen::Isometry3d T_world_marker() const noexcept;
+  const CameraIntrinsics& floor_camera_intrinsics() const noexcept { return k_floor_; }
+  const CameraIntrinsics& marker_camera_intrinsics() const noexcept { return k_marker_; }
+  const Eigen::Isometry3d& T_robot_floor_camera() const noexcept { return T_robot_floor_camera_; }
+  const TrueDiffDrive& robot() const noexcept { return robot_; }
+  const HumanoidModel& humanoid() const noexcept { return humanoid_; }
+  const WorldScenario& scenario() const noexcept { return scenario_; }
+
+  // The boards (fault injection: set_powered(false) silences one).
+  SimWheelBoard& wheel_left() noexcept { return *wheel_left_; }
+  SimWheelBoard& wheel_right() noexcept { return *wheel_right_; }
+  SimPanTiltBoard& pantilt() noexcept { return *pantilt_; }
+
+  // IRTrans. irtrans_port() is 0 when the server is off.
+  std::uint16_t irtrans_port() const noexcept;
+  std::uint64_t ir_commands_received() const noexcept;
+  // Serves the IR clients (simulated time does not advance) until the server
+  // has accepted at least `count` commands in total, or timeout_ms of wall
+  // time passed; true when reached. The lock-step host calls it with its IR
+  // client's sent-counter before the next step.
+  bool wait_ir_commands(std::uint64_t count, int timeout_ms);
+
+ private:
+  void tick() noexcept;
+  void build_static_scene();
+  void scene_with_humanoid(Scene& scene) const;
+  std::uint32_t frame_seed() noexcept;
+
+  WorldScenario scenario_;
+  std::uint32_t seed_;
+  SimWorldOptions options_;
+  std::unique_ptr<can::InProcessBus> bus_;
+  CanPort* host_node_ = nullptr;
+  std::optional<SimWheelBoard> wheel_left_;
+  std::optional<SimWheelBoard> wheel_right_;
+  std::optional<SimPanTiltBoard> pantilt_;
+  TrueDiffDrive robot_;
+  HumanoidModel humanoid_;
+  std::unique_ptr<ir::IrTransServer> irtrans_;
+  ir::IrTransServer::CommandHandler on_ir_command_;
+  double last_angle_left_rad_ = 0.0;
+  double last_angle_right_rad_ = 0.0;
+  std::uint64_t time_ns_ = 0;
+  std::uint64_t frames_ = 0;
+  CameraIntrinsics k_floor_;
+  CameraIntrinsics k_marker_;
+  Eigen::Isometry3d T_robot_floor_camera_;
+  Scene static_scene_;  // floor and obstacles
+  Scene frame_scene_;   // static planes + the humanoid, rebuilt per frame
+};
+
+}  // namespace coopnav::sim

@@ -1,0 +1,88 @@
+// coopnav/sim/world_spec.hpp — the world simulator's own scenario sections:
+// the humanoid (start pose, gait), box obstacles and the marker camera on the
+// pan-tilt head. They sit in the same YAML file as the SLAM scenario
+// (scenario.hpp); the SLAM parser does not know them, so
+// parse_world_scenario() hides these sections from it (line numbers kept) and
+// parses them here.
+//
+// Keys (lengths in metres, angles in degrees CCW in the file):
+//   humanoid: (optional) {start: {x_m, y_m, yaw_deg},
+//          walk_speed_m_s, backward_speed_m_s, turn_rate_deg_s, yaw_drift_deg_per_m,
+//          yaw_noise_deg_per_sqrt_m, lateral_slip_ratio, turn_rate_noise_ratio,
+//          command_latency_s (all but start optional: HumanoidParams defaults)}
+//   obstacles: (optional) [{x_m, y_m, yaw_deg, length_m, width_m, height_m, gray (optional)}...]
+//   camera_marker: (optional) {width_px, height_px, hfov_deg,
+//          k1, k2, p1, p2, k3 (optional lens distortion, OpenCV model),
+//          mount: {x_m, y_m, z_m (pan-tilt pivot on the robot), forward_m, up_m
+//                  (camera centre from the pivot, in the head frame)},
+//          noise_sigma_gray, supersample (optional)}
+// Unknown, missing or mistyped keys throw ScenarioError naming the key and
+// its line, like the SLAM parser.
+//
+// NOT real-time code: parsing allocates and throws (start-up configuration).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "coopnav/estimation/pose2d.hpp"
+#include "coopnav/sim/humanoid_model.hpp"
+#include "coopnav/sim/scenario.hpp"
+
+namespace coopnav::sim {
+
+// A box standing on the floor: centre (x_m, y_m), rotated by yaw_rad; length
+// along its own x, width along its own y, height up. Uniform gray.
+struct BoxObstacle {
+  double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
+  double length_m = 0.3, width_m = 0.3, height_m = 0.3;
+  double gray = 0.45;  // 0..1
+};
+
+struct HumanoidSpec {
+  estimation::Pose2D start{1.0, 0.0, 0.0};  // T_world_humanoid at t = 0
+  HumanoidParams params{};
+};
+
+// The pan-tilt head: pivot at (x_m, y_m, z_m) in the robot frame; the head
+// frame is the robot frame turned by pan about z (positive left) then by tilt
+// about the head's y (positive downwards); the camera centre sits at
+// (forward_m, 0, up_m) in the head frame, its optical axis along head x.
+struct PanTiltMount {
+  double x_m = 0.05, y_m = 0.0, z_m = 0.45;
+  double forward_m = 0.03, up_m = 0.05;
+};
+
+struct CameraMarkerSpec {
+  int width_px = 160;
+  int height_px = 120;
+  double hfov_rad = 1.0;
+  double k1 = 0.0, k2 = 0.0, p1 = 0.0, p2 = 0.0, k3 = 0.0;
+  PanTiltMount mount{};
+  double noise_sigma_gray = 0.0;
+  int supersample = 2;
+};
+
+struct WorldSpec {
+  HumanoidSpec humanoid{};
+  std::vector<BoxObstacle> obstacles;
+  CameraMarkerSpec camera_marker{};
+};
+
+struct WorldScenario {
+  Scenario scenario;  // the SLAM sections (scenario.hpp)
+  WorldSpec world;    // this file's sections
+};
+
+// Only the world sections of a parsed YAML text (the SLAM sections are
+// allowed and skipped, any other top-level key is an error).
+WorldSpec parse_world_spec(const std::string& yaml_text, const std::string& source);
+
+// One file with both: the SLAM sections go to parse_scenario() with the world
+// sections blanked out line by line (so its line numbers stay true), the
+// world sections to parse_world_spec(). The top-level mapping must be in
+// block style when it holds world sections.
+WorldScenario parse_world_scenario(const std::string& yaml_text, const std::string& source);
+WorldScenario load_world_scenario(const std::string& path);
+
+}  // namespace coopnav::sim

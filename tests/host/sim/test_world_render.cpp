@@ -1,0 +1,193 @@
+// World simulator: camera images against projected truth, and determinism.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#include <CppUTest/TestHarness.h>
+#include <opencv2/core.hpp>
+
+#include "coopnav/common/camera_model.hpp"
+#include "coopnav/ir/ir_link.hpp"
+#include "coopnav/shared/crc32.hpp"
+#include "coopnav/sim/marker_renderer.hpp"
+#include "coopnav/sim/world.hpp"
+#include "world_test_support.hpp"
+
+namespace sim = coopnav::sim;
+
+namespace {
+
+sim::SimWorldOptions no_ir() {
+  sim::SimWorldOptions o;
+  o.irtrans = false;
+  return o;
+}
+
+void point_head(sim::SimWorld& world, float pan_rad, float tilt_rad, double seconds) {
+  const int cycles = static_cast<int>(std::lround(seconds / 0.02));
+  for (int i = 0; i < cycles; ++i) {
+    CHECK(sim::test::send_pantilt(world.host_bus_node(), pan_rad, tilt_rad));
+    world.step(0.02);
+  }
+}
+
+// Marker-red coverage of a BGR pixel: R above max(G, B), 0 on the card, ~179 inside.
+int redness(const cv::Vec3b& p) { return static_cast<int>(p[2]) - std::max(static_cast<int>(p[0]), static_cast<int>(p[1])); }
+
+}  // namespace
+
+TEST_GROUP(WorldRender) {};
+
+TEST(WorldRender, MarkerVerticesAppearWhereTheCameraModelProjectsThem) {
+  sim::SimWorld world(sim::test::world_scenario(), 9, no_ir());
+  for (const float pan : {0.0F, 0.15F}) {
+    point_head(world, pan, 0.05F, 0.5);
+    cv::Mat bgr;
+    world.render_marker(bgr);
+    LONGS_EQUAL(80, bgr.cols);
+    LONGS_EQUAL(60, bgr.rows);
+    std::array<Eigen::Vector2d, 4> uv;
+    CHECK(sim::true_vertices_px(world.marker_camera_intrinsics(), world.T_world_marker_camera(), world.T_world_marker(),
+                                sim::RhombusMarkerLook{}.geometry, uv));
+    // Extent of the pixels more than half covered by the rhombus.
+    int u_min = 1000, u_max = -1, v_min = 1000, v_max = -1;
+    for (int v = 0; v < bgr.rows; ++v)
+      for (int u = 0; u < bgr.cols; ++u)
+        if (redness(bgr.at<cv::Vec3b>(v, u)) > 90) {
+          u_min = std::min(u_min, u);
+          u_max = std::max(u_max, u);
+          v_min = std::min(v_min, v);
+          v_max = std::max(v_max, v);
+        }
+    CHECK(u_max - u_min > 10);  // the rhombus is there, ~18 px wide
+    // Vertices: left (0), top (1), right (2), bottom (3). A vertex pixel is at most ~half covered: within 1.5 px.
+    DOUBLES_EQUAL(uv[0].x(), u_min, 1.5);
+    DOUBLES_EQUAL(uv[2].x(), u_max, 1.5);
+    DOUBLES_EQUAL(uv[1].y(), v_min, 1.5);
+    DOUBLES_EQUAL(uv[3].y(), v_max, 1.5);
+    // Panning left moves the view left: the marker (dead ahead) shifts right by ~fx * tan(pan).
+    if (pan > 0.0F) {
+      const double fx = world.marker_camera_intrinsics().fx;
+      const double centre_u = 0.5 * (uv[0].x() + uv[2].x());
+      CHECK(centre_u > world.marker_camera_intrinsics().cx + 0.7 * fx * std::tan(0.15));
+    }
+  }
+}
+
+TEST(WorldRender, AFloorLineAppearsWhereTheFloorCameraProjectsIt) {
+  sim::SimWorld world(sim::test::world_scenario(), 9, no_ir());
+  cv::Mat gray;
+  world.render_floor(gray);
+  LONGS_EQUAL(CV_8UC1, gray.type());
+  const coopnav::CameraIntrinsics& k = world.floor_camera_intrinsics();
+  const Eigen::Isometry3d T_camera_world = world.T_world_floor_camera().inverse();
+  // The grid line x = 0.5 m crosses the view (robot at x = 0.1, looking ahead
+  // and down). The camera has no distortion, so its image is the straight
+  // line through the projections of two of its points.
+  Eigen::Vector2d a, b;
+  CHECK(coopnav::project(k, T_camera_world * Eigen::Vector3d(0.5, -0.5, 0.0), a));
+  CHECK(coopnav::project(k, T_camera_world * Eigen::Vector3d(0.5, 0.9, 0.0), b));
+  int columns_checked = 0;
+  for (int u = 2; u < gray.cols - 2; ++u) {
+    const double v_line = a.y() + (u - a.x()) * (b.y() - a.y()) / (b.x() - a.x());
+    if (v_line < 6 || v_line > gray.rows - 7) continue;
+    // Skip the columns where a grid line y = j * 0.5 m crosses (the depth is
+    // constant along this line, so y is linear in u).
+    const double y_m = -0.5 + 1.4 * (u - a.x()) / (b.x() - a.x());
+    if (std::abs(y_m - 0.5 * std::round(y_m / 0.5)) < 0.04) continue;
+    // Darkness centroid across the line in this column, against the tile level.
+    const int v0 = static_cast<int>(std::lround(v_line));
+    double tile = 0.0;
+    for (int dv : {-6, 6}) tile += 0.5 * gray.at<std::uint8_t>(v0 + dv, u);
+    double weight = 0.0, moment = 0.0;
+    for (int v = v0 - 4; v <= v0 + 4; ++v) {
+      const double w = std::max(0.0, tile - gray.at<std::uint8_t>(v, u));
+      weight += w;
+      moment += w * v;
+    }
+    CHECK(weight > 100.0);  // a dark joint is there
+    DOUBLES_EQUAL(v_line, moment / weight, 0.5);
+    ++columns_checked;
+  }
+  CHECK(columns_checked >= 30);
+}
+
+namespace {
+
+struct Outputs {
+  coopnav::estimation::Pose2D robot, humanoid;
+  double pan = 0, tilt = 0;
+  std::uint32_t can_crc = 0, floor_crc = 0, marker_crc = 0;  // CAN frames received (data, timestamps), images
+  std::uint64_t frames_received = 0;
+};
+
+std::uint32_t crc(const cv::Mat& m) {
+  return coopnav::crc32(m.data, m.total() * m.elemSize());
+}
+
+// A scripted host: wheels, head and humanoid commands, frames read back, images rendered.
+Outputs run_scripted(std::uint32_t seed) {
+  sim::SimWorld world(sim::test::world_scenario(0.01, -0.01, 0.02, 0.02), seed);
+  coopnav::ir::IrLink link(sim::test::lockstep_link(world.irtrans_port()));
+  CHECK(sim::test::start_link(world, link));
+  Outputs out;
+  std::uint8_t counter = 0;
+  std::uint64_t ir_sent = 1;  // the client's initial stop
+  cv::Mat floor, marker;
+  for (int cycle = 0; cycle < 60; ++cycle) {  // 1.2 s at 20 ms
+    CHECK(sim::test::send_wheel_velocity(world.host_bus_node(), 1, cycle < 30 ? 5.0F : 2.0F, counter));
+    CHECK(sim::test::send_wheel_velocity(world.host_bus_node(), 2, cycle < 30 ? 5.0F : 6.0F, counter));
+    CHECK(sim::test::send_pantilt(world.host_bus_node(), 0.01F * static_cast<float>(cycle), 0.05F));
+    ++counter;
+    if (cycle == 5 || cycle == 40) {
+      CHECK(link.request(cycle == 5 ? coopnav::ir::HumanoidCommand::kWalkForward : coopnav::ir::HumanoidCommand::kTurnLeft));
+      ++ir_sent;
+      CHECK(world.wait_ir_commands(ir_sent, 5000));
+    }
+    world.step(0.02);
+    coopnav::CanFrame frame;
+    while (world.host_bus_node().receive(frame, 0) == coopnav::CanStatus::kOk) {
+      out.frames_received += 1;
+      out.can_crc = coopnav::crc32(frame.data, frame.dlc, out.can_crc) ^ static_cast<std::uint32_t>(frame.timestamp_ns) ^ frame.id;
+    }
+    if (cycle % 20 == 19) {
+      world.render_floor(floor);
+      world.render_marker(marker);
+      out.floor_crc = out.floor_crc * 31u ^ crc(floor);
+      out.marker_crc = out.marker_crc * 31u ^ crc(marker);
+    }
+  }
+  out.robot = world.T_world_robot();
+  out.humanoid = world.T_world_humanoid();
+  out.pan = world.pan_rad();
+  out.tilt = world.tilt_rad();
+  return out;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+}  // namespace
+
+TEST(WorldRender, SameScenarioAndSeedGiveBitIdenticalRunsAndImages) {
+  const Outputs a = run_scripted(42), b = run_scripted(42);
+  CHECK(a.frames_received > 300);  // odometry, status and heartbeats came back
+  CHECK(same_bits(a.robot.x_m, b.robot.x_m));
+  CHECK(same_bits(a.robot.y_m, b.robot.y_m));
+  CHECK(same_bits(a.robot.yaw_rad, b.robot.yaw_rad));
+  CHECK(same_bits(a.humanoid.x_m, b.humanoid.x_m));
+  CHECK(same_bits(a.humanoid.y_m, b.humanoid.y_m));
+  CHECK(same_bits(a.humanoid.yaw_rad, b.humanoid.yaw_rad));
+  CHECK(same_bits(a.pan, b.pan));
+  CHECK(same_bits(a.tilt, b.tilt));
+  LONGS_EQUAL(a.frames_received, b.frames_received);
+  LONGS_EQUAL(a.can_crc, b.can_crc);
+  LONGS_EQUAL(a.floor_crc, b.floor_crc);
+  LONGS_EQUAL(a.marker_crc, b.marker_crc);
+  // Another seed: other slip, foot slip and pixel noise (the seed is really used).
+  const Outputs c = run_scripted(43);
+  CHECK(!same_bits(a.robot.x_m, c.robot.x_m));
+  CHECK(!same_bits(a.humanoid.yaw_rad, c.humanoid.yaw_rad));
+  CHECK(a.marker_crc != c.marker_crc);
+}

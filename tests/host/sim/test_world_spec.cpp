@@ -1,0 +1,77 @@
+// World simulator scenario sections (humanoid, obstacles, camera_marker) in
+// the same file as the SLAM scenario.
+#include <algorithm>
+#include <string>
+
+#include <CppUTest/TestHarness.h>
+
+#include "coopnav/common/angles.hpp"
+#include "coopnav/sim/world_spec.hpp"
+#include "world_test_support.hpp"
+
+namespace sim = coopnav::sim;
+
+namespace {
+
+std::string error_of(const std::string& yaml) {
+  try {
+    sim::parse_world_scenario(yaml, "w.yaml");
+  } catch (const sim::ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_GROUP(WorldSpec) {};
+
+TEST(WorldSpec, OneFileHoldsTheSlamAndTheWorldSections) {
+  const sim::WorldScenario w = sim::test::world_scenario(0.02);
+  DOUBLES_EQUAL(0.02, w.scenario.odometry.wheel_radius_right_error, 1e-12);
+  LONGS_EQUAL(18, static_cast<long>(w.scenario.floor.lines.size()));
+  DOUBLES_EQUAL(1.0, w.world.humanoid.start.x_m, 1e-12);
+  DOUBLES_EQUAL(0.1, w.world.humanoid.params.command_latency_s, 1e-12);
+  DOUBLES_EQUAL(0.08, w.world.humanoid.params.walk_speed_m_s, 1e-12);  // default kept
+  LONGS_EQUAL(1, static_cast<long>(w.world.obstacles.size()));
+  DOUBLES_EQUAL(coopnav::deg_to_rad(30.0), w.world.obstacles[0].yaw_rad, 1e-12);
+  DOUBLES_EQUAL(0.5, w.world.obstacles[0].gray, 1e-12);
+  LONGS_EQUAL(80, w.world.camera_marker.width_px);
+  DOUBLES_EQUAL(0.30, w.world.camera_marker.mount.z_m, 1e-12);
+  DOUBLES_EQUAL(coopnav::deg_to_rad(60.0), w.world.camera_marker.hfov_rad, 1e-12);
+}
+
+TEST(WorldSpec, WithoutWorldSectionsTheDefaultsApply) {
+  std::string yaml = sim::test::world_yaml();
+  yaml = yaml.substr(0, yaml.find("humanoid:"));
+  const sim::WorldScenario w = sim::parse_world_scenario(yaml, "w.yaml");
+  CHECK(w.world.obstacles.empty());
+  DOUBLES_EQUAL(sim::HumanoidSpec{}.start.x_m, w.world.humanoid.start.x_m, 1e-12);
+}
+
+TEST(WorldSpec, ErrorsNameTheKeyAndItsLine) {
+  const std::string yaml = sim::test::world_yaml();
+  // An unknown key inside a world section.
+  std::string bad = yaml;
+  bad.replace(bad.find("  command_latency_s"), 2, "  colour: red\n  ");
+  const std::string e1 = error_of(bad);
+  CHECK_TRUE(e1.find("humanoid.colour") != std::string::npos);
+  CHECK_TRUE(e1.find("unknown key") != std::string::npos);
+  CHECK_TRUE(e1.find("w.yaml:19:") != std::string::npos);
+  // An unknown top-level section.
+  const std::string e2 = error_of(yaml + "weather: rain\n");
+  CHECK_TRUE(e2.find("key 'weather'") != std::string::npos);
+  // A SLAM-section error after the world sections were blanked keeps its line number.
+  std::string late = yaml + "filter: {sigma_rho_m: -1}\n";
+  const std::string e3 = error_of(late);
+  CHECK_TRUE(e3.find("filter.sigma_rho_m") != std::string::npos);
+  const int lines = static_cast<int>(std::count(late.begin(), late.end(), '\n'));
+  CHECK_TRUE(e3.find("w.yaml:" + std::to_string(lines) + ":") != std::string::npos);
+  // Range checks.
+  std::string bad_box = yaml;
+  bad_box.replace(bad_box.find("height_m: 0.25"), 14, "height_m: -1");
+  CHECK_TRUE(error_of(bad_box).find("obstacles[0].height_m") != std::string::npos);
+  std::string no_mount = yaml;
+  no_mount.replace(no_mount.find("  mount: {x_m: 0.05"), 2, "  #");
+  CHECK_TRUE(error_of(no_mount).find("camera_marker.mount") != std::string::npos);
+}

@@ -1,0 +1,12 @@
+# World simulator (owner: world): boards on the in-process bus, kinematics,
+# IRTrans, rendering geometry, determinism, scenario sections.
+coopnav_add_test(NAME test_world
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_world_boards.cpp
+          ${CMAKE_CURRENT_LIST_DIR}/test_world_irtrans.cpp
+          ${CMAKE_CURRENT_LIST_DIR}/test_world_spec.cpp
+  LIBS coopnav_sim
+  LABELS unit TIMEOUT 120)
+coopnav_add_test(NAME test_world_render
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_world_render.cpp
+  LIBS coopnav_sim
+  LABELS unit TIMEOUT 120)
