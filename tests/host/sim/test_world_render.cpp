@@ -114,6 +114,38 @@ TEST(WorldRender, AFloorLineAppearsWhereTheFloorCameraProjectsIt) {
   CHECK(columns_checked >= 30);
 }
 
+TEST(WorldRender, ABoxObstacleIsDrawnInFrontOfTheFloor) {
+  sim::SimWorld world(sim::test::world_scenario(), 9, no_ir());
+  const sim::BoxObstacle& box = world.scenario().world.obstacles.at(0);
+  // Point the head at the box (bearing from the robot, pan positive left), slightly down.
+  const double bearing = std::atan2(box.y_m - world.T_world_robot().y_m, box.x_m - world.T_world_robot().x_m);
+  point_head(world, static_cast<float>(bearing), 0.2F, 1.0);
+  cv::Mat bgr;
+  world.render_marker(bgr);
+  const coopnav::CameraIntrinsics& k = world.marker_camera_intrinsics();
+  const Eigen::Isometry3d T_camera_world = world.T_world_marker_camera().inverse();
+  // The face towards the robot is the box's -x face (box yaw 30 deg, robot to its lower left):
+  // points on it, away from its edges, are the side gray (80 % of 0.5), not the floor.
+  Eigen::Isometry3d T_world_box = Eigen::Isometry3d::Identity();
+  T_world_box.linear() = Eigen::AngleAxisd(box.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T_world_box.translation() = Eigen::Vector3d(box.x_m, box.y_m, 0.0);
+  int checked = 0;
+  for (const double y_box : {-0.05, 0.0, 0.05})
+    for (const double z : {0.08, 0.125, 0.17}) {
+      Eigen::Vector2d uv;
+      CHECK(coopnav::project(k, T_camera_world * (T_world_box * Eigen::Vector3d(-box.length_m / 2, y_box, z)), uv));
+      const cv::Vec3b p = bgr.at<cv::Vec3b>(static_cast<int>(std::lround(uv.y())), static_cast<int>(std::lround(uv.x())));
+      for (int c = 0; c < 3; ++c) DOUBLES_EQUAL(0.8 * 0.5 * 255.0, p[c], 8.0);
+      ++checked;
+    }
+  LONGS_EQUAL(9, checked);
+  // Just above the box: the floor beyond it (tile 0.85 or a joint), not the box.
+  Eigen::Vector2d above;
+  CHECK(coopnav::project(k, T_camera_world * (T_world_box * Eigen::Vector3d(-box.length_m / 2, 0.0, 0.30)), above));
+  const cv::Vec3b beyond = bgr.at<cv::Vec3b>(static_cast<int>(std::lround(above.y())), static_cast<int>(std::lround(above.x())));
+  CHECK(std::abs(static_cast<double>(beyond[1]) - 0.8 * 0.5 * 255.0) > 20.0);
+}
+
 namespace {
 
 struct Outputs {
