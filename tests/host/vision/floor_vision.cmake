@@ -25,3 +25,7 @@ coopnav_add_test(NAME test_floor_lines
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_floor_lines.cpp
   LIBS coopnav_vision coopnav_floor_renderer_for_tests coopnav_warnings opencv_imgproc
   LABELS unit TIMEOUT 120)
+coopnav_add_test(NAME test_floor_calibration
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_floor_calibration.cpp
+  LIBS coopnav_vision coopnav_floor_renderer_for_tests coopnav_warnings
+  LABELS unit TIMEOUT 120)
