@@ -42,8 +42,9 @@ odometry:
   ticks_per_rev: 2048
   wheel_radius_right_error: 0.0015
   wheel_radius_left_error: -0.0010
-  baseline_error: 0.010
+  baseline_error: 0.020
   slip_sigma: 0.005
+  noise_gain: 0.013      # M_R = M_L of Eq. 3.17 (std of wheel-angle error per radian)
 filter:
   sigma_image_px: 0.5
   sigma_rho_m: 0.002

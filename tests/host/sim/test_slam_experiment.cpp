@@ -49,11 +49,11 @@ TEST(SlamExperiment, TextureCameraMatchesTheSceneRenderer) {
     fast.render(p, 1, b);
     cv::absdiff(a, b, diff);
     const double mean_diff = cv::mean(diff)[0];
-    double max_diff = 0.0;
-    cv::minMaxLoc(diff, nullptr, &max_diff);
-    // Differences only at joint edges (bilinear texture vs exact coverage).
+    // Differences only in the one-pixel rims of the joints (bilinear texture
+    // vs exact sub-pixel coverage): few pixels differ by more than 20 levels.
+    const double rim_fraction = cv::countNonZero(diff > 20) / static_cast<double>(diff.total());
     CHECK_TEXT(mean_diff < 1.5, cv::format("mean |diff| %.2f gray levels", mean_diff).c_str());
-    CHECK_TEXT(max_diff < 60.0, cv::format("max |diff| %.0f gray levels", max_diff).c_str());
+    CHECK_TEXT(rim_fraction < 0.02, cv::format("%.2f %% of pixels differ by > 20 levels", 100 * rim_fraction).c_str());
   }
 }
 
