@@ -83,7 +83,18 @@ CalibrationResult calibrate_camera(const std::vector<PlanarView>& views, int wid
     return result;
   }
   if (cf != ClosedFormStatus::kOk) {
-    result.status = CalibrationStatus::kClosedFormFailed;
+    // Tell near-parallel views apart from bad detections with a nominal
+    // camera (focal length = the larger image side, centred principal point):
+    // the normals it gives are rough, but fine for a 5-degree gate.
+    Eigen::Matrix3d A_nominal;
+    const double f = std::max(width_px, height_px);
+    A_nominal << f, 0, 0.5 * width_px, 0, f, 0.5 * height_px, 0, 0, 1;
+    std::vector<Eigen::Isometry3d> rough(views.size());
+    for (std::size_t v = 0; v < views.size(); ++v) rough[v] = zhang_extrinsics(A_nominal, H[v]);
+    result.view_normal_spread_deg = normal_spread_deg(rough);
+    result.status = result.view_normal_spread_deg < options.min_view_normal_spread_deg
+                        ? CalibrationStatus::kNearParallelViews
+                        : CalibrationStatus::kClosedFormFailed;
     return result;
   }
   result.closed_form = from_matrix(closed.A, width_px, height_px);

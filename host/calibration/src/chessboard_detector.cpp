@@ -46,6 +46,12 @@ bool detect_chessboard(const cv::Mat& image, int cols, int rows,
                               kMaxCornerSubPixHalfWindowPx);
   cv::cornerSubPix(gray, corners, cv::Size(half, half), cv::Size(-1, -1),
                    cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 100, 1e-4));
+  // OpenCV may start from either end of a board; the pattern is symmetric under
+  // a half turn, so keep the order whose rows run left to right in the image
+  // (as the line-grid detector does), which is the reversed list otherwise.
+  if (corners[static_cast<std::size_t>(cols - 1)].x < corners[0].x) {
+    std::reverse(corners.begin(), corners.end());
+  }
   corners_px.clear();
   corners_px.reserve(corners.size());
   for (const cv::Point2f& p : corners) {

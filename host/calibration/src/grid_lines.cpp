@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include <Eigen/Dense>
 #include <opencv2/imgproc.hpp>
 
 #include "coopnav/common/angles.hpp"
@@ -37,8 +38,8 @@ ImageLine oriented(ImageLine l, const Eigen::Vector2d& reference) {
 }
 
 // Orders a family across the image along `axis`, merges duplicates closer
-// than merge_gap_fraction of the median gap, trims the weakest end lines down
-// to `wanted`. Returns false when fewer than `wanted` remain.
+// than merge_gap_fraction of the median gap, drops the weakest lines down to
+// `wanted`. Returns false when fewer than `wanted` remain.
 bool order_family(std::vector<ImageLine> family, const Eigen::Vector2d& axis,
                   const Eigen::Vector2d& centre, std::size_t wanted, double merge_gap_fraction,
                   std::vector<ImageLine>& out) {
@@ -71,12 +72,13 @@ bool order_family(std::vector<ImageLine> family, const Eigen::Vector2d& axis,
     }
     keyed = std::move(merged);
   }
-  while (keyed.size() > wanted) {  // spurious lines beyond the pattern: drop the weaker end
-    if (keyed.front().second.votes < keyed.back().second.votes) {
-      keyed.erase(keyed.begin());
-    } else {
-      keyed.pop_back();
-    }
+  // Spurious lines (a segment of a real line plus a crossing, a diagonal
+  // through crossings) have far fewer votes than the pattern's lines: drop the
+  // weakest until the pattern's count is left.
+  while (keyed.size() > wanted) {
+    keyed.erase(std::min_element(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
+      return a.second.votes < b.second.votes;
+    }));
   }
   if (keyed.size() < wanted) return false;
   out.clear();

@@ -14,7 +14,8 @@ namespace coopnav::calibration {
 inline constexpr int kMaxCornerSubPixHalfWindowPx = 11;
 
 // `image`: CV_8UC1 or CV_8UC3. cols x rows inner corners. On success returns
-// true and the corners row by row (index r * cols + c, pattern_points() order),
+// true and the corners row by row (index r * cols + c, pattern_points() order;
+// rows run left to right in the image, as in detect_line_grid()),
 // refined to sub-pixel precision with a search window of at most
 // kMaxCornerSubPixHalfWindowPx, and at most 40 % of the smallest corner spacing.
 bool detect_chessboard(const cv::Mat& image, int cols, int rows,

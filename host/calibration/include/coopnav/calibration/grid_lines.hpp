@@ -27,7 +27,7 @@ struct ImageLine {
 struct GridLineOptions {
   double rho_step_px = 1.0;
   double theta_step_deg = 0.5;
-  double min_votes_fraction = 0.25;   // of the strongest line's votes
+  double min_votes_fraction = 0.5;    // of the strongest line's votes (a 2:1 length range)
   double duplicate_angle_deg = 8.0;   // lines closer in angle and ...
   double duplicate_distance_px = 4.0; // ... in offset at the pattern centre are one line
   double merge_gap_fraction = 0.4;    // in a family, gaps below this times the median gap merge

@@ -1,0 +1,81 @@
+#include <CppUTest/TestHarness.h>
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include <opencv2/core.hpp>
+#include <unistd.h>
+
+#include "calibration_fixtures.hpp"
+#include "coopnav/calibration/camera_file.hpp"
+
+using namespace coopnav::calibration;
+
+namespace {
+std::string tempPath(const char* name) {
+  return std::string("/tmp/coopnav_calib_") + std::to_string(::getpid()) + "_" + name;
+}
+}  // namespace
+
+TEST_GROUP(CameraFile){};
+
+TEST(CameraFile, WritesKeysThatOpenCvFileStorageReads) {
+  const std::string path = tempPath("camera.yml");
+  const auto k = calib_test::truthCamera();
+  write_camera_file(path, k, 0.123);
+  cv::FileStorage fs(path, cv::FileStorage::READ);
+  CHECK(fs.isOpened());
+  cv::Mat K, D;
+  fs["camera_matrix"] >> K;
+  fs["distortion_coefficients"] >> D;
+  DOUBLES_EQUAL(k.fx, K.at<double>(0, 0), 0.0);
+  DOUBLES_EQUAL(k.fy, K.at<double>(1, 1), 0.0);
+  DOUBLES_EQUAL(k.cx, K.at<double>(0, 2), 0.0);
+  DOUBLES_EQUAL(k.cy, K.at<double>(1, 2), 0.0);
+  LONGS_EQUAL(5, D.total());
+  DOUBLES_EQUAL(k.k1, D.at<double>(0), 0.0);
+  DOUBLES_EQUAL(k.p2, D.at<double>(3), 0.0);
+  LONGS_EQUAL(640, static_cast<int>(fs["image_width"]));
+  LONGS_EQUAL(480, static_cast<int>(fs["image_height"]));
+  DOUBLES_EQUAL(0.123, static_cast<double>(fs["rms"]), 0.0);
+  std::remove(path.c_str());
+}
+
+TEST(CameraFile, ReadsBackWhatItWrote) {
+  const std::string path = tempPath("roundtrip.yml");
+  const auto k = calib_test::truthCamera();
+  write_camera_file(path, k, 0.5);
+  double rms = 0.0;
+  const auto back = read_camera_file(path, &rms);
+  DOUBLES_EQUAL(k.fx, back.fx, 0.0);
+  DOUBLES_EQUAL(k.k2, back.k2, 0.0);
+  LONGS_EQUAL(k.width_px, back.width_px);
+  DOUBLES_EQUAL(0.5, rms, 0.0);
+  std::remove(path.c_str());
+}
+
+TEST(CameraFile, NamesTheMissingKey) {
+  const std::string path = tempPath("partial.yml");
+  {
+    std::ofstream f(path);
+    f << "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n";
+  }
+  try {
+    read_camera_file(path);
+    FAIL("no exception");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()).find("camera_matrix") != std::string::npos);
+  }
+  std::remove(path.c_str());
+}
+
+TEST(CameraFile, NamesAnUnwritablePath) {
+  try {
+    write_camera_file("/nonexistent-dir/camera.yml", calib_test::truthCamera(), 0.0);
+    FAIL("no exception");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()).find("/nonexistent-dir/camera.yml") != std::string::npos);
+  }
+}
