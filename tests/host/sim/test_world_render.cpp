@@ -8,6 +8,7 @@
 #include <CppUTest/TestHarness.h>
 #include <opencv2/core.hpp>
 
+#include "coopnav/common/angles.hpp"
 #include "coopnav/common/camera_model.hpp"
 #include "coopnav/ir/ir_link.hpp"
 #include "coopnav/shared/crc32.hpp"
@@ -35,6 +36,14 @@ void point_head(sim::SimWorld& world, float pan_rad, float tilt_rad, double seco
 
 // Marker-red coverage of a BGR pixel: R above max(G, B), 0 on the card, ~179 inside.
 int redness(const cv::Vec3b& p) { return static_cast<int>(p[2]) - std::max(static_cast<int>(p[0]), static_cast<int>(p[1])); }
+
+// The pixel nearest to uv; false (test failure) when it is outside the image.
+bool pixel_at(const cv::Mat& bgr, const Eigen::Vector2d& uv, cv::Vec3b& out) {
+  const long u = std::lround(uv.x()), v = std::lround(uv.y());
+  if (u < 0 || v < 0 || u >= bgr.cols || v >= bgr.rows) return false;
+  out = bgr.at<cv::Vec3b>(static_cast<int>(v), static_cast<int>(u));
+  return true;
+}
 
 }  // namespace
 
@@ -67,6 +76,14 @@ TEST(WorldRender, MarkerVerticesAppearWhereTheCameraModelProjectsThem) {
     DOUBLES_EQUAL(uv[2].x(), u_max, 1.5);
     DOUBLES_EQUAL(uv[1].y(), v_min, 1.5);
     DOUBLES_EQUAL(uv[3].y(), v_max, 1.5);
+    // Independently of the world's camera pose: the humanoid is dead ahead at
+    // the camera's height, so at pan 0 the rhombus centre is on the middle
+    // column, and tilting down by 0.05 rad lifts it by ~fy * tan(0.05) rows.
+    const coopnav::CameraIntrinsics& k = world.marker_camera_intrinsics();
+    if (pan == 0.0F) {
+      DOUBLES_EQUAL(k.cx, 0.5 * (u_min + u_max), 1.0);
+      DOUBLES_EQUAL(k.cy - k.fy * std::tan(0.05), 0.5 * (v_min + v_max), 1.5);
+    }
     // Panning left moves the view left: the marker (dead ahead) shifts right by ~fx * tan(pan).
     if (pan > 0.0F) {
       const double fx = world.marker_camera_intrinsics().fx;
@@ -89,6 +106,11 @@ TEST(WorldRender, AFloorLineAppearsWhereTheFloorCameraProjectsIt) {
   Eigen::Vector2d a, b;
   CHECK(coopnav::project(k, T_camera_world * Eigen::Vector3d(0.5, -0.5, 0.0), a));
   CHECK(coopnav::project(k, T_camera_world * Eigen::Vector3d(0.5, 0.9, 0.0), b));
+  // Independently: the line is 0.3 m ahead of the camera (x 0.2) and 0.3 m
+  // below it, 45 deg down, i.e. 15 deg above the 60 deg optical axis; the
+  // robot faces +x, so it runs level across the image.
+  DOUBLES_EQUAL(k.cy - k.fy * std::tan(coopnav::deg_to_rad(15.0)), a.y(), 1e-6);
+  DOUBLES_EQUAL(a.y(), b.y(), 1e-6);
   int columns_checked = 0;
   for (int u = 2; u < gray.cols - 2; ++u) {
     const double v_line = a.y() + (u - a.x()) * (b.y() - a.y()) / (b.x() - a.x());
@@ -134,7 +156,8 @@ TEST(WorldRender, ABoxObstacleIsDrawnInFrontOfTheFloor) {
     for (const double z : {0.08, 0.125, 0.17}) {
       Eigen::Vector2d uv;
       CHECK(coopnav::project(k, T_camera_world * (T_world_box * Eigen::Vector3d(-box.length_m / 2, y_box, z)), uv));
-      const cv::Vec3b p = bgr.at<cv::Vec3b>(static_cast<int>(std::lround(uv.y())), static_cast<int>(std::lround(uv.x())));
+      cv::Vec3b p;
+      CHECK(pixel_at(bgr, uv, p));
       for (int c = 0; c < 3; ++c) DOUBLES_EQUAL(0.8 * 0.5 * 255.0, p[c], 8.0);
       ++checked;
     }
@@ -142,7 +165,8 @@ TEST(WorldRender, ABoxObstacleIsDrawnInFrontOfTheFloor) {
   // Just above the box: the floor beyond it (tile 0.85 or a joint), not the box.
   Eigen::Vector2d above;
   CHECK(coopnav::project(k, T_camera_world * (T_world_box * Eigen::Vector3d(-box.length_m / 2, 0.0, 0.30)), above));
-  const cv::Vec3b beyond = bgr.at<cv::Vec3b>(static_cast<int>(std::lround(above.y())), static_cast<int>(std::lround(above.x())));
+  cv::Vec3b beyond;
+  CHECK(pixel_at(bgr, above, beyond));
   CHECK(std::abs(static_cast<double>(beyond[1]) - 0.8 * 0.5 * 255.0) > 20.0);
 }
 

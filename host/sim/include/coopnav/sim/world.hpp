@@ -35,6 +35,18 @@
 // arrives while a step runs is handed over at the tick its bytes are read:
 // deterministic only when the host waits for it (wait_ir_commands()).
 //
+// Scenario use: floor, camera_floor, odometry (true geometry = nominal times
+// (1 + error), slip), robot.start, robot.step_m (slip reference) and the world
+// sections (world_spec.hpp). robot.path is not used (the host drives the
+// robot over CAN) and the scenario's `seed` is not either: the constructor's
+// seed drives every random stream (slip, foot slip, encoder noise, pixel noise).
+//
+// IR client: IrLink::start() waits for the server's reply to its first `stop`,
+// so in one lock-step thread start it while the world serves
+// (wait_ir_commands(1, ...) on this thread, start() on another); configure its
+// repeat period beyond the run, so the number of commands sent is the number
+// of distinct commands requested and can be waited for.
+//
 // Cameras: render_floor() (gray, the scenario's floor camera on the robot)
 // and render_marker() (BGR, the marker camera on the pan-tilt head) draw the
 // whole scene (floor, obstacles, humanoid and marker) with the shared scene
