@@ -72,9 +72,9 @@ HoughDetector::HoughDetector(const HoughConfig& c) : config_(c) {
   }
   accumulator_.assign(static_cast<std::size_t>(c.theta_bins) * static_cast<std::size_t>(rho_bins_), 0);
   const std::size_t pixels = static_cast<std::size_t>(c.width_px) * static_cast<std::size_t>(c.height_px);
-  xs_.resize(pixels);
-  ys_.resize(pixels);
-  cells_.resize(pixels);
+  xs_f_.resize(pixels);
+  ys_f_.resize(pixels);
+  cells_.resize(2 * pixels);
 }
 
 int HoughDetector::votes(int theta_bin, int rho_bin) const noexcept { return cell(theta_bin, rho_bin); }
@@ -105,16 +105,16 @@ void HoughDetector::collect_set_pixels(const cv::Mat& binary) noexcept {
       if (word == 0) continue;
       for (int i = x; i < x + 8; ++i) {
         if (row[i] != 0) {
-          xs_[count] = static_cast<std::uint16_t>(i);
-          ys_[count] = static_cast<std::uint16_t>(y);
+          xs_f_[count] = static_cast<float>(i);
+          ys_f_[count] = static_cast<float>(y);
           ++count;
         }
       }
     }
     for (; x < w; ++x) {
       if (row[x] != 0) {
-        xs_[count] = static_cast<std::uint16_t>(x);
-        ys_[count] = static_cast<std::uint16_t>(y);
+        xs_f_[count] = static_cast<float>(x);
+        ys_f_[count] = static_cast<float>(y);
         ++count;
       }
     }
@@ -124,25 +124,40 @@ void HoughDetector::collect_set_pixels(const cv::Mat& binary) noexcept {
 
 void HoughDetector::vote() noexcept {
   // Eq. 2.9 / 3.18: r = round(x cos + y sin) / rho_res + centre, in float as
-  // cv::HoughLines does. Angle-major: per angle, one vectorisable pass computes
-  // every set pixel's cell, a second increments them, so the one accumulator
-  // row (a few kB) stays hot in L1.
+  // cv::HoughLines does. Angle-major, two angle rows at a time: one
+  // vectorisable pass computes every set pixel's cell in both rows, a second
+  // increments them (two independent update chains); the two rows (a few kB)
+  // stay hot in L1.
   const float centre_plus_half = static_cast<float>((rho_bins_ - 1) / 2) + 0.5f;
-  const std::uint16_t* xs = xs_.data();
-  const std::uint16_t* ys = ys_.data();
-  std::uint16_t* cells = cells_.data();
+  const float* xs = xs_f_.data();
+  const float* ys = ys_f_.data();
   const std::size_t count = pixel_count_;
-  for (int n = 0; n < config_.theta_bins; ++n) {
-    const std::size_t ni = static_cast<std::size_t>(n);
-    std::uint16_t* row = accumulator_.data() + ni * static_cast<std::size_t>(rho_bins_);
-    std::fill(row + row_lo_[ni], row + row_hi_[ni] + 1, std::uint16_t{0});
-    const float c = cos_scaled_[ni], s = sin_scaled_[ni];
-    // The sum is >= 0 here (centre exceeds any |rho| / rho_res), so truncation rounds.
+  std::uint16_t* cells_a = cells_.data();
+  std::uint16_t* cells_b = cells_.data() + count;
+  const std::size_t bins = static_cast<std::size_t>(rho_bins_);
+  const int nb = config_.theta_bins;
+  for (int n = 0; n < nb; n += 2) {
+    const std::size_t na = static_cast<std::size_t>(n);
+    const bool pair = n + 1 < nb;  // false for the last row of an odd theta_bins
+    const std::size_t nbb = static_cast<std::size_t>(pair ? n + 1 : n);
+    std::uint16_t* row_a = accumulator_.data() + na * bins;
+    std::uint16_t* row_b = accumulator_.data() + nbb * bins;
+    std::fill(row_a + row_lo_[na], row_a + row_hi_[na] + 1, std::uint16_t{0});
+    if (pair) std::fill(row_b + row_lo_[nbb], row_b + row_hi_[nbb] + 1, std::uint16_t{0});
+    const float ca = cos_scaled_[na], sa = sin_scaled_[na], cb = cos_scaled_[nbb], sb = sin_scaled_[nbb];
+    // The sums are >= 0 (centre exceeds any |rho| / rho_res), so truncation rounds.
     for (std::size_t i = 0; i < count; ++i) {
-      cells[i] = static_cast<std::uint16_t>(static_cast<float>(xs[i]) * c + static_cast<float>(ys[i]) * s +
-                                            centre_plus_half);
+      cells_a[i] = static_cast<std::uint16_t>(xs[i] * ca + ys[i] * sa + centre_plus_half);
+      cells_b[i] = static_cast<std::uint16_t>(xs[i] * cb + ys[i] * sb + centre_plus_half);
     }
-    for (std::size_t i = 0; i < count; ++i) ++row[cells[i]];
+    if (pair) {
+      for (std::size_t i = 0; i < count; ++i) {
+        ++row_a[cells_a[i]];
+        ++row_b[cells_b[i]];
+      }
+    } else {
+      for (std::size_t i = 0; i < count; ++i) ++row_a[cells_a[i]];
+    }
   }
 }
 

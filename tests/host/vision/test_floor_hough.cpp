@@ -268,3 +268,29 @@ TEST(FloorHough, BadConfigurationThrowsAtStartUp) {
   c.rho_resolution_px = 20.0;  // a cell could overflow 16 bits
   CHECK_THROWS(std::invalid_argument, HoughDetector{c});
 }
+
+TEST(FloorHough, OddThetaBinCountVotesTheLastRowToo) {
+  // 179 bins: the last row (theta = 178 pi / 179) is voted on its own. A line
+  // at that angle: x cos t + y sin t = rho, drawn 1 px wide.
+  const int w = 160, h = 120;
+  HoughConfig c = config_for(w, h, 40);
+  c.theta_bins = 179;
+  const double theta = 178.0 * coopnav::kPi / 179.0, rho = -60.0;
+  cv::Mat img(h, w, CV_8UC1, cv::Scalar(0));
+  for (int y = 0; y < h; ++y) {
+    const double x = (rho - y * std::sin(theta)) / std::cos(theta);
+    const int xi = static_cast<int>(std::lround(x));
+    if (xi >= 0 && xi < w) img.at<std::uint8_t>(y, xi) = 255;
+  }
+  HoughDetector detector(c);
+  HoughLines lines;
+  CHECK(detector.detect(img, lines) == HoughStatus::kOk);
+  CHECK(lines.count >= 1);
+  std::vector<cv::Vec3f> cv_lines;
+  cv::HoughLines(img, cv_lines, 1.0, coopnav::kPi / 179, 40);
+  CHECK(!cv_lines.empty());
+  LONGS_EQUAL(static_cast<long>(cv_lines[0][2]), lines.lines[0].votes);
+  CHECK(within_one_bin({lines.lines[0].bin_rho_px, lines.lines[0].bin_theta_rad, 0},
+                       {cv_lines[0][0], cv_lines[0][1], 0}, 1.0, coopnav::kPi / 179));
+  DOUBLES_EQUAL(theta, lines.lines[0].theta_rad, coopnav::kPi / 179);
+}

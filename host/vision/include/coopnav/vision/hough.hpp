@@ -8,9 +8,9 @@
 // steps of rho_resolution_px, accumulator index r = round(rho / rho_res) +
 // (rho_bins - 1) / 2 with rho_bins = round((2 (w + h) + 1) / rho_res).
 //
-// Memory: the accumulator (theta_bins x rho_bins uint16_t, angle-major) and a
-// set-pixel list with a cell scratch (w x h x 3 uint16_t) are allocated once by
-// the constructor, e.g. 180 x 1121 x 2 B = 0.4 MB + 1.8 MB at 640 x 480. detect() does not
+// Memory: the accumulator (theta_bins x rho_bins uint16_t, angle-major), a
+// set-pixel list (w x h x 2 float) and a cell scratch (w x h x 2 uint16_t) are
+// allocated once by the constructor, e.g. 0.4 MB + 2.5 MB + 1.2 MB at 640 x 480. detect() does not
 // allocate, throw or block: it is real-time safe.
 // Complexity of detect(): O(w h) to collect set pixels + O(set pixels x
 // theta_bins) voting + O(theta_bins x reachable rho bins) clearing and peak
@@ -118,8 +118,8 @@ class HoughDetector {
   std::vector<float> sin_scaled_;
   std::vector<int> row_lo_, row_hi_;        // reachable rho cells per theta row
   std::vector<std::uint16_t> accumulator_;  // [theta_bin][rho_bin]
-  std::vector<std::uint16_t> xs_, ys_;      // set pixels of the frame
-  std::vector<std::uint16_t> cells_;        // per set pixel: its cell in the current row
+  std::vector<float> xs_f_, ys_f_;          // set pixels of the frame
+  std::vector<std::uint16_t> cells_;        // per set pixel: its cell in the two current rows
   std::size_t pixel_count_ = 0;
 };
 
