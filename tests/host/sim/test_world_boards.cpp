@@ -64,6 +64,16 @@ void drive(sim::SimWorld& world, float left_rad_s, float right_rad_s, double sec
   }
 }
 
+// Steps without commands, reading the bus every 20 ms like the host loop (the
+// host node's queue holds 256 frames, less than a second of traffic).
+void listen(sim::SimWorld& world, double seconds, HostInbox& inbox) {
+  const int cycles = static_cast<int>(std::lround(seconds / 0.02));
+  for (int i = 0; i < cycles; ++i) {
+    world.step(0.02);
+    inbox.drain(world.host_bus_node());
+  }
+}
+
 }  // namespace
 
 TEST_GROUP(WorldBoards) {};
@@ -174,25 +184,24 @@ TEST(WorldBoards, PantiltCommandsPointTheMarkerCamera) {
 TEST(WorldBoards, ASilentBoardIsVisibleAsMissingHeartbeats) {
   sim::SimWorld world(sim::test::world_scenario(), 5, no_ir());
   HostInbox before;
-  world.step(1.0);
-  before.drain(world.host_bus_node());
+  listen(world, 1.0, before);
   for (int node = 1; node <= 3; ++node) CHECK(before.heartbeats[node] >= 9 && before.heartbeats[node] <= 11);
 
   world.wheel_right().set_powered(false);
   HostInbox silent;
-  world.step(1.0);
-  silent.drain(world.host_bus_node());
+  listen(world, 1.0, silent);
   LONGS_EQUAL(0, silent.heartbeats[2]);
   LONGS_EQUAL(0, silent.odometry[2]);
   CHECK(silent.heartbeats[1] >= 9 && silent.heartbeats[1] <= 11);
   CHECK(silent.heartbeats[3] >= 9 && silent.heartbeats[3] <= 11);
+  CHECK(silent.odometry[1] >= 99);
 
   world.wheel_right().set_powered(true);  // a reboot
   LONGS_EQUAL(2, world.wheel_right().boots());
   HostInbox again;
-  world.step(1.0);
-  again.drain(world.host_bus_node());
+  listen(world, 1.0, again);
   CHECK(again.heartbeats[2] >= 9 && again.heartbeats[2] <= 11);
+  LONGS_EQUAL(0, static_cast<long>(world.host_bus_node().counters().rx_dropped));
 }
 
 TEST(WorldBoards, APoweredOffWheelCoastsAndTheRobotTurnsTowardsIt) {
