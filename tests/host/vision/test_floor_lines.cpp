@@ -12,6 +12,7 @@
 #include "coopnav/vision/homography.hpp"
 #include "coopnav/vision/hough.hpp"
 #include "coopnav/vision/threshold.hpp"
+#include "floor_alloc_counter.hpp"
 #include "floor_test_scenes.hpp"
 
 namespace {
@@ -226,4 +227,27 @@ TEST(FloorLines, BadCameraGivesAnErrorNotAHomography) {
   on_floor.translation().z() = 0.0;  // camera centre on the floor plane
   CHECK(floor_homography_from_pose(floor_test::floor_camera(kW, kH), on_floor, A, A_inv) ==
         FloorHomographyStatus::kFloorNotImaged);
+}
+
+TEST(FloorLines, FrameFrontEndThresholdHoughConversionDoesNotAllocate) {
+  const coopnav::CameraIntrinsics k = floor_test::floor_camera(kW, kH);
+  const FloorMaps m = analytic_maps(k, floor_test::T_robot_floor_camera());
+  const cv::Mat gray = floor_test::render_floor_gray(k, floor_test::T_world_robot(2.0, 1.7, 80.0),
+                                                     floor_test::thesis_floor_lines(),
+                                                     floor_test::thesis_floor_appearance());
+  coopnav::vision::HoughConfig hc;
+  hc.width_px = kW;
+  hc.height_px = kH;
+  coopnav::vision::HoughDetector hough(hc);
+  cv::Mat binary(kH, kW, CV_8UC1);  // start-up allocations end here
+  coopnav::vision::ThresholdConfig tc;
+  tc.use_otsu = true;
+  coopnav::vision::HoughLines image_lines;
+  coopnav::vision::RobotFloorLines lines;
+  floor_test::FloorAllocCounter counter;
+  CHECK(coopnav::vision::binarize(gray, tc, binary) == coopnav::vision::ThresholdStatus::kOk);
+  CHECK(hough.detect(binary, image_lines) == coopnav::vision::HoughStatus::kOk);
+  coopnav::vision::image_lines_to_robot_floor(m.H_floor_image, image_lines, kW, kH, lines);
+  LONGS_EQUAL(0, counter.count());
+  CHECK(lines.count > 0);
 }
