@@ -4,6 +4,7 @@ coopnav_add_test(NAME test_world
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_world_boards.cpp
           ${CMAKE_CURRENT_LIST_DIR}/test_world_irtrans.cpp
           ${CMAKE_CURRENT_LIST_DIR}/test_world_spec.cpp
+          ${CMAKE_CURRENT_LIST_DIR}/test_world_robot.cpp
   LIBS coopnav_sim
   LABELS unit TIMEOUT 120)
 coopnav_add_test(NAME test_world_render
