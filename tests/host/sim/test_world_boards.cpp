@@ -5,6 +5,7 @@
 
 #include <CppUTest/TestHarness.h>
 
+#include "allocation_counter.hpp"
 #include "coopnav/common/angles.hpp"
 #include "coopnav/protocol.hpp"
 #include "coopnav/sim/world.hpp"
@@ -214,4 +215,26 @@ TEST(WorldBoards, APoweredOffWheelCoastsAndTheRobotTurnsTowardsIt) {
   DOUBLES_EQUAL(0.0, world.wheel_left().wheel_velocity_rad_s(), 1e-9);  // friction stopped it
   CHECK(world.wheel_right().wheel_velocity_rad_s() > 5.5);
   CHECK(world.T_world_robot().yaw_rad > 0.2);  // left wheel stopped: turns left (CCW)
+}
+
+TEST(WorldBoards, SteppingDoesNotAllocate) {
+  sim::SimWorld world(sim::test::world_scenario(0.01, -0.01, 0.02, 0.02), 5);  // IRTrans server on
+  HostInbox inbox;
+  std::uint8_t counter = 0;
+  drive(world, 3.0F, 4.0F, 0.2, inbox, counter);  // warm-up
+  CHECK(coopnav::test::allocation_counting_available());
+  coopnav::test::CountAllocations count;
+  for (int i = 0; i < 50; ++i) {  // 1 s: boards, plants, bus, IR poll, robot, humanoid
+    sim::test::send_wheel_velocity(world.host_bus_node(), proto::kNodeWheelL, 3.0F, counter);
+    sim::test::send_wheel_velocity(world.host_bus_node(), proto::kNodeWheelR, 4.0F, counter);
+    sim::test::send_pantilt(world.host_bus_node(), 0.2F, 0.1F);
+    ++counter;
+    world.step(0.02);
+    CanFrame frame;
+    while (world.host_bus_node().receive(frame, 0) == CanStatus::kOk) {
+    }
+  }
+  const coopnav::test::AllocationCounts counts = count.stop();
+  LONGS_EQUAL(0, static_cast<long>(counts.total()));
+  CHECK(world.T_world_robot().x_m > 0.15);  // it did move
 }
