@@ -4,9 +4,7 @@ coopnav_add_hil_test(NAME hil_can_socketcan
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_socketcan_hil.cpp
           ${CMAKE_CURRENT_LIST_DIR}/test_protocol_gate_hil.cpp
           ${CMAKE_CURRENT_LIST_DIR}/test_vcan_interface_hil.cpp
-          ${CMAKE_SOURCE_DIR}/tests/host/can/allocation_counter.cpp
-  LIBS coopnav_can TIMEOUT 240)
-target_include_directories(hil_can_socketcan PRIVATE ${CMAKE_SOURCE_DIR}/tests/host/can)
+  LIBS coopnav_can coopnav_allocation_counter TIMEOUT 240)
 
 # The second process of the throughput test: sends sequence-numbered frames at a fixed rate.
 add_executable(hil_can_peer ${CMAKE_CURRENT_LIST_DIR}/hil_can_peer.cpp)

@@ -245,7 +245,7 @@ TEST(SocketCanHil, SendReceiveAndErrorFramesDoNotAllocate) {
   cansend(vcan.name(), "20000040#0000000000000000");  // waits in the queue (starting cansend allocates)
   CanFrame f = data_frame(0x181, {1, 2, 3, 4, 5, 6, 7, 8});
   bool all_ok = true;
-  const std::size_t before = coopnav::test::allocation_count();
+  coopnav::test::CountAllocations counting;
   all_ok &= other.receive(f, kWait_ns) == CanStatus::kOk && f.is_error();
   for (int i = 0; i < 100; ++i) {
     all_ok &= port.send(f.is_error() ? data_frame(0x181, {1}) : f, kWait_ns) == CanStatus::kOk;
@@ -253,9 +253,9 @@ TEST(SocketCanHil, SendReceiveAndErrorFramesDoNotAllocate) {
   }
   all_ok &= other.receive(f, 1'000'000) == CanStatus::kTimeout;
   (void)other.counters();
-  const std::size_t after = coopnav::test::allocation_count();
+  const coopnav::test::AllocationCounts counted = counting.stop();
   CHECK(all_ok);
-  UNSIGNED_LONGS_EQUAL(before, after);
+  UNSIGNED_LONGLONGS_EQUAL(0, counted.total());
 }
 
 TEST_GROUP(SocketCanHilOpen) {};

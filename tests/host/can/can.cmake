@@ -10,8 +10,7 @@ coopnav_add_test(NAME test_can_socketcan_frame
 coopnav_add_test(NAME test_can_protocol_rx_filter
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_protocol_rx_filter.cpp
   LIBS coopnav_can TIMEOUT 60)
-# Real-time paths do not allocate (global operator new counted).
+# Real-time paths do not allocate (every malloc/new of the thread counted).
 coopnav_add_test(NAME test_can_no_allocation
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_realtime_no_allocation.cpp
-          ${CMAKE_CURRENT_LIST_DIR}/allocation_counter.cpp
-  LIBS coopnav_can TIMEOUT 60)
+  LIBS coopnav_can coopnav_allocation_counter TIMEOUT 60)

@@ -13,14 +13,13 @@
 
 using coopnav::CanFrame;
 using coopnav::CanStatus;
-using coopnav::test::allocation_count;
 
 TEST_GROUP(NoAllocation) {};
 
 TEST(NoAllocation, CounterSeesAnAllocation) {
-  const std::size_t before = allocation_count();
+  coopnav::test::CountAllocations counting;
   auto p = std::make_unique<int>(1);
-  CHECK(allocation_count() > before);
+  CHECK(counting.stop().allocations > 0);
 }
 
 TEST(NoAllocation, InProcessBusSendReceiveDeliver) {
@@ -36,7 +35,7 @@ TEST(NoAllocation, InProcessBusSendReceiveDeliver) {
   f.id = 0x181;
   f.dlc = 8;
   bool all_ok = true;
-  const std::size_t before = allocation_count();
+  coopnav::test::CountAllocations counting;
   for (int i = 0; i < 1000; ++i) {
     all_ok &= a.send(f, 0) == CanStatus::kOk;
     all_ok &= b.receive(f, 1000) == CanStatus::kOk;
@@ -46,9 +45,9 @@ TEST(NoAllocation, InProcessBusSendReceiveDeliver) {
     all_ok &= d.receive(f, 0) == CanStatus::kTimeout;
     (void)a.counters();
   }
-  const std::size_t after = allocation_count();
+  const coopnav::test::AllocationCounts counted = counting.stop();
   CHECK(all_ok);
-  UNSIGNED_LONGS_EQUAL(before, after);
+  UNSIGNED_LONGLONGS_EQUAL(0, counted.total());
 }
 
 TEST(NoAllocation, ProtocolGateAndErrorFrames) {
@@ -60,13 +59,13 @@ TEST(NoAllocation, ProtocolGateAndErrorFrames) {
   CanFrame error;
   error.flags = CanFrame::kFlagError;
   error.id = 0x40;
-  const std::size_t before = allocation_count();
+  coopnav::test::CountAllocations counting;
   for (int i = 0; i < 1000; ++i) {
     (void)gate.classify(good);
     (void)gate.classify(error);
     (void)coopnav::can::apply_error_frame(error, coopnav::CanBusState::kErrorActive, counters);
   }
-  UNSIGNED_LONGS_EQUAL(before, allocation_count());
+  UNSIGNED_LONGLONGS_EQUAL(0, counting.stop().total());
   UNSIGNED_LONGS_EQUAL(1000, gate.counters().accepted);
 }
 
@@ -77,10 +76,10 @@ TEST(NoAllocation, SocketCanPortWhileItsInterfaceIsAbsent) {
   (void)port.open("cnvnosuchif1", config);
   CanFrame f;
   f.id = 0x10;
-  const std::size_t before = allocation_count();
+  coopnav::test::CountAllocations counting;
   for (int i = 0; i < 100; ++i) {
     (void)port.send(f, 0);
     (void)port.receive(f, 0);
   }
-  UNSIGNED_LONGS_EQUAL(before, allocation_count());
+  UNSIGNED_LONGLONGS_EQUAL(0, counting.stop().total());
 }
