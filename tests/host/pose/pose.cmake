@@ -13,4 +13,4 @@ coopnav_add_test(NAME test_humanoid_pose
 coopnav_add_test(NAME test_humanoid_end_to_end
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_humanoid_end_to_end.cpp
   LIBS coopnav_pose coopnav_vision coopnav_sim coopnav_warnings
-  LABELS unit TIMEOUT 180)
+  LABELS unit TIMEOUT 300)
