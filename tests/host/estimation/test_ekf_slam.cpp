@@ -239,15 +239,15 @@ TEST(EkfSlam, PredictAndLineUpdatesDoNotAllocateWith40Landmarks) {
 }
 
 TEST(EkfSlam, CovarianceStaysSymmetricPositiveDefiniteOver100000Steps) {
-  // A robot drives a 2 m square inside a 3 x 3 grid of lines (1 m apart) for
+  // A robot drives the 2 m square (0, 0)-(2, 2) over a grid of lines x, y = 0, 1, 2 for
   // 100,000 odometry steps with noisy wheels; every 5th step is a camera frame
   // (odometry runs faster than the camera) observing lines within 0.3 m.
   auto f = make_filter();
   std::mt19937 rng(7);
   std::normal_distribution<double> wheel_noise(0.0, 1.0);
   std::normal_distribution<double> rho_noise(0.0, 0.005), alpha_noise(0.0, deg_to_rad(0.5));
-  const std::array<Line2D, 6> grid{{{-1.0, 0.0}, {0.0, 0.0}, {1.0, 0.0},
-                                    {-1.0, kPi / 2}, {0.0, kPi / 2}, {1.0, kPi / 2}}};
+  const std::array<Line2D, 6> grid{{{0.0, 0.0}, {1.0, 0.0}, {2.0, 0.0},
+                                    {0.0, kPi / 2}, {1.0, kPi / 2}, {2.0, kPi / 2}}};
   Pose2D truth{0.0, 0.0, 0.0};
   int checks_failed = 0, checks = 0;
   constexpr int kSteps = 100000;
