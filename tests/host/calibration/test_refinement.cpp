@@ -77,8 +77,12 @@ TEST(Calibrate, RefusesNearParallelViews) {
   const auto poses = coopnav::sim::generate_view_poses(
       truth, coopnav::sim::make_line_grid_plane(calib_test::thesisPattern()).bounds, o);
   const auto views = calib_test::syntheticViews(truth, poses, 0.1);
+  // Refused either by the normal-spread gate or, when the noise makes Zhang's
+  // B indefinite first, by the closed form; never calibrated.
   const CalibrationResult r = calibrate_camera(views, truth.width_px, truth.height_px);
-  LONGS_EQUAL(static_cast<int>(CalibrationStatus::kNearParallelViews), static_cast<int>(r.status));
+  CHECK(r.status == CalibrationStatus::kNearParallelViews ||
+        r.status == CalibrationStatus::kClosedFormFailed);
+  CHECK(r.view_rms_px.empty());
 }
 
 TEST(Calibrate, NamesAViewWithTooFewPoints) {
