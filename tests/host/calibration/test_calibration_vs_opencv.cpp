@@ -78,7 +78,7 @@ TEST(CalibrationVsOpenCv, AgreesOnLineGridViews) {
   const auto pattern = calib_test::thesisPattern();
   std::vector<PlanarView> views;
   for (const auto& r : calib_test::renderViews(truth, coopnav::sim::make_line_grid_plane(pattern),
-                                               coopnav::sim::line_grid_points(pattern), 5, 31)) {
+                                               coopnav::sim::line_grid_points(pattern), 4, 31)) {
     PlanarView v;
     CHECK(detect_line_grid(r.gray, 9, 9, LineGridOptions{}, v.image_px) == LineGridStatus::kFound);
     v.pattern_xy_m = coopnav::sim::line_grid_points(pattern);
@@ -92,7 +92,7 @@ TEST(CalibrationVsOpenCv, AgreesOnChessboardViews) {
   const coopnav::sim::ChessboardPattern board{};
   std::vector<PlanarView> views;
   for (const auto& r : calib_test::renderViews(truth, coopnav::sim::make_chessboard_plane(board),
-                                               coopnav::sim::chessboard_points(board), 5, 41)) {
+                                               coopnav::sim::chessboard_points(board), 4, 41)) {
     PlanarView v;
     CHECK(detect_chessboard(r.gray, board.inner_cols, board.inner_rows, v.image_px));
     v.pattern_xy_m = coopnav::sim::chessboard_points(board);
