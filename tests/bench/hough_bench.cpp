@@ -16,65 +16,9 @@
 #include "coopnav/vision/threshold.hpp"
 #include "floor_test_scenes.hpp"
 
-// ---- allocation counting ---------------------------------------------------
-// Release build: the malloc family is replaced by counting wrappers around
-// glibc's own entry points. Sanitizer build: the sanitizer's malloc hook.
-namespace {
-std::size_t g_allocations = 0;
-bool g_counting = false;
-inline void count_allocation() {
-  if (g_counting) ++g_allocations;
-}
-}  // namespace
-
-#if defined(__SANITIZE_ADDRESS__)
-extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*)(const volatile void*, std::size_t),
-                                                         void (*)(const volatile void*));
-namespace {
-void on_malloc(const volatile void*, std::size_t) { count_allocation(); }
-void on_free(const volatile void*) {}
-const bool g_hooked = __sanitizer_install_malloc_and_free_hooks(&on_malloc, &on_free) != 0;
-}  // namespace
-#else
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* __libc_memalign(std::size_t, std::size_t);
-void __libc_free(void*);
-void* malloc(std::size_t size) {
-  count_allocation();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) {
-  count_allocation();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) {
-  count_allocation();
-  return __libc_realloc(p, size);
-}
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
-  count_allocation();
-  void* p = __libc_memalign(alignment, size);
-  if (p == nullptr) return 12;  // ENOMEM
-  *out = p;
-  return 0;
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) {
-  count_allocation();
-  return __libc_memalign(alignment, size);
-}
-void* memalign(std::size_t alignment, std::size_t size) {
-  count_allocation();
-  return __libc_memalign(alignment, size);
-}
-void free(void* p) { __libc_free(p); }
-}
-namespace {
-const bool g_hooked = true;
-}  // namespace
-#endif
+// Allocations are counted with tests/support/allocation_counter (every
+// malloc-family call and operator new of this thread).
+#include "allocation_counter.hpp"
 
 namespace {
 
@@ -120,21 +64,17 @@ Timing time_interleaved(int batches, int calls_per_batch, F&& ours, G&& theirs) 
   b.reserve(static_cast<std::size_t>(batches));
   Timing t{0, 0, 0, 0};
   for (int k = 0; k < batches; ++k) {
-    g_allocations = 0;
-    g_counting = true;
+    coopnav::test::start_counting_allocations();
     auto t0 = Clock::now();
     for (int i = 0; i < calls_per_batch; ++i) ours(i);
     auto t1 = Clock::now();
-    g_counting = false;
-    t.our_allocations += g_allocations;
+    t.our_allocations += coopnav::test::stop_counting_allocations().allocations;
     a.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count() / calls_per_batch);
-    g_allocations = 0;
-    g_counting = true;
+    coopnav::test::start_counting_allocations();
     t0 = Clock::now();
     for (int i = 0; i < calls_per_batch; ++i) theirs(i);
     t1 = Clock::now();
-    g_counting = false;
-    t.their_allocations += g_allocations;
+    t.their_allocations += coopnav::test::stop_counting_allocations().allocations;
     b.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count() / calls_per_batch);
   }
   std::sort(a.begin(), a.end());
@@ -151,7 +91,7 @@ int main() {
               CV_VERSION);
   std::printf("rho 1 px, theta 1 deg, threshold = width / 4; %zu rendered floor frames per size; "
               "allocation counting: %s\n\n",
-              std::size(kPoses), g_hooked ? "on" : "OFF");
+              std::size(kPoses), coopnav::test::allocation_counting_available() ? "on" : "OFF");
   std::printf("%-9s %9s %11s %11s %7s %10s %10s %10s %10s\n", "size", "set_px", "ours_us", "opencv_us", "ratio",
               "our_lines", "cv_lines", "our_alloc", "cv_alloc");
   bool all_zero = true;

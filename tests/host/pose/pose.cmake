@@ -2,13 +2,11 @@
 coopnav_add_test(NAME test_kamata_p4p
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_kamata_p4p.cpp
           ${CMAKE_CURRENT_LIST_DIR}/test_pose_refine.cpp
-          ${CMAKE_CURRENT_LIST_DIR}/allocation_counter.cpp
-  LIBS coopnav_pose coopnav_warnings
+  LIBS coopnav_pose coopnav_allocation_counter coopnav_warnings
   LABELS unit TIMEOUT 120)
 coopnav_add_test(NAME test_humanoid_pose
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_humanoid_pose.cpp
-          ${CMAKE_CURRENT_LIST_DIR}/allocation_counter.cpp
-  LIBS coopnav_pose coopnav_warnings
+  LIBS coopnav_pose coopnav_allocation_counter coopnav_warnings
   LABELS unit TIMEOUT 120)
 coopnav_add_test(NAME test_humanoid_end_to_end
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_humanoid_end_to_end.cpp

@@ -127,8 +127,8 @@ TEST(HumanoidPose, EstimateDoesNotAllocate) {
   std::array<Eigen::Vector2d, 4> px;
   CHECK(vertices_of(s, T_world_camera_of(s, kRobot, kPan, kTilt), humanoid_ahead(kRobot, kPan, 1.5, 0.0, 0.3), px));
   HumanoidPoseEstimate e;
-  const AllocationCounter allocations;
+  CountAllocations allocations;
   const HumanoidPoseStatus st = estimate(s, px, e);
-  LONGS_EQUAL(0, allocations.count());
+  LONGS_EQUAL(0, allocations.stop().allocations);
   CHECK(HumanoidPoseStatus::kOk == st);
 }

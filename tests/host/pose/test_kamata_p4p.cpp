@@ -145,9 +145,9 @@ TEST(KamataP4P, FailedSolveLeavesTheOutputPoseUntouched) {
 TEST(KamataP4P, SolveDoesNotAllocate) {
   const ImagePoints image = project_exact(kRhombus, marker_two_metres_ahead());
   Eigen::Isometry3d T;
-  const AllocationCounter allocations;
+  CountAllocations allocations;
   const P4PStatus status = solve_kamata_p4p(kRhombus, image, T);
-  LONGS_EQUAL(0, allocations.count());
+  LONGS_EQUAL(0, allocations.stop().allocations);
   CHECK(P4PStatus::kOk == status);
 }
 
@@ -184,12 +184,3 @@ TEST(Orthonormalize, ReflectionIsTurnedIntoAProperRotation) {
   DOUBLES_EQUAL(1.0, coopnav::pose::orthonormalize_rotation(reflection).determinant(), 1e-12);
 }
 
-TEST_GROUP(AllocationCounterSelfTest){};
-
-TEST(AllocationCounterSelfTest, SeesAHeapAllocation) {
-  const AllocationCounter allocations;
-  auto* p = new int(3);
-  const std::size_t seen = allocations.count();
-  delete p;
-  CHECK(seen >= 1);
-}

@@ -56,7 +56,7 @@ TEST(PoseRefine, RefineDoesNotAllocate) {
   ImagePoints x = project_exact(kRhombus, T_true);
   x[0].x() += 1e-3;
   Eigen::Isometry3d T = T_true;
-  const AllocationCounter allocations;
+  CountAllocations allocations;
   refine_pose_gauss_newton(kRhombus, x, T);
-  LONGS_EQUAL(0, allocations.count());
+  LONGS_EQUAL(0, allocations.stop().allocations);
 }

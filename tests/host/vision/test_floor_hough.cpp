@@ -11,7 +11,7 @@
 #include "coopnav/vision/hough.hpp"
 #include "coopnav/vision/image_line.hpp"
 #include "coopnav/vision/threshold.hpp"
-#include "floor_alloc_counter.hpp"
+#include "allocation_counter.hpp"
 #include "floor_test_scenes.hpp"
 
 namespace {
@@ -237,16 +237,16 @@ TEST(FloorHough, DetectDoesNotAllocate) {
   HoughDetector detector(config_for(320, 240, 80));
   const cv::Mat binary = floor_binary(320, 240, 2.0, 1.7, 80.0);
   HoughLines lines;
-  floor_test::FloorAllocCounter counter;
+  coopnav::test::CountAllocations counter;
   for (int i = 0; i < 3; ++i) CHECK(detector.detect(binary, lines) == HoughStatus::kOk);
-  LONGS_EQUAL(0, counter.count());
+  LONGS_EQUAL(0, counter.stop().allocations);
   CHECK(lines.count > 0);
 }
 
 TEST(FloorHough, AllocationCounterSeesAnAllocation) {
-  floor_test::FloorAllocCounter counter;
+  coopnav::test::CountAllocations counter;
   cv::Mat m(10, 10, CV_8UC1);  // OpenCV allocates the pixels
-  CHECK(counter.count() > 0);
+  CHECK(counter.stop().allocations > 0);
 }
 
 TEST(FloorHough, WrongImageIsRejected) {

@@ -12,7 +12,7 @@
 #include "coopnav/vision/homography.hpp"
 #include "coopnav/vision/hough.hpp"
 #include "coopnav/vision/threshold.hpp"
-#include "floor_alloc_counter.hpp"
+#include "allocation_counter.hpp"
 #include "floor_test_scenes.hpp"
 
 namespace {
@@ -244,10 +244,10 @@ TEST(FloorLines, FrameFrontEndThresholdHoughConversionDoesNotAllocate) {
   tc.use_otsu = true;
   coopnav::vision::HoughLines image_lines;
   coopnav::vision::RobotFloorLines lines;
-  floor_test::FloorAllocCounter counter;
+  coopnav::test::CountAllocations counter;
   CHECK(coopnav::vision::binarize(gray, tc, binary) == coopnav::vision::ThresholdStatus::kOk);
   CHECK(hough.detect(binary, image_lines) == coopnav::vision::HoughStatus::kOk);
   coopnav::vision::image_lines_to_robot_floor(m.H_floor_image, image_lines, kW, kH, lines);
-  LONGS_EQUAL(0, counter.count());
+  LONGS_EQUAL(0, counter.stop().allocations);
   CHECK(lines.count > 0);
 }

@@ -245,10 +245,10 @@ TEST(RhombusDetectorTracking, DetectDoesNotAllocate) {
                                    camera_behind_marker(1.2, 0.0, kMarkerHeight_m));
   RhombusDetector detector;
   RhombusDetection d;
-  const AllocationCounter allocations;
+  CountAllocations allocations;
   const RhombusStatus found = detector.detect(img, d);       // acquisition by grid
   const RhombusStatus tracked = detector.detect(img, d);     // tracking
-  const std::size_t count = allocations.count();
+  const std::size_t count = allocations.stop().allocations;
   CHECK(RhombusStatus::kFound == found);
   CHECK(RhombusStatus::kFound == tracked);
   LONGS_EQUAL(0, count);
