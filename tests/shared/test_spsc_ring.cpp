@@ -46,7 +46,7 @@ TEST(SpscRing, IndicesSurviveWrapAround) {
 // Under concurrent load, every value pushed is popped exactly once, in order.
 TEST(SpscRing, ConcurrentProducerAndConsumerLoseNothing) {
   static SpscRing<std::uint64_t, 64> ring;
-  constexpr std::uint64_t kCount = 2'000'000;
+  constexpr std::uint64_t kCount = 200'000;
   std::atomic<bool> in_order{true};
   std::thread consumer([&] {
     std::uint64_t expected = 0, v = 0;

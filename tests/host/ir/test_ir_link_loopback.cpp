@@ -35,7 +35,12 @@ class ServedHumanoid {
     std::lock_guard<std::mutex> lock(mutex_);
     return received_;
   }
-  void drop_clients() { drop_ = true; }
+  // Returns once the server thread has closed every client connection.
+  void drop_clients() {
+    const int before = drops_done_.load();
+    drop_ = true;
+    while (drops_done_.load() == before) std::this_thread::sleep_for(1ms);
+  }
   // Waits until `pred(received())` holds or 5 s pass.
   template <class Pred>
   bool wait_for(Pred pred) {
@@ -49,7 +54,10 @@ class ServedHumanoid {
  private:
   void run() {
     while (!done_) {
-      if (drop_.exchange(false)) server_.drop_clients();
+      if (drop_.exchange(false)) {
+        server_.drop_clients();
+        ++drops_done_;
+      }
       server_.poll(10, [this](HumanoidCommand c) {
         std::lock_guard<std::mutex> lock(mutex_);
         received_.push_back(c);
@@ -61,6 +69,7 @@ class ServedHumanoid {
   std::vector<HumanoidCommand> received_;
   std::atomic<bool> done_{false};
   std::atomic<bool> drop_{false};
+  std::atomic<int> drops_done_{0};
   std::thread thread_;
 };
 
