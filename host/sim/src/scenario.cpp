@@ -35,7 +35,11 @@ class Reader {
       for (std::string_view a : allowed) known = known || a == name;
       if (!known) {
         std::string list;
-        for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        for (std::string_view a : allowed) {
+          // Appended piecewise: "" + std::string trips GCC 12's -Wrestrict false positive at -O3.
+          if (!list.empty()) list += ", ";
+          list += a;
+        }
         fail(kv.first, join(key, name.c_str()), "unknown key (allowed here: " + list + ")");
       }
     }
@@ -245,7 +249,8 @@ OdometrySpec parse_odometry(const Reader& r, const YAML::Node& n) {
 
 FilterSpec parse_filter(const Reader& r, const YAML::Node& n) {
   const std::string key = "filter";
-  r.check_keys(n, key, {"sigma_image_px", "sigma_rho_m", "sigma_alpha_deg", "initial_sigma_xy_m", "initial_sigma_yaw_deg"});
+  r.check_keys(n, key, {"sigma_image_px", "sigma_rho_m", "sigma_alpha_deg", "initial_sigma_xy_m", "initial_sigma_yaw_deg",
+                        "calibration_sigma_radius", "calibration_sigma_baseline"});
   FilterSpec f;
   f.sigma_image_px = r.number_or(n, key, "sigma_image_px", f.sigma_image_px);
   r.positive(n, key, "sigma_image_px", f.sigma_image_px);
@@ -257,6 +262,10 @@ FilterSpec parse_filter(const Reader& r, const YAML::Node& n) {
   r.positive(n, key, "sigma_alpha_deg", f.sigma_alpha_rad);
   r.positive(n, key, "initial_sigma_xy_m", f.initial_sigma_xy_m);
   r.positive(n, key, "initial_sigma_yaw_deg", f.initial_sigma_yaw_rad);
+  f.calibration_sigma_radius = r.number_or(n, key, "calibration_sigma_radius", f.calibration_sigma_radius);
+  f.calibration_sigma_baseline = r.number_or(n, key, "calibration_sigma_baseline", f.calibration_sigma_baseline);
+  r.positive(n, key, "calibration_sigma_radius", f.calibration_sigma_radius);
+  r.positive(n, key, "calibration_sigma_baseline", f.calibration_sigma_baseline);
   return f;
 }
 

@@ -40,7 +40,11 @@ class Reader {
       for (std::string_view a : allowed) known = known || a == name;
       if (known) continue;
       std::string list;
-      for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      for (std::string_view a : allowed) {
+          // Appended piecewise: "" + std::string trips GCC 12's -Wrestrict false positive at -O3.
+          if (!list.empty()) list += ", ";
+          list += a;
+        }
       fail(kv.first, join(key, name), "unknown key (allowed here: " + list + ")");
     }
   }
@@ -210,7 +214,12 @@ std::string without_world_sections(const std::string& yaml_text, const YAML::Nod
     int end = static_cast<int>(lines.size());
     for (const int other : section_lines)
       if (other > first && other < end) end = other;
-    for (int i = first; i < end; ++i) lines[static_cast<std::size_t>(i)] = "#";
+    for (int i = first; i < end; ++i) {
+      // clear + push_back: assigning "#" trips GCC 12's -Wrestrict false positive at -O3.
+      std::string& line = lines[static_cast<std::size_t>(i)];
+      line.clear();
+      line.push_back('#');
+    }
   }
   std::string out;
   for (const std::string& line : lines) out += line + "\n";
