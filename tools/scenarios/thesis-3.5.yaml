@@ -44,10 +44,15 @@ odometry:
   wheel_radius_left_error: -0.0010
   baseline_error: 0.020
   slip_sigma: 0.005
-  noise_gain: 0.013      # M_R = M_L of Eq. 3.17 (std of wheel-angle error per radian)
+  noise_gain: 0.005      # M_R = M_L of Eq. 3.17 (std of wheel-angle error per radian) = slip_sigma
 filter:
   sigma_image_px: 0.5
   sigma_rho_m: 0.002
   sigma_alpha_deg: 0.2
   initial_sigma_xy_m: 0.0001
   initial_sigma_yaw_deg: 0.01
+  # Prior σ of the odometry calibration the filter estimates (relative errors of
+  # each wheel radius and of the baseline, as after a bench calibration); the
+  # scenario's true errors above are 1.5, 1 and 2 σ.
+  calibration_sigma_radius: 0.001
+  calibration_sigma_baseline: 0.01

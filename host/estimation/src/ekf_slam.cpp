@@ -8,7 +8,7 @@
 namespace coopnav::estimation {
 namespace {
 
-constexpr int landmark_offset(int i) noexcept { return kRobotStateDim + kLandmarkDim * i; }
+constexpr int landmark_offset(int i) noexcept { return kFirstLandmarkOffset + kLandmarkDim * i; }
 
 bool is_finite(const Line2D& l) noexcept { return std::isfinite(l.rho_m) && std::isfinite(l.alpha_rad); }
 
@@ -43,6 +43,8 @@ void EkfSlam::reset() noexcept {
   mu_(1) = config_.initial_pose.y_m;
   mu_(2) = wrap_angle(config_.initial_pose.yaw_rad);
   sigma_.topLeftCorner<3, 3>() = config_.initial_pose_covariance;
+  sigma_.block<kOdometryParamDim, kOdometryParamDim>(kOdometryParamOffset, kOdometryParamOffset) =
+      config_.odometry_param_sigma.cwiseAbs2().asDiagonal();
 }
 
 Pose2D EkfSlam::pose() const noexcept { return {mu_(0), mu_(1), mu_(2)}; }
@@ -65,23 +67,29 @@ PredictStatus EkfSlam::predict(const WheelIncrement& u) noexcept {
     return PredictStatus::kRejectedNonFinite;
   }
   const Pose2D before = pose();
-  const Eigen::Matrix3d G = jacobian_G(before, config_.geometry, u);               // Eq. 3.15
-  const Eigen::Matrix<double, 3, 2> V = jacobian_V(before, config_.geometry, u);   // Eq. 3.16
-  const Eigen::Matrix2d M = noise_M(config_.odometry_noise, u);                     // Eq. 3.17
-  const Pose2D after = predict_pose(before, config_.geometry, u);                   // Eq. 3.8 / 3.10
+  const Eigen::Vector3d c = odometry_params();
+  const DiffDriveGeometry g = corrected_geometry(config_.geometry, c);  // the calibrated geometry
+  const Eigen::Matrix3d G = jacobian_G(before, g, u);                           // Eq. 3.15
+  const Eigen::Matrix<double, 3, 2> V = jacobian_V(before, g, u);               // Eq. 3.16
+  const Eigen::Matrix2d M = noise_M(config_.odometry_noise, u);                 // Eq. 3.17
+  const Eigen::Matrix3d Gc = jacobian_geometry(before, config_.geometry, c, u);  // ∂p/∂c
+  const Pose2D after = predict_pose(before, g, u);                              // Eq. 3.8 / 3.10
   mu_(0) = after.x_m;
   mu_(1) = after.y_m;
   mu_(2) = after.yaw_rad;
 
-  // Eq. 3.2 on the active block: G = diag(G_rr, I), V non-zero in the robot rows only.
-  const Eigen::Matrix3d sigma_rr = sigma_.topLeftCorner<3, 3>();
-  sigma_.topLeftCorner<3, 3>() = G * sigma_rr * G.transpose() + V * M * V.transpose();
-  const int m = kLandmarkDim * landmark_count_;
-  if (m > 0) {
-    rows_.leftCols(m).noalias() = G.lazyProduct(sigma_.block(0, kRobotStateDim, 3, m));
-    sigma_.block(0, kRobotStateDim, 3, m) = rows_.leftCols(m);
-    sigma_.block(kRobotStateDim, 0, m, 3) = rows_.leftCols(m).transpose();
-  }
+  // Eq. 3.2 on the active block. The full G is the identity except the robot
+  // rows A = [G_rr  Gc] (columns x y θ, c); V is non-zero in the robot rows only:
+  //   rows_r' = A Σ[0..5, :],  Σ_rr' = rows_r'[:, 0..5] Aᵀ + V M Vᵀ.   O(n).
+  const int n = state_dim();
+  Eigen::Matrix<double, 3, kFirstLandmarkOffset> A;
+  A << G, Gc;
+  rows_.leftCols(n).noalias() = A.lazyProduct(sigma_.topLeftCorner(kFirstLandmarkOffset, n));
+  const Eigen::Matrix3d sigma_rr = rows_.leftCols<kFirstLandmarkOffset>() * A.transpose() + V * M * V.transpose();
+  const int m = n - kRobotStateDim;
+  sigma_.block(0, kRobotStateDim, 3, m) = rows_.middleCols(kRobotStateDim, m);
+  sigma_.block(kRobotStateDim, 0, m, 3) = rows_.middleCols(kRobotStateDim, m).transpose();
+  sigma_.topLeftCorner<3, 3>() = 0.5 * (sigma_rr + sigma_rr.transpose());
   ++counters_.predictions;
   return PredictStatus::kOk;
 }

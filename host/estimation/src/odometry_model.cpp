@@ -95,4 +95,21 @@ Eigen::Matrix2d noise_M(const OdometryNoise& n, const WheelIncrement& u) noexcep
   return M;
 }
 
+DiffDriveGeometry corrected_geometry(const DiffDriveGeometry& nominal, const Eigen::Vector3d& c) noexcept {
+  return {nominal.wheel_radius_right_m * (1.0 + c(0)), nominal.wheel_radius_left_m * (1.0 + c(1)),
+          nominal.baseline_m * (1.0 + c(2))};
+}
+
+Eigen::Matrix3d jacobian_geometry(const Pose2D& pose, const DiffDriveGeometry& nominal, const Eigen::Vector3d& c,
+                                  const WheelIncrement& u) noexcept {
+  const DiffDriveGeometry g = corrected_geometry(nominal, c);
+  const Eigen::Matrix<double, 3, 2> V = jacobian_V(pose, g, u);  // Eq. 3.16 at the corrected geometry
+  const double d_theta = robot_displacement(g, u).angular_rad;
+  Eigen::Matrix3d J;
+  J.col(0) = V.col(0) * (u.right_rad / (1.0 + c(0)));
+  J.col(1) = V.col(1) * (u.left_rad / (1.0 + c(1)));
+  J.col(2) = -nominal.baseline_m * 0.5 * d_theta * (V.col(0) / g.wheel_radius_right_m - V.col(1) / g.wheel_radius_left_m);
+  return J;
+}
+
 }  // namespace coopnav::estimation

@@ -111,13 +111,12 @@ estimation::EkfSlamConfig filter_config(const Scenario& s) {
   estimation::EkfSlamConfig c;
   c.geometry = nominal_geometry(s.odometry);
   const OdometrySpec& o = s.odometry;
-  // M of Eq. 3.17: the scenario's gain, or one covering slip and the radius / baseline errors.
-  const double gain = o.noise_gain > 0.0
-                          ? o.noise_gain
-                          : std::sqrt(o.slip_sigma * o.slip_sigma + o.wheel_radius_right_error * o.wheel_radius_right_error +
-                                      o.wheel_radius_left_error * o.wheel_radius_left_error +
-                                      o.baseline_error * o.baseline_error);
+  // M of Eq. 3.17: the scenario's gain, or the slip (the radius and baseline
+  // errors are constant biases; the filter estimates them in its state).
+  const double gain = o.noise_gain > 0.0 ? o.noise_gain : o.slip_sigma;
   c.odometry_noise = {gain, gain};
+  const double sr = s.filter.calibration_sigma_radius, sb = s.filter.calibration_sigma_baseline;
+  c.odometry_param_sigma = {sr, sr, sb};
   c.initial_pose = {0.0, 0.0, 0.0};
   const double sxy = s.filter.initial_sigma_xy_m, syaw = s.filter.initial_sigma_yaw_rad;
   c.initial_pose_covariance = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();

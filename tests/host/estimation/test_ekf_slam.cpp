@@ -66,7 +66,7 @@ TEST_GROUP(EkfSlam){};
 TEST(EkfSlam, StartsAtTheConfiguredPoseWithNoLandmarks) {
   auto f = make_filter();
   LONGS_EQUAL(0, f->landmark_count());
-  LONGS_EQUAL(3, f->state_dim());
+  LONGS_EQUAL(kFirstLandmarkOffset, f->state_dim());  // pose + odometry calibration
   DOUBLES_EQUAL(0.0, f->pose().x_m, 0.0);
   CHECK(f->pose_covariance().isApprox(make_config().initial_pose_covariance));
 }
@@ -121,7 +121,7 @@ TEST(EkfSlam, NewLandmarkGetsTheInverseModelAndItsJacobianCovariance) {
       J.pose * srr * J.pose.transpose() + J.measurement * z.covariance * J.measurement.transpose();
   CHECK(f->landmark_covariance(0).isApprox(expected_cov, 1e-12));
   const Eigen::Matrix<double, 3, 2> expected_cross = srr * J.pose.transpose();
-  const Eigen::Matrix<double, 3, 2> cross = f->covariance().block(0, 3, 3, 2);
+  const Eigen::Matrix<double, 3, 2> cross = f->covariance().block(0, kFirstLandmarkOffset, 3, 2);
   CHECK(cross.isApprox(expected_cross, 1e-12));
   CHECK(is_symmetric_positive_definite(*f));
 }

@@ -128,3 +128,31 @@ TEST(OdometryModel, NoiseMIsProportionalToWheelTravel) {
   DOUBLES_EQUAL(0.0, M(0, 1), 0.0);
   DOUBLES_EQUAL(0.0, M(1, 0), 0.0);
 }
+
+namespace {
+
+Eigen::Matrix3d numeric_geometry_jacobian(const WheelIncrement& u, const Eigen::Vector3d& c0) {
+  return numeric_jacobian<3, 3>(
+      [&](const Eigen::Vector3d& c) { return as_vector(predict_pose(kPose, corrected_geometry(kGeometry, c), u)); },
+      c0, 1e-7);
+}
+
+}  // namespace
+
+TEST(OdometryModel, CorrectedGeometryScalesRadiiAndBaseline) {
+  const DiffDriveGeometry g = corrected_geometry(kGeometry, {0.01, -0.02, 0.05});
+  DOUBLES_EQUAL(kGeometry.wheel_radius_right_m * 1.01, g.wheel_radius_right_m, 1e-15);
+  DOUBLES_EQUAL(kGeometry.wheel_radius_left_m * 0.98, g.wheel_radius_left_m, 1e-15);
+  DOUBLES_EQUAL(kGeometry.baseline_m * 1.05, g.baseline_m, 1e-15);
+}
+
+TEST(OdometryModel, GeometryJacobianMatchesNumericalDerivativeOnArcsTurnsAndStraightLines) {
+  const Eigen::Vector3d c(0.004, -0.003, 0.02);
+  const WheelIncrement turn_in_place{0.4, -0.4 * kGeometry.wheel_radius_right_m / kGeometry.wheel_radius_left_m};
+  for (const WheelIncrement& u : {turning_increment(), straight_increment(), turn_in_place}) {
+    const Eigen::Matrix3d analytic = jacobian_geometry(kPose, kGeometry, c, u);
+    const Eigen::Matrix3d numeric = numeric_geometry_jacobian(u, c);
+    CHECK_TEXT((analytic - numeric).cwiseAbs().maxCoeff() < 1e-6, "dp/dc differs from the numerical derivative");
+    CHECK(analytic.cwiseAbs().maxCoeff() > 1e-4);  // not trivially zero
+  }
+}

@@ -1,5 +1,11 @@
 // coopnav/estimation/ekf_slam.hpp — EKF-SLAM with floor lines as landmarks
-// (thesis §3.2–3.3): state s = [x y θ ρ1 α1 … ρk αk] (Eq. 3.7, 3.20).
+// (thesis §3.2–3.3): state s = [x y θ c_R c_L c_b ρ1 α1 … ρk αk] — Eq. 3.7 /
+// 3.20 plus the odometry calibration c (relative errors of the two wheel radii
+// and the baseline, see odometry_model.hpp). The thesis treats the radius and
+// baseline errors as white noise in M (Eq. 3.17); they are constant biases, and
+// a white-noise M can only cover them by inflating the per-step noise, so the
+// heading drifts between sightings of lines. Estimating c (constant, prior
+// σ from EkfSlamConfig) lets every re-observed line calibrate the odometry.
 //
 // Memory: the state and covariance are fixed-size members sized for
 // kMaxLandmarks (kMaxStateDim² doubles ≈ 78 KB for 48 landmarks), plus O(kMaxStateDim)
@@ -11,7 +17,7 @@
 // with EIGEN_RUNTIME_NO_MALLOC in the debug tests). Errors are enums and counters.
 //
 // Complexity per call (n = active state dimension, k landmarks):
-//   predict        O(n)     (robot block and robot–landmark cross block only)
+//   predict        O(n)     (robot rows and columns only)
 //   process_line   O(k) association + O(n²) Joseph-form update, or O(n) to add a landmark
 //
 // Not thread-safe: one owner (the host loop) calls it.
@@ -30,9 +36,12 @@
 namespace coopnav::estimation {
 
 inline constexpr int kMaxLandmarks = 48;
-inline constexpr int kRobotStateDim = 3;
+inline constexpr int kRobotStateDim = 3;        // x, y, θ
+inline constexpr int kOdometryParamDim = 3;     // c_R, c_L, c_b
+inline constexpr int kOdometryParamOffset = kRobotStateDim;
+inline constexpr int kFirstLandmarkOffset = kRobotStateDim + kOdometryParamDim;
 inline constexpr int kLandmarkDim = 2;
-inline constexpr int kMaxStateDim = kRobotStateDim + kLandmarkDim * kMaxLandmarks;
+inline constexpr int kMaxStateDim = kFirstLandmarkOffset + kLandmarkDim * kMaxLandmarks;
 
 // 99 % quantile of χ² with 2 degrees of freedom: the Mahalanobis gate.
 inline constexpr double kChi2Gate2Dof99 = 9.2103;
@@ -42,6 +51,9 @@ struct EkfSlamConfig {
   OdometryNoise odometry_noise;   // M_R, M_L of Eq. 3.17
   Pose2D initial_pose;            // the filter's frame: (0, 0, 0) in the thesis experiment
   Eigen::Matrix3d initial_pose_covariance = Eigen::Matrix3d::Zero();
+  // Prior σ of the odometry calibration c = (c_R, c_L, c_b) (relative errors,
+  // mean 0). Must be > 0 (Σ positive definite).
+  Eigen::Vector3d odometry_param_sigma{0.01, 0.01, 0.05};
   // §3.3.3 comparison in the fixed frame: a landmark is a candidate when the
   // line predicted from the measurement differs from it by less than these.
   double association_rho_window_m = 0.25;
@@ -106,10 +118,12 @@ class EkfSlam {
 
   Pose2D pose() const noexcept;
   Eigen::Matrix3d pose_covariance() const noexcept;
+  // Current odometry calibration estimate c = (c_R, c_L, c_b).
+  Eigen::Vector3d odometry_params() const noexcept { return mu_.segment<kOdometryParamDim>(kOdometryParamOffset); }
   int landmark_count() const noexcept { return landmark_count_; }
   Line2D landmark(int i) const noexcept;
   Eigen::Matrix2d landmark_covariance(int i) const noexcept;
-  int state_dim() const noexcept { return kRobotStateDim + kLandmarkDim * landmark_count_; }
+  int state_dim() const noexcept { return kFirstLandmarkOffset + kLandmarkDim * landmark_count_; }
   // Active blocks of the mean and covariance.
   Eigen::VectorBlock<const StateVector> mean() const noexcept { return mu_.head(state_dim()); }
   Eigen::Block<const StateMatrix> covariance() const noexcept {

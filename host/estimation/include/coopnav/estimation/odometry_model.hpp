@@ -56,6 +56,18 @@ MotionCase motion_case(const DiffDriveGeometry& g, const WheelIncrement& u) noex
 // The returned yaw is wrapped to (−π, π].
 Pose2D predict_pose(const Pose2D& pose, const DiffDriveGeometry& g, const WheelIncrement& u) noexcept;
 
+// Odometry calibration (not in the thesis; estimated by EkfSlam alongside the
+// pose): c = (c_R, c_L, c_b), the relative errors of the nominal geometry, so the
+// filter's geometry is r_R (1 + c_R), r_L (1 + c_L), b (1 + c_b).
+DiffDriveGeometry corrected_geometry(const DiffDriveGeometry& nominal, const Eigen::Vector3d& c) noexcept;
+
+// ∂p/∂c at corrected_geometry(nominal, c). p depends on r_R, r_L only through
+// d_R = r_R Δθ_R, d_L = r_L Δθ_L, so ∂p/∂c_R = V₀ Δθ_R / (1 + c_R) (V₀ the first
+// column of V at the corrected geometry), likewise for c_L, and a change of b at
+// fixed d_R, d_L only scales Δθ: ∂p/∂c_b = −b (Δθ / 2) (V₀ / r_R' − V₁ / r_L').
+Eigen::Matrix3d jacobian_geometry(const Pose2D& pose, const DiffDriveGeometry& nominal, const Eigen::Vector3d& c,
+                                  const WheelIncrement& u) noexcept;
+
 // Robot block of G = ∂p/∂s (Eq. 3.15); the landmark block of G is the identity.
 Eigen::Matrix3d jacobian_G(const Pose2D& pose, const DiffDriveGeometry& g, const WheelIncrement& u) noexcept;
 

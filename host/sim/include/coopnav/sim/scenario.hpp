@@ -90,6 +90,10 @@ struct FilterSpec {
   double sigma_alpha_rad = 0.0035;
   double initial_sigma_xy_m = 1e-4;
   double initial_sigma_yaw_rad = 1e-4;
+  // Prior σ of the odometry calibration the filter estimates (relative errors
+  // of each wheel radius and of the baseline; EkfSlamConfig::odometry_param_sigma).
+  double calibration_sigma_radius = 0.005;
+  double calibration_sigma_baseline = 0.03;
 };
 
 struct Scenario {
