@@ -1,5 +1,6 @@
 // World scenario sections; see world_spec.hpp.
 #include "coopnav/sim/world_spec.hpp"
+#include "coopnav/sim/yaml_reader.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -23,80 +24,7 @@ bool is_world_section(std::string_view name) {
   return false;
 }
 
-// Typed reads naming the key and its line on error (the SLAM parser's rules).
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
-    throw ScenarioError(source_ + ":" + std::to_string(at.Mark().line + 1) + ": key '" + key + "': " + what);
-  }
-
-  void check_keys(const YAML::Node& map, const std::string& key, std::initializer_list<std::string_view> allowed) const {
-    if (!map.IsMap()) fail(map, key, "expected a mapping");
-    for (const auto& kv : map) {
-      const std::string name = kv.first.Scalar();
-      bool known = false;
-      for (std::string_view a : allowed) known = known || a == name;
-      if (known) continue;
-      std::string list;
-      for (std::string_view a : allowed) {
-          // Appended piecewise: "" + std::string trips GCC 12's -Wrestrict false positive at -O3.
-          if (!list.empty()) list += ", ";
-          list += a;
-        }
-      fail(kv.first, join(key, name), "unknown key (allowed here: " + list + ")");
-    }
-  }
-
-  double number(const YAML::Node& map, const std::string& key, const char* name) const {
-    const YAML::Node n = map[name];
-    if (!n) fail(map, join(key, name), "missing");
-    return to_number(n, join(key, name));
-  }
-  double number_or(const YAML::Node& map, const std::string& key, const char* name, double fallback) const {
-    const YAML::Node n = map[name];
-    return n ? to_number(n, join(key, name)) : fallback;
-  }
-  int integer(const YAML::Node& map, const std::string& key, const char* name) const {
-    if (!map[name]) fail(map, join(key, name), "missing");
-    return integer_or(map, key, name, 0);
-  }
-  int integer_or(const YAML::Node& map, const std::string& key, const char* name, int fallback) const {
-    const YAML::Node n = map[name];
-    if (!n) return fallback;
-    if (!n.IsScalar()) fail(n, join(key, name), "expected an integer");
-    try {
-      return n.as<int>();
-    } catch (const YAML::BadConversion&) {
-      fail(n, join(key, name), "expected an integer, got '" + n.Scalar() + "'");
-    }
-  }
-  void in_range(const YAML::Node& map, const std::string& key, const char* name, double v, double lo, double hi) const {
-    if (v >= lo && v <= hi) return;
-    std::ostringstream what;
-    what << "must be in [" << lo << ", " << hi << "], got " << v;
-    fail(map[name] ? map[name] : map, join(key, name), what.str());
-  }
-
-  static std::string join(const std::string& key, std::string_view name) {
-    return key.empty() ? std::string(name) : key + "." + std::string(name);
-  }
-
- private:
-  double to_number(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "expected a number");
-    double v = 0.0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::BadConversion&) {
-      fail(n, key, "expected a number, got '" + n.Scalar() + "'");
-    }
-    if (!std::isfinite(v)) fail(n, key, "expected a finite number, got '" + n.Scalar() + "'");
-    return v;
-  }
-  std::string source_;
-};
+using Reader = YamlReader;
 
 HumanoidSpec parse_humanoid(const Reader& r, const YAML::Node& n) {
   const std::string key = "humanoid";
