@@ -1,6 +1,7 @@
 // coopnav/calibration/grid_lines.hpp — the two families of straight lines of
 // the line-grid pattern (§4.3) from a binary image of its lines, by the Hough
-// transform (§2.3; cv::HoughLines for now): strongest lines first, duplicates
+// transform (§2.3; OpenCV's cv::HoughLines — not yet host/vision's HoughDetector,
+// see docs/calibration.md): strongest lines first, duplicates
 // of a line dropped, split into two directions, each family ordered across
 // the image (columns left to right, rows top to bottom).
 //
