@@ -9,7 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "coopnav/common/angles.hpp"
-#include "coopnav/sim/yaml_reader.hpp"
+#include "coopnav/common/yaml_reader.hpp"
 
 namespace coopnav::sim {
 namespace {

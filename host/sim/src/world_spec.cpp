@@ -1,6 +1,6 @@
 // World scenario sections; see world_spec.hpp.
 #include "coopnav/sim/world_spec.hpp"
-#include "coopnav/sim/yaml_reader.hpp"
+#include "coopnav/common/yaml_reader.hpp"
 
 #include <cmath>
 #include <fstream>

@@ -28,15 +28,14 @@
 #include <string>
 #include <vector>
 
+#include "coopnav/common/yaml_reader.hpp"
 #include "coopnav/estimation/pose2d.hpp"
 #include "coopnav/sim/floor_renderer.hpp"
 
 namespace coopnav::sim {
 
-class ScenarioError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// Scenario files share the configuration reader (coopnav/common/yaml_reader.hpp).
+using ScenarioError = ConfigError;
 
 struct PathSegment {
   enum class Kind { kForward, kRotate, kArc };

@@ -1,7 +1,7 @@
-// coopnav/sim/yaml_reader.hpp — typed reads out of a YAML document that name
+// coopnav/common/yaml_reader.hpp — typed reads out of a YAML document that name
 // the key and its line on every error ("file.yaml:12: key 'a.b': ..."), for
-// the scenario and world files. Start-up configuration code: it allocates and
-// throws ScenarioError; never call it from the real-time loop.
+// the scenario, world and host configuration files. Start-up configuration
+// code: it allocates and throws ConfigError; never call it from the real-time loop.
 #pragma once
 
 #include <cmath>
@@ -13,16 +13,22 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "coopnav/sim/scenario.hpp"
+#include <stdexcept>
 
-namespace coopnav::sim {
+namespace coopnav {
+
+// A configuration file is wrong: the message names the file, line and key.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 class YamlReader {
  public:
   explicit YamlReader(std::string source) : source_(std::move(source)) {}
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
-    throw ScenarioError(source_ + ":" + std::to_string(at.Mark().line + 1) + ": key '" + key + "': " + what);
+    throw ConfigError(source_ + ":" + std::to_string(at.Mark().line + 1) + ": key '" + key + "': " + what);
   }
 
   void expect_map(const YAML::Node& node, const std::string& key) const {
@@ -111,4 +117,4 @@ class YamlReader {
   std::string source_;
 };
 
-}  // namespace coopnav::sim
+}  // namespace coopnav
