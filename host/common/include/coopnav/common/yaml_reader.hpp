@@ -54,6 +54,18 @@ class YamlReader {
     }
   }
 
+  // No key of `map` appears twice (yaml-cpp keeps both and returns the first on lookup).
+  void check_unique_keys(const YAML::Node& map, const std::string& key) const {
+    expect_map(map, key);
+    for (auto a = map.begin(); a != map.end(); ++a) {
+      auto b = a;
+      for (++b; b != map.end(); ++b)
+        if (b->first.Scalar() == a->first.Scalar())
+          fail(b->first, join(key, b->first.Scalar()),
+               "given twice (first on line " + std::to_string(a->first.Mark().line + 1) + ")");
+    }
+  }
+
   YAML::Node require(const YAML::Node& map, const std::string& key, const char* name) const {
     const YAML::Node n = map[name];
     if (!n) fail(map, join(key, name), "missing");
@@ -75,6 +87,21 @@ class YamlReader {
     return n ? to_integer(n, join(key, name)) : fallback;
   }
 
+  bool boolean(const YAML::Node& map, const std::string& key, const char* name) const {
+    return to_bool(require(map, key, name), join(key, name));
+  }
+  bool boolean_or(const YAML::Node& map, const std::string& key, const char* name, bool fallback) const {
+    const YAML::Node n = map[name];
+    return n ? to_bool(n, join(key, name)) : fallback;
+  }
+  std::string text(const YAML::Node& map, const std::string& key, const char* name) const {
+    return to_text(require(map, key, name), join(key, name));
+  }
+  std::string text_or(const YAML::Node& map, const std::string& key, const char* name, const std::string& fallback) const {
+    const YAML::Node n = map[name];
+    return n ? to_text(n, join(key, name)) : fallback;
+  }
+
   double to_number(const YAML::Node& n, const std::string& key) const {
     if (!n.IsScalar()) fail(n, key, "expected a number");
     double v = 0.0;
@@ -93,6 +120,21 @@ class YamlReader {
     } catch (const YAML::BadConversion&) {
       fail(n, key, "expected an integer, got '" + n.Scalar() + "'");
     }
+  }
+
+  // true/false (YAML 1.1 spellings yes/no, on/off are accepted too).
+  bool to_bool(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "expected true or false");
+    try {
+      return n.as<bool>();
+    } catch (const YAML::BadConversion&) {
+      fail(n, key, "expected true or false, got '" + n.Scalar() + "'");
+    }
+  }
+  // Any scalar, as written (a null value such as `key:` with nothing after it is an error).
+  std::string to_text(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "expected a string");
+    return n.Scalar();
   }
 
   // Value checks after a successful read.
