@@ -89,6 +89,11 @@ PolarTarget Follower::reposition_target(const estimation::Pose2D& H, bool& sees_
   return {H.x_m + p_.distance_m * std::cos(behind), H.y_m + p_.distance_m * std::sin(behind), H.yaw_rad};
 }
 
+void Follower::begin_reposition(const estimation::Pose2D& H) noexcept {
+  reposition_ = reposition_target(H, reposition_sees_marker_);
+  mode_ = FollowerMode::kRepositioning;
+}
+
 FollowerOutput Follower::update(const estimation::Pose2D& R, const estimation::Pose2D& H) noexcept {
   FollowerOutput out;
   out.viewing_angle_rad = viewing_angle(H, R.x_m, R.y_m);

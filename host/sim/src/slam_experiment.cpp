@@ -8,11 +8,9 @@
 #include <Eigen/Cholesky>
 
 #include "coopnav/common/angles.hpp"
+#include "coopnav/loop/floor_observer.hpp"
 #include "coopnav/sim/diffdrive_truth.hpp"
 #include "coopnav/vision/floor_lines.hpp"
-#include "coopnav/vision/homography.hpp"
-#include "coopnav/vision/image_line.hpp"
-#include "coopnav/vision/threshold.hpp"
 
 namespace coopnav::sim {
 
@@ -20,8 +18,6 @@ using estimation::Line2D;
 using estimation::Pose2D;
 
 namespace {
-
-constexpr double kRefineBandPx = 5.0;  // half-width of the band refine_line() fits in
 
 // World rectangle the camera can see along the nominal path.
 FloorArea path_area(const Scenario& s, const FloorCamera& camera) {
@@ -49,17 +45,6 @@ FloorArea path_area(const Scenario& s, const FloorCamera& camera) {
   return {a.x_min_m - margin_m, a.x_max_m + margin_m, a.y_min_m - margin_m, a.y_max_m + margin_m};
 }
 
-vision::HoughConfig hough_config(const CameraIntrinsics& k) {
-  vision::HoughConfig c;
-  c.width_px = k.width_px;
-  c.height_px = k.height_px;
-  c.rho_resolution_px = 1.0;
-  c.theta_bins = 180;
-  // A joint crossing a third of the image's smaller side.
-  c.vote_threshold = std::max(10, std::min(k.width_px, k.height_px) / 3);
-  return c;
-}
-
 // (ρ, α) distance with the (−ρ, α + π) equivalence.
 void line_difference(const Line2D& a, const Line2D& b, double& d_rho_m, double& d_alpha_rad) {
   d_alpha_rad = wrap_angle(a.alpha_rad - b.alpha_rad);
@@ -69,40 +54,6 @@ void line_difference(const Line2D& a, const Line2D& b, double& d_rho_m, double& 
     d_alpha_rad = flipped;
     d_rho_m = -a.rho_m - b.rho_m;
   }
-}
-
-// Least-squares refinement of a Hough line on the binary image: the set pixels
-// within band_px of the line, their centroid and principal axis (total least
-// squares) give the line's centre (a joint is several pixels wide, and Hough
-// cells are 1 px x 1°). Keeps the Hough line when fewer than 10 pixels fall in
-// the band. O(w h), no allocation.
-void refine_line(const cv::Mat& binary, double band_px, double& rho_px, double& theta_rad) {
-  const double c = std::cos(theta_rad), s = std::sin(theta_rad);
-  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
-  for (int y = 0; y < binary.rows; ++y) {
-    const std::uint8_t* row = binary.ptr<std::uint8_t>(y);
-    for (int x = 0; x < binary.cols; ++x) {
-      if (row[x] == 0 || std::abs(x * c + y * s - rho_px) > band_px) continue;
-      n += 1;
-      sx += x;
-      sy += y;
-      sxx += static_cast<double>(x) * x;
-      sxy += static_cast<double>(x) * y;
-      syy += static_cast<double>(y) * y;
-    }
-  }
-  if (n < 10) return;
-  const double mx = sx / n, my = sy / n;
-  const double cxx = sxx / n - mx * mx, cxy = sxy / n - mx * my, cyy = syy / n - my * my;
-  // Normal = eigenvector of the smaller eigenvalue of the scatter matrix.
-  const double axis = 0.5 * std::atan2(2.0 * cxy, cxx - cyy);  // direction of the major axis
-  double nx = -std::sin(axis), ny = std::cos(axis);
-  if (nx * c + ny * s < 0.0) {
-    nx = -nx;
-    ny = -ny;
-  }
-  theta_rad = std::atan2(ny, nx);
-  rho_px = nx * mx + ny * my;
 }
 
 }  // namespace
@@ -133,49 +84,19 @@ SlamExperiment::SlamExperiment(const Scenario& scenario, FloorImageMode mode) : 
       vision::FloorHomographyStatus::kOk) {
     throw std::invalid_argument("camera_floor: the mounting does not image the floor");
   }
-  hough_ = std::make_unique<vision::HoughDetector>(hough_config(k));
+  loop::FloorObserverConfig oc;
+  oc.width_px = k.width_px;
+  oc.height_px = k.height_px;
+  oc.threshold = scenario_.camera_floor.threshold;
+  oc.hough_votes = loop::default_hough_votes(k.width_px, k.height_px);
+  oc.H_floor_image = H_floor_image_;
+  oc.noise = {scenario_.filter.sigma_image_px, scenario_.filter.sigma_rho_m, scenario_.filter.sigma_alpha_rad};
+  observer_ = std::make_unique<loop::FloorObserver>(oc);
   filter_ = std::make_unique<estimation::EkfSlam>(filter_config(scenario_));
   gray_.create(k.height_px, k.width_px, CV_8UC1);
-  binary_.create(k.height_px, k.width_px, CV_8UC1);
 }
 
 SlamExperiment::~SlamExperiment() = default;
-
-// Covariance of a floor line (ρM, αM) through the floor images q0, q1 of the
-// ends of its image segment: each end is uncertain by sigma_px along the image
-// normal, i.e. by e_i ~ N(0, σ_i²) metres across the floor line (σ_i from the
-// local scale of the homography). Then δα = (e1 − e0)/D and δρ is the offset
-// interpolated at the foot of the perpendicular from the robot origin. Plus the
-// scenario's floor terms (sigma_rho_m, sigma_alpha) for what this ignores.
-Eigen::Matrix2d SlamExperiment::line_covariance(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
-                                                const vision::RobotFloorLine& line) const {
-  const double sigma_px = scenario_.filter.sigma_image_px;
-  Eigen::Vector2d q[2];
-  const Eigen::Vector2d dir_px = (p1 - p0).normalized();
-  const Eigen::Vector2d normal_px(-dir_px.y(), dir_px.x());
-  const Eigen::Vector2d n_floor(std::cos(line.alpha_rad), std::sin(line.alpha_rad));
-  double sigma_m[2] = {0.0, 0.0};
-  const Eigen::Vector2d ends[2] = {p0, p1};
-  for (int i = 0; i < 2; ++i) {
-    Eigen::Vector2d shifted;
-    if (!vision::apply_homography(H_floor_image_, ends[i], q[i]) ||
-        !vision::apply_homography(H_floor_image_, ends[i] + normal_px, shifted)) {
-      return Eigen::Matrix2d::Zero();  // rejected by the filter as invalid
-    }
-    sigma_m[i] = sigma_px * std::abs(n_floor.dot(shifted - q[i]));
-  }
-  const Eigen::Vector2d d_floor(-n_floor.y(), n_floor.x());
-  const double s0 = d_floor.dot(q[0]), s1 = d_floor.dot(q[1]);
-  const double length_m = s1 - s0;
-  if (std::abs(length_m) < 1e-6) return Eigen::Matrix2d::Zero();
-  // [δρ, δα] = J [e0, e1]: ρ at s = 0 on the line through (s0, e0), (s1, e1).
-  const double w1 = (0.0 - s0) / length_m, w0 = 1.0 - w1;
-  Eigen::Matrix2d J;
-  J << w0, w1, -1.0 / length_m, 1.0 / length_m;
-  const Eigen::Matrix2d E = Eigen::Vector2d(sigma_m[0] * sigma_m[0], sigma_m[1] * sigma_m[1]).asDiagonal();
-  const double sr = scenario_.filter.sigma_rho_m, sa = scenario_.filter.sigma_alpha_rad;
-  return J * E * J.transpose() + Eigen::Matrix2d(Eigen::Vector2d(sr * sr, sa * sa).asDiagonal());
-}
 
 int SlamExperiment::process_frame(const Pose2D& T_world_robot, std::uint32_t noise_seed, ExperimentResult& r) {
   camera_->render(T_world_robot, noise_seed, gray_);
@@ -183,32 +104,10 @@ int SlamExperiment::process_frame(const Pose2D& T_world_robot, std::uint32_t noi
 }
 
 int SlamExperiment::observe(const cv::Mat& gray, ExperimentResult& r) {
-  vision::ThresholdConfig tc;
-  tc.threshold = scenario_.camera_floor.threshold;
-  tc.polarity = vision::Polarity::kDarkIsSet;
-  if (vision::binarize(gray, tc, binary_) != vision::ThresholdStatus::kOk) return 0;
-  vision::HoughLines image_lines;
-  if (hough_->detect(binary_, image_lines) != vision::HoughStatus::kOk) return 0;
-  r.hough_lines_dropped += image_lines.dropped;
-  filter_->begin_frame();
-  int converted = 0;
-  for (std::size_t i = 0; i < image_lines.count; ++i) {
-    const vision::HoughLine& h = image_lines.lines[i];
-    double rho_px = h.rho_px, theta_rad = h.theta_rad;
-    refine_line(binary_, kRefineBandPx, rho_px, theta_rad);
-    // §3.4.2: two image points of the line -> floor of M -> (ρM, αM).
-    Eigen::Vector2d p0, p1;
-    vision::RobotFloorLine line;
-    if (!vision::clip_line_to_image(rho_px, theta_rad, gray.cols, gray.rows, p0, p1) ||
-        vision::image_line_to_robot_floor(H_floor_image_, rho_px, theta_rad, gray.cols, gray.rows, line) !=
-            vision::LineConversionStatus::kOk) {
-      ++r.conversions_rejected;
-      continue;
-    }
-    filter_->process_line({{line.rho_m, line.alpha_rad}, line_covariance(p0, p1, line)});  // Eq. 3.21
-    ++converted;
-  }
-  return converted;
+  const loop::FloorObservation o = observer_->observe(gray, *filter_);
+  r.hough_lines_dropped += o.hough_dropped;
+  r.conversions_rejected += static_cast<std::size_t>(o.conversions_rejected);
+  return o.lines_used;
 }
 
 ExperimentResult SlamExperiment::run(std::uint32_t seed, const std::function<void(int, int)>& progress) {

@@ -70,6 +70,9 @@ class Follower {
   FollowerOutput update(const estimation::Pose2D& T_world_robot, const estimation::Pose2D& T_world_humanoid) noexcept;
 
   FollowerMode mode() const noexcept { return mode_; }
+  // The curve manoeuvre (§4.5): send the robot to P_D now (the humanoid is
+  // stopped until the robot is there and centred), whatever θ is.
+  void begin_reposition(const estimation::Pose2D& T_world_humanoid) noexcept;
   // The reposition pose P_D (or its obstacle-free substitute) for a humanoid pose.
   PolarTarget reposition_target(const estimation::Pose2D& T_world_humanoid, bool& sees_marker) const noexcept;
   bool collides(double x_m, double y_m) const noexcept;

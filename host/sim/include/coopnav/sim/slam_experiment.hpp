@@ -19,6 +19,7 @@
 #include <opencv2/core.hpp>
 
 #include "coopnav/estimation/ekf_slam.hpp"
+#include "coopnav/loop/floor_observer.hpp"
 #include "coopnav/sim/floor_camera.hpp"
 #include "coopnav/sim/scenario.hpp"
 #include "coopnav/vision/floor_lines.hpp"
@@ -89,15 +90,13 @@ class SlamExperiment {
 
  private:
   int process_frame(const estimation::Pose2D& T_world_robot, std::uint32_t noise_seed, ExperimentResult& r);
-  Eigen::Matrix2d line_covariance(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
-                                  const vision::RobotFloorLine& line) const;
 
   Scenario scenario_;
   std::unique_ptr<FloorCamera> camera_;
-  std::unique_ptr<vision::HoughDetector> hough_;
+  std::unique_ptr<loop::FloorObserver> observer_;
   std::unique_ptr<estimation::EkfSlam> filter_;
   Eigen::Matrix3d H_image_floor_, H_floor_image_;
-  cv::Mat gray_, binary_;
+  cv::Mat gray_;
 };
 
 // Matches estimated landmarks (filter frame) to the true lines after correcting

@@ -1,0 +1,71 @@
+// coopnav/loop/floor_observer.hpp — step 3 of the host cycle (DESIGN.md): one
+// floor-camera frame into EKF-SLAM updates.
+//
+//   gray → threshold (dark joints set) → Hough (ρ, θ) → least-squares
+//   refinement of each line → two image points per line → image-to-floor
+//   homography (Eq. 3.28) → (ρM, αM) in the robot frame (§3.4.2) → Q_t from
+//   the segment (floor_line_covariance.hpp) → association and update, or a
+//   new landmark (EkfSlam::process_line, Eq. 3.25–3.27).
+//
+// The SLAM experiment (sim/slam_experiment) and the host loop use this one
+// pipeline.
+//
+// Memory: the Hough accumulator (HoughDetector) and one binary image of the
+// camera's size, allocated by the constructor. observe() does not allocate,
+// throw or block: real-time safe. O(pixels · (θ bins + lines)).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "coopnav/estimation/ekf_slam.hpp"
+#include "coopnav/vision/floor_line_covariance.hpp"
+#include "coopnav/vision/hough.hpp"
+#include "coopnav/vision/threshold.hpp"
+
+namespace coopnav::loop {
+
+inline constexpr double kLineRefineBandPx = 5.0;  // half-width of the refinement band
+
+struct FloorObserverConfig {
+  int width_px = 160;
+  int height_px = 120;
+  int threshold = 100;          // gray level; darker pixels are joints
+  int hough_votes = 40;         // Hough peak threshold
+  Eigen::Matrix3d H_floor_image = Eigen::Matrix3d::Identity();  // image px -> robot floor (m)
+  vision::FloorLineNoise noise{};
+};
+
+struct FloorObservation {
+  int lines_detected = 0;       // Hough lines in the frame
+  int lines_used = 0;           // handed to the filter
+  int conversions_rejected = 0; // lines that did not map to the floor
+  int updates = 0, new_landmarks = 0, rejected = 0;  // the filter's outcomes
+  std::size_t hough_dropped = 0;
+  bool frame_ok = false;        // false: wrong size/type, nothing done
+};
+
+// A Hough threshold for a camera: a joint crossing a third of the image's smaller side.
+int default_hough_votes(int width_px, int height_px) noexcept;
+
+class FloorObserver {
+ public:
+  // Allocates. Throws std::invalid_argument on a bad size or threshold (start-up).
+  explicit FloorObserver(const FloorObserverConfig& config);
+
+  // One frame (CV_8UC1 of the configured size) into `filter`. Real-time safe.
+  FloorObservation observe(const cv::Mat& gray, estimation::EkfSlam& filter) noexcept;
+
+  const FloorObserverConfig& config() const noexcept { return config_; }
+
+ private:
+  FloorObserverConfig config_;
+  vision::HoughDetector hough_;
+  vision::HoughLines lines_{};
+  cv::Mat binary_;
+};
+
+}  // namespace coopnav::loop

@@ -1,0 +1,185 @@
+// coopnav/loop/host_loop.hpp — one cycle of the host's real-time loop
+// (DESIGN.md "One cycle of the host loop"); PeriodicLoop (host/rt) calls
+// cycle() once per period on absolute deadlines.
+//
+//  1. drain CAN: wheel odometry, pan-tilt status, heartbeats (BoardLink);
+//  2. EKF predict with the encoder increments (Eq. 3.8–3.10, 3.15–3.17);
+//  3. a fresh floor frame: FloorObserver → EKF updates (Eq. 3.25–3.27, §3.4.2);
+//  4. a fresh marker frame: rhombus vertices (Tables 4.1, 4.2) → Kamata P4P
+//     (Eq. 2.34–2.74) + SVD re-orthonormalisation (Eq. 4.1–4.2) → the
+//     humanoid's floor pose through the robot's estimated pose and the pan-tilt
+//     angles (pose/humanoid_pose.hpp);
+//  5. navigation: the mission sequencer (§4.5, the moving reference P_F), the
+//     humanoid's heuristic states (§4.6, Fig. 4.6) → an IR command, the
+//     follower (§4.7, Fig. 4.8) → the robot's reference and the pan angle, the
+//     polar PI (§1.4.1) → wheel velocities;
+//  6. send: wheel velocities and pan-tilt angles on CAN (and the host
+//     heartbeat every kHostHeartbeatEveryCycles), the IR command into the IR
+//     thread's ring, a CycleSnapshot into the telemetry ring.
+//
+// Safety (issue 8): a wheel board without a heartbeat for
+// can.heartbeat_timeout → EMERGENCY_STOP on the bus, humanoid stop, abort; a
+// marker never seen within mission.marker_search_timeout → abort (the robot
+// stands still and the head sweeps while it searches); marker unseen for
+// ir.tracking_lost_stop → humanoid stop and the robot stands; IR server
+// unreachable → the humanoid is treated as stopped (it keeps its last command,
+// so nothing is steered while it is away), abort after ir.server_lost_abort.
+// After the end (completed or aborted) every cycle commands zero wheel
+// velocity and `stop`; cycle() returns kStop kStopCyclesAfterEnd cycles
+// later so the last commands reach the boards and the IR thread.
+//
+// Memory: everything at construction — the EKF (~82 KB), the Hough
+// accumulator, the rhombus detector's buffers (~100 KiB), the telemetry ring
+// (kTelemetryCapacity snapshots, ~100 B each), all on the heap once. cycle()
+// does not allocate, block or throw (tests/host/loop/test_loop_no_alloc.cpp
+// proves it for ≥ 1,000 cycles with a counting malloc/new hook); its cost is
+// bounded by the two frames' pipelines (see tests/bench/bench_host_loop.cpp).
+//
+// Threads: cycle() on the loop thread only; the frame exchanges' producers,
+// the IR thread and the telemetry consumer are other threads.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "coopnav/estimation/ekf_slam.hpp"
+#include "coopnav/loop/board_link.hpp"
+#include "coopnav/loop/floor_observer.hpp"
+#include "coopnav/loop/frame_exchange.hpp"
+#include "coopnav/loop/host_config.hpp"
+#include "coopnav/loop/ir_channel.hpp"
+#include "coopnav/navigation/follower.hpp"
+#include "coopnav/navigation/humanoid_navigator.hpp"
+#include "coopnav/navigation/mission_path.hpp"
+#include "coopnav/navigation/mission_sequencer.hpp"
+#include "coopnav/navigation/polar_controller.hpp"
+#include "coopnav/pose/humanoid_pose.hpp"
+#include "coopnav/rt/periodic_loop.hpp"
+#include "coopnav/shared/can_port.hpp"
+#include "coopnav/shared/spsc_ring.hpp"
+#include "coopnav/vision/rhombus_detector.hpp"
+
+namespace coopnav::loop {
+
+inline constexpr std::size_t kTelemetryCapacity = 4096;
+inline constexpr int kHostHeartbeatEveryCycles = 5;
+inline constexpr int kStopCyclesAfterEnd = 10;
+
+enum class MissionOutcome : std::uint8_t { kRunning, kCompleted, kAborted };
+
+enum class AbortReason : std::uint8_t {
+  kNone,
+  kWheelBoardSilent,   // no heartbeat from a wheel board for can.heartbeat_timeout
+  kMarkerNeverFound,   // no marker within mission.marker_search_timeout of the start
+  kIrServerLost,       // IRTrans unreachable for ir.server_lost_abort
+  kMissionTimeout,     // mission.timeout passed
+  kBadMission,         // the mission path could not be built (checked at construction)
+};
+const char* to_string(AbortReason reason) noexcept;
+
+// One cycle's state for telemetry (plain data; a ring slot).
+struct CycleSnapshot {
+  std::int64_t t_ns = 0;
+  std::uint64_t cycle = 0;
+  estimation::Pose2D robot;            // EKF estimate
+  estimation::Pose2D humanoid;         // last marker pose
+  bool humanoid_valid = false;         // a marker pose arrived this cycle
+  bool marker_seen_recently = false;   // within ir.tracking_lost_stop
+  double pan_rad = 0.0, tilt_rad = 0.0;  // as the board reports them
+  ir::HumanoidCommand command = ir::HumanoidCommand::kStop;
+  navigation::FollowerMode follower = navigation::FollowerMode::kFollowing;
+  navigation::MissionPhase phase = navigation::MissionPhase::kStraight;
+  MissionOutcome outcome = MissionOutcome::kRunning;
+  AbortReason abort = AbortReason::kNone;
+  bool ir_connected = false;
+  int landmarks = 0;
+  int floor_lines = 0;                 // lines used from this cycle's floor frame (0 if none)
+  double left_cmd_rad_s = 0.0, right_cmd_rad_s = 0.0;
+};
+
+struct LoopCounters {
+  std::uint64_t cycles = 0;
+  std::uint64_t floor_frames = 0;
+  std::uint64_t marker_frames = 0;
+  std::uint64_t marker_found = 0;
+  std::uint64_t pose_failures = 0;
+  std::uint64_t ir_command_changes = 0;  // distinct consecutive commands handed to the IR link
+  std::uint64_t ir_requests_dropped = 0;
+  std::uint64_t telemetry_dropped = 0;
+  std::uint64_t estops_sent = 0;
+};
+
+struct LoopIo {
+  CanPort& can;
+  FrameExchange& floor_frames;   // CV_8UC1, the floor camera's size
+  FrameExchange& marker_frames;  // CV_8UC3, the marker camera's size
+  IrChannel& ir;
+};
+
+class HostLoop {
+ public:
+  using TelemetryRing = SpscRing<CycleSnapshot, kTelemetryCapacity>;
+
+  // Start-up: allocates everything. Throws std::invalid_argument with a
+  // message naming the configuration key for what cannot work (a mission that
+  // does not build, a floor camera that does not image the floor).
+  HostLoop(const HostConfig& config, LoopIo io);
+  HostLoop(const HostLoop&) = delete;
+  HostLoop& operator=(const HostLoop&) = delete;
+
+  // One cycle at time now_ns (the cycle's deadline). Real-time safe.
+  rt::CycleResult cycle(std::uint64_t index, std::int64_t now_ns) noexcept;
+
+  MissionOutcome outcome() const noexcept { return outcome_; }
+  AbortReason abort_reason() const noexcept { return abort_; }
+  const LoopCounters& counters() const noexcept { return counters_; }
+  const estimation::EkfSlam& slam() const noexcept { return *slam_; }
+  const BoardLink& boards() const noexcept { return boards_; }
+  const navigation::MissionPath& path() const noexcept { return path_; }
+  // The telemetry consumer pops here (one other thread).
+  TelemetryRing& telemetry() noexcept { return *telemetry_; }
+  // The number of IR commands the link is to have sent (the initial `stop` at
+  // start-up plus every change): lock-step simulation waits for it.
+  std::uint64_t ir_commands_expected() const noexcept { return 1 + counters_.ir_command_changes; }
+
+ private:
+  void observe_marker(const CameraFrame& frame, std::int64_t now_ns) noexcept;
+  void navigate(std::int64_t now_ns, double dt_s) noexcept;
+  void end(MissionOutcome outcome, AbortReason reason, std::int64_t now_ns) noexcept;
+  void command_humanoid(ir::HumanoidCommand command) noexcept;
+  double tilt_towards_marker(double distance_m) const noexcept;
+
+  HostConfig config_;
+  LoopIo io_;
+  BoardLink boards_;
+  std::unique_ptr<estimation::EkfSlam> slam_;
+  std::unique_ptr<FloorObserver> floor_;
+  std::unique_ptr<vision::RhombusDetector> detector_;
+  std::unique_ptr<TelemetryRing> telemetry_;
+  pose::HumanoidPoseSetup pose_setup_;
+  navigation::MissionPath path_;
+  std::unique_ptr<navigation::MissionSequencer> sequencer_;
+  navigation::HumanoidNavigator navigator_;
+  navigation::Follower follower_;
+  navigation::PolarController position_;
+
+  bool started_ = false;
+  std::int64_t start_ns_ = 0;
+  std::int64_t end_ns_ = 0;
+  MissionOutcome outcome_ = MissionOutcome::kRunning;
+  AbortReason abort_ = AbortReason::kNone;
+  bool humanoid_known_ = false;
+  bool humanoid_fresh_ = false;
+  std::int64_t humanoid_seen_ns_ = 0;
+  estimation::Pose2D humanoid_{};
+  std::int64_t ir_lost_since_ns_ = -1;
+  bool have_command_ = false;
+  ir::HumanoidCommand last_command_ = ir::HumanoidCommand::kStop;
+  double pan_cmd_rad_ = 0.0, tilt_cmd_rad_ = 0.0;
+  double left_cmd_ = 0.0, right_cmd_ = 0.0;
+  int floor_lines_ = 0;
+  navigation::FollowerMode follower_mode_ = navigation::FollowerMode::kFollowing;
+  LoopCounters counters_;
+};
+
+}  // namespace coopnav::loop

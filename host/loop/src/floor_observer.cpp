@@ -1,0 +1,78 @@
+#include "coopnav/loop/floor_observer.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "coopnav/vision/floor_lines.hpp"
+#include "coopnav/vision/image_line.hpp"
+#include "coopnav/vision/line_refine.hpp"
+
+namespace coopnav::loop {
+
+namespace {
+
+vision::HoughConfig hough_config(const FloorObserverConfig& c) {
+  vision::HoughConfig h;
+  h.width_px = c.width_px;
+  h.height_px = c.height_px;
+  h.rho_resolution_px = 1.0;
+  h.theta_bins = 180;
+  h.vote_threshold = c.hough_votes;
+  return h;
+}
+
+}  // namespace
+
+int default_hough_votes(int width_px, int height_px) noexcept {
+  return std::max(10, std::min(width_px, height_px) / 3);
+}
+
+FloorObserver::FloorObserver(const FloorObserverConfig& config) : config_(config), hough_(hough_config(config)) {
+  if (config.threshold < 0 || config.threshold > 255) {
+    throw std::invalid_argument("floor observer: threshold must be 0..255");
+  }
+  binary_.create(config.height_px, config.width_px, CV_8UC1);
+}
+
+FloorObservation FloorObserver::observe(const cv::Mat& gray, estimation::EkfSlam& filter) noexcept {
+  FloorObservation o;
+  if (gray.type() != CV_8UC1 || gray.cols != config_.width_px || gray.rows != config_.height_px) return o;
+  vision::ThresholdConfig tc;
+  tc.threshold = config_.threshold;
+  tc.polarity = vision::Polarity::kDarkIsSet;
+  if (vision::binarize(gray, tc, binary_) != vision::ThresholdStatus::kOk) return o;
+  if (hough_.detect(binary_, lines_) != vision::HoughStatus::kOk) return o;
+  o.frame_ok = true;
+  o.hough_dropped = lines_.dropped;
+  o.lines_detected = static_cast<int>(lines_.count);
+  filter.begin_frame();  // footnote 5: one update per line per frame
+  for (std::size_t i = 0; i < lines_.count; ++i) {
+    double rho_px = lines_.lines[i].rho_px, theta_rad = lines_.lines[i].theta_rad;
+    vision::refine_line(binary_, kLineRefineBandPx, rho_px, theta_rad);
+    // §3.4.2: two image points of the line -> floor of M -> (ρM, αM).
+    Eigen::Vector2d p0, p1;
+    vision::RobotFloorLine line;
+    if (!vision::clip_line_to_image(rho_px, theta_rad, gray.cols, gray.rows, p0, p1) ||
+        vision::image_line_to_robot_floor(config_.H_floor_image, rho_px, theta_rad, gray.cols, gray.rows, line) !=
+            vision::LineConversionStatus::kOk) {
+      ++o.conversions_rejected;
+      continue;
+    }
+    const Eigen::Matrix2d Q = vision::floor_line_covariance(config_.H_floor_image, p0, p1, line, config_.noise);
+    ++o.lines_used;
+    switch (filter.process_line({{line.rho_m, line.alpha_rad}, Q})) {  // Eq. 3.21 measurement
+      case estimation::LineOutcome::kUpdated:
+        ++o.updates;
+        break;
+      case estimation::LineOutcome::kNewLandmark:
+        ++o.new_landmarks;
+        break;
+      default:
+        ++o.rejected;
+        break;
+    }
+  }
+  return o;
+}
+
+}  // namespace coopnav::loop
