@@ -22,7 +22,8 @@
 //   slam_map.png        the true floor lines vs the SLAM landmarks (world frame) of record.lines.
 //
 // NOT real-time code: allocates strings and canvases, does file I/O. O(samples + pixels).
-// Typical cost: ~0.1 s for 10^4 samples.
+// Measured (-O2, a loaded 2-core machine): the whole call 0.8 s for 10^4 samples (CSV 0.11 s, top view
+// 0.09 s, each time plot 0.12 s, SLAM map 0.02 s, the rest PNG encoding and file I/O), 4.6 s for 10^5.
 #pragma once
 
 #include <array>
