@@ -22,6 +22,8 @@ constexpr double kMaxInnerWidthPx = 900.0, kMaxInnerHeightPx = 760.0;
 constexpr double kMinInnerWidthPx = 420.0, kMinInnerHeightPx = 320.0;
 constexpr double kLegendWidthPx = 220.0;
 constexpr double kMinMarginM = 0.3, kMarginFraction = 0.08;
+constexpr double kEstimateReach_m = 5.0;  // how far estimates may widen the view beyond the ground truth
+constexpr double kDrawBound_m = 1.0e5;    // |coordinate| bound of drawn points (≤ 1.5e8 px at the largest scale)
 
 // Time panels: three of these stacked make one image.
 constexpr int kPanelWidthPx = 1000, kPanelHeightPx = 250;
@@ -62,44 +64,60 @@ PathPlot fitted_path_plot(Extent e) {
   return PathPlot(e.x_min, e.x_max, e.y_min, e.y_max, width_px);
 }
 
+// The view follows the ground truth (both true paths, the ideal path); estimates widen it by at most
+// kEstimateReach_m, so a diverged estimate cannot shrink everything else to a dot.
 Extent extent_of(const MissionRecord& record) {
-  Extent e;
+  Extent truth;
   for (const MissionSample& m : record.samples) {
-    e.add(m.robot_true.x_m, m.robot_true.y_m);
-    e.add(m.robot_estimate.x_m, m.robot_estimate.y_m);
-    e.add(m.humanoid_true.x_m, m.humanoid_true.y_m);
-    if (m.humanoid_estimate_valid) e.add(m.humanoid_estimate.x_m, m.humanoid_estimate.y_m);
+    truth.add(m.robot_true.x_m, m.robot_true.y_m);
+    truth.add(m.humanoid_true.x_m, m.humanoid_true.y_m);
   }
-  for (const estimation::Pose2D& p : record.ideal_path) e.add(p.x_m, p.y_m);
+  for (const estimation::Pose2D& p : record.ideal_path) truth.add(p.x_m, p.y_m);
+  Extent e = truth;
+  const auto add_estimate = [&](double x, double y) {
+    if (truth.empty()) {
+      e.add(std::clamp(x, -kEstimateReach_m, kEstimateReach_m), std::clamp(y, -kEstimateReach_m, kEstimateReach_m));
+      return;
+    }
+    e.add(std::clamp(x, truth.x_min - kEstimateReach_m, truth.x_max + kEstimateReach_m),
+          std::clamp(y, truth.y_min - kEstimateReach_m, truth.y_max + kEstimateReach_m));
+  };
+  for (const MissionSample& m : record.samples) {
+    add_estimate(m.robot_estimate.x_m, m.robot_estimate.y_m);
+    if (m.humanoid_estimate_valid) add_estimate(m.humanoid_estimate.x_m, m.humanoid_estimate.y_m);
+  }
   return e;
 }
 
-std::vector<PlotPoint> path_of(const std::vector<MissionSample>& samples, estimation::Pose2D MissionSample::*pose) {
-  std::vector<PlotPoint> out;
-  out.reserve(samples.size());
-  for (const MissionSample& m : samples) out.push_back({(m.*pose).x_m, (m.*pose).y_m});
-  return out;
-}
-
-// The humanoid's marker estimate, one path per run of valid samples.
-void add_humanoid_estimate(PathPlot& plot, const std::vector<MissionSample>& samples) {
+// One path per run of usable samples (valid and finite); coordinates bounded so that PathPlot's pixel
+// arithmetic stays within int (drawing clips what lies outside the view).
+void add_pose_path(PathPlot& plot, const std::vector<MissionSample>& samples, estimation::Pose2D MissionSample::*pose,
+                   bool only_valid_humanoid_estimates, const cv::Scalar& bgr, int thickness_px,
+                   const std::string& label) {
   std::vector<PlotPoint> run;
+  run.reserve(samples.size());
   for (const MissionSample& m : samples) {
-    if (m.humanoid_estimate_valid) {
-      run.push_back({m.humanoid_estimate.x_m, m.humanoid_estimate.y_m});
+    const estimation::Pose2D& p = m.*pose;
+    const bool usable = (!only_valid_humanoid_estimates || m.humanoid_estimate_valid) && std::isfinite(p.x_m) &&
+                        std::isfinite(p.y_m);
+    if (usable) {
+      run.push_back({std::clamp(p.x_m, -kDrawBound_m, kDrawBound_m), std::clamp(p.y_m, -kDrawBound_m, kDrawBound_m)});
       continue;
     }
-    if (!run.empty()) plot.add_path(run, colours::kHumanoidEstimate, 1, "humanoid estimate");
+    if (!run.empty()) plot.add_path(run, bgr, thickness_px, label);
     run.clear();
   }
-  if (!run.empty()) plot.add_path(run, colours::kHumanoidEstimate, 1, "humanoid estimate");
+  if (!run.empty()) plot.add_path(run, bgr, thickness_px, label);
 }
 
 std::vector<PlotPoint> ideal_path_points(const MissionRecord& record) {
   std::vector<PlotPoint> out;
-  for (const estimation::Pose2D& p : record.ideal_path) out.push_back({p.x_m, p.y_m});
+  for (const estimation::Pose2D& p : record.ideal_path)
+    if (std::isfinite(p.x_m) && std::isfinite(p.y_m)) out.push_back({p.x_m, p.y_m});
   return out;
 }
+
+bool finite_line(double rho_m, double alpha_rad) { return std::isfinite(rho_m) && std::isfinite(alpha_rad); }
 
 double wrap_deg(double deg) { return rad_to_deg(wrap_angle(deg_to_rad(deg))); }
 
@@ -110,12 +128,15 @@ void write_top_view_png(const MissionRecord& record, const std::string& path) {
   plot.set_title("top view: " + record.summary.scenario + ", seed " + std::to_string(record.summary.seed) +
                  (record.summary.mission_completed ? " (completed)" : " (not completed)"));
   for (const LineComparison& line : record.lines)
-    plot.add_line(line.true_rho_m, line.true_alpha_rad, colours::kFloorLine, 1, "floor lines");
+    if (finite_line(line.true_rho_m, line.true_alpha_rad))
+      plot.add_line(line.true_rho_m, line.true_alpha_rad, colours::kFloorLine, 1, "floor lines");
   if (record.ideal_path.size() >= 2) plot.add_path(ideal_path_points(record), colours::kIdealPath, 1, "ideal path");
-  plot.add_path(path_of(record.samples, &MissionSample::robot_true), colours::kRobotTrue, 3, "robot true");
-  plot.add_path(path_of(record.samples, &MissionSample::robot_estimate), colours::kRobotEstimate, 1, "robot estimate");
-  plot.add_path(path_of(record.samples, &MissionSample::humanoid_true), colours::kHumanoidTrue, 3, "humanoid true");
-  add_humanoid_estimate(plot, record.samples);
+  add_pose_path(plot, record.samples, &MissionSample::robot_true, false, colours::kRobotTrue, 3, "robot true");
+  add_pose_path(plot, record.samples, &MissionSample::robot_estimate, false, colours::kRobotEstimate, 1,
+                "robot estimate");
+  add_pose_path(plot, record.samples, &MissionSample::humanoid_true, false, colours::kHumanoidTrue, 3, "humanoid true");
+  add_pose_path(plot, record.samples, &MissionSample::humanoid_estimate, true, colours::kHumanoidEstimate, 1,
+                "humanoid estimate");
   plot.save_png(path);
 }
 
@@ -172,10 +193,12 @@ void write_slam_map_png(const MissionRecord& record, const std::string& path) {
   plot.set_title(cv::format("SLAM map: %zu/%zu lines, max err %.3f m, %.2f deg", found,
                             record.lines.size(), record.summary.max_rho_error_m, record.summary.max_alpha_error_deg));
   for (const LineComparison& line : record.lines)
-    plot.add_line(line.true_rho_m, line.true_alpha_rad, colours::kTrueLine, 3, "true lines");
+    if (finite_line(line.true_rho_m, line.true_alpha_rad))
+      plot.add_line(line.true_rho_m, line.true_alpha_rad, colours::kTrueLine, 3, "true lines");
   for (const LineComparison& line : record.lines)
-    if (line.found) plot.add_line(line.estimate_rho_m, line.estimate_alpha_rad, colours::kLandmark, 1, "SLAM landmarks");
-  plot.add_path(path_of(record.samples, &MissionSample::robot_estimate), colours::kRobotEstimate, 1, "robot estimate");
+    if (line.found && finite_line(line.estimate_rho_m, line.estimate_alpha_rad)) plot.add_line(line.estimate_rho_m, line.estimate_alpha_rad, colours::kLandmark, 1, "SLAM landmarks");
+  add_pose_path(plot, record.samples, &MissionSample::robot_estimate, false, colours::kRobotEstimate, 1,
+                "robot estimate");
   plot.save_png(path);
 }
 

@@ -284,6 +284,24 @@ TEST(MissionReport, SlamMapShowsTheTrueLinesAndTheLandmarks) {
   CHECK(count_colour(img, mission_colours::kLandmark, 40) > 200);
 }
 
+TEST(MissionReport, ADivergedEstimateDoesNotTakeOverTheTopView) {
+  write_mission_report(synthetic_record(), (dir / "normal").string());
+  MissionRecord wild = synthetic_record();
+  wild.samples[200].robot_estimate = {1.0e9, -1.0e9, 0.0};
+  wild.samples[201].robot_estimate.x_m = std::numeric_limits<double>::quiet_NaN();
+  wild.samples[300].humanoid_estimate.y_m = std::numeric_limits<double>::infinity();
+  wild.lines[0].estimate_rho_m = std::numeric_limits<double>::quiet_NaN();
+  write_mission_report(wild, (dir / "wild").string());
+  const cv::Mat normal = cv::imread((dir / "normal" / "top_view.png").string());
+  const cv::Mat img = cv::imread((dir / "wild" / "top_view.png").string());
+  // The view grows by at most 5 m beyond the ground truth (plus margin), so the true paths stay long lines.
+  CHECK(img.cols <= 1300 && img.rows <= 900);
+  CHECK(count_colour(img, mission_colours::kHumanoidTrue) > count_colour(normal, mission_colours::kHumanoidTrue) / 4);
+  CHECK(count_colour(img, mission_colours::kRobotTrue) > 300);
+  CHECK(!cv::imread((dir / "wild" / "robot_xy_theta.png").string()).empty());
+  CHECK(!cv::imread((dir / "wild" / "slam_map.png").string()).empty());
+}
+
 TEST(MissionReport, AnEmptyRecordStillGivesValidFiles) {
   MissionRecord empty;
   write_mission_report(empty, dir.string());
