@@ -15,7 +15,8 @@
 //                       non-finite numbers as nan/inf; pandas and numpy read them as NaN).
 //   top_view.png        both robots' true and estimated paths, the ideal path, the floor lines faint
 //                       (thesis Figs. 4.15, 4.22; wheeled robot red, humanoid blue as there), scaled
-//                       to the data's extent with a margin.
+//                       to the data's extent with a margin: the ground truth's extent, widened by the
+//                       estimates by at most 5 m (a diverged estimate is drawn clipped).
 //   robot_xy_theta.png, humanoid_xy_theta.png
 //                       three stacked panels x, y, θ over a shared time axis, true vs estimated
 //                       (Figs. 4.16–4.21). θ is unwrapped for the plot (no ±180° jumps).
