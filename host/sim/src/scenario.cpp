@@ -86,17 +86,22 @@ PathSegment parse_segment(const Reader& r, const YAML::Node& s, const std::strin
   return seg;
 }
 
-RobotSpec parse_robot(const Reader& r, const YAML::Node& n) {
+RobotSpec parse_robot(const Reader& r, const YAML::Node& n, RobotPathRule path_rule) {
   r.check_keys(n, "robot", {"start", "path", "step_m", "step_deg"});
   RobotSpec spec;
   const YAML::Node start = r.require(n, "robot", "start");
   r.check_keys(start, "robot.start", {"x_m", "y_m", "yaw_deg"});
   spec.start = {r.number(start, "robot.start", "x_m"), r.number(start, "robot.start", "y_m"),
                 wrap_angle(deg_to_rad(r.number(start, "robot.start", "yaw_deg")))};
-  const YAML::Node path = r.require(n, "robot", "path");
-  if (!path.IsSequence() || path.size() == 0) r.fail(path, "robot.path", "expected a non-empty list");
-  for (std::size_t i = 0; i < path.size(); ++i)
-    spec.path.push_back(parse_segment(r, path[i], "robot.path[" + std::to_string(i) + "]"));
+  const YAML::Node path = n["path"];
+  if (!path && path_rule == RobotPathRule::kRequired)
+    r.fail(n, "robot.path", "missing (the SLAM experiment drives the robot along it; only a file with a "
+                            "'mission' may leave it out)");
+  if (path) {
+    if (!path.IsSequence() || path.size() == 0) r.fail(path, "robot.path", "expected a non-empty list");
+    for (std::size_t i = 0; i < path.size(); ++i)
+      spec.path.push_back(parse_segment(r, path[i], "robot.path[" + std::to_string(i) + "]"));
+  }
   spec.step_m = r.number_or(n, "robot", "step_m", spec.step_m);
   spec.step_rad = deg_to_rad(r.number_or(n, "robot", "step_deg", rad_to_deg(spec.step_rad)));
   r.positive(n, "robot", "step_m", spec.step_m);
@@ -181,35 +186,58 @@ FilterSpec parse_filter(const Reader& r, const YAML::Node& n) {
 
 }  // namespace
 
-Scenario parse_scenario(const std::string& yaml_text, const std::string& source) {
-  const Reader r(source);
-  YAML::Node root;
+YAML::Node load_scenario_yaml(const std::string& yaml_text, const std::string& source) {
   try {
-    root = YAML::Load(yaml_text);
+    return YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
     throw ScenarioError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
-  // Sections of this issue; `mission` and `humanoid` are reserved for the simulator issue.
-  r.check_keys(root, "", {"seed", "floor", "robot", "camera_floor", "odometry", "filter"});
+}
+
+std::string read_scenario_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError(path + ": cannot open the scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ScenarioError(path + ": cannot read the scenario file");
+  return text.str();
+}
+
+Scenario parse_scenario_sections(const YAML::Node& root, const std::string& source, RobotPathRule path_rule) {
+  const Reader r(source);
+  if (!root.IsDefined() || root.IsNull()) throw ScenarioError(source + ": the scenario file is empty");
+  if (!root.IsMap()) r.fail(root, "(top level)", "expected a mapping of sections (seed, floor, robot, ...)");
+  // The top-level dispatch: every section of a scenario file, this file's and world_spec.cpp's.
+  for (const auto& kv : root) {
+    const std::string name = kv.first.Scalar();
+    bool known = false;
+    for (std::string_view section : kScenarioSections) known = known || section == name;
+    if (!known) {
+      std::string list;
+      for (std::string_view section : kScenarioSections) {
+        if (!list.empty()) list += ", ";
+        list += section;
+      }
+      r.fail(kv.first, name, "unknown top-level key (allowed here: " + list + ")");
+    }
+  }
   Scenario s;
   s.source = source;
   const int seed = r.integer(root, "", "seed");
   r.in_range(root, "", "seed", seed, 0, 2147483647);
   s.seed = static_cast<std::uint32_t>(seed);
   s.floor = parse_floor(r, r.require(root, "", "floor"));
-  s.robot = parse_robot(r, r.require(root, "", "robot"));
+  s.robot = parse_robot(r, r.require(root, "", "robot"), path_rule);
   s.camera_floor = parse_camera(r, r.require(root, "", "camera_floor"));
   s.odometry = parse_odometry(r, r.require(root, "", "odometry"));
   if (root["filter"]) s.filter = parse_filter(r, root["filter"]);
   return s;
 }
 
-Scenario load_scenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": cannot open the scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), path);
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source) {
+  return parse_scenario_sections(load_scenario_yaml(yaml_text, source), source, RobotPathRule::kRequired);
 }
+
+Scenario load_scenario(const std::string& path) { return parse_scenario(read_scenario_file(path), path); }
 
 }  // namespace coopnav::sim

@@ -1,28 +1,17 @@
 // World scenario sections; see world_spec.hpp.
 #include "coopnav/sim/world_spec.hpp"
-#include "coopnav/common/yaml_reader.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <initializer_list>
-#include <sstream>
-#include <string_view>
+#include <string>
 
 #include <yaml-cpp/yaml.h>
 
 #include "coopnav/common/angles.hpp"
+#include "coopnav/common/yaml_reader.hpp"
 
 namespace coopnav::sim {
 namespace {
-
-constexpr std::string_view kWorldSections[] = {"humanoid", "obstacles", "camera_marker"};
-constexpr std::string_view kSlamSections[] = {"seed", "floor", "robot", "camera_floor", "odometry", "filter"};
-
-bool is_world_section(std::string_view name) {
-  for (std::string_view s : kWorldSections)
-    if (s == name) return true;
-  return false;
-}
 
 using Reader = YamlReader;
 
@@ -115,81 +104,68 @@ CameraMarkerSpec parse_camera_marker(const Reader& r, const YAML::Node& n) {
   return c;
 }
 
-YAML::Node load_yaml(const std::string& yaml_text, const std::string& source) {
-  try {
-    return YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-  }
-}
-
-// The text with every line of the world sections turned into a comment.
-std::string without_world_sections(const std::string& yaml_text, const YAML::Node& root, const std::string& source) {
-  std::vector<int> section_lines;  // first line of every top-level key
-  std::vector<int> world_lines;
-  for (const auto& kv : root) {
-    section_lines.push_back(kv.first.Mark().line);
-    if (is_world_section(kv.first.Scalar())) world_lines.push_back(kv.first.Mark().line);
-  }
-  if (world_lines.empty()) return yaml_text;
-  if (root.Style() == YAML::EmitterStyle::Flow)
-    throw ScenarioError(source + ": the top-level mapping must be in block style when it holds humanoid, "
-                                 "obstacles or camera_marker");
-  std::vector<std::string> lines;
-  std::istringstream in(yaml_text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  for (const int first : world_lines) {
-    int end = static_cast<int>(lines.size());
-    for (const int other : section_lines)
-      if (other > first && other < end) end = other;
-    for (int i = first; i < end; ++i) {
-      // clear + push_back: assigning "#" trips GCC 12's -Wrestrict false positive at -O3.
-      std::string& line = lines[static_cast<std::size_t>(i)];
-      line.clear();
-      line.push_back('#');
+// `mission: [{straight_m: d} | {turn_deg: a}...]` (issue 8): metres and
+// degrees CCW in the file, MissionLeg values in metres and radians.
+std::vector<navigation::MissionLeg> parse_mission(const Reader& r, const YAML::Node& n) {
+  if (!n.IsSequence() || n.size() == 0)
+    r.fail(n, "mission", "expected a non-empty list of legs, each {straight_m: d} or {turn_deg: a}");
+  if (n.size() > navigation::kMaxLegs)
+    r.fail(n, "mission", "at most " + std::to_string(navigation::kMaxLegs) + " legs (navigation::kMaxLegs), got " +
+                             std::to_string(n.size()));
+  std::vector<navigation::MissionLeg> legs;
+  legs.reserve(n.size());
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string key = "mission[" + std::to_string(i) + "]";
+    const YAML::Node item = n[i];
+    r.check_keys(item, key, {"straight_m", "turn_deg"});
+    if (item.size() != 1) r.fail(item, key, "each leg has exactly one of straight_m, turn_deg");
+    navigation::MissionLeg leg;
+    if (item["straight_m"]) {
+      leg.kind = navigation::MissionLeg::Kind::kStraight;
+      leg.value = r.number(item, key, "straight_m");  // finite, or it throws
+      r.positive(item, key, "straight_m", leg.value);
+    } else {
+      const double turn_deg = r.number(item, key, "turn_deg");
+      if (turn_deg == 0.0) r.fail(item["turn_deg"], key + ".turn_deg", "must be non-zero");
+      r.in_range(item, key, "turn_deg", turn_deg, -180.0, 180.0);
+      leg.kind = navigation::MissionLeg::Kind::kTurn;
+      leg.value = deg_to_rad(turn_deg);
     }
+    legs.push_back(leg);
   }
-  std::string out;
-  for (const std::string& line : lines) out += line + "\n";
-  return out;
+  return legs;
 }
 
 }  // namespace
 
-WorldSpec parse_world_spec(const std::string& yaml_text, const std::string& source) {
+WorldSpec parse_world_sections(const YAML::Node& root, const std::string& source) {
   const Reader r(source);
-  const YAML::Node root = load_yaml(yaml_text, source);
-  if (!root.IsMap()) r.fail(root, "", "expected a mapping at the top level");
+  if (!root.IsMap()) r.fail(root, "(top level)", "expected a mapping of sections (seed, floor, robot, ...)");
   WorldSpec spec;
-  for (const auto& kv : root) {
-    const std::string name = kv.first.Scalar();
-    bool slam = false;
-    for (std::string_view s : kSlamSections) slam = slam || s == name;
-    if (slam || is_world_section(name)) continue;
-    r.fail(kv.first, name,
-           "unknown key (allowed here: seed, floor, robot, camera_floor, odometry, filter, humanoid, obstacles, "
-           "camera_marker)");
-  }
-  if (root["humanoid"]) spec.humanoid = parse_humanoid(r, root["humanoid"]);
+  spec.has_humanoid = static_cast<bool>(root["humanoid"]);
+  if (spec.has_humanoid) spec.humanoid = parse_humanoid(r, root["humanoid"]);
   if (root["obstacles"]) spec.obstacles = parse_obstacles(r, root["obstacles"]);
   if (root["camera_marker"]) spec.camera_marker = parse_camera_marker(r, root["camera_marker"]);
+  if (const YAML::Node mission = root["mission"]) {
+    // The ideal path starts at humanoid.start (parse_humanoid requires it in the section).
+    if (!spec.has_humanoid)
+      r.fail(mission, "humanoid.start", "missing: a mission needs the humanoid's start pose (its path starts there)");
+    spec.mission = parse_mission(r, mission);
+  }
   return spec;
 }
 
 WorldScenario parse_world_scenario(const std::string& yaml_text, const std::string& source) {
+  const YAML::Node root = load_scenario_yaml(yaml_text, source);
   WorldScenario out;
-  out.world = parse_world_spec(yaml_text, source);
-  const YAML::Node root = load_yaml(yaml_text, source);
-  out.scenario = parse_scenario(without_world_sections(yaml_text, root, source), source);
+  const RobotPathRule path_rule = root.IsMap() && root["mission"] ? RobotPathRule::kOptional : RobotPathRule::kRequired;
+  out.scenario = parse_scenario_sections(root, source, path_rule);
+  out.world = parse_world_sections(root, source);
   return out;
 }
 
 WorldScenario load_world_scenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": cannot open the scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_world_scenario(text.str(), path);
+  return parse_world_scenario(read_scenario_file(path), path);
 }
 
 }  // namespace coopnav::sim

@@ -1,5 +1,5 @@
 // World simulator scenario sections (humanoid, obstacles, camera_marker) in
-// the same file as the SLAM scenario.
+// the same file as the SLAM scenario, parsed from one YAML document.
 #include <algorithm>
 #include <string>
 
@@ -61,7 +61,9 @@ TEST(WorldSpec, ErrorsNameTheKeyAndItsLine) {
   // An unknown top-level section.
   const std::string e2 = error_of(yaml + "weather: rain\n");
   CHECK_TRUE(e2.find("key 'weather'") != std::string::npos);
-  // A SLAM-section error after the world sections were blanked keeps its line number.
+  CHECK_TRUE(e2.find("unknown top-level key") != std::string::npos);
+  CHECK_TRUE(e2.find("mission") != std::string::npos);  // the list of allowed sections names every section
+  // A SLAM-section error after the world sections is named with its own line.
   std::string late = yaml + "filter: {sigma_rho_m: -1}\n";
   const std::string e3 = error_of(late);
   CHECK_TRUE(e3.find("filter.sigma_rho_m") != std::string::npos);
@@ -74,4 +76,36 @@ TEST(WorldSpec, ErrorsNameTheKeyAndItsLine) {
   std::string no_mount = yaml;
   no_mount.replace(no_mount.find("  mount: {x_m: 0.05"), 2, "  #");
   CHECK_TRUE(error_of(no_mount).find("camera_marker.mount") != std::string::npos);
+}
+
+TEST(WorldSpec, AFlowStyleDocumentWithWorldSectionsParses) {
+  // One YAML document parsed once: no block-style requirement on the top level.
+  const std::string yaml =
+      "{seed: 2, floor: {lines: [{rho_m: 1.0, alpha_deg: 0}]}, robot: {start: {x_m: 0, y_m: 0, yaw_deg: 0}, "
+      "path: [{forward_m: 0.5}]}, camera_floor: {width_px: 64, height_px: 48, hfov_deg: 60, mount: {x_m: 0.1, "
+      "y_m: 0, z_m: 0.3, pitch_deg: 60}}, odometry: {wheel_radius_m: 0.03, baseline_m: 0.25, ticks_per_rev: 2048, "
+      "wheel_radius_right_error: 0, wheel_radius_left_error: 0, baseline_error: 0, slip_sigma: 0}, "
+      "humanoid: {start: {x_m: 2.0, y_m: 0.5, yaw_deg: 90}}, obstacles: [{x_m: 1, y_m: 1, yaw_deg: 0, "
+      "length_m: 0.2, width_m: 0.2, height_m: 0.2}], mission: [{straight_m: 1.0}]}";
+  const sim::WorldScenario w = sim::parse_world_scenario(yaml, "flow.yaml");
+  LONGS_EQUAL(2, static_cast<long>(w.scenario.seed));
+  LONGS_EQUAL(1, static_cast<long>(w.scenario.floor.lines.size()));
+  DOUBLES_EQUAL(2.0, w.world.humanoid.start.x_m, 1e-12);
+  DOUBLES_EQUAL(coopnav::kPi / 2, w.world.humanoid.start.yaw_rad, 1e-12);
+  LONGS_EQUAL(1, static_cast<long>(w.world.obstacles.size()));
+  LONGS_EQUAL(1, static_cast<long>(w.world.mission.size()));
+  CHECK_TRUE(w.world.has_humanoid);
+}
+
+TEST(WorldSpec, TheSlamParserAcceptsTheWorldSectionsOfTheSameFile) {
+  // parse_scenario() (the SLAM experiment) knows every section and ignores the world ones.
+  const sim::Scenario s = sim::parse_scenario(sim::test::world_yaml(0.01), "w.yaml");
+  DOUBLES_EQUAL(0.01, s.odometry.wheel_radius_right_error, 1e-12);
+  LONGS_EQUAL(1, static_cast<long>(s.robot.path.size()));
+}
+
+TEST(WorldSpec, ATopLevelThatIsNotAMappingIsRejected) {
+  const std::string e = error_of("- seed: 1\n");
+  CHECK_TRUE(e.find("w.yaml:1:") != std::string::npos);
+  CHECK_TRUE(e.find("expected a mapping") != std::string::npos);
 }

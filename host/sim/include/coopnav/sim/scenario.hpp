@@ -1,32 +1,42 @@
 // coopnav/sim/scenario.hpp — scenario files (YAML): the floor, the robot's start
 // and path, the floor camera, the odometry error model and the filter settings
 // of one simulated run. Lengths in metres, angles in degrees CCW from the world
-// x-axis in the file (radians in these types).
+// x-axis in the file (radians in these types). docs/scenarios.md describes
+// every key; tools/scenarios/ holds the bundled files.
 //
-// Keys (all required unless marked optional; see docs/slam.md for an example):
+// Keys of the SLAM sections (all required unless marked optional):
 //   seed                                   integer
 //   floor: lines: [{rho_m, alpha_deg}...]  or  grid: {spacing_x_m, spacing_y_m,
 //          count_x, count_y, origin_x_m, origin_y_m, rotation_deg}
 //          line_width_m, tile_gray, line_gray (optional appearance)
 //   robot: start: {x_m, y_m, yaw_deg}
 //          path: [{forward_m: d} | {rotate_deg: a} | {arc: {radius_m, angle_deg}}]
+//                (required by the SLAM experiment; optional in a file with a
+//                `mission`, where the host drives the robot)
 //          step_m, step_deg (optional: largest motion per iteration)
 //   camera_floor: {width_px, height_px, hfov_deg, mount: {x_m, y_m, z_m, pitch_deg},
 //          noise_sigma_gray, supersample, threshold (optional)}
 //   odometry: {wheel_radius_m, baseline_m, ticks_per_rev, wheel_radius_right_error,
 //          wheel_radius_left_error, baseline_error, slip_sigma, noise_gain (optional)}
-//   filter: (optional) {sigma_image_px, sigma_rho_m, sigma_alpha_deg, initial_sigma_xy_m, initial_sigma_yaw_deg}
-// Unknown, missing or mistyped keys throw ScenarioError naming the key and its
-// line. Top-level sections are parsed one by one (scenario.cpp), so a later
-// issue adds `mission` and `humanoid` by adding a section parser and a member.
+//   filter: (optional) {sigma_image_px, sigma_rho_m, sigma_alpha_deg, initial_sigma_xy_m,
+//          initial_sigma_yaw_deg, calibration_sigma_radius, calibration_sigma_baseline}
+// The world sections (humanoid, obstacles, camera_marker, mission) are parsed
+// by world_spec.hpp out of the same document. The top-level dispatch here
+// knows every section of a scenario file (kScenarioSections); any other
+// top-level key, and unknown, missing or mistyped keys inside a section, throw
+// ScenarioError naming the file, line and key ("file.yaml:12: key 'a.b': ...").
 //
 // NOT real-time code: parsing allocates and throws (start-up configuration).
+// Cost O(size of the file).
 #pragma once
 
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 #include "coopnav/common/yaml_reader.hpp"
 #include "coopnav/estimation/pose2d.hpp"
@@ -52,7 +62,7 @@ struct FloorSpec {
 
 struct RobotSpec {
   estimation::Pose2D start;       // T_world_robot at the start (unknown to the filter)
-  std::vector<PathSegment> path;
+  std::vector<PathSegment> path;  // empty only in a file with a `mission` (RobotPathRule::kOptional)
   double step_m = 0.03;           // an iteration moves at most this far ...
   double step_rad = 0.1047;       // ... or turns at most this much (6°)
 };
@@ -105,7 +115,29 @@ struct Scenario {
   FilterSpec filter;
 };
 
-// Parses YAML text; `source` names it in error messages ("file.yaml:12: ...").
+// Every top-level section a scenario file may hold: the SLAM sections parsed
+// here and the world sections parsed by world_spec.cpp.
+inline constexpr std::string_view kScenarioSections[] = {
+    "seed", "floor", "robot", "camera_floor", "odometry", "filter",  // this file
+    "humanoid", "obstacles", "camera_marker", "mission"};           // world_spec.hpp
+
+// Whether `robot.path` must be given: the SLAM experiment drives the robot
+// along it (kRequired); in a mission the host drives the robot (kOptional).
+enum class RobotPathRule { kRequired, kOptional };
+
+// The YAML document of `yaml_text`; a syntax error throws ScenarioError
+// "source:line: not valid YAML: ...".
+YAML::Node load_scenario_yaml(const std::string& yaml_text, const std::string& source);
+// The whole text of a file; throws ScenarioError naming it when it cannot be read.
+std::string read_scenario_file(const std::string& path);
+
+// The SLAM sections of a loaded document; `source` names the file in errors
+// and in Scenario::source. Every top-level key must be in kScenarioSections
+// (the world sections are left to world_spec.hpp). Throws ScenarioError.
+Scenario parse_scenario_sections(const YAML::Node& root, const std::string& source, RobotPathRule path_rule);
+
+// Parses YAML text for the SLAM experiment (robot.path required); `source`
+// names it in error messages ("file.yaml:12: ...").
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source);
 // Reads and parses a file. Throws ScenarioError (also when the file cannot be read).
 Scenario load_scenario(const std::string& path);

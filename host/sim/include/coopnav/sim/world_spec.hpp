@@ -1,12 +1,13 @@
 // coopnav/sim/world_spec.hpp — the world simulator's own scenario sections:
-// the humanoid (start pose, gait), box obstacles and the marker camera on the
-// pan-tilt head. They sit in the same YAML file as the SLAM scenario
-// (scenario.hpp); the SLAM parser does not know them, so
-// parse_world_scenario() hides these sections from it (line numbers kept) and
-// parses them here.
+// the humanoid (start pose, gait, foot slip), box obstacles, the marker camera
+// on the pan-tilt head and the mission of the main job (issue 8). They sit in
+// the same YAML file as the SLAM sections (scenario.hpp); parse_world_scenario()
+// loads the document once and parses both from it. docs/scenarios.md
+// describes every key; tools/scenarios/straight5m.yaml and curve90.yaml are
+// the bundled mission files.
 //
 // Keys (lengths in metres, angles in degrees CCW in the file):
-//   humanoid: (optional) {start: {x_m, y_m, yaw_deg},
+//   humanoid: (optional; required with a mission) {start: {x_m, y_m, yaw_deg},
 //          walk_speed_m_s, backward_speed_m_s, turn_rate_deg_s, yaw_drift_deg_per_m,
 //          yaw_noise_deg_per_sqrt_m, lateral_slip_ratio, turn_rate_noise_ratio,
 //          command_latency_s (all but start optional: HumanoidParams defaults)}
@@ -16,16 +17,23 @@
 //          mount: {x_m, y_m, z_m (pan-tilt pivot on the robot), forward_m, up_m
 //                  (camera centre from the pivot, in the head frame)},
 //          noise_sigma_gray, supersample (optional)}
-// Unknown, missing or mistyped keys throw ScenarioError naming the key and
-// its line, like the SLAM parser.
+//   mission: (optional) [{straight_m: d} | {turn_deg: a}...]: 1..kMaxLegs legs,
+//          each exactly one key; straight_m > 0; turn_deg != 0, |turn_deg| <= 180,
+//          positive = counter-clockwise (on the spot). The ideal path starts at
+//          humanoid.start along its heading (navigation::MissionPath). With a
+//          mission, robot.path may be left out (the host drives the robot).
+// Unknown, missing or mistyped keys throw ScenarioError naming the file, the
+// key and its line, like the SLAM parser.
 //
 // NOT real-time code: parsing allocates and throws (start-up configuration).
+// Cost O(size of the file).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "coopnav/estimation/pose2d.hpp"
+#include "coopnav/navigation/mission_path.hpp"
 #include "coopnav/sim/humanoid_model.hpp"
 #include "coopnav/sim/scenario.hpp"
 
@@ -64,9 +72,14 @@ struct CameraMarkerSpec {
 };
 
 struct WorldSpec {
-  HumanoidSpec humanoid{};
+  HumanoidSpec humanoid{};      // defaults when the file has no `humanoid`
+  bool has_humanoid = false;    // the file has a `humanoid` section (always true with a mission)
   std::vector<BoxObstacle> obstacles;
   CameraMarkerSpec camera_marker{};
+  // The mission legs in file order (kStraight: metres, kTurn: radians CCW);
+  // empty: the file has no `mission`. At most navigation::kMaxLegs, each
+  // valid for navigation::MissionPath::build() from humanoid.start.
+  std::vector<navigation::MissionLeg> mission;
 };
 
 struct WorldScenario {
@@ -74,14 +87,13 @@ struct WorldScenario {
   WorldSpec world;    // this file's sections
 };
 
-// Only the world sections of a parsed YAML text (the SLAM sections are
-// allowed and skipped, any other top-level key is an error).
-WorldSpec parse_world_spec(const std::string& yaml_text, const std::string& source);
+// The world sections of a loaded document (the SLAM sections are left to
+// parse_scenario_sections(), which also rejects unknown top-level keys).
+// Throws ScenarioError.
+WorldSpec parse_world_sections(const YAML::Node& root, const std::string& source);
 
-// One file with both: the SLAM sections go to parse_scenario() with the world
-// sections blanked out line by line (so its line numbers stay true), the
-// world sections to parse_world_spec(). The top-level mapping must be in
-// block style when it holds world sections.
+// One file with both: loads the document once, parses the SLAM sections
+// (robot.path optional when there is a `mission`) and the world sections.
 WorldScenario parse_world_scenario(const std::string& yaml_text, const std::string& source);
 WorldScenario load_world_scenario(const std::string& path);
 
