@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include <unistd.h>
+
 #include <opencv2/imgcodecs.hpp>
 
 #include "coopnav/telemetry/time_plot.hpp"
@@ -157,7 +159,9 @@ TEST(TimePlot, RefusesMismatchedSeriesAndTinyCanvases) {
 TEST(TimePlot, SavesAReadablePngAndNamesAnUnwritablePath) {
   TimePlot p("v", 640, 240);
   p.add_series("s", range_of_times(3, 1.0), {0.0, 1.0, 0.5}, kRed);
-  const std::string path = (std::filesystem::temp_directory_path() / "coopnav_test_time_plot.png").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("coopnav_test_time_plot_" + std::to_string(::getpid()) + ".png"))
+          .string();
   p.save_png(path);
   const cv::Mat back = cv::imread(path);
   LONGS_EQUAL(640, back.cols);
