@@ -70,6 +70,7 @@ std::string mission_summary_json(const MissionSummary& s, std::size_t samples) {
   j.key("cycles").value(as_json_integer(s.loop.cycles));
   j.key("overruns").value(as_json_integer(s.loop.overruns));
   j.key("missed_cycles").value(as_json_integer(s.loop.missed_cycles));
+  j.key("wall_cycles_over_period").value(as_json_integer(s.loop.wall_cycles_over_period));
   j.end_object();
   j.end_object();
   return j.str() + "\n";

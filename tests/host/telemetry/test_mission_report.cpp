@@ -78,6 +78,7 @@ MissionRecord synthetic_record() {
   s.landmarks = 7;
   s.duration_s = 50.0;
   s.loop = {20.0, 110.0, 420.5, 800.0, 950.25, 130.0, 35.0, 60.0, 2500, 3, 1};
+  s.loop.wall_cycles_over_period = 4;
   return r;
 }
 
@@ -195,6 +196,7 @@ TEST(MissionReport, SummaryJsonHasTheIssueKeysWithTheRecordedValues) {
   DOUBLES_EQUAL(2500.0, number_at(loop, "cycles"), 0.0);
   DOUBLES_EQUAL(3.0, number_at(loop, "overruns"), 0.0);
   DOUBLES_EQUAL(1.0, number_at(loop, "missed_cycles"), 0.0);
+  DOUBLES_EQUAL(4.0, number_at(loop, "wall_cycles_over_period"), 0.0);
 }
 
 TEST(MissionReport, NonFiniteSummaryNumbersAreJsonNull) {

@@ -6,7 +6,8 @@
 //                       marker_lost_max_s, marker_lost_total_s, ir_commands_sent, max_rho_error_m,
 //                       max_alpha_error_deg, landmarks, duration_s, samples (rows of trajectory.csv),
 //                       loop {period_ms, exec_p50_us, exec_p99_us, exec_p999_us, exec_max_us,
-//                       exec_mean_us, wakeup_p99_us, wakeup_max_us, cycles, overruns, missed_cycles}.
+//                       exec_mean_us, wakeup_p99_us, wakeup_max_us, cycles, overruns, missed_cycles,
+//                       wall_cycles_over_period}.
 //                       A non-finite number (NaN, ±inf) is written as JSON null, so the file is
 //                       always valid JSON.
 //   trajectory.csv      a header row, then one row per MissionSample (columns: kTrajectoryColumns).
