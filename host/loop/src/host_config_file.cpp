@@ -139,7 +139,7 @@ class Parser {
     const YAML::Node n = map[name];
     if (!n) {
       if (need == kReq) r_.fail(map, join(key, name), "missing (a required section)");
-      return YAML::Node();
+      return n;  // undefined: false in a condition (a default-constructed Node would be a defined null)
     }
     r_.expect_map(n, join(key, name));
     return n;
