@@ -63,8 +63,8 @@ constexpr Need kOpt = Need::kOptional;
 // Twin of sim::floor_camera_mount() (host/sim/src/floor_camera.cpp), which
 // coopnav_loop may not link: the camera at (x, y, z) on the robot, looking
 // forward and pitched down by pitch_rad; image x to the robot's right, image
-// up = forward. Keep the two identical (a test compares the columns); the
-// function belongs in host/common.
+// up = forward. Keep the two identical (test_host_config_file compares them
+// for three mounts); the function belongs in host/common.
 Eigen::Isometry3d floor_camera_mount_twin(double x_m, double y_m, double z_m, double pitch_rad) {
   const double c = std::cos(pitch_rad), s = std::sin(pitch_rad);
   Eigen::Matrix3d R_robot_camera;

@@ -116,7 +116,9 @@ TEST(HostConfigFile, ShippedSimulatorConfigParsesWithItsValues) {
   DOUBLES_EQUAL(0.030, c.robot.wheel_radius_m, 1e-15);
   DOUBLES_EQUAL(0.250, c.robot.baseline_m, 1e-15);
   LONGS_EQUAL(2048, c.robot.ticks_per_rev);
-  DOUBLES_EQUAL(deg_to_rad(0.5), c.robot.start_sigma_yaw_rad, 1e-15);
+  DOUBLES_EQUAL(deg_to_rad(0.01), c.robot.start_sigma_yaw_rad, 1e-15);
+  LONGS_EQUAL(160, c.camera_marker.intrinsics.width_px);
+  DOUBLES_EQUAL(80.0 / std::tan(deg_to_rad(30.0)), c.camera_marker.intrinsics.fy, 1e-9);
   // The simulator's pinhole: 60° horizontal field of view, centred at ((w-1)/2, (h-1)/2).
   LONGS_EQUAL(160, c.camera_floor.intrinsics.width_px);
   DOUBLES_EQUAL(80.0 / std::tan(deg_to_rad(30.0)), c.camera_floor.intrinsics.fx, 1e-9);
@@ -281,8 +283,13 @@ TEST(HostConfigFile, TypesAreChecked) {
   expect_rejected("host: 127.0.0.1", "host: [127, 0, 0, 1]", "ir.host", "expected a string");
   expect_rejected("mount: {x_m: 0.10, y_m: 0.0, z_m: 0.30, pitch_deg: 75}", "mount: 7", "camera_floor.mount",
                   "expected a mapping");
-  expect_rejected("  legs:\n    - straight_m: 2.0\n    - turn_deg: 90\n    - straight_m: 1.0\n", "  legs: 3\n",
-                  "mission.legs", "expected a non-empty list");
+  // The whole list replaced by a number.
+  std::string text = read_text(kSimPath);
+  const std::size_t legs = text.find("  legs:");
+  text.replace(legs, text.find("  marker_search_timeout_ms") - legs, "  legs: 3\n");
+  STRCMP_CONTAINS(("sim.yaml:" + std::to_string(line_of(text, legs)) + ": key 'mission.legs': expected a non-empty list")
+                      .c_str(),
+                  error_of(text, "sim.yaml").c_str());
 }
 
 TEST(HostConfigFile, NumbersMustBeFinite) {
@@ -323,7 +330,7 @@ TEST(HostConfigFile, PixelSizesPositiveAndPrincipalPointInsideTheImage) {
   expect_rejected("width_px: 160", "width_px: 0", "camera_floor.width_px", "[1, 8192]");
   expect_rejected("fy: 138.56406460551018", "fy: 0", "camera_floor.fy", "must be > 0");
   expect_rejected("cx: 79.5", "cx: 161", "camera_floor.cx", "must be in [0, 160], got 161");
-  expect_rejected("cy: 119.5", "cy: -1", "camera_marker.cy", "must be in [0, 240]");
+  expect_rejected("cy: 59.5", "cy: -1", "camera_floor.cy", "must be in [0, 120]");
   expect_rejected("vertex_sigma_px: 0.5", "vertex_sigma_px: 0", "camera_marker.vertex_sigma_px", "must be > 0");
 }
 
@@ -372,7 +379,7 @@ TEST(HostConfigFile, HysteresisAgainstADefaultBlamesTheGivenKey) {
 }
 
 TEST(HostConfigFile, BoxesAndMissionLegsAreChecked) {
-  expect_rejected("  legs:\n", "  navigation_typo: 1\n  legs:\n", "mission.navigation_typo", "unknown key");
+  expect_rejected("  legs:", "  navigation_typo: 1\n  legs:", "mission.navigation_typo", "unknown key");
   expect_rejected("- turn_deg: 90", "- turn_deg: 0", "mission.legs[1].turn_deg", "non-zero");
   expect_rejected("- straight_m: 2.0", "- straight_m: -2.0", "mission.legs[0].straight_m", "must be > 0");
   expect_rejected("- turn_deg: 90", "- {turn_deg: 90, straight_m: 1}", "mission.legs[1]", "exactly one of");

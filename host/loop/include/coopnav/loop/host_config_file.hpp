@@ -43,7 +43,8 @@
 // interface are needed only on real hardware: require_hardware_keys() checks
 // them for `coopnav run`.
 //
-// NOT real-time: allocates and throws; call once at start-up.
+// NOT real-time: allocates and throws; call once at start-up. Time O(size of
+// the file) plus O(k²) per mapping of k keys (the duplicate check; k <= 20).
 #pragma once
 
 #include <cstddef>
