@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "command.hpp"
+#include "resources.hpp"
 #include "coopnav/common/angles.hpp"
 #include "coopnav/sim/scenario.hpp"
 #include "coopnav/sim/slam_experiment.hpp"
@@ -43,26 +44,10 @@ constexpr const char* kUsage =
     "Prints Table 3.2 (real; filter frame; corrected with the true start pose; error).\n";
 
 std::string resolve_scenario(const std::string& arg) {
-  if (fs::exists(arg)) return arg;
-  const std::string file = "tools/scenarios/" + arg + ".yaml";
-  if (fs::exists(file)) return file;
-  // Bundled scenarios next to the source tree the executable was built in.
-  std::error_code ec;
-  fs::path dir = fs::read_symlink("/proc/self/exe", ec).parent_path();
-  for (int i = 0; !ec && i < 6 && !dir.empty(); ++i, dir = dir.parent_path()) {
-    if (fs::exists(dir / file)) return (dir / file).string();
-    if (dir == dir.parent_path()) break;
-  }
-  throw std::runtime_error("no scenario file '" + arg + "' and no bundled scenario '" + file +
-                           "' (give a path to a .yaml file)");
+  return coopnav::app::resolve_bundled(arg, "tools/scenarios", "scenario");
 }
 
-std::uint32_t parse_seed(const std::string& s) {
-  char* end = nullptr;
-  const unsigned long v = std::strtoul(s.c_str(), &end, 10);
-  if (s.empty() || *end != '\0' || v > 0xffffffffUL) throw std::runtime_error("--seed needs a non-negative integer, got '" + s + "'");
-  return static_cast<std::uint32_t>(v);
-}
+std::uint32_t parse_seed(const std::string& s) { return coopnav::app::parse_u32(s, "--seed"); }
 
 void print_table(const coopnav::sim::ExperimentResult& r) {
   std::printf("\nTable 3.2 (thesis layout): landmarks after %zu iterations\n", r.steps.size());

@@ -37,6 +37,7 @@ struct LoopTiming {
   std::uint64_t cycles = 0;
   std::uint64_t overruns = 0;
   std::uint64_t missed_cycles = 0;
+  std::uint64_t wall_cycles_over_period = 0;  // lock-step: cycles whose wall-clock execution exceeded the period
 };
 
 struct LineComparison {

@@ -1,0 +1,138 @@
+// coopnav sim SCENARIO --out DIR — the main job in simulation (issue 8): the
+// host loop drives the simulated wheeled robot over CAN and the simulated
+// humanoid over IRTrans/TCP until the scenario's mission is done or aborted,
+// then writes summary.json, trajectory.csv and the plots.
+#include <cstdio>
+#include <exception>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "command.hpp"
+#include "resources.hpp"
+#include "coopnav/loop/host_config_file.hpp"
+#include "coopnav/sim/mission_run.hpp"
+#include "coopnav/sim/world_spec.hpp"
+#include "coopnav/telemetry/mission_report.hpp"
+
+namespace {
+
+constexpr const char* kHelp =
+    "usage: coopnav sim SCENARIO --out DIR [--seed N] [--config FILE] [--realtime] [--can IFACE] [--quiet]\n"
+    "\n"
+    "Runs the scenario's mission in the world simulator: the real host loop (SLAM on the floor\n"
+    "camera, the marker camera's rhombus -> Kamata P4P, navigation) against the real board\n"
+    "firmware on simulated motors, the real IRTrans client against the simulator's IRTrans\n"
+    "server over TCP. Lock-step simulated time by default: deterministic, as fast as the\n"
+    "machine allows.\n"
+    "\n"
+    "  SCENARIO       a scenario file with a `mission` and `humanoid.start`, or the name of a\n"
+    "                 bundled one: straight5m, curve90 (tools/scenarios/NAME.yaml)\n"
+    "  --out DIR      output folder (created): summary.json, trajectory.csv, top_view.png,\n"
+    "                 robot_xy_theta.png, humanoid_xy_theta.png, slam_map.png\n"
+    "  --seed N       seed of every random stream: slip, foot slip, pixel noise (default 1)\n"
+    "  --config FILE  host configuration (loop, slam, navigation, ir, can timings); default: the\n"
+    "                 bundled config/sim.yaml. The cameras, geometry and mission come from the\n"
+    "                 scenario, as an exact calibration would give them.\n"
+    "  --realtime     run on the wall clock with the configuration's real-time settings\n"
+    "                 (SCHED_FIFO, mlockall ... where permitted; the refusals are printed)\n"
+    "  --can IFACE    put every CAN frame through SocketCAN on IFACE (e.g. vcan0, which must exist)\n"
+    "  --quiet        no progress line\n"
+    "\n"
+    "Exit status: 0 mission completed, 1 mission aborted (the reason is printed), 2 bad usage or\n"
+    "start-up error (e.g. the IRTrans server or the CAN interface unreachable).\n";
+
+}  // namespace
+
+int run_sim(int argc, char** argv) {
+  std::string scenario_arg, out_dir, config_arg = "sim", can_iface;
+  coopnav::sim::MissionRunOptions options;
+  bool quiet = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::runtime_error(std::string(a) + " needs a value (see 'coopnav sim --help')");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::fputs(kHelp, stdout);
+      return 0;
+    } else if (a == "--out") {
+      out_dir = value();
+    } else if (a == "--seed") {
+      options.seed = coopnav::app::parse_u32(value(), "--seed");
+    } else if (a == "--config") {
+      config_arg = value();
+    } else if (a == "--can") {
+      options.can_interface = value();
+    } else if (a == "--realtime") {
+      options.realtime = true;
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else if (a.starts_with("-")) {
+      throw std::runtime_error("unknown option '" + std::string(a) + "' (see 'coopnav sim --help')");
+    } else if (scenario_arg.empty()) {
+      scenario_arg = a;
+    } else {
+      throw std::runtime_error("more than one SCENARIO given (see 'coopnav sim --help')");
+    }
+  }
+  if (scenario_arg.empty() || out_dir.empty()) {
+    std::fputs("coopnav sim: SCENARIO and --out DIR are required\n\n", stderr);
+    std::fputs(kHelp, stderr);
+    return 2;
+  }
+  const std::string scenario_path = coopnav::app::resolve_bundled(scenario_arg, "tools/scenarios", "scenario");
+  const std::string config_path = coopnav::app::resolve_bundled(config_arg, "config", "configuration");
+  const coopnav::sim::WorldScenario ws = coopnav::sim::load_world_scenario(scenario_path);
+  if (ws.world.mission.empty()) {
+    throw std::runtime_error(scenario_path + ": no `mission` section: `coopnav sim` runs missions (for the SLAM "
+                             "experiment use `coopnav slam`)");
+  }
+  const coopnav::loop::HostConfig base = coopnav::loop::load_host_config(config_path);
+  options.scenario_name = scenario_arg;
+  if (!quiet) {
+    options.progress = [](const coopnav::sim::MissionProgress& p) {
+      std::fprintf(stderr, "\r  t = %6.1f s  humanoid %5.2f / %.2f m along the path  (%s)        ", p.sim_time_s,
+                   p.path_progress_m, p.path_length_m, p.phase);
+      std::fflush(stderr);
+    };
+  }
+  std::printf("coopnav sim %s (seed %u, %s%s%s) -> %s\n", scenario_path.c_str(), options.seed,
+              options.realtime ? "wall clock" : "lock-step", options.can_interface.empty() ? "" : ", CAN on ",
+              options.can_interface.c_str(), out_dir.c_str());
+  const coopnav::telemetry::MissionRecord record = coopnav::sim::run_mission(ws, base, options);
+  if (!quiet) std::fputs("\n", stderr);
+  coopnav::telemetry::write_mission_report(record, out_dir);
+  const coopnav::telemetry::MissionSummary& s = record.summary;
+  std::printf("mission %s after %.1f s%s%s\n", s.mission_completed ? "completed" : "ABORTED", s.duration_s,
+              s.mission_completed ? "" : ": ", s.abort_reason.c_str());
+  std::printf("  humanoid: max lateral deviation %.3f m, final position error %.3f m, final heading error %.2f deg\n",
+              s.humanoid_max_lateral_deviation_m, s.humanoid_final_position_error_m, s.humanoid_final_heading_error_deg);
+  std::printf("  marker lost: longest %.2f s, total %.2f s; IR commands sent %llu\n", s.marker_lost_max_s,
+              s.marker_lost_total_s, static_cast<unsigned long long>(s.ir_commands_sent));
+  std::printf("  SLAM: %d landmarks, max rho error %.4f m, max alpha error %.3f deg\n", s.landmarks, s.max_rho_error_m,
+              s.max_alpha_error_deg);
+  std::printf("  loop: period %.0f ms, %llu cycles, exec p50 %.0f us p99 %.0f us max %.0f us, overruns %llu\n",
+              s.loop.period_ms, static_cast<unsigned long long>(s.loop.cycles), s.loop.exec_p50_us, s.loop.exec_p99_us,
+              s.loop.exec_max_us, static_cast<unsigned long long>(s.loop.overruns));
+  std::printf("  wrote:");
+  for (const std::string& f : coopnav::telemetry::mission_report_files()) std::printf(" %s/%s", out_dir.c_str(), f.c_str());
+  std::printf("\n");
+  return s.mission_completed ? 0 : 1;
+}
+
+int sim_main(int argc, char** argv) {
+  try {
+    return run_sim(argc, argv);
+  } catch (const std::exception& e) {
+    // Start-up errors (files, IRTrans server, CAN interface) and write failures.
+    std::fprintf(stderr, "\ncoopnav sim: error: %s\n", e.what());
+    return 2;
+  }
+}
+
+namespace {
+const coopnav::app::CommandRegistration kRegistration{
+    {"sim", "run the main job (a mission) in the world simulator: straight5m, curve90", &sim_main}};
+}  // namespace
