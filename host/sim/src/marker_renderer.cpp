@@ -4,39 +4,47 @@
 
 namespace coopnav::sim {
 
-ScenePlane make_marker_plane(const Eigen::Isometry3d& T_world_marker, const RhombusMarkerLook& look) {
+FlatPatch make_marker_patch(const Eigen::Isometry3d& T_world_marker, const RhombusMarkerLook& look) {
   const double half_w = look.geometry.width_m / 2, half_h = look.geometry.height_m / 2;
-  ScenePlane p;
-  p.T_world_plane = T_world_marker;
+  FlatPatch p;
+  p.T_world_patch = T_world_marker;
   p.bounds = PlaneBounds::rectangle(-half_w - look.card_margin_m, half_w + look.card_margin_m,
                                     -half_h - look.card_margin_m, half_h + look.card_margin_m);
-  const cv::Vec3f marker = look.marker_bgr, card = look.card_bgr;
-  p.shade = [half_w, half_h, marker, card](double x_m, double y_m) {
-    return std::abs(x_m) / half_w + std::abs(y_m) / half_h <= 1.0 ? marker : card;
-  };
+  p.shade = FlatPatch::Shade::kRhombus;
+  p.bgr = look.card_bgr;
+  p.inside_bgr = look.marker_bgr;
+  p.half_w_m = half_w;
+  p.half_h_m = half_h;
   return p;
+}
+
+ScenePlane make_marker_plane(const Eigen::Isometry3d& T_world_marker, const RhombusMarkerLook& look) {
+  return to_scene_plane(make_marker_patch(T_world_marker, look));
 }
 
 Eigen::Isometry3d T_world_marker_on_humanoid(const Eigen::Isometry3d& T_world_humanoid, const HumanoidLook& body) {
   return T_world_humanoid * pose::T_humanoid_marker(body.mount);
 }
 
-void add_humanoid_with_marker(Scene& scene, const Eigen::Isometry3d& T_world_humanoid, const HumanoidLook& body,
-                              const RhombusMarkerLook& look) {
+std::array<FlatPatch, 2> humanoid_patches(const Eigen::Isometry3d& T_world_humanoid, const HumanoidLook& body,
+                                          const RhombusMarkerLook& look) {
   const Eigen::Isometry3d T_world_marker = T_world_marker_on_humanoid(T_world_humanoid, body);
   // The body patch: parallel to the card, 1 cm further into the humanoid
   // (marker -z), spanning the torso. In marker coordinates: x across, y up.
-  Eigen::Isometry3d T_world_back = T_world_marker;
-  T_world_back.translate(Eigen::Vector3d(0.0, 0.0, -0.01));
+  FlatPatch back;
+  back.T_world_patch = T_world_marker;
+  back.T_world_patch.translate(Eigen::Vector3d(0.0, 0.0, -0.01));
   const double centre_m = body.mount.centre_height_m;
-  ScenePlane back;
-  back.T_world_plane = T_world_back;
   back.bounds = PlaneBounds::rectangle(-body.torso_width_m / 2, body.torso_width_m / 2,
                                        body.torso_bottom_m - centre_m, body.torso_top_m - centre_m);
-  const cv::Vec3f body_bgr = body.body_bgr;
-  back.shade = [body_bgr](double, double) { return body_bgr; };
-  scene.planes.push_back(back);
-  scene.planes.push_back(make_marker_plane(T_world_marker, look));
+  back.shade = FlatPatch::Shade::kUniform;
+  back.bgr = body.body_bgr;
+  return {back, make_marker_patch(T_world_marker, look)};
+}
+
+void add_humanoid_with_marker(Scene& scene, const Eigen::Isometry3d& T_world_humanoid, const HumanoidLook& body,
+                              const RhombusMarkerLook& look) {
+  for (const FlatPatch& p : humanoid_patches(T_world_humanoid, body, look)) scene.planes.push_back(to_scene_plane(p));
 }
 
 ScenePlane make_plain_floor(cv::Vec3f bgr) {

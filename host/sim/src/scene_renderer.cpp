@@ -8,6 +8,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "coopnav/sim/camera_ray_cache.hpp"
+
 namespace coopnav::sim {
 namespace {
 
@@ -59,33 +61,6 @@ bool trace_prepared(const std::vector<PreparedPlane>& planes, const double o[3],
   if (best == nullptr) return false;
   colour = best->plane->shade(best_x, best_y);
   return true;
-}
-
-// Unit-depth rays (x/z, y/z) through the pixel corners (u - 0.5, v - 0.5),
-// u = 0..w, v = 0..h, distortion removed by coopnav::unproject. Sub-sample
-// rays are bilinear interpolations of the four corners of their pixel; the
-// distortion model is smooth, so inside one pixel the interpolation error is
-// far below a thousandth of a pixel, and it saves N^2 unprojections per pixel.
-struct CornerRays {
-  int stride = 0;
-  std::vector<double> x, y;
-};
-
-CornerRays corner_rays(const CameraIntrinsics& k) {
-  CornerRays c;
-  c.stride = k.width_px + 1;
-  const std::size_t count = static_cast<std::size_t>(c.stride) * static_cast<std::size_t>(k.height_px + 1);
-  c.x.resize(count);
-  c.y.resize(count);
-  for (int v = 0; v <= k.height_px; ++v) {
-    for (int u = 0; u <= k.width_px; ++u) {
-      const Eigen::Vector3d ray = unproject(k, Eigen::Vector2d(u - 0.5, v - 0.5));
-      const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(c.stride) + static_cast<std::size_t>(u);
-      c.x[i] = ray.x();
-      c.y[i] = ray.y();
-    }
-  }
-  return c;
 }
 
 void check_arguments(const CameraIntrinsics& k, const Scene& scene, const RenderOptions& options) {
@@ -143,16 +118,11 @@ void render(const CameraIntrinsics& k, const Eigen::Isometry3d& T_world_camera,
   for (int v = 0; v < h; ++v) {
     auto* row = work.ptr<cv::Vec3f>(v);
     for (int u = 0; u < w; ++u) {
-      const std::size_t i00 = static_cast<std::size_t>(v) * static_cast<std::size_t>(corners.stride) + static_cast<std::size_t>(u);
-      const std::size_t i10 = i00 + 1, i01 = i00 + static_cast<std::size_t>(corners.stride), i11 = i01 + 1;
       double acc[3] = {0.0, 0.0, 0.0};
       for (int sy = 0; sy < n; ++sy) {
-        const double fy = (sy + 0.5) / n;  // sub-sample centres on a regular N x N grid
         for (int sx = 0; sx < n; ++sx) {
-          const double fx = (sx + 0.5) / n;
-          const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
-          const double rx = w00 * corners.x[i00] + w10 * corners.x[i10] + w01 * corners.x[i01] + w11 * corners.x[i11];
-          const double ry = w00 * corners.y[i00] + w10 * corners.y[i10] + w01 * corners.y[i01] + w11 * corners.y[i11];
+          double rx = 0.0, ry = 0.0;
+          sub_sample_ray(corners, u, v, sx, sy, n, rx, ry);
           const double d[3] = {R[0][0] * rx + R[0][1] * ry + R[0][2], R[1][0] * rx + R[1][1] * ry + R[1][2],
                                R[2][0] * rx + R[2][1] * ry + R[2][2]};
           cv::Vec3f c = scene.background_bgr;

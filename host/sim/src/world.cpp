@@ -1,6 +1,8 @@
 // The world simulator; see world.hpp.
 #include "coopnav/sim/world.hpp"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 
@@ -37,17 +39,8 @@ SimWheelParams wheel_params(const SimWorldOptions& options, const OdometrySpec& 
   return p;
 }
 
-ScenePlane uniform_plane(const Eigen::Isometry3d& T_world_plane, const PlaneBounds& bounds, float gray) {
-  ScenePlane plane;
-  plane.T_world_plane = T_world_plane;
-  plane.bounds = bounds;
-  const cv::Vec3f bgr = cv::Vec3f::all(gray);
-  plane.shade = [bgr](double, double) { return bgr; };
-  return plane;
-}
-
 // Four sides (80 % of the top's gray, so edges show) and the top of a box.
-void add_box(Scene& scene, const BoxObstacle& box) {
+void add_box(std::vector<FlatPatch>& patches, const BoxObstacle& box) {
   Eigen::Isometry3d T_world_box = Eigen::Isometry3d::Identity();
   T_world_box.linear() = Eigen::AngleAxisd(box.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   T_world_box.translation() = Eigen::Vector3d(box.x_m, box.y_m, 0.0);
@@ -72,8 +65,23 @@ void add_box(Scene& scene, const BoxObstacle& box) {
     T_box_face.linear().col(1) = f.axis_y;
     T_box_face.linear().col(2) = f.axis_x.cross(f.axis_y);
     T_box_face.translation() = f.origin;
-    scene.planes.push_back(uniform_plane(T_world_box * T_box_face, f.bounds, f.gray));
+    FlatPatch patch;
+    patch.T_world_patch = T_world_box * T_box_face;
+    patch.bounds = f.bounds;
+    patch.shade = FlatPatch::Shade::kUniform;
+    patch.bgr = cv::Vec3f::all(f.gray);
+    patches.push_back(patch);
   }
+}
+
+const cv::Vec3f kBackgroundBgr(0.55f, 0.50f, 0.45f);  // walls/sky beyond the floor
+
+CameraFrameOptions camera_options(int supersample, bool gray) {
+  CameraFrameOptions o;
+  o.supersample = supersample;
+  o.gray_output = gray;
+  o.background_bgr = kBackgroundBgr;
+  return o;
 }
 
 }  // namespace
@@ -88,7 +96,11 @@ SimWorld::SimWorld(const WorldScenario& scenario, std::uint32_t seed, const SimW
       humanoid_(scenario.world.humanoid.params, scenario.world.humanoid.start, sub_seed(seed, Stream::kHumanoid)),
       k_floor_(sim::floor_camera_intrinsics(scenario.scenario.camera_floor)),
       k_marker_(sim::marker_camera_intrinsics(scenario.world.camera_marker)),
-      T_robot_floor_camera_(floor_camera_mount(scenario.scenario.camera_floor.mount)) {
+      T_robot_floor_camera_(floor_camera_mount(scenario.scenario.camera_floor.mount)),
+      floor_camera_(k_floor_, camera_options(scenario.scenario.camera_floor.supersample, true),
+                    scenario.scenario.floor.lines, scenario.scenario.floor.appearance),
+      marker_camera_(k_marker_, camera_options(scenario.world.camera_marker.supersample, false),
+                     scenario.scenario.floor.lines, scenario.scenario.floor.appearance) {
   bus_->set_time_ns(0);
   host_node_ = bus_->add_node();
   CanPort* left = bus_->add_node();
@@ -110,9 +122,9 @@ SimWorld::SimWorld(const WorldScenario& scenario, std::uint32_t seed, const SimW
 }
 
 void SimWorld::build_static_scene() {
-  static_scene_.planes.push_back(make_floor_plane(scenario_.scenario.floor.lines, scenario_.scenario.floor.appearance));
-  for (const BoxObstacle& box : scenario_.world.obstacles) add_box(static_scene_, box);
-  static_scene_.background_bgr = cv::Vec3f(0.55f, 0.50f, 0.45f);  // walls/sky beyond the floor
+  for (const BoxObstacle& box : scenario_.world.obstacles) add_box(patches_, box);
+  humanoid_patch_index_ = patches_.size();
+  patches_.resize(patches_.size() + 2);  // the humanoid's back and marker, posed per frame
 }
 
 void SimWorld::step(double dt_s) noexcept {
@@ -160,10 +172,10 @@ Eigen::Isometry3d SimWorld::T_world_marker() const noexcept {
   return T_world_marker_on_humanoid(to_isometry(humanoid_.pose()), options_.humanoid_look);
 }
 
-void SimWorld::scene_with_humanoid(Scene& scene) const {
-  scene.planes = static_scene_.planes;
-  scene.background_bgr = static_scene_.background_bgr;
-  add_humanoid_with_marker(scene, to_isometry(humanoid_.pose()), options_.humanoid_look, options_.marker_look);
+void SimWorld::pose_humanoid_patches() noexcept {
+  const std::array<FlatPatch, 2> humanoid =
+      humanoid_patches(to_isometry(humanoid_.pose()), options_.humanoid_look, options_.marker_look);
+  std::copy(humanoid.begin(), humanoid.end(), patches_.begin() + static_cast<std::ptrdiff_t>(humanoid_patch_index_));
 }
 
 std::uint32_t SimWorld::frame_seed() noexcept {
@@ -171,24 +183,36 @@ std::uint32_t SimWorld::frame_seed() noexcept {
 }
 
 void SimWorld::render_floor(cv::Mat& gray) {
-  scene_with_humanoid(frame_scene_);
-  const CameraFloorSpec& spec = scenario_.scenario.camera_floor;
-  RenderOptions o;
-  o.supersample = spec.supersample;
-  o.noise_sigma_gray_levels = spec.noise_sigma_gray;
-  o.noise_seed = frame_seed();
-  o.gray_output = true;
-  render(k_floor_, T_world_floor_camera(), frame_scene_, o, gray);
+  pose_humanoid_patches();
+  floor_camera_.render(T_world_floor_camera(), patches_, scenario_.scenario.camera_floor.noise_sigma_gray, frame_seed(),
+                       gray);
 }
 
 void SimWorld::render_marker(cv::Mat& bgr) {
-  scene_with_humanoid(frame_scene_);
-  const CameraMarkerSpec& spec = scenario_.world.camera_marker;
+  pose_humanoid_patches();
+  marker_camera_.render(T_world_marker_camera(), patches_, scenario_.world.camera_marker.noise_sigma_gray, frame_seed(),
+                        bgr);
+}
+
+Scene SimWorld::reference_scene() const {
+  Scene scene;
+  scene.planes.push_back(make_floor_plane(scenario_.scenario.floor.lines, scenario_.scenario.floor.appearance));
+  for (std::size_t i = 0; i < humanoid_patch_index_; ++i) scene.planes.push_back(to_scene_plane(patches_[i]));
+  add_humanoid_with_marker(scene, to_isometry(humanoid_.pose()), options_.humanoid_look, options_.marker_look);
+  scene.background_bgr = kBackgroundBgr;
+  return scene;
+}
+
+void SimWorld::render_reference(SimCamera camera, cv::Mat& out) const {
   RenderOptions o;
-  o.supersample = spec.supersample;
-  o.noise_sigma_gray_levels = spec.noise_sigma_gray;
-  o.noise_seed = frame_seed();
-  render(k_marker_, T_world_marker_camera(), frame_scene_, o, bgr);
+  if (camera == SimCamera::kFloor) {
+    o.supersample = scenario_.scenario.camera_floor.supersample;
+    o.gray_output = true;
+    render(k_floor_, T_world_floor_camera(), reference_scene(), o, out);
+  } else {
+    o.supersample = scenario_.world.camera_marker.supersample;
+    render(k_marker_, T_world_marker_camera(), reference_scene(), o, out);
+  }
 }
 
 std::uint16_t SimWorld::irtrans_port() const noexcept { return irtrans_ ? irtrans_->port() : 0; }

@@ -172,6 +172,99 @@ TEST(WorldRender, ABoxObstacleIsDrawnInFrontOfTheFloor) {
 
 namespace {
 
+sim::WorldScenario noise_free(double k1 = 0.0, double k2 = 0.0) {
+  sim::WorldScenario ws = sim::test::world_scenario();
+  ws.scenario.camera_floor.noise_sigma_gray = 0.0;
+  ws.world.camera_marker.noise_sigma_gray = 0.0;
+  ws.world.camera_marker.k1 = k1;
+  ws.world.camera_marker.k2 = k2;
+  return ws;
+}
+
+// The fast image equals the reference's but for rare edge sub-samples that
+// float rounding moves across an edge, and one level of 8-bit rounding.
+void check_matches_reference(const cv::Mat& fast, const cv::Mat& reference) {
+  CHECK(fast.size() == reference.size() && fast.type() == reference.type());
+  cv::Mat d;
+  cv::absdiff(fast, reference, d);
+  d = d.reshape(1);
+  const double over_1 = static_cast<double>(cv::countNonZero(d > 1)) / static_cast<double>(d.total());
+  CHECK_TEXT(over_1 < 0.003, "too many pixels differ from the reference ray caster");
+  CHECK_TEXT(cv::mean(d)[0] < 0.15, "mean difference from the reference ray caster too large");
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(reference.reshape(1), mean, stddev);
+  CHECK(stddev[0] > 10.0);  // a scene with edges, not a flat image
+}
+
+void check_both_cameras_match(sim::SimWorld& world, const sim::BoxObstacle& box) {
+  const double bearing = std::atan2(box.y_m - world.T_world_robot().y_m, box.x_m - world.T_world_robot().x_m);
+  for (const float pan : {0.0F, 0.5F * static_cast<float>(bearing), static_cast<float>(bearing)}) {
+    point_head(world, pan, 0.1F, 0.5);
+    cv::Mat fast, reference;
+    world.render_marker(fast);
+    world.render_reference(sim::SimCamera::kMarker, reference);
+    check_matches_reference(fast, reference);
+  }
+  cv::Mat fast, reference;
+  world.render_floor(fast);
+  world.render_reference(sim::SimCamera::kFloor, reference);
+  LONGS_EQUAL(CV_8UC1, reference.type());
+  check_matches_reference(fast, reference);
+}
+
+}  // namespace
+
+TEST(WorldRender, BothCamerasMatchTheReferenceRayCaster) {
+  // Humanoid ahead, half-way to the box, the box: floor, box faces, body and marker card.
+  sim::SimWorld world(noise_free(), 9, no_ir());
+  check_both_cameras_match(world, world.scenario().world.obstacles.at(0));
+}
+
+TEST(WorldRender, ADistortedMarkerCameraMatchesTheReferenceRayCaster) {
+  sim::SimWorld world(noise_free(-0.25, 0.06), 9, no_ir());
+  check_both_cameras_match(world, world.scenario().world.obstacles.at(0));
+}
+
+TEST(WorldRender, PixelNoiseHasTheScenarioSigmaAndTheReferenceCountsNoFrame) {
+  sim::SimWorld clean(noise_free(), 3, no_ir());
+  sim::SimWorld noisy(sim::test::world_scenario(), 3, no_ir());  // noise_sigma_gray 2 on both cameras
+  cv::Mat a, b, diff;
+  noisy.render_reference(sim::SimCamera::kFloor, a);
+  LONGS_EQUAL(0, noisy.frames_rendered());
+  for (const bool floor : {true, false}) {
+    if (floor) {
+      clean.render_floor(a);
+      noisy.render_floor(b);
+    } else {
+      clean.render_marker(a);
+      noisy.render_marker(b);
+    }
+    cv::subtract(b, a, diff, cv::noArray(), CV_32F);
+    cv::Scalar mean, stddev;
+    cv::meanStdDev(diff.reshape(1), mean, stddev);
+    DOUBLES_EQUAL(0.0, mean[0], 0.2);
+    DOUBLES_EQUAL(2.0, stddev[0], 0.25);  // sigma 2 plus the 8-bit rounding (1/12 level^2)
+  }
+  LONGS_EQUAL(2, noisy.frames_rendered());
+}
+
+TEST(WorldRender, RenderingReusesTheCallersBuffer) {
+  sim::SimWorld world(sim::test::world_scenario(), 9, no_ir());
+  cv::Mat gray, bgr;
+  world.render_floor(gray);
+  world.render_marker(bgr);
+  const std::uint8_t* gray_data = gray.data;
+  const std::uint8_t* bgr_data = bgr.data;
+  world.step(0.1);
+  world.render_floor(gray);
+  world.render_marker(bgr);
+  CHECK(gray_data == gray.data);
+  CHECK(bgr_data == bgr.data);
+  LONGS_EQUAL(CV_8UC3, bgr.type());
+}
+
+namespace {
+
 struct Outputs {
   coopnav::estimation::Pose2D robot, humanoid;
   double pan = 0, tilt = 0;

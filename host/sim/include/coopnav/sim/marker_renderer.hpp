@@ -5,6 +5,8 @@
 // Geometry comes from coopnav/pose/rhombus_marker_model.hpp (marker frame,
 // mount on the humanoid's back). NOT real-time code: building a scene
 // allocates (std::function shade callbacks); it is a test/simulation tool.
+// The flat-patch forms (make_marker_patch, humanoid_patches) are O(1) and
+// allocation free.
 #pragma once
 
 #include <array>
@@ -14,6 +16,7 @@
 
 #include "coopnav/common/camera_model.hpp"
 #include "coopnav/pose/rhombus_marker_model.hpp"
+#include "coopnav/sim/flat_patch.hpp"
 #include "coopnav/sim/scene_renderer.hpp"
 
 namespace coopnav::sim {
@@ -34,10 +37,15 @@ struct HumanoidLook {
 };
 
 // The marker card: plane z = 0 of T_world_marker, the rhombus in marker colour
-// on a card of card colour, bounded by the card.
+// on a card of card colour, bounded by the card. As a flat patch (for the
+// fast camera renderer) and as a scene plane (the same shade, for sim::render).
+FlatPatch make_marker_patch(const Eigen::Isometry3d& T_world_marker, const RhombusMarkerLook& look);
 ScenePlane make_marker_plane(const Eigen::Isometry3d& T_world_marker, const RhombusMarkerLook& look);
 
-// The humanoid's back (a body patch 1 cm behind the card) and the marker on it.
+// The humanoid's back (a body patch 1 cm behind the card) and the marker on
+// it: as flat patches {back, marker card}, or appended to a scene as planes.
+std::array<FlatPatch, 2> humanoid_patches(const Eigen::Isometry3d& T_world_humanoid, const HumanoidLook& body,
+                                          const RhombusMarkerLook& look);
 void add_humanoid_with_marker(Scene& scene, const Eigen::Isometry3d& T_world_humanoid, const HumanoidLook& body,
                               const RhombusMarkerLook& look);
 

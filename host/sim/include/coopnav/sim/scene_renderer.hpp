@@ -4,8 +4,9 @@
 // every pixel, render() casts NxN sub-sample rays through coopnav::unproject
 // (so the camera's lens distortion is honoured; unproject runs at the pixel
 // corners and sub-sample rays interpolate bilinearly between them, exact for
-// an undistorted camera, errors far below 1e-3 px with distortion), takes the
-// nearest plane hit,
+// an undistorted camera, under 0.02 px off (with unproject's own error) on a
+// strongly distorted one (k1 = -0.3); camera_ray_cache.hpp's sub_sample_ray()),
+// takes the nearest plane hit,
 // shades it, and averages the sub-samples (anti-aliasing: an edge crossing a
 // pixel gives it a partial, sub-pixel accurate coverage). Then, in this order:
 // linear lighting gradient, optional Gaussian blur, Gaussian pixel noise
@@ -13,8 +14,11 @@
 //
 // NOT real-time code: render() allocates (float work image, noise), runs in
 // O(width * height * N^2 * planes) and may throw std::invalid_argument on bad
-// arguments. Cost measured: 160x120 at N = 4 (307k rays, one floor plane)
-// in ~0.3 s in the ASan debug build. It is a test and simulation tool; the host loop never calls it.
+// arguments. Cost measured: 160x120 at N = 2 with the world simulator's ~13
+// planes (floor with 18 lines, a box, the humanoid) ~0.6 s in the ASan debug
+// build (bench_sim_render). It is the reference: the world simulator's
+// cameras use the much faster CameraFrameRenderer (camera_frame_renderer.hpp)
+// and are tested against it; tests and benchmarks call it directly.
 #pragma once
 
 #include <cstdint>

@@ -49,23 +49,36 @@
 //
 // Cameras: render_floor() (gray, the scenario's floor camera on the robot)
 // and render_marker() (BGR, the marker camera on the pan-tilt head) draw the
-// whole scene (floor, obstacles, humanoid and marker) with the shared scene
-// renderer at the current simulated time; pixel noise is seeded from the
-// world seed and the frame's index, so a frame is reproducible.
+// whole scene (floor, obstacles, humanoid and marker) at the current
+// simulated time with one CameraFrameRenderer each (camera_frame_renderer.hpp:
+// sub-sample rays cached at construction, the floor by vectorised OpenCV
+// array operations, the box faces and the humanoid only over the samples
+// they can cover). The images equal the reference ray caster's (sim::render
+// over the same scene, render_reference()) up to rare edge sub-samples and
+// one gray level of rounding (test_world_render). Pixel noise is
+// cv::RNG normal noise seeded from the world seed and the frame's index, so a
+// frame is reproducible byte for byte.
+// Cost measured, 160x120 at supersample 2 (bench_sim_render): ASan debug
+// build ~3 ms floor frame, ~6 ms marker frame (humanoid and a box in view);
+// release ~0.5 ms / ~1.5 ms. The reference: ~0.6-0.9 s per frame under ASan.
 //
-// NOT real-time code. Memory: the bus (~80 KiB) and boards inline, the scene
-// (a few planes) and the camera specs on the heap at construction. step():
-// O(ticks), allocation free (a poll() system call per tick). render_*():
-// O(pixels * supersample² * planes), allocate (sim::render). Construction
-// throws std::runtime_error (IRTrans port in use) or std::invalid_argument
-// (a board configuration refused). Single-threaded: call everything from one
-// thread (the host's IR client may run on its own thread; it only talks TCP).
+// NOT real-time code. Memory: the bus (~80 KiB) and boards inline; the box
+// and humanoid patches and both cameras' ray caches and work buffers on the
+// heap at construction (~4.7 MiB per 160x120 camera at supersample 2).
+// step(): O(ticks), allocation free (a poll() system call per tick).
+// render_floor/render_marker(): O(samples * visible floor lines + samples
+// covered by patches), no allocation of their own once `out` has its size.
+// Construction throws std::runtime_error (IRTrans port in use) or
+// std::invalid_argument (a board configuration refused). Single-threaded:
+// call everything from one thread (the host's IR client may run on its own
+// thread; it only talks TCP).
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
@@ -74,6 +87,8 @@
 #include "coopnav/common/camera_model.hpp"
 #include "coopnav/estimation/pose2d.hpp"
 #include "coopnav/ir/irtrans_server.hpp"
+#include "coopnav/sim/camera_frame_renderer.hpp"
+#include "coopnav/sim/flat_patch.hpp"
 #include "coopnav/sim/humanoid_model.hpp"
 #include "coopnav/sim/marker_renderer.hpp"
 #include "coopnav/sim/scene_renderer.hpp"
@@ -93,6 +108,8 @@ struct SimWorldOptions {
   HumanoidLook humanoid_look{};
   RhombusMarkerLook marker_look{};
 };
+
+enum class SimCamera { kFloor, kMarker };
 
 class SimWorld {
  public:
@@ -119,6 +136,12 @@ class SimWorld {
   void render_floor(cv::Mat& gray);
   void render_marker(cv::Mat& bgr);
   std::uint64_t frames_rendered() const noexcept { return frames_; }
+  // The reference for render_floor() / render_marker(): the same scene as
+  // scene planes through sim::render (one ray per sub-sample against every
+  // plane, std::function shades), WITHOUT pixel noise and without counting a
+  // frame. ~0.6-0.9 s per 160x120 frame under ASan: for tests and benchmarks.
+  void render_reference(SimCamera camera, cv::Mat& out) const;
+  Scene reference_scene() const;
 
   // Ground truth.
   const estimation::Pose2D& T_world_robot() const noexcept { return robot_.pose(); }
@@ -152,7 +175,7 @@ class SimWorld {
  private:
   void tick() noexcept;
   void build_static_scene();
-  void scene_with_humanoid(Scene& scene) const;
+  void pose_humanoid_patches() noexcept;
   std::uint32_t frame_seed() noexcept;
 
   WorldScenario scenario_;
@@ -174,8 +197,10 @@ class SimWorld {
   CameraIntrinsics k_floor_;
   CameraIntrinsics k_marker_;
   Eigen::Isometry3d T_robot_floor_camera_;
-  Scene static_scene_;  // floor and obstacles
-  Scene frame_scene_;   // static planes + the humanoid, rebuilt per frame
+  CameraFrameRenderer floor_camera_;
+  CameraFrameRenderer marker_camera_;
+  std::vector<FlatPatch> patches_;  // the boxes' faces, then the humanoid's back and marker card
+  std::size_t humanoid_patch_index_ = 0;
 };
 
 }  // namespace coopnav::sim
