@@ -200,7 +200,10 @@ void HostLoop::navigate(std::int64_t now_ns, double dt_s) noexcept {
   }
   command_humanoid(decision.command);
 
-  if (tracking) {
+  // Following needs a fresh humanoid pose; the P_D manoeuvre does not (the
+  // humanoid stands still and the robot drives on its own SLAM pose, and may
+  // lose the marker from view on the way).
+  if (tracking || fo.mode != navigation::FollowerMode::kFollowing) {
     const navigation::WheelCommand w = position_.update(R, fo.robot_target, dt_s);
     left_cmd_ = w.left_rad_s;
     right_cmd_ = w.right_rad_s;

@@ -38,17 +38,20 @@ WheelCommand PolarController::update(const estimation::Pose2D& T_world_robot, co
   double heading_error = 0.0;
   if (s >= p_.arrive_radius_m) {
     heading_error = wrap_angle(std::atan2(dy, dx) - T_world_robot.yaw_rad);
+    const bool reverse = std::abs(heading_error) > kPi / 2 && s < p_.reverse_max_m;
+    if (reverse) heading_error = wrap_angle(heading_error + kPi);  // θ from the robot's rear
     if (std::abs(heading_error) < p_.drive_heading_limit_rad) {
       // Drive: the speed falls with the heading error so the robot does not swing wide.
       v = (p_.kp_distance_1_s * s + p_.ki_distance_1_s2 * int_distance_) * std::cos(heading_error);
       v = std::clamp(v, 0.0, p_.max_speed_m_s);
+      if (reverse) v = -v;
     }
   } else if (target.yaw_rad) {
     heading_error = wrap_angle(*target.yaw_rad - T_world_robot.yaw_rad);
   }
   const double omega = p_.kp_heading_1_s * heading_error + p_.ki_heading_1_s2 * int_heading_;
   WheelCommand w = to_wheels(v, omega, p_);
-  const bool speed_limited = v >= p_.max_speed_m_s;
+  const bool speed_limited = std::abs(v) >= p_.max_speed_m_s;
   if (!w.saturated) {
     if (!speed_limited && s >= p_.arrive_radius_m) int_distance_ += s * dt_s;
     int_heading_ += heading_error * dt_s;

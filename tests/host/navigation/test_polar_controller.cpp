@@ -61,6 +61,19 @@ TEST(PolarController, TargetBehindTurnsOnTheSpotFirst) {
   DOUBLES_EQUAL(-w.left_rad_s, w.right_rad_s, 1e-9);
 }
 
+TEST(PolarController, NearTargetBehindIsReachedBackwards) {
+  PolarController c(params);
+  const WheelCommand w = c.update({0, 0, 0}, {-0.1, 0.0, {}}, 0.02);
+  CHECK(w.left_rad_s < 0);
+  DOUBLES_EQUAL(w.left_rad_s, w.right_rad_s, 1e-9);  // straight back, no turn
+  Pose2D pose{0, 0, 0};
+  for (int i = 0; i < 500 && !c.arrived(pose, {-0.1, 0.0, {}}, 1.0); ++i) {
+    drive(pose, c.update(pose, {-0.1, 0.0, {}}, 0.02), params, 0.02);
+  }
+  DOUBLES_EQUAL(-0.1, pose.x_m, params.arrive_radius_m);
+  DOUBLES_EQUAL(0.0, pose.yaw_rad, 0.01);  // it never turned round
+}
+
 TEST(PolarController, ReachesAPoseWithinTheWheelLimits) {
   PolarController c(params);
   Pose2D pose{0, 0, 0};

@@ -21,7 +21,8 @@
 // can.heartbeat_timeout → EMERGENCY_STOP on the bus, humanoid stop, abort; a
 // marker never seen within mission.marker_search_timeout → abort (the robot
 // stands still and the head sweeps while it searches); marker unseen for
-// ir.tracking_lost_stop → humanoid stop and the robot stands; IR server
+// ir.tracking_lost_stop → humanoid stop and the robot stands (unless it is on
+// its way to P_D, which needs no marker); IR server
 // unreachable → the humanoid is treated as stopped (it keeps its last command,
 // so nothing is steered while it is away), abort after ir.server_lost_abort.
 // After the end (completed or aborted) every cycle commands zero wheel

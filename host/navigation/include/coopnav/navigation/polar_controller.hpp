@@ -5,7 +5,8 @@
 // turned into wheel angular velocities within the boards' limits.
 //
 // Near the reference (s < arrive_radius) the robot turns to the reference
-// heading, if one is given, instead of driving. When a wheel command would
+// heading, if one is given, instead of driving. A reference behind the robot
+// and nearer than reverse_max_m is reached backwards (v < 0). When a wheel command would
 // exceed the limit both wheels are scaled by the same factor (the path's
 // curvature is kept) and the integrators stop (clamping anti-windup).
 //
@@ -29,6 +30,10 @@ struct PolarControllerParams {
   double wheel_base_m = 0.30;
   double arrive_radius_m = 0.03;     // closer than this: align the heading, do not drive
   double drive_heading_limit_rad = 1.2;  // |θ| above this: turn on the spot first
+  // A target behind the robot and nearer than this is reached backwards
+  // (θ measured from the robot's rear): a follower that is a few centimetres
+  // too close backs off instead of turning round. 0: never reverse.
+  double reverse_max_m = 0.3;
 };
 
 struct WheelCommand {
