@@ -80,6 +80,7 @@ CameraFrameRenderer::CameraFrameRenderer(const CameraIntrinsics& k, const Camera
   colour_.create(samples, colour_type);
   for (cv::Mat* m : {&w_, &x_, &y_, &lo_, &hi_, &num_, &depth_}) m->create(samples, CV_32FC1);
   for (cv::Mat* m : {&floor_, &joint_, &hit_, &not_floor_}) m->create(samples, CV_8UC1);
+  floor_rows_.create(samples.height, 1, CV_8UC1);
   small_.create(k.height_px, k.width_px, colour_type);
   noise_.create(k.height_px, k.width_px, colour_type);
 }
@@ -127,10 +128,24 @@ void CameraFrameRenderer::render_floor(const Eigen::Isometry3d& T_world_camera) 
     x_max += kCullMarginM;
     y_max += kCullMarginM;
   }
-  // Joint: |l^T H r| <= half_width W (Eq. 2.9 times W > 0).
-  w_.convertTo(hi_, CV_32F, half_width_m_);
-  w_.convertTo(lo_, CV_32F, -half_width_m_);
+  // Only the rows of samples that see some floor need the line tests (the
+  // marker camera's upper rows often see only the background).
   joint_.setTo(0);
+  cv::reduce(floor_, floor_rows_, 1, cv::REDUCE_MAX);
+  int first_row = -1, last_row = -1;
+  for (int r = 0; r < floor_rows_.rows; ++r) {
+    if (floor_rows_.at<std::uint8_t>(r) == 0) continue;
+    if (first_row < 0) first_row = r;
+    last_row = r;
+  }
+  if (first_row < 0) return;
+  const cv::Range rows(first_row, last_row + 1);
+  const cv::Mat rays = rays_.rays32().rowRange(rows), w = w_.rowRange(rows);
+  cv::Mat lo = lo_.rowRange(rows), hi = hi_.rowRange(rows), num = num_.rowRange(rows);
+  cv::Mat hit = hit_.rowRange(rows), joint = joint_.rowRange(rows);
+  // Joint: |l^T H r| <= half_width W (Eq. 2.9 times W > 0).
+  w.convertTo(hi, CV_32F, half_width_m_);
+  w.convertTo(lo, CV_32F, -half_width_m_);
   for (const Line& l : lines_) {
     if (bounded) {
       double d_min = std::numeric_limits<double>::infinity(), d_max = -d_min;
@@ -143,9 +158,9 @@ void CameraFrameRenderer::render_floor(const Eigen::Isometry3d& T_world_camera) 
       }
       if (d_max < -half_width_m_ || d_min > half_width_m_) continue;
     }
-    cv::transform(rays_.rays32(), num_, affine(l.cos_a * hX + l.sin_a * hY - l.rho_m * hW));
-    cv::inRange(num_, lo_, hi_, hit_);
-    cv::bitwise_or(joint_, hit_, joint_);
+    cv::transform(rays, num, affine(l.cos_a * hX + l.sin_a * hY - l.rho_m * hW));
+    cv::inRange(num, lo, hi, hit);
+    cv::bitwise_or(joint, hit, joint);
     ++lines_tested_;
   }
   cv::bitwise_and(joint_, floor_, joint_);

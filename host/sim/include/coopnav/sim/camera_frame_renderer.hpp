@@ -15,8 +15,9 @@
 //    t = |camera z| / W > 0, and on a joint when the line's signed distance
 //    (Eq. 2.9, x cos(alpha) + y sin(alpha) - rho = (l^T H r) / W) is within
 //    half the joint width: one affine transform, one range test and one OR
-//    per line, on float (32-bit) rays. Lines whose distance over the visible
-//    floor's bounding box never reaches the joint are skipped (floor camera);
+//    per line, on float (32-bit) rays, over the sample rows that see floor.
+//    Lines whose distance over the visible floor's bounding box never reaches
+//    the joint are skipped (floor camera);
 //  - each patch only over the samples its image can cover: the patch is
 //    clipped to the half-space in front of the camera, its corners' (x/z, y/z)
 //    bound it, and CameraRayCache::sample_box() turns that into a rectangle of
@@ -115,6 +116,7 @@ class CameraFrameRenderer {
   cv::Mat lo_, hi_, num_;  // CV_32FC1: joint test bounds and a line's numerator, then a patch's t and n.r
   cv::Mat depth_;   // CV_32FC1: nearest hit so far (ray parameter t = depth in the camera)
   cv::Mat floor_, joint_, hit_, not_floor_;  // CV_8UC1 masks (joint_, hit_ reused by the patches)
+  cv::Mat floor_rows_;  // CV_8UC1 column: a sample row sees some floor
   // Pixel resolution.
   cv::Mat small_, noise_;  // CV_32FC3 or CV_32FC1
 };
