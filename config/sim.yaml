@@ -40,12 +40,12 @@ camera_floor:
   sigma_rho_m: 0.002
   sigma_alpha_deg: 0.2
 camera_marker:
-  width_px: 160
-  height_px: 120
-  fx: 138.56406460551018
-  fy: 138.56406460551018
-  cx: 79.5
-  cy: 59.5
+  width_px: 320
+  height_px: 240
+  fx: 277.12812921102037
+  fy: 277.12812921102037
+  cx: 159.5
+  cy: 119.5
   pantilt: {pivot_x_m: 0.05, pivot_y_m: 0.0, pivot_z_m: 0.45, camera_x_m: 0.03, camera_y_m: 0.0, camera_z_m: 0.05}
   marker: {width_m: 0.20, height_m: 0.16, centre_height_m: 0.35, back_offset_m: 0.06}
   frame_period_ms: 100
@@ -58,7 +58,7 @@ slam:
   association_alpha_deg: 15
   max_landmarks: 48
 navigation:
-  humanoid: {turn_start_deg: 20, turn_done_deg: 5, walk_start_m: 0.10, walk_done_m: 0.04, grid_half_width_m: 0.10}
+  humanoid: {turn_start_deg: 20, turn_done_deg: 3, walk_start_m: 0.10, walk_done_m: 0.04, grid_half_width_m: 0.10}
   follower:
     distance_m: 1.2
     critical_angle_deg: 50

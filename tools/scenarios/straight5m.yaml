@@ -89,13 +89,13 @@ humanoid:
   turn_rate_noise_ratio: 0.05
   command_latency_s: 0.15
 
-# The marker camera on the pan-tilt head: 160x120, 60° horizontal field of
+# The marker camera on the pan-tilt head: 320x240 (a 0.20 m marker spans ~45 px at 1.2 m; at 160x120 the P4P heading scattered by ~10° rms), 60° horizontal field of
 # view, no lens distortion (k1..k3 may be given). The pan-tilt pivot is 0.05 m
 # ahead of the wheel axis, 0.45 m up; the camera centre sits 0.03 m forward
 # and 0.05 m up from the pivot, its optical axis along the head's x-axis.
 camera_marker:
-  width_px: 160
-  height_px: 120
+  width_px: 320
+  height_px: 240
   hfov_deg: 60
   mount: {x_m: 0.05, y_m: 0.0, z_m: 0.45, forward_m: 0.03, up_m: 0.05}
   noise_sigma_gray: 4

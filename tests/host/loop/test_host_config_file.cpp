@@ -117,8 +117,8 @@ TEST(HostConfigFile, ShippedSimulatorConfigParsesWithItsValues) {
   DOUBLES_EQUAL(0.250, c.robot.baseline_m, 1e-15);
   LONGS_EQUAL(2048, c.robot.ticks_per_rev);
   DOUBLES_EQUAL(deg_to_rad(0.01), c.robot.start_sigma_yaw_rad, 1e-15);
-  LONGS_EQUAL(160, c.camera_marker.intrinsics.width_px);
-  DOUBLES_EQUAL(80.0 / std::tan(deg_to_rad(30.0)), c.camera_marker.intrinsics.fy, 1e-9);
+  LONGS_EQUAL(320, c.camera_marker.intrinsics.width_px);
+  DOUBLES_EQUAL(160.0 / std::tan(deg_to_rad(30.0)), c.camera_marker.intrinsics.fy, 1e-9);
   // The simulator's pinhole: 60° horizontal field of view, centred at ((w-1)/2, (h-1)/2).
   LONGS_EQUAL(160, c.camera_floor.intrinsics.width_px);
   DOUBLES_EQUAL(80.0 / std::tan(deg_to_rad(30.0)), c.camera_floor.intrinsics.fx, 1e-9);

@@ -16,7 +16,9 @@ PathReference along_x(double x) { return {x, 0.0, 0.0}; }
 }  // namespace
 
 TEST_GROUP(HumanoidNavigator) {
-  HumanoidNavigatorParams params;
+  // The thresholds these tests were written for (v 20°, v_done 5°), stated
+  // here so that a change of the defaults does not silently change them.
+  HumanoidNavigatorParams params{.turn_start_rad = 0.35, .turn_done_rad = 0.09};
   HumanoidNavigator nav{params};
 };
 

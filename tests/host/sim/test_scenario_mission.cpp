@@ -146,8 +146,8 @@ void check_open_loop_drift(const WorldScenario& w, double min_drift_m) {
 void check_cameras_and_odometry(const WorldScenario& w) {
   LONGS_EQUAL(160, w.scenario.camera_floor.width_px);
   LONGS_EQUAL(120, w.scenario.camera_floor.height_px);
-  LONGS_EQUAL(160, w.world.camera_marker.width_px);
-  LONGS_EQUAL(120, w.world.camera_marker.height_px);
+  LONGS_EQUAL(320, w.world.camera_marker.width_px);
+  LONGS_EQUAL(240, w.world.camera_marker.height_px);
   DOUBLES_EQUAL(deg_to_rad(60.0), w.world.camera_marker.hfov_rad, 1e-12);
   // Realistic, non-zero odometry errors: radii ~0.5 %, baseline ~1 %, slip as thesis-3.5.
   const OdometrySpec& o = w.scenario.odometry;

@@ -31,7 +31,7 @@ namespace coopnav::navigation {
 
 struct HumanoidNavigatorParams {
   double turn_start_rad = 0.35;   // v: 20°
-  double turn_done_rad = 0.09;    // v_done: 5°
+  double turn_done_rad = 0.052;   // v_done: 3° (below the sequencer's heading_done, 4°)
   double walk_start_m = 0.10;     // l
   double walk_done_m = 0.04;      // l_done
   double grid_half_width_m = 0.10;  // half the side of cell 5 of Fig. 4.6
