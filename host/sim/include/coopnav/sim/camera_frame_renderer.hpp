@@ -41,13 +41,16 @@
 // Not supported (the world's cameras do not use them): the lighting gradient
 // and the blur of RenderOptions, arbitrary shade callbacks.
 //
-// Cost measured (160x120, N = 2, 18 floor lines, a box and the humanoid in
-// view; see bench_sim_render): ASan debug build ~3 ms floor camera (gray),
-// ~6 ms marker camera (BGR); release ~0.5 / ~1.5 ms. The reference
-// sim::render costs ~0.6-0.9 s / ~5-10 ms for the same frames.
+// Cost measured (bench_sim_render, 160x120, N = 2, 18 floor lines, the
+// humanoid or a box in view, two shared cores; wall clock, CPU time in
+// brackets): ASan debug build 2.1 ms (1.4) per floor frame (gray), 3.8 ms
+// (2.8) per marker frame (BGR); release 1.6 ms (1.0) and 3.5 ms (2.3). The
+// reference sim::render on the same frames: 0.43 s (0.29) debug, 14-19 ms
+// release. 320x240: debug-like figures times ~4.
 //
-// Memory: the ray cache (24 bytes per sample) plus ~40 bytes per sample of
-// work buffers, allocated at construction: ~4.7 MiB for 160x120 at N = 2.
+// Memory: the ray cache (24 bytes per sample) plus 44 bytes per sample of
+// work buffers (36 for gray), allocated at construction: ~5 MiB for a BGR
+// 160x120 camera at N = 2.
 // NOT real-time code: render() may throw std::invalid_argument (a patch with
 // infinite bounds or an empty rhombus) and OpenCV may allocate small
 // temporaries; it makes no allocation of its own and is O(samples * visible

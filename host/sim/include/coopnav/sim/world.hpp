@@ -53,18 +53,21 @@
 // simulated time with one CameraFrameRenderer each (camera_frame_renderer.hpp:
 // sub-sample rays cached at construction, the floor by vectorised OpenCV
 // array operations, the box faces and the humanoid only over the samples
-// they can cover). The images equal the reference ray caster's (sim::render
+// they can cover). Both cameras see everything in their view (the floor
+// camera also a box face or the humanoid's back standing in it). The images
+// equal the reference ray caster's (sim::render
 // over the same scene, render_reference()) up to rare edge sub-samples and
 // one gray level of rounding (test_world_render). Pixel noise is
 // cv::RNG normal noise seeded from the world seed and the frame's index, so a
 // frame is reproducible byte for byte.
-// Cost measured, 160x120 at supersample 2 (bench_sim_render): ASan debug
-// build ~3 ms floor frame, ~6 ms marker frame (humanoid and a box in view);
-// release ~0.5 ms / ~1.5 ms. The reference: ~0.6-0.9 s per frame under ASan.
+// Cost measured, 160x120 at supersample 2 (bench_sim_render, wall clock on
+// two shared cores): ASan debug build 2.1 ms per floor frame, 3.8 ms per
+// marker frame (humanoid and box in view); release 1.6 / 3.5 ms. The
+// reference render_reference(): ~0.43 s per frame under ASan, 14-19 ms release.
 //
 // NOT real-time code. Memory: the bus (~80 KiB) and boards inline; the box
 // and humanoid patches and both cameras' ray caches and work buffers on the
-// heap at construction (~4.7 MiB per 160x120 camera at supersample 2).
+// heap at construction (~5 MiB per 160x120 camera at supersample 2).
 // step(): O(ticks), allocation free (a poll() system call per tick).
 // render_floor/render_marker(): O(samples * visible floor lines + samples
 // covered by patches), no allocation of their own once `out` has its size.
@@ -171,6 +174,9 @@ class SimWorld {
   // time passed; true when reached. The lock-step host calls it with its IR
   // client's sent-counter before the next step.
   bool wait_ir_commands(std::uint64_t count, int timeout_ms);
+  // Fault injection: the IRTrans server goes away (connections closed and
+  // refused) or comes back on the same port. False if it could not listen again.
+  bool set_irtrans_available(bool available) noexcept;
 
  private:
   void tick() noexcept;
