@@ -18,8 +18,9 @@ namespace {
 // rays having unit depth).
 constexpr double kParallel = 1e-12;
 constexpr double kMinDepth = 1e-9;
-// Slack on the line culling (the floor box comes from float arithmetic).
-constexpr double kCullMarginM = 1e-3;
+// Slack (in x/z, y/z: ~0.1 px) on a joint band's box: the joint test runs
+// on float rays and arithmetic, the band's clipping in doubles.
+constexpr double kBandMargin = 1e-3;
 
 // OpenCV's BGR -> gray weights (cv::cvtColor, as sim::render's gray output).
 float to_gray(const cv::Vec3f& bgr) noexcept { return 0.114f * bgr[0] + 0.587f * bgr[1] + 0.299f * bgr[2]; }
@@ -64,6 +65,23 @@ bool normalised_box(const Eigen::Isometry3d& T_camera_patch, const PlaneBounds& 
   return true;
 }
 
+// Clips the convex polygon p[0..count) of the (x/z, y/z) plane to the
+// half-plane e . (x, y, 1) <= 0 (Sutherland-Hodgman), in place.
+void clip_half_plane(std::array<Eigen::Vector2d, 8>& p, std::size_t& count, const Eigen::RowVector3d& e) {
+  std::array<Eigen::Vector2d, 8> kept;
+  std::size_t n = 0;
+  const auto side = [&e](const Eigen::Vector2d& q) { return e(0) * q.x() + e(1) * q.y() + e(2); };
+  for (std::size_t i = 0; i < count && n + 2 <= kept.size(); ++i) {
+    const Eigen::Vector2d& a = p[i];
+    const Eigen::Vector2d& c = p[(i + 1) % count];
+    const double sa = side(a), sc = side(c);
+    if (sa <= 0.0) kept[n++] = a;
+    if ((sa <= 0.0) != (sc <= 0.0)) kept[n++] = a + (c - a) * (sa / (sa - sc));
+  }
+  p = kept;
+  count = n;
+}
+
 }  // namespace
 
 CameraFrameRenderer::CameraFrameRenderer(const CameraIntrinsics& k, const CameraFrameOptions& options,
@@ -85,10 +103,39 @@ CameraFrameRenderer::CameraFrameRenderer(const CameraIntrinsics& k, const Camera
   noise_.create(k.height_px, k.width_px, colour_type);
 }
 
+bool CameraFrameRenderer::band_box(const Eigen::RowVector3d& e1, const Eigen::RowVector3d& e2, cv::Rect& box) const {
+  // The view (box of all sample rays) and both half-planes grown by
+  // kBandMargin, so that a sample the float test puts on the joint is inside.
+  double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  rays_.normalised_extent(x0, x1, y0, y1);
+  x0 -= kBandMargin;
+  y0 -= kBandMargin;
+  x1 += kBandMargin;
+  y1 += kBandMargin;
+  std::array<Eigen::Vector2d, 8> p = {Eigen::Vector2d(x0, y0), Eigen::Vector2d(x1, y0), Eigen::Vector2d(x1, y1),
+                                      Eigen::Vector2d(x0, y1)};
+  std::size_t count = 4;
+  for (const Eigen::RowVector3d* e : {&e1, &e2}) {
+    Eigen::RowVector3d grown = *e;
+    grown(2) -= kBandMargin * std::hypot((*e)(0), (*e)(1));
+    clip_half_plane(p, count, grown);
+  }
+  if (count == 0) return false;
+  double bx0 = std::numeric_limits<double>::infinity(), bx1 = -bx0, by0 = bx0, by1 = -bx0;
+  for (std::size_t i = 0; i < count; ++i) {
+    bx0 = std::min(bx0, p[i].x());
+    bx1 = std::max(bx1, p[i].x());
+    by0 = std::min(by0, p[i].y());
+    by1 = std::max(by1, p[i].y());
+  }
+  return rays_.sample_box(bx0, bx1, by0, by1, box);
+}
+
 void CameraFrameRenderer::render_floor(const Eigen::Isometry3d& T_world_camera) {
   const bool gray = options_.gray_output;
   colour_.setTo(as_scalar(options_.background_bgr, gray));
   lines_tested_ = 0;
+  line_samples_ = 0;
   const Eigen::Matrix3d R = T_world_camera.linear();
   const Eigen::Vector3d o = T_world_camera.translation();
   camera_height_m_ = std::abs(o.z());
@@ -110,24 +157,6 @@ void CameraFrameRenderer::render_floor(const Eigen::Isometry3d& T_world_camera) 
   cv::inRange(w_, cv::Scalar(kParallel), cv::Scalar(camera_height_m_ / kMinDepth), floor_);
   colour_.setTo(as_scalar(tile_bgr_, gray), floor_);
 
-  // Line culling: when every sample sees the floor, the visible floor lies in
-  // the box of its points; a line's signed distance is linear, so over the
-  // box it ranges between its values at the corners.
-  double x_min = -std::numeric_limits<double>::infinity(), x_max = std::numeric_limits<double>::infinity();
-  double y_min = x_min, y_max = x_max;
-  const bool bounded = static_cast<std::size_t>(cv::countNonZero(floor_)) == floor_.total();
-  if (bounded) {
-    cv::transform(rays_.rays32(), x_, affine(hX));
-    cv::transform(rays_.rays32(), y_, affine(hY));
-    cv::divide(x_, w_, x_);
-    cv::divide(y_, w_, y_);
-    cv::minMaxLoc(x_, &x_min, &x_max);
-    cv::minMaxLoc(y_, &y_min, &y_max);
-    x_min -= kCullMarginM;
-    y_min -= kCullMarginM;
-    x_max += kCullMarginM;
-    y_max += kCullMarginM;
-  }
   // Only the rows of samples that see some floor need the line tests (the
   // marker camera's upper rows often see only the background).
   joint_.setTo(0);
@@ -139,29 +168,26 @@ void CameraFrameRenderer::render_floor(const Eigen::Isometry3d& T_world_camera) 
     last_row = r;
   }
   if (first_row < 0) return;
-  const cv::Range rows(first_row, last_row + 1);
-  const cv::Mat rays = rays_.rays32().rowRange(rows), w = w_.rowRange(rows);
-  cv::Mat lo = lo_.rowRange(rows), hi = hi_.rowRange(rows), num = num_.rowRange(rows);
-  cv::Mat hit = hit_.rowRange(rows), joint = joint_.rowRange(rows);
+  const cv::Rect floor_rows(0, first_row, rays_.sample_cols(), last_row - first_row + 1);
   // Joint: |l^T H r| <= half_width W (Eq. 2.9 times W > 0).
-  w.convertTo(hi, CV_32F, half_width_m_);
-  w.convertTo(lo, CV_32F, -half_width_m_);
+  cv::Mat hi = hi_(floor_rows), lo = lo_(floor_rows);
+  w_(floor_rows).convertTo(hi, CV_32F, half_width_m_);
+  w_(floor_rows).convertTo(lo, CV_32F, -half_width_m_);
   for (const Line& l : lines_) {
-    if (bounded) {
-      double d_min = std::numeric_limits<double>::infinity(), d_max = -d_min;
-      for (const double x : {x_min, x_max}) {
-        for (const double y : {y_min, y_max}) {
-          const double d = x * l.cos_a + y * l.sin_a - l.rho_m;
-          d_min = std::min(d_min, d);
-          d_max = std::max(d_max, d);
-        }
-      }
-      if (d_max < -half_width_m_ || d_min > half_width_m_) continue;
-    }
-    cv::transform(rays, num, affine(l.cos_a * hX + l.sin_a * hY - l.rho_m * hW));
-    cv::inRange(num, lo, hi, hit);
+    const Eigen::RowVector3d g = l.cos_a * hX + l.sin_a * hY - l.rho_m * hW;
+    // The joint's samples lie in a band of the (x/z, y/z) plane between the
+    // lines (g -/+ half_width hW) r = 0; its box over the view bounds the
+    // samples to test (none: the joint is out of view).
+    cv::Rect box;
+    if (!band_box(g - half_width_m_ * hW, -g - half_width_m_ * hW, box)) continue;
+    box &= floor_rows;
+    if (box.empty()) continue;
+    cv::Mat num = num_(box), hit = hit_(box), joint = joint_(box);
+    cv::transform(rays_.rays32()(box), num, affine(g));
+    cv::inRange(num, lo_(box), hi_(box), hit);
     cv::bitwise_or(joint, hit, joint);
     ++lines_tested_;
+    line_samples_ += static_cast<std::size_t>(box.area());
   }
   cv::bitwise_and(joint_, floor_, joint_);
   colour_.setTo(as_scalar(joint_bgr_, gray), joint_);

@@ -66,6 +66,10 @@ CameraRayCache::CameraRayCache(const CameraIntrinsics& k, int supersample) : k_(
       row_y_max_[ri] = std::max(row_y_max_[ri], row[c][1]);
     }
   }
+  x_min_ = *std::min_element(col_x_min_.begin(), col_x_min_.end());
+  x_max_ = *std::max_element(col_x_max_.begin(), col_x_max_.end());
+  y_min_ = *std::min_element(row_y_min_.begin(), row_y_min_.end());
+  y_max_ = *std::max_element(row_y_max_.begin(), row_y_max_.end());
 }
 
 bool CameraRayCache::sample_box(double x_min, double x_max, double y_min, double y_max,

@@ -265,11 +265,15 @@ TEST(CameraFrameRenderer, FloorCameraTestsOnlyTheLinesNearItsView) {
   sim::CameraFrameRenderer fast(camera(64, 48, 1.0), options(2, true), lines(), appearance());
   cv::Mat img;
   fast.render(camera_pose(0.45, -0.2, 0.3, 0.0, 1.0), {}, 0.0, 1, img);
-  CHECK(fast.lines_tested() >= 1);  // a joint is in view ...
-  CHECK(fast.lines_tested() <= 6);  // ... but most of the 18 lines are not
-  // Towards the horizon every line can reach the view.
+  const std::size_t looking_down = fast.lines_tested();
+  CHECK(looking_down >= 1);  // a joint is in view ...
+  CHECK(looking_down <= 6);  // ... but most of the 18 lines are not
+  // Towards the horizon more lines reach the view, but each joint is tested
+  // only over the box of its band, far fewer samples than the whole image each.
   fast.render(camera_pose(0.45, -0.2, 0.3, 0.0, 0.1), {}, 0.0, 1, img);
-  LONGS_EQUAL(18, fast.lines_tested());
+  CHECK(fast.lines_tested() > looking_down);
+  const std::size_t samples = static_cast<std::size_t>(fast.rays().sample_cols() * fast.rays().sample_rows());
+  CHECK(fast.line_samples() < fast.lines_tested() * samples / 2);
 }
 
 TEST(CameraFrameRenderer, APatchCostsOnlyTheSamplesItCanCover) {

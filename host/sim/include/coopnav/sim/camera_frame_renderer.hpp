@@ -15,9 +15,10 @@
 //    t = |camera z| / W > 0, and on a joint when the line's signed distance
 //    (Eq. 2.9, x cos(alpha) + y sin(alpha) - rho = (l^T H r) / W) is within
 //    half the joint width: one affine transform, one range test and one OR
-//    per line, on float (32-bit) rays, over the sample rows that see floor.
-//    Lines whose distance over the visible floor's bounding box never reaches
-//    the joint are skipped (floor camera);
+//    per line, on float (32-bit) rays. A joint's samples lie in a band
+//    between two lines of the (x/z, y/z) plane; the band is clipped to the
+//    view and only its box of samples (and only rows that see floor) is
+//    tested; a joint out of view costs nothing;
 //  - each patch only over the samples its image can cover: the patch is
 //    clipped to the half-space in front of the camera, its corners' (x/z, y/z)
 //    bound it, and CameraRayCache::sample_box() turns that into a rectangle of
@@ -94,7 +95,9 @@ class CameraFrameRenderer {
   const CameraRayCache& rays() const noexcept { return rays_; }
   // Floor lines tested in the last frame (the others cannot reach the view).
   std::size_t lines_tested() const noexcept { return lines_tested_; }
-  // Samples the patch loop visited in the last frame (sum of the rectangles).
+  // Samples the line tests visited in the last frame (sum of the joint bands' rectangles).
+  std::size_t line_samples() const noexcept { return line_samples_; }
+  // Samples the patch tests visited in the last frame (sum of the rectangles).
   std::size_t patch_samples() const noexcept { return patch_samples_; }
 
  private:
@@ -102,6 +105,8 @@ class CameraFrameRenderer {
     double cos_a, sin_a, rho_m;
   };
   void render_floor(const Eigen::Isometry3d& T_world_camera);
+  // Rectangle of samples that can lie in {e1 . r <= 0 and e2 . r <= 0}, r = (x/z, y/z, 1).
+  bool band_box(const Eigen::RowVector3d& e1, const Eigen::RowVector3d& e2, cv::Rect& box) const;
   void render_patch(const Eigen::Isometry3d& T_camera_world, const FlatPatch& patch);
 
   CameraRayCache rays_;
@@ -111,6 +116,7 @@ class CameraFrameRenderer {
   cv::Vec3f tile_bgr_, joint_bgr_;
   double camera_height_m_ = 0.0;  // |camera z| of the frame being drawn
   std::size_t lines_tested_ = 0;
+  std::size_t line_samples_ = 0;
   std::size_t patch_samples_ = 0;
   // Work buffers, sample resolution.
   cv::Mat colour_;  // CV_32FC3 or CV_32FC1 (gray), [0, 1]

@@ -71,6 +71,13 @@ class CameraRayCache {
   // distortion: it uses each sample column's x/z range and each sample row's
   // y/z range). False (box empty) when no sample can be in the range.
   bool sample_box(double x_min, double x_max, double y_min, double y_max, cv::Rect& box) const noexcept;
+  // Range of x/z and y/z over all samples.
+  void normalised_extent(double& x_min, double& x_max, double& y_min, double& y_max) const noexcept {
+    x_min = x_min_;
+    x_max = x_max_;
+    y_min = y_min_;
+    y_max = y_max_;
+  }
 
  private:
   CameraIntrinsics k_;
@@ -78,6 +85,7 @@ class CameraRayCache {
   cv::Mat rays64_, rays32_;
   std::vector<double> col_x_min_, col_x_max_;  // per sample column: range of x/z over its rows
   std::vector<double> row_y_min_, row_y_max_;  // per sample row: range of y/z over its columns
+  double x_min_ = 0, x_max_ = 0, y_min_ = 0, y_max_ = 0;  // over all samples
 };
 
 }  // namespace coopnav::sim
