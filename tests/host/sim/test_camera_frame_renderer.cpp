@@ -1,10 +1,12 @@
 // Fast camera frames (CameraFrameRenderer, CameraRayCache) against the
-// reference ray caster sim::render over the same scenes.
+// reference ray caster sim::render over the same scenes, and the world's
+// cameras on the bundled mission scenario.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <CppUTest/TestHarness.h>
@@ -18,6 +20,8 @@
 #include "coopnav/sim/floor_renderer.hpp"
 #include "coopnav/sim/marker_renderer.hpp"
 #include "coopnav/sim/scene_renderer.hpp"
+#include "coopnav/sim/world.hpp"
+#include "coopnav/sim/world_spec.hpp"
 
 namespace sim = coopnav::sim;
 using coopnav::CameraIntrinsics;
@@ -339,4 +343,37 @@ TEST(CameraFrameRenderer, BadPatchesThrow) {
                                                  cv::Vec3f(1, 1, 1))};
   rhombus[0].shade = sim::FlatPatch::Shade::kRhombus;  // half diagonals left at 0
   CHECK_THROWS(std::invalid_argument, fast.render(camera_pose(0, 0, 0.3, 0, 0.5), rhombus, 0.0, 1, out));
+}
+
+TEST_GROUP(MissionCameras){};
+
+TEST(MissionCameras, TheBundledMissionScenarioFramesMatchTheReference) {
+  // straight5m: 160x120 floor camera, 320x240 marker camera, 29 floor lines,
+  // the humanoid 1.2 m ahead: the frames the host loop sees in the main job.
+  sim::WorldScenario ws = sim::load_world_scenario(std::string(COOPNAV_SCENARIO_DIR) + "/straight5m.yaml");
+  ws.scenario.camera_floor.noise_sigma_gray = 0.0;
+  ws.world.camera_marker.noise_sigma_gray = 0.0;
+  sim::SimWorldOptions options;
+  options.irtrans = false;
+  sim::SimWorld world(ws, 1, options);
+  for (const sim::SimCamera camera : {sim::SimCamera::kFloor, sim::SimCamera::kMarker}) {
+    cv::Mat fast, reference;
+    if (camera == sim::SimCamera::kFloor) {
+      world.render_floor(fast);
+    } else {
+      world.render_marker(fast);
+    }
+    world.render_reference(camera, reference);
+    const Difference d = difference(fast, reference);
+    CHECK_TEXT(d.fraction_over_1 < 0.002, "too many pixels differ from the reference");
+    CHECK_TEXT(d.mean_abs < 0.1, "mean difference from the reference too large");
+    cv::Scalar mean, stddev;
+    cv::meanStdDev(reference.reshape(1), mean, stddev);
+    CHECK(stddev[0] > 10.0);
+  }
+  // The marker is in the marker camera's view: red pixels (R well above G, B).
+  cv::Mat bgr, red;
+  world.render_marker(bgr);
+  cv::inRange(bgr, cv::Scalar(0, 0, 120), cv::Scalar(90, 90, 255), red);
+  CHECK(cv::countNonZero(red) > 200);
 }
