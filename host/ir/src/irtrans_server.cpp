@@ -39,6 +39,20 @@ void IrTransServer::drop_clients() noexcept {
   }
 }
 
+bool IrTransServer::set_available(bool available) noexcept {
+  if (!available) {
+    drop_clients();
+    listener_.reset();
+    return true;
+  }
+  if (listener_.valid()) return true;
+  std::uint16_t port = 0;
+  TcpResult r = tcp_listen_loopback(port_, port);
+  if (!r.fd.valid()) return false;
+  listener_ = std::move(r.fd);
+  return true;
+}
+
 void IrTransServer::accept_pending() noexcept {
   for (;;) {
     const int fd = ::accept4(listener_.get(), nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
@@ -117,7 +131,7 @@ int IrTransServer::poll(int timeout_ms, const CommandHandler& on_command) {
   for (;;) {
     const int wait_ms = static_cast<int>(std::max<std::int64_t>(0, deadline_ms - now_ms()));
     int n = 0;
-    fds[n++] = {listener_.get(), POLLIN, 0};
+    fds[n++] = {listener_.valid() ? listener_.get() : -1, POLLIN, 0};
     for (Client& c : clients_) fds[n++] = {c.fd.valid() ? c.fd.get() : -1, POLLIN, 0};
     const int rc = ::poll(fds, static_cast<nfds_t>(n), wait_ms);
     if (rc < 0 && errno == EINTR) continue;

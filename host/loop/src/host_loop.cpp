@@ -87,6 +87,8 @@ const char* to_string(AbortReason reason) noexcept {
       return "the mission did not end within mission.timeout_s";
     case AbortReason::kBadMission:
       return "the mission path could not be built";
+    case AbortReason::kOperatorStop:
+      return "stopped by the operator (SIGINT/SIGTERM)";
   }
   return "unknown";
 }
@@ -145,10 +147,9 @@ double HostLoop::tilt_towards_marker(double distance_m) const noexcept {
 }
 
 void HostLoop::command_humanoid(ir::HumanoidCommand command) noexcept {
-  if (!have_command_ || command != last_command_) {
+  if (command != last_command_) {
     ++counters_.ir_command_changes;
     last_command_ = command;
-    have_command_ = true;
   }
   if (!io_.ir.request(command)) ++counters_.ir_requests_dropped;
 }
@@ -250,6 +251,9 @@ rt::CycleResult HostLoop::cycle(std::uint64_t index, std::int64_t now_ns) noexce
   }
   if (outcome_ == MissionOutcome::kRunning && now_ns - start_ns_ > config_.mission.timeout_ns) {
     end(MissionOutcome::kAborted, AbortReason::kMissionTimeout, now_ns);
+  }
+  if (outcome_ == MissionOutcome::kRunning && stop_requested_.load(std::memory_order_relaxed)) {
+    end(MissionOutcome::kAborted, AbortReason::kOperatorStop, now_ns);
   }
 
   if (outcome_ == MissionOutcome::kRunning) {

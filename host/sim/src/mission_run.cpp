@@ -259,6 +259,7 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
       rt::PeriodicLoop<LockStepClock> executive(clock, period_ns);
       rt::MonotonicClock wall;
       executive.run([&](std::uint64_t index, std::int64_t deadline) {
+        if (options.on_loop_thread) options.on_loop_thread(index);
         const std::int64_t t0 = wall.now_ns();
         const rt::CycleResult r = host.cycle(index, deadline);
         const std::int64_t dt = wall.now_ns() - t0;
@@ -266,6 +267,7 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
         if (dt > period_ns) ++wall_over_period;
         return r;
       });
+      if (options.on_loop_thread) options.on_loop_thread(kLoopThreadEnded);
       stats = executive.stats();
       loop_done.store(true, std::memory_order_release);
       clock.finish();
@@ -273,11 +275,11 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
     std::int64_t deadline = 0;
     while (clock.world_wait_turn(deadline)) {
       drain_telemetry();  // the cycle that just ran, against the truth at its time
+      wait_ir();          // its IR command takes effect now, at the cycle's time, not at some tick
       if (bridge) bridge->pump_to_bus();
       world.step_ticks(static_cast<std::uint64_t>(deadline - static_cast<std::int64_t>(world.time_ns())) /
                        SimWorld::kTickNs);
       if (bridge) bridge->pump_from_bus();
-      wait_ir();
       if (options.on_cycle) options.on_cycle(world, world.time_s());
       frames.render_due(world, floor_frames, marker_frames);
       report_progress();

@@ -219,6 +219,10 @@ std::uint16_t SimWorld::irtrans_port() const noexcept { return irtrans_ ? irtran
 
 std::uint64_t SimWorld::ir_commands_received() const noexcept { return irtrans_ ? irtrans_->commands_accepted() : 0; }
 
+bool SimWorld::set_irtrans_available(bool available) noexcept {
+  return irtrans_ ? irtrans_->set_available(available) : !available;
+}
+
 bool SimWorld::wait_ir_commands(std::uint64_t count, int timeout_ms) {
   if (!irtrans_) return count == 0;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);

@@ -38,6 +38,11 @@ class IrTransServer {
 
   // Closes every client connection (to test the client's reconnect).
   void drop_clients() noexcept;
+  // Takes the server away (false: every connection closed, the port no longer
+  // listens, so connecting is refused) or brings it back on the same port
+  // (true). Returns false when listening again failed (the port was taken).
+  bool set_available(bool available) noexcept;
+  bool available() const noexcept { return listener_.valid(); }
 
   std::uint64_t commands_accepted() const noexcept { return accepted_; }
   std::uint64_t requests_refused() const noexcept { return refused_; }

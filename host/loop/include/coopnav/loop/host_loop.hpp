@@ -40,6 +40,7 @@
 // the IR thread and the telemetry consumer are other threads.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 
@@ -75,6 +76,7 @@ enum class AbortReason : std::uint8_t {
   kIrServerLost,       // IRTrans unreachable for ir.server_lost_abort
   kMissionTimeout,     // mission.timeout passed
   kBadMission,         // the mission path could not be built (checked at construction)
+  kOperatorStop,       // request_stop() (coopnav run: SIGINT/SIGTERM)
 };
 const char* to_string(AbortReason reason) noexcept;
 
@@ -131,6 +133,11 @@ class HostLoop {
   // One cycle at time now_ns (the cycle's deadline). Real-time safe.
   rt::CycleResult cycle(std::uint64_t index, std::int64_t now_ns) noexcept;
 
+  // Any thread (a signal handler too: one lock-free atomic store): the next
+  // cycle ends a running mission as aborted with AbortReason::kOperatorStop;
+  // the stop cycles follow as after any end. Real-time safe.
+  void request_stop() noexcept { stop_requested_.store(true, std::memory_order_relaxed); }
+
   MissionOutcome outcome() const noexcept { return outcome_; }
   AbortReason abort_reason() const noexcept { return abort_; }
   const LoopCounters& counters() const noexcept { return counters_; }
@@ -174,13 +181,15 @@ class HostLoop {
   std::int64_t humanoid_seen_ns_ = 0;
   estimation::Pose2D humanoid_{};
   std::int64_t ir_lost_since_ns_ = -1;
-  bool have_command_ = false;
+  // The IR link sends `stop` when it starts: that is the command in force.
   ir::HumanoidCommand last_command_ = ir::HumanoidCommand::kStop;
   double pan_cmd_rad_ = 0.0, tilt_cmd_rad_ = 0.0;
   double left_cmd_ = 0.0, right_cmd_ = 0.0;
   int floor_lines_ = 0;
   navigation::FollowerMode follower_mode_ = navigation::FollowerMode::kFollowing;
   LoopCounters counters_;
+  std::atomic<bool> stop_requested_{false};
+  static_assert(std::atomic<bool>::is_always_lock_free);
 };
 
 }  // namespace coopnav::loop

@@ -62,11 +62,17 @@ struct MissionRunOptions {
   // Called on the world thread before each cycle (fault injection: power a
   // board off, take the IR server away). Simulated time in seconds.
   std::function<void(SimWorld&, double)> on_cycle;
+  // Called on the LOOP thread before each cycle with its index, and once
+  // after the loop ended with ~0 (tests count allocations there). Must not
+  // allocate itself.
+  std::function<void(std::uint64_t)> on_loop_thread;
   // Called about once per simulated second.
   std::function<void(const MissionProgress&)> progress;
   // Record one sample every N cycles (1 = every cycle).
   int record_every_cycles = 1;
 };
+
+inline constexpr std::uint64_t kLoopThreadEnded = ~std::uint64_t{0};
 
 // Runs the scenario's mission. `base`: the host configuration's tunable
 // sections (mission_config.hpp says which come from the scenario).

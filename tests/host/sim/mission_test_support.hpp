@@ -1,0 +1,27 @@
+// Shared by the mission tests: the bundled scenarios and host configuration,
+// and a shortened mission for the tests that need only a few hundred cycles.
+#pragma once
+
+#include <string>
+
+#include "coopnav/loop/host_config_file.hpp"
+#include "coopnav/navigation/mission_path.hpp"
+#include "coopnav/sim/mission_run.hpp"
+#include "coopnav/sim/world_spec.hpp"
+
+namespace coopnav::sim::mission_test {
+
+inline WorldScenario bundled(const std::string& name) {
+  return load_world_scenario(std::string(COOPNAV_SCENARIO_DIR) + "/" + name + ".yaml");
+}
+
+inline loop::HostConfig sim_config() { return loop::load_host_config(std::string(COOPNAV_CONFIG_DIR) + "/sim.yaml"); }
+
+// straight5m cut to one straight leg of `metres`.
+inline WorldScenario short_straight(double metres) {
+  WorldScenario w = bundled("straight5m");
+  w.world.mission = {{navigation::MissionLeg::Kind::kStraight, metres}};
+  return w;
+}
+
+}  // namespace coopnav::sim::mission_test

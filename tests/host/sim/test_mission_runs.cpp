@@ -1,0 +1,186 @@
+// The main job's driver beyond the goals: lock-step determinism, the loop
+// thread's freedom from allocation, and the failure behaviour of issue 8.
+#include <CppUTest/TestHarness.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "allocation_counter.hpp"
+#include "coopnav/ir/tcp.hpp"
+#include "coopnav/loop/host_loop.hpp"
+#include "mission_test_support.hpp"
+
+using namespace coopnav;
+using namespace coopnav::sim;
+
+TEST_GROUP(MissionRuns) {};
+
+// Same scenario and seed: bit-identical records (truth, estimates, commands).
+TEST(MissionRuns, LockStepIsDeterministic) {
+  const WorldScenario ws = mission_test::short_straight(0.6);
+  const loop::HostConfig base = mission_test::sim_config();
+  MissionRunOptions o;
+  o.seed = 3;
+  const telemetry::MissionRecord a = run_mission(ws, base, o);
+  const telemetry::MissionRecord b = run_mission(ws, base, o);
+  CHECK_TRUE(a.summary.mission_completed);
+  CHECK(a.samples.size() > 500);
+  LONGS_EQUAL(a.samples.size(), b.samples.size());
+  for (std::size_t i = 0; i < a.samples.size(); ++i) {
+    const telemetry::MissionSample& x = a.samples[i];
+    const telemetry::MissionSample& y = b.samples[i];
+    CHECK(std::memcmp(&x.robot_true, &y.robot_true, sizeof x.robot_true) == 0);
+    CHECK(std::memcmp(&x.robot_estimate, &y.robot_estimate, sizeof x.robot_estimate) == 0);
+    CHECK(std::memcmp(&x.humanoid_true, &y.humanoid_true, sizeof x.humanoid_true) == 0);
+    CHECK(std::memcmp(&x.humanoid_estimate, &y.humanoid_estimate, sizeof x.humanoid_estimate) == 0);
+    LONGS_EQUAL(x.humanoid_command, y.humanoid_command);
+  }
+  LONGS_EQUAL(a.summary.ir_commands_sent, b.summary.ir_commands_sent);
+  // Another seed gives another run (the seed reaches the world).
+  o.seed = 4;
+  const telemetry::MissionRecord c = run_mission(ws, base, o);
+  CHECK(c.samples.size() != a.samples.size() ||
+        std::memcmp(&c.samples.back().humanoid_true, &a.samples.back().humanoid_true, sizeof(estimation::Pose2D)) != 0);
+}
+
+// The proof of issue 7: >= 1,000 cycles of the full loop (CAN, SLAM, marker,
+// P4P, navigation, IR ring, telemetry) after warm-up, zero heap calls from the
+// loop thread, Eigen's runtime check on where the build has it.
+TEST(MissionRuns, TheLoopThreadDoesNotAllocateAfterWarmUp) {
+  CHECK_TRUE(coopnav::test::allocation_counting_available());
+  const WorldScenario ws = mission_test::short_straight(1.5);
+  constexpr std::uint64_t kWarmUp = 100;
+  std::atomic<std::uint64_t> counted_cycles{0}, allocations{0}, frees{0};
+  MissionRunOptions o;
+  o.on_loop_thread = [&](std::uint64_t index) {
+    if (index == kWarmUp) {
+#ifdef EIGEN_RUNTIME_NO_MALLOC
+      Eigen::internal::set_is_malloc_allowed(false);
+#endif
+      coopnav::test::start_counting_allocations();
+    } else if (index == kLoopThreadEnded) {
+      const coopnav::test::AllocationCounts c = coopnav::test::stop_counting_allocations();
+#ifdef EIGEN_RUNTIME_NO_MALLOC
+      Eigen::internal::set_is_malloc_allowed(true);
+#endif
+      allocations = c.allocations;
+      frees = c.frees;
+    } else if (index > kWarmUp) {
+      counted_cycles = index - kWarmUp;
+    }
+  };
+  const telemetry::MissionRecord r = run_mission(ws, mission_test::sim_config(), o);
+  CHECK_TRUE(r.summary.mission_completed);
+  CHECK(counted_cycles.load() >= 1000);
+  LONGS_EQUAL(0, allocations.load());
+  LONGS_EQUAL(0, frees.load());
+  CHECK(r.summary.landmarks > 0);  // the SLAM part ran
+  CHECK(r.summary.ir_commands_sent > 1);
+}
+
+// A closed local port: the start-up fails with the address in the message.
+TEST(MissionRuns, IrServerUnreachableAtStartIsAClearError) {
+  std::uint16_t closed_port = 0;
+  {
+    ir::TcpResult l = ir::tcp_listen_loopback(0, closed_port);
+    CHECK_TRUE(l.fd.valid());
+  }  // closed again: nothing listens there now
+  MissionRunOptions o;
+  o.ir_port_override = closed_port;
+  try {
+    run_mission(mission_test::short_straight(0.5), mission_test::sim_config(), o);
+    FAIL("run_mission did not throw");
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    CHECK_TEXT(m.find("127.0.0.1:" + std::to_string(closed_port)) != std::string::npos, m.c_str());
+  }
+}
+
+// The server goes away for 3 s mid-mission: the link reconnects, the
+// humanoid was treated as stopped meanwhile, the mission resumes and ends.
+TEST(MissionRuns, IrServerLostBrieflyTheMissionResumes) {
+  double stood_from_s = -1.0, moved_while_away_m = 0.0;
+  estimation::Pose2D at_loss{};
+  MissionRunOptions o;
+  o.on_cycle = [&](SimWorld& w, double t) {
+    if (t >= 6.0 && stood_from_s < 0) {
+      CHECK_TRUE(w.set_irtrans_available(false));
+      stood_from_s = t;
+      at_loss = w.T_world_humanoid();
+    }
+    if (stood_from_s > 0 && t < 9.0 && t > stood_from_s + 0.5) {
+      // The humanoid obeys its last command; the host sends none (it cannot):
+      // what matters is that the mission logic did not advance. Recorded below.
+      moved_while_away_m = std::hypot(w.T_world_humanoid().x_m - at_loss.x_m, w.T_world_humanoid().y_m - at_loss.y_m);
+    }
+    if (t >= 9.0) w.set_irtrans_available(true);
+  };
+  const telemetry::MissionRecord r = run_mission(mission_test::short_straight(1.0), mission_test::sim_config(), o);
+  CHECK_TRUE(r.summary.mission_completed);
+  CHECK(stood_from_s > 0);
+  // Disconnected cycles are in the record: the IR link was seen down and up again.
+  bool saw_down = false;
+  for (const telemetry::MissionSample& s : r.samples) {
+    if (s.t_s > 6.2 && s.t_s < 8.8 && s.humanoid_command == static_cast<int>(ir::HumanoidCommand::kStop)) saw_down = true;
+  }
+  CHECK_TRUE(saw_down);
+  CHECK(moved_while_away_m < 1.0);
+}
+
+// Away for longer than ir.server_lost_abort: abort with that reason.
+TEST(MissionRuns, IrServerLostForGoodAbortsWithAMessage) {
+  loop::HostConfig base = mission_test::sim_config();
+  base.ir.server_lost_abort_ns = 2'000'000'000;
+  MissionRunOptions o;
+  o.on_cycle = [](SimWorld& w, double t) {
+    if (t >= 4.0) w.set_irtrans_available(false);
+  };
+  const telemetry::MissionRecord r = run_mission(mission_test::short_straight(3.0), base, o);
+  CHECK_FALSE(r.summary.mission_completed);
+  STRCMP_EQUAL(loop::to_string(loop::AbortReason::kIrServerLost), r.summary.abort_reason.c_str());
+  CHECK(r.summary.duration_s > 6.0 && r.summary.duration_s < 9.0);  // 4 s + a reconnect timeout + 2 s
+}
+
+// A wheel board goes silent: emergency stop on the bus within the heartbeat
+// timeout, humanoid stop, abort with the reason.
+TEST(MissionRuns, SilentWheelBoardGivesEmergencyStopAndAbort) {
+  double off_at_s = -1.0;
+  bool right_board_estop = false;
+  MissionRunOptions o;
+  o.on_cycle = [&](SimWorld& w, double t) {
+    if (t >= 5.0 && off_at_s < 0) {
+      w.wheel_left().set_powered(false);
+      off_at_s = t;
+    }
+    if (w.wheel_right().core().state() == proto::BoardState::kEstop) right_board_estop = true;
+  };
+  const telemetry::MissionRecord r = run_mission(mission_test::short_straight(3.0), mission_test::sim_config(), o);
+  CHECK_FALSE(r.summary.mission_completed);
+  STRCMP_EQUAL(loop::to_string(loop::AbortReason::kWheelBoardSilent), r.summary.abort_reason.c_str());
+  CHECK_TRUE(right_board_estop);  // the EMERGENCY_STOP frame reached the other board
+  // Heartbeats come at 10 Hz: silence is detected 0.3–0.45 s after the power went.
+  const double abort_t = r.summary.duration_s - loop::kStopCyclesAfterEnd * 0.02;
+  CHECK(abort_t - off_at_s > 0.29 && abort_t - off_at_s < 0.5);
+  CHECK(r.samples.back().humanoid_command == static_cast<int>(ir::HumanoidCommand::kStop));
+}
+
+// The humanoid stands behind the robot: the marker is never seen; abort after
+// the search timeout, and the robot never drove.
+TEST(MissionRuns, MarkerNeverFoundAbortsWithoutMoving) {
+  WorldScenario ws = mission_test::short_straight(1.0);
+  ws.world.humanoid.start = {-1.5, 0.0, 3.14159};
+  loop::HostConfig base = mission_test::sim_config();
+  base.mission.marker_search_timeout_ns = 3'000'000'000;
+  const telemetry::MissionRecord r = run_mission(ws, base, MissionRunOptions{});
+  CHECK_FALSE(r.summary.mission_completed);
+  STRCMP_EQUAL(loop::to_string(loop::AbortReason::kMarkerNeverFound), r.summary.abort_reason.c_str());
+  double moved = 0.0;
+  for (const telemetry::MissionSample& s : r.samples) moved = std::max(moved, std::hypot(s.robot_true.x_m, s.robot_true.y_m));
+  CHECK(moved < 0.01);
+  CHECK(r.summary.duration_s > 3.0 && r.summary.duration_s < 4.0);
+}
