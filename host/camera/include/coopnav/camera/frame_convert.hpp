@@ -1,0 +1,41 @@
+// coopnav/camera/frame_convert.hpp — one captured frame into a preallocated
+// FrameExchange image: gray for the floor camera, BGR for the marker camera.
+//
+// The destination keeps its buffer (cv::cvtColor / copyTo into a Mat of the
+// same size and type do not reallocate); convert_frame() checks that and
+// reports a changed buffer as an error instead of handing the loop a new one.
+// A source of the wrong size or an unsupported type is an error code, not an
+// exception: the capture thread counts it and drops the frame.
+//
+// Memory: none (writes into `out`). Time O(pixels). noexcept; called on the
+// (non-real-time) capture thread, never on the loop.
+#pragma once
+
+#include <cstdint>
+
+#include <opencv2/core.hpp>
+
+namespace coopnav::camera {
+
+enum class PixelFormat : std::uint8_t {
+  kGray,  // CV_8UC1 (the floor camera)
+  kBgr,   // CV_8UC3 (the marker camera)
+};
+const char* to_string(PixelFormat format) noexcept;
+int cv_type_of(PixelFormat format) noexcept;
+
+enum class ConvertResult : std::uint8_t {
+  kOk,
+  kEmpty,            // no pixels (the device returned nothing)
+  kWrongSize,        // raw.size() != out.size()
+  kUnsupportedType,  // raw is neither CV_8UC1, CV_8UC3 nor CV_8UC4
+  kReallocated,      // the conversion replaced out's buffer (must not happen)
+};
+const char* to_string(ConvertResult result) noexcept;
+
+// raw: CV_8UC1 (gray), CV_8UC3 (BGR) or CV_8UC4 (BGRA) as OpenCV's V4L2
+// backend delivers it; out: preallocated, cv_type_of(format), the configured
+// size. Writes out in place.
+ConvertResult convert_frame(const cv::Mat& raw, PixelFormat format, cv::Mat& out) noexcept;
+
+}  // namespace coopnav::camera
