@@ -1,0 +1,444 @@
+// bench_host_loop: the host loop's cycle execution time at three camera
+// resolutions (issue 7, "Benchmark: cycle execution time percentiles for the
+// full loop at 160x120, 320x240 and 640x480").
+//
+// Part 1, the full loop: for each resolution both cameras of the bundled
+// straight5m scenario are set to it (scenario.camera_floor and
+// world.camera_marker; the host configuration follows through
+// sim::mission_host_config, which also scales the Hough vote threshold with
+// loop::default_hough_votes), the mission is cut to one straight leg of
+// --mission-m metres, and sim::run_mission runs the real host loop against
+// the world simulator in lock-step with one seed. Its wall-clock execution
+// time per cycle (record.summary.loop.exec_*) is printed with the mission's
+// outcome, and each resolution's p99 as a ratio to the 160x120 p99. Most
+// cycles carry no camera frame (frames every 100 ms, cycles every 20 ms):
+// p50 is a frame-less cycle, p99 and above are the frame cycles.
+//
+// Part 2, the cost split: at each resolution, on frames rendered by the world
+// at the start pose (the humanoid 1.2 m ahead, the head at pan 0):
+//   floor step  = loop::FloorObserver::observe (threshold, Hough, refinement,
+//                 conversion, EKF-SLAM updates), and our vision::HoughDetector
+//                 alone, against the reference cv::HoughLines on the same
+//                 binary image (same rho 1 px, theta 1°, vote threshold) in
+//                 this process: ratios printed;
+//   marker step = vision::RhombusDetector::detect + pose::solve_humanoid_pose.
+// Times are wall clock per call (steady_clock), p50 / p99 / mean over all calls.
+//
+// Options: --seed N (default 1), --mission-m D (default 1.0), --quick (a
+// 0.3 m mission unless --mission-m is given, fewer step repetitions).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <stdexcept>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+#include "coopnav/common/angles.hpp"
+#include "coopnav/estimation/ekf_slam.hpp"
+#include "coopnav/loop/floor_observer.hpp"
+#include "coopnav/loop/host_config.hpp"
+#include "coopnav/loop/host_config_file.hpp"
+#include "coopnav/pose/humanoid_pose.hpp"
+#include "coopnav/sim/mission_config.hpp"
+#include "coopnav/sim/mission_run.hpp"
+#include "coopnav/sim/world.hpp"
+#include "coopnav/sim/world_spec.hpp"
+#include "coopnav/vision/floor_lines.hpp"
+#include "coopnav/vision/hough.hpp"
+#include "coopnav/vision/rhombus_detector.hpp"
+#include "coopnav/vision/threshold.hpp"
+
+namespace {
+
+using namespace coopnav;
+using Clock = std::chrono::steady_clock;
+
+struct Resolution {
+  int width_px, height_px;
+};
+constexpr Resolution kResolutions[] = {{160, 120}, {320, 240}, {640, 480}};
+// The bench's mission timeout: the humanoid walks 0.08 m/s (straight5m), so a
+// 1 m leg takes ~25 s with the start-up; a run that has not ended by then failed.
+constexpr double kTimeoutBaseS = 60.0;
+constexpr double kTimeoutPerMetreS = 30.0;
+
+struct Options {
+  std::uint32_t seed = 1;
+  double mission_m = 1.0;
+  bool mission_given = false;
+  bool quick = false;
+  bool progress = false;
+  std::vector<Resolution> resolutions{std::begin(kResolutions), std::end(kResolutions)};
+};
+
+void usage(std::FILE* out) {
+  std::fprintf(out,
+               "usage: bench_host_loop [--seed N] [--mission-m D] [--quick] [--resolution WxH]... [--progress]\n"
+               "  The full host loop (run_mission, lock-step) on the straight5m scenario cut to one\n"
+               "  straight leg of D metres (default 1.0), both cameras at 160x120, 320x240 and 640x480:\n"
+               "  cycle execution time percentiles and the p99 ratio to 160x120; then the floor step\n"
+               "  (FloorObserver vs cv::HoughLines) and the marker step (RhombusDetector + P4P) alone.\n"
+               "  The mission times out after %.0f s + %.0f s per metre (simulated).\n"
+               "  --seed N          world seed (default 1)\n"
+               "  --quick           0.3 m mission unless --mission-m is given; fewer step repetitions\n"
+               "  --resolution WxH  only this one (160x120, 320x240 or 640x480); repeatable\n"
+               "  --progress        the mission's progress once per simulated second, on stderr\n",
+               kTimeoutBaseS, kTimeoutPerMetreS);
+}
+
+// Throws std::runtime_error on a bad argument (main prints it).
+Options parse_options(int argc, char** argv) {
+  Options o;
+  bool resolutions_given = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      usage(stdout);
+      std::exit(0);
+    } else if (a == "--seed") {
+      const std::string v = value();
+      char* end = nullptr;
+      const unsigned long s = std::strtoul(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != '\0' || s > 0xFFFFFFFFUL) throw std::runtime_error("--seed: not a 32-bit unsigned integer: " + v);
+      o.seed = static_cast<std::uint32_t>(s);
+    } else if (a == "--mission-m") {
+      const std::string v = value();
+      char* end = nullptr;
+      const double d = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(d > 0.0) || d > 5.0) {
+        throw std::runtime_error("--mission-m: a length in metres in (0, 5] (the scenario's floor covers 5 m): " + v);
+      }
+      o.mission_m = d;
+      o.mission_given = true;
+    } else if (a == "--quick") {
+      o.quick = true;
+    } else if (a == "--progress") {
+      o.progress = true;
+    } else if (a == "--resolution") {
+      const std::string v = value();
+      bool known = false;
+      for (const Resolution r : kResolutions) {
+        if (v == std::to_string(r.width_px) + "x" + std::to_string(r.height_px)) {
+          if (!resolutions_given) o.resolutions.clear();
+          resolutions_given = known = true;
+          o.resolutions.push_back(r);
+        }
+      }
+      if (!known) throw std::runtime_error("--resolution: one of 160x120, 320x240, 640x480: " + v);
+    } else {
+      throw std::runtime_error("unknown option " + a + " (see --help)");
+    }
+  }
+  if (o.quick && !o.mission_given) o.mission_m = 0.3;
+  return o;
+}
+
+// The scenario at one resolution, both cameras, with the shortened mission.
+sim::WorldScenario scenario_at(const sim::WorldScenario& base, Resolution r, double mission_m) {
+  sim::WorldScenario ws = base;
+  ws.scenario.camera_floor.width_px = r.width_px;
+  ws.scenario.camera_floor.height_px = r.height_px;
+  ws.world.camera_marker.width_px = r.width_px;
+  ws.world.camera_marker.height_px = r.height_px;
+  ws.world.mission.clear();
+  ws.world.mission.push_back({navigation::MissionLeg::Kind::kStraight, mission_m});
+  return ws;
+}
+
+// ---------------------------------------------------------------- part 1
+
+struct LoopRow {
+  Resolution r{};
+  bool ran = false;
+  std::string failure;  // start-up failure (exception text), empty if it ran
+  telemetry::MissionSummary summary;
+  std::uint64_t frames_rendered = 0;  // both cameras, up to the last cycle's turn
+  double wall_s = 0.0;
+};
+
+LoopRow run_full_loop(const sim::WorldScenario& base, const loop::HostConfig& config, Resolution r,
+                      const Options& o) {
+  LoopRow row;
+  row.r = r;
+  const sim::WorldScenario ws = scenario_at(base, r, o.mission_m);
+  sim::MissionRunOptions mo;
+  mo.scenario_name = "straight5m cut to " + std::to_string(o.mission_m) + " m";
+  mo.seed = o.seed;
+  mo.record_every_cycles = 10;
+  mo.on_cycle = [&row](sim::SimWorld& world, double) { row.frames_rendered = world.frames_rendered(); };
+  if (o.progress) {
+    mo.progress = [r](const sim::MissionProgress& p) {
+      std::fprintf(stderr, "  %dx%d t %6.1f s  progress %.2f / %.2f m  %s\n", r.width_px, r.height_px, p.sim_time_s,
+                   p.path_progress_m, p.path_length_m, p.phase);
+    };
+  }
+  const auto t0 = Clock::now();
+  try {
+    const telemetry::MissionRecord record = sim::run_mission(ws, config, mo);
+    row.summary = record.summary;
+    row.ran = true;
+  } catch (const std::exception& e) {
+    row.failure = e.what();
+  }
+  row.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  return row;
+}
+
+void print_loop_table(const std::vector<LoopRow>& rows, const loop::HostConfig& config, const Options& o) {
+  const double frame_period_s = static_cast<double>(config.camera_floor.frame_period_ns) * 1e-9;
+  std::printf("\nbench_host_loop part 1: full host loop, lock-step, seed %u, one straight leg of %.2f m\n", o.seed,
+              o.mission_m);
+  std::printf("(cycle period %.0f ms; floor and marker frames every %.0f / %.0f ms; mission timeout %.0f s simulated;\n"
+              " exec = wall-clock time of HostLoop::cycle; frames = rendered per camera up to the last cycle's turn;\n"
+              " >20ms = cycles whose wall-clock execution exceeded the period)\n",
+              static_cast<double>(config.loop.period_ns) * 1e-6, frame_period_s * 1e3,
+              static_cast<double>(config.camera_marker.frame_period_ns) * 1e-6,
+              static_cast<double>(config.mission.timeout_ns) * 1e-9);
+  std::printf("%-9s %7s %7s %9s %9s %9s %9s %9s %8s %6s %7s %s\n", "camera", "cycles", "frames", "p50 us", "p99 us",
+              "p99.9 us", "max us", "mean us", "p99/160", ">20ms", "wall s", "mission");
+  double p99_160 = 0.0;
+  for (const LoopRow& row : rows) {
+    char res[16];
+    std::snprintf(res, sizeof res, "%dx%d", row.r.width_px, row.r.height_px);
+    if (!row.ran) {
+      std::printf("%-9s did not run: %s\n", res, row.failure.c_str());
+      continue;
+    }
+    const telemetry::LoopTiming& t = row.summary.loop;
+    if (row.r.width_px == 160) p99_160 = t.exec_p99_us;
+    const std::string outcome =
+        row.summary.mission_completed
+            ? "completed (" + std::to_string(row.summary.duration_s).substr(0, 5) + " s simulated, final error " +
+                  std::to_string(row.summary.humanoid_final_position_error_m).substr(0, 5) + " m)"
+            : "NOT completed: " + row.summary.abort_reason + " after " +
+                  std::to_string(row.summary.duration_s).substr(0, 5) + " s simulated";
+    char ratio[16] = "-";
+    if (p99_160 > 0.0) std::snprintf(ratio, sizeof ratio, "%.2f", t.exec_p99_us / p99_160);
+    std::printf("%-9s %7llu %7llu %9.0f %9.0f %9.0f %9.0f %9.1f %8s %6llu %7.1f %s\n", res,
+                static_cast<unsigned long long>(t.cycles), static_cast<unsigned long long>(row.frames_rendered / 2),
+                t.exec_p50_us, t.exec_p99_us, t.exec_p999_us, t.exec_max_us, t.exec_mean_us, ratio,
+                static_cast<unsigned long long>(t.wall_cycles_over_period), row.wall_s, outcome.c_str());
+  }
+}
+
+// ---------------------------------------------------------------- part 2
+
+// The host loop's floor-observer and pose set-ups, from the host configuration
+// as HostLoop builds them (host_loop.cpp): not exported, so rebuilt here.
+loop::FloorObserverConfig floor_observer_config(const loop::HostConfig& c) {
+  loop::FloorObserverConfig f;
+  const loop::FloorCameraSection& cam = c.camera_floor;
+  f.width_px = cam.intrinsics.width_px;
+  f.height_px = cam.intrinsics.height_px;
+  f.threshold = cam.threshold;
+  f.hough_votes = cam.hough_votes;
+  Eigen::Matrix3d H_image_floor;
+  if (cam.has_homography) {
+    f.H_floor_image = cam.H_floor_image;
+  } else if (vision::floor_homography_from_pose(cam.intrinsics, cam.T_robot_camera, H_image_floor, f.H_floor_image) !=
+             vision::FloorHomographyStatus::kOk) {
+    throw std::runtime_error("camera_floor.mount: this camera pose does not image the floor");
+  }
+  f.noise = {cam.sigma_image_px, cam.sigma_rho_m, cam.sigma_alpha_rad};
+  return f;
+}
+
+estimation::EkfSlamConfig slam_config(const loop::HostConfig& c) {
+  estimation::EkfSlamConfig s;
+  s.geometry = {c.robot.wheel_radius_m, c.robot.wheel_radius_m, c.robot.baseline_m};
+  s.odometry_noise = {c.slam.odometry_noise_gain, c.slam.odometry_noise_gain};
+  s.initial_pose = c.robot.start;
+  const double sxy = c.robot.start_sigma_xy_m, syaw = c.robot.start_sigma_yaw_rad;
+  s.initial_pose_covariance = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
+  s.odometry_param_sigma = {c.slam.calibration_sigma_radius, c.slam.calibration_sigma_radius,
+                            c.slam.calibration_sigma_baseline};
+  s.association_rho_window_m = c.slam.association_rho_m;
+  s.association_alpha_window_rad = c.slam.association_alpha_rad;
+  s.max_landmarks = c.slam.max_landmarks;
+  return s;
+}
+
+pose::HumanoidPoseSetup pose_setup(const loop::HostConfig& c) {
+  pose::HumanoidPoseSetup s;
+  s.camera = c.camera_marker.intrinsics;
+  s.pan_tilt = c.camera_marker.pan_tilt;
+  s.T_pantilt_camera = pose::T_pantilt_camera_forward(c.camera_marker.p_pantilt_camera_m);
+  s.marker_mount = c.camera_marker.marker_mount;
+  s.marker = c.camera_marker.marker;
+  s.vertex_sigma_px = c.camera_marker.vertex_sigma_px;
+  return s;
+}
+
+struct Timing {
+  double p50_us = 0.0, p99_us = 0.0, mean_us = 0.0;
+};
+
+Timing summarise(std::vector<double> us) {
+  Timing t;
+  if (us.empty()) return t;
+  std::sort(us.begin(), us.end());
+  auto at = [&](double q) { return us[std::min(us.size() - 1, static_cast<std::size_t>(q * static_cast<double>(us.size())))]; };
+  t.p50_us = at(0.50);
+  t.p99_us = at(0.99);
+  double sum = 0.0;
+  for (const double v : us) sum += v;
+  t.mean_us = sum / static_cast<double>(us.size());
+  return t;
+}
+
+// Calls f() once per frame for `repeats` passes; wall-clock microseconds per call.
+template <typename F>
+std::vector<double> time_calls(std::size_t frames, int repeats, F&& f) {
+  std::vector<double> us;
+  us.reserve(frames * static_cast<std::size_t>(repeats));
+  for (int k = 0; k < repeats; ++k) {
+    for (std::size_t i = 0; i < frames; ++i) {
+      const auto t0 = Clock::now();
+      f(i);
+      us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    }
+  }
+  return us;
+}
+
+void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_config, Resolution r, const Options& o) {
+  const sim::WorldScenario ws = scenario_at(base, r, o.mission_m);
+  const loop::HostConfig config = sim::mission_host_config(ws, base_config, 0);
+  sim::SimWorldOptions wo;
+  wo.irtrans = false;
+  sim::SimWorld world(ws, o.seed, wo);
+  const std::size_t kFrames = o.quick ? 4 : 10;
+  const int repeats = o.quick ? 3 : 10;
+
+  std::vector<cv::Mat> floor_frames(kFrames), marker_frames(kFrames);
+  for (std::size_t i = 0; i < kFrames; ++i) {  // same pose, new pixel noise each frame
+    world.render_floor(floor_frames[i]);
+    world.render_marker(marker_frames[i]);
+  }
+
+  // Floor step: the loop's observer into the loop's filter.
+  const loop::FloorObserverConfig fc = floor_observer_config(config);
+  loop::FloorObserver observer(fc);
+  auto filter = std::make_unique<estimation::EkfSlam>(slam_config(config));
+  long lines_used = 0;
+  const Timing observe = summarise(time_calls(kFrames, repeats, [&](std::size_t i) {
+    lines_used += observer.observe(floor_frames[i], *filter).lines_used;
+  }));
+  // The same binary images for our Hough alone and the reference.
+  std::vector<cv::Mat> binary(kFrames);
+  vision::ThresholdConfig tc;
+  tc.threshold = fc.threshold;
+  tc.polarity = vision::Polarity::kDarkIsSet;
+  for (std::size_t i = 0; i < kFrames; ++i) {
+    binary[i].create(fc.height_px, fc.width_px, CV_8UC1);
+    if (vision::binarize(floor_frames[i], tc, binary[i]) != vision::ThresholdStatus::kOk) {
+      throw std::runtime_error("binarize failed on a rendered floor frame");
+    }
+  }
+  vision::HoughConfig hc;  // as FloorObserver configures it
+  hc.width_px = fc.width_px;
+  hc.height_px = fc.height_px;
+  hc.rho_resolution_px = 1.0;
+  hc.theta_bins = 180;
+  hc.vote_threshold = fc.hough_votes;
+  vision::HoughDetector hough(hc);
+  vision::HoughLines ours{};
+  long our_lines = 0;
+  const Timing our_hough = summarise(time_calls(kFrames, repeats, [&](std::size_t i) {
+    if (hough.detect(binary[i], ours) == vision::HoughStatus::kOk) our_lines += static_cast<long>(ours.count);
+  }));
+  // Diagnostic: the same detector without its contrast test (lines only, not timed).
+  vision::HoughConfig hc_no_contrast = hc;
+  hc_no_contrast.min_contrast = 0.0;
+  vision::HoughDetector hough_no_contrast(hc_no_contrast);
+  long no_contrast_lines = 0;
+  for (std::size_t i = 0; i < kFrames; ++i) {
+    if (hough_no_contrast.detect(binary[i], ours) == vision::HoughStatus::kOk) {
+      no_contrast_lines += static_cast<long>(ours.count);
+    }
+  }
+  std::vector<cv::Vec2f> cv_lines;
+  cv_lines.reserve(4096);
+  long ref_lines = 0;
+  const Timing reference = summarise(time_calls(kFrames, repeats, [&](std::size_t i) {
+    cv::HoughLines(binary[i], cv_lines, 1.0, kPi / 180.0, fc.hough_votes);
+    ref_lines += static_cast<long>(cv_lines.size());
+  }));
+
+  // Marker step: detector + P4P with the world's head angles and the robot's start pose.
+  vision::RhombusDetector detector;
+  const pose::HumanoidPoseSetup ps = pose_setup(config);
+  const pose::Pose2d robot{config.robot.start.x_m, config.robot.start.y_m, config.robot.start.yaw_rad};
+  long found = 0, poses = 0;
+  double yaw_err_sum_sq = 0.0;
+  const double true_yaw = world.T_world_humanoid().yaw_rad;
+  const Timing marker = summarise(time_calls(kFrames, repeats, [&](std::size_t i) {
+    vision::RhombusDetection d;
+    if (detector.detect(marker_frames[i], d) != vision::RhombusStatus::kFound) return;
+    ++found;
+    pose::HumanoidPoseEstimate est;
+    if (pose::solve_humanoid_pose(ps, d.vertices_px, robot, world.pan_rad(), world.tilt_rad(), est) ==
+        pose::HumanoidPoseStatus::kOk) {
+      ++poses;
+      const double e = wrap_angle(est.world_humanoid.yaw_rad - true_yaw);
+      yaw_err_sum_sq += e * e;
+    }
+  }));
+
+  const double n = static_cast<double>(kFrames) * repeats;
+  std::printf("%dx%d (Hough votes %d; %zu frames x %d passes)\n", r.width_px, r.height_px, fc.hough_votes, kFrames,
+              repeats);
+  std::printf("  floor  FloorObserver::observe      p50 %8.1f  p99 %8.1f  mean %8.1f us  (%.1f lines used/frame, %d landmarks)\n",
+              observe.p50_us, observe.p99_us, observe.mean_us, static_cast<double>(lines_used) / n,
+              filter->landmark_count());
+  std::printf("         our HoughDetector::detect   p50 %8.1f  p99 %8.1f  mean %8.1f us  (%.1f lines/frame)\n",
+              our_hough.p50_us, our_hough.p99_us, our_hough.mean_us, static_cast<double>(our_lines) / n);
+  std::printf("         (diagnostic: our Hough with min_contrast 0 finds %.1f lines/frame; contrast offset %d bins)\n",
+              static_cast<double>(no_contrast_lines) / static_cast<double>(kFrames), hc.contrast_offset_rho_bins);
+  std::printf("         reference cv::HoughLines    p50 %8.1f  p99 %8.1f  mean %8.1f us  (%.1f lines/frame)\n",
+              reference.p50_us, reference.p99_us, reference.mean_us, static_cast<double>(ref_lines) / n);
+  std::printf("         ratio observe / cv::HoughLines: p50 %.2f, mean %.2f; our Hough / cv::HoughLines: p50 %.2f, mean %.2f\n",
+              observe.p50_us / reference.p50_us, observe.mean_us / reference.mean_us,
+              our_hough.p50_us / reference.p50_us, our_hough.mean_us / reference.mean_us);
+  std::printf("  marker detect + solve_humanoid_pose p50 %8.1f  p99 %8.1f  mean %8.1f us  (found %.0f%%, pose %.0f%%, "
+              "yaw rms %.2f deg)\n",
+              marker.p50_us, marker.p99_us, marker.mean_us, 100.0 * static_cast<double>(found) / n,
+              100.0 * static_cast<double>(poses) / n,
+              poses > 0 ? rad_to_deg(std::sqrt(yaw_err_sum_sq / static_cast<double>(poses))) : 0.0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Options o = parse_options(argc, argv);
+    const sim::WorldScenario base = sim::load_world_scenario(std::string(COOPNAV_SCENARIO_DIR) + "/straight5m.yaml");
+    loop::HostConfig config = loop::load_host_config(std::string(COOPNAV_CONFIG_DIR) + "/sim.yaml");
+    config.mission.timeout_ns = static_cast<std::int64_t>((kTimeoutBaseS + kTimeoutPerMetreS * o.mission_m) * 1e9);
+
+    std::vector<LoopRow> rows;
+    for (const Resolution r : o.resolutions) {
+      std::fprintf(stderr, "bench_host_loop: full loop at %dx%d ...\n", r.width_px, r.height_px);
+      rows.push_back(run_full_loop(base, config, r, o));
+    }
+    print_loop_table(rows, config, o);
+
+    std::printf("\nbench_host_loop part 2: the two frame steps alone (wall clock per call), world frames at the start pose\n");
+    for (const Resolution r : o.resolutions) run_steps(base, config, r, o);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_host_loop: %s\n", e.what());
+    return 1;
+  }
+}
