@@ -43,11 +43,11 @@
 // and the blur of RenderOptions, arbitrary shade callbacks.
 //
 // Cost measured (bench_sim_render, 160x120, N = 2, 18 floor lines, the
-// humanoid or a box in view, two shared cores; wall clock, CPU time in
-// brackets): ASan debug build 2.1 ms (1.4) per floor frame (gray), 3.8 ms
-// (2.8) per marker frame (BGR); release 1.6 ms (1.0) and 3.5 ms (2.3). The
-// reference sim::render on the same frames: 0.43 s (0.29) debug, 14-19 ms
-// release. 320x240: debug-like figures times ~4.
+// humanoid or a box in view; process CPU time, the wall clock on the two
+// shared cores was 1.5-2.5 times that): ASan debug build 1.3 ms per floor
+// frame (gray), 2.6 ms per marker frame (BGR); 320x240 marker 7.1 ms.
+// Release 0.6 and 1.4 ms. The reference sim::render on the same frames:
+// 0.32 s (debug), 11-15 ms (release).
 //
 // Memory: the ray cache (24 bytes per sample) plus 44 bytes per sample of
 // work buffers (36 for gray), allocated at construction: ~5 MiB for a BGR

@@ -60,10 +60,11 @@
 // one gray level of rounding (test_world_render). Pixel noise is
 // cv::RNG normal noise seeded from the world seed and the frame's index, so a
 // frame is reproducible byte for byte.
-// Cost measured, 160x120 at supersample 2 (bench_sim_render, wall clock on
-// two shared cores): ASan debug build 2.1 ms per floor frame, 3.8 ms per
-// marker frame (humanoid and box in view); release 1.6 / 3.5 ms. The
-// reference render_reference(): ~0.43 s per frame under ASan, 14-19 ms release.
+// Cost measured, 160x120 at supersample 2 (bench_sim_render, CPU time; the
+// wall clock on two shared cores was 1.5-2.5 times that): ASan debug build
+// 1.3 ms per floor frame, 2.6 ms per marker frame (humanoid in view), 7.1 ms
+// for a 320x240 marker frame; release 0.6 / 1.4 ms. The reference
+// render_reference(): ~0.32 s per frame under ASan, 11-15 ms release.
 //
 // NOT real-time code. Memory: the bus (~80 KiB) and boards inline; the box
 // and humanoid patches and both cameras' ray caches and work buffers on the
