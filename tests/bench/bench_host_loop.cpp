@@ -75,12 +75,14 @@ struct Options {
   bool mission_given = false;
   bool quick = false;
   bool progress = false;
+  bool vary_floor = true, vary_marker = true;  // --camera: which cameras take the resolution
   std::vector<Resolution> resolutions{std::begin(kResolutions), std::end(kResolutions)};
 };
 
 void usage(std::FILE* out) {
   std::fprintf(out,
                "usage: bench_host_loop [--seed N] [--mission-m D] [--quick] [--resolution WxH]... [--progress]\n"
+               "                       [--camera both|floor|marker]\n"
                "  The full host loop (run_mission, lock-step) on the straight5m scenario cut to one\n"
                "  straight leg of D metres (default 1.0), both cameras at 160x120, 320x240 and 640x480:\n"
                "  cycle execution time percentiles and the p99 ratio to 160x120; then the floor step\n"
@@ -89,7 +91,9 @@ void usage(std::FILE* out) {
                "  --seed N          world seed (default 1)\n"
                "  --quick           0.3 m mission unless --mission-m is given; fewer step repetitions\n"
                "  --resolution WxH  only this one (160x120, 320x240 or 640x480); repeatable\n"
-               "  --progress        the mission's progress once per simulated second, on stderr\n",
+               "  --progress        the mission's progress once per simulated second, on stderr\n"
+               "  --camera C        both (default), floor or marker: only that camera takes the resolution,\n"
+               "                    the other keeps the scenario's (floor 160x120, marker 320x240)\n",
                kTimeoutBaseS, kTimeoutPerMetreS);
 }
 
@@ -123,6 +127,11 @@ Options parse_options(int argc, char** argv) {
       o.mission_given = true;
     } else if (a == "--quick") {
       o.quick = true;
+    } else if (a == "--camera") {
+      const std::string v = value();
+      if (v != "both" && v != "floor" && v != "marker") throw std::runtime_error("--camera: both, floor or marker: " + v);
+      o.vary_floor = v != "marker";
+      o.vary_marker = v != "floor";
     } else if (a == "--progress") {
       o.progress = true;
     } else if (a == "--resolution") {
@@ -144,15 +153,19 @@ Options parse_options(int argc, char** argv) {
   return o;
 }
 
-// The scenario at one resolution, both cameras, with the shortened mission.
-sim::WorldScenario scenario_at(const sim::WorldScenario& base, Resolution r, double mission_m) {
+// The scenario at one resolution (both cameras unless --camera), with the shortened mission.
+sim::WorldScenario scenario_at(const sim::WorldScenario& base, Resolution r, const Options& o) {
   sim::WorldScenario ws = base;
-  ws.scenario.camera_floor.width_px = r.width_px;
-  ws.scenario.camera_floor.height_px = r.height_px;
-  ws.world.camera_marker.width_px = r.width_px;
-  ws.world.camera_marker.height_px = r.height_px;
+  if (o.vary_floor) {
+    ws.scenario.camera_floor.width_px = r.width_px;
+    ws.scenario.camera_floor.height_px = r.height_px;
+  }
+  if (o.vary_marker) {
+    ws.world.camera_marker.width_px = r.width_px;
+    ws.world.camera_marker.height_px = r.height_px;
+  }
   ws.world.mission.clear();
-  ws.world.mission.push_back({navigation::MissionLeg::Kind::kStraight, mission_m});
+  ws.world.mission.push_back({navigation::MissionLeg::Kind::kStraight, o.mission_m});
   return ws;
 }
 
@@ -171,7 +184,7 @@ LoopRow run_full_loop(const sim::WorldScenario& base, const loop::HostConfig& co
                       const Options& o) {
   LoopRow row;
   row.r = r;
-  const sim::WorldScenario ws = scenario_at(base, r, o.mission_m);
+  const sim::WorldScenario ws = scenario_at(base, r, o);
   sim::MissionRunOptions mo;
   mo.scenario_name = "straight5m cut to " + std::to_string(o.mission_m) + " m";
   mo.seed = o.seed;
@@ -197,8 +210,11 @@ LoopRow run_full_loop(const sim::WorldScenario& base, const loop::HostConfig& co
 
 void print_loop_table(const std::vector<LoopRow>& rows, const loop::HostConfig& config, const Options& o) {
   const double frame_period_s = static_cast<double>(config.camera_floor.frame_period_ns) * 1e-9;
-  std::printf("\nbench_host_loop part 1: full host loop, lock-step, seed %u, one straight leg of %.2f m\n", o.seed,
-              o.mission_m);
+  std::printf("\nbench_host_loop part 1: full host loop, lock-step, seed %u, one straight leg of %.2f m, %s\n", o.seed,
+              o.mission_m,
+              o.vary_floor && o.vary_marker ? "both cameras at the resolution"
+              : o.vary_floor                ? "floor camera at the resolution, marker camera 320x240"
+                                            : "marker camera at the resolution, floor camera 160x120");
   std::printf("(cycle period %.0f ms; floor and marker frames every %.0f / %.0f ms; mission timeout %.0f s simulated;\n"
               " exec = wall-clock time of HostLoop::cycle; frames = rendered per camera up to the last cycle's turn;\n"
               " >20ms = cycles whose wall-clock execution exceeded the period)\n",
@@ -313,7 +329,7 @@ std::vector<double> time_calls(std::size_t frames, int repeats, F&& f) {
 }
 
 void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_config, Resolution r, const Options& o) {
-  const sim::WorldScenario ws = scenario_at(base, r, o.mission_m);
+  const sim::WorldScenario ws = scenario_at(base, r, o);
   const loop::HostConfig config = sim::mission_host_config(ws, base_config, 0);
   sim::SimWorldOptions wo;
   wo.irtrans = false;
@@ -397,8 +413,9 @@ void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_conf
   }));
 
   const double n = static_cast<double>(kFrames) * repeats;
-  std::printf("%dx%d (Hough votes %d; %zu frames x %d passes)\n", r.width_px, r.height_px, fc.hough_votes, kFrames,
-              repeats);
+  std::printf("floor camera %dx%d (Hough votes %d), marker camera %dx%d; %zu frames x %d passes\n", fc.width_px,
+              fc.height_px, fc.hough_votes, config.camera_marker.intrinsics.width_px,
+              config.camera_marker.intrinsics.height_px, kFrames, repeats);
   std::printf("  floor  FloorObserver::observe      p50 %8.1f  p99 %8.1f  mean %8.1f us  (%.1f lines used/frame, %d landmarks)\n",
               observe.p50_us, observe.p99_us, observe.mean_us, static_cast<double>(lines_used) / n,
               filter->landmark_count());
