@@ -22,7 +22,8 @@
 //                 binary image (same rho 1 px, theta 1°, vote threshold) in
 //                 this process: ratios printed;
 //   marker step = vision::RhombusDetector::detect + pose::solve_humanoid_pose.
-// Times are wall clock per call (steady_clock), p50 / p99 / mean over all calls.
+// Times per call: wall clock (steady_clock: p50 / p99 / mean) and the thread's CPU
+// time (p50 / mean; steadier on a shared machine; includes ~1 us of clock_gettime).
 //
 // Options: --seed N (default 1), --mission-m D (default 1.0), --quick (a
 // 0.3 m mission unless --mission-m is given, fewer step repetitions).
@@ -32,10 +33,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <exception>
 #include <stdexcept>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -296,15 +299,17 @@ pose::HumanoidPoseSetup pose_setup(const loop::HostConfig& c) {
   return s;
 }
 
-struct Timing {
+struct Percentiles {
   double p50_us = 0.0, p99_us = 0.0, mean_us = 0.0;
 };
 
-Timing summarise(std::vector<double> us) {
-  Timing t;
+Percentiles summarise(std::vector<double> us) {
+  Percentiles t;
   if (us.empty()) return t;
   std::sort(us.begin(), us.end());
-  auto at = [&](double q) { return us[std::min(us.size() - 1, static_cast<std::size_t>(q * static_cast<double>(us.size())))]; };
+  auto at = [&](double q) {
+    return us[std::min(us.size() - 1, static_cast<std::size_t>(q * static_cast<double>(us.size())))];
+  };
   t.p50_us = at(0.50);
   t.p99_us = at(0.99);
   double sum = 0.0;
@@ -313,19 +318,47 @@ Timing summarise(std::vector<double> us) {
   return t;
 }
 
-// Calls f() once per frame for `repeats` passes; wall-clock microseconds per call.
+// Per call: wall clock, and this thread's CPU time (CLOCK_THREAD_CPUTIME_ID:
+// not counting the time other processes hold the core, the steadier figure on
+// a shared machine).
+struct Timing {
+  Percentiles wall, cpu;
+};
+
+double thread_cpu_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
+}
+
+// Calls f(i) once per frame i for `repeats` passes.
 template <typename F>
-std::vector<double> time_calls(std::size_t frames, int repeats, F&& f) {
-  std::vector<double> us;
-  us.reserve(frames * static_cast<std::size_t>(repeats));
+Timing time_calls(std::size_t frames, int repeats, F&& f) {
+  std::vector<double> wall_us, cpu_us;
+  wall_us.reserve(frames * static_cast<std::size_t>(repeats));
+  cpu_us.reserve(frames * static_cast<std::size_t>(repeats));
   for (int k = 0; k < repeats; ++k) {
     for (std::size_t i = 0; i < frames; ++i) {
+      const double c0 = thread_cpu_us();
       const auto t0 = Clock::now();
       f(i);
-      us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+      const auto t1 = Clock::now();
+      cpu_us.push_back(thread_cpu_us() - c0);
+      wall_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     }
   }
-  return us;
+  return {summarise(std::move(wall_us)), summarise(std::move(cpu_us))};
+}
+
+void print_timing(const char* what, const Timing& t, const std::string& note) {
+  std::printf("  %-36s wall p50 %8.1f p99 %8.1f mean %8.1f | CPU p50 %8.1f mean %8.1f us  %s\n", what, t.wall.p50_us,
+              t.wall.p99_us, t.wall.mean_us, t.cpu.p50_us, t.cpu.mean_us, note.c_str());
+}
+
+std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  return buf;
 }
 
 void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_config, Resolution r, const Options& o) {
@@ -348,9 +381,9 @@ void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_conf
   loop::FloorObserver observer(fc);
   auto filter = std::make_unique<estimation::EkfSlam>(slam_config(config));
   long lines_used = 0;
-  const Timing observe = summarise(time_calls(kFrames, repeats, [&](std::size_t i) {
+  const Timing observe = time_calls(kFrames, repeats, [&](std::size_t i) {
     lines_used += observer.observe(floor_frames[i], *filter).lines_used;
-  }));
+  });
   // The same binary images for our Hough alone and the reference.
   std::vector<cv::Mat> binary(kFrames);
   vision::ThresholdConfig tc;
@@ -371,9 +404,9 @@ void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_conf
   vision::HoughDetector hough(hc);
   vision::HoughLines ours{};
   long our_lines = 0;
-  const Timing our_hough = summarise(time_calls(kFrames, repeats, [&](std::size_t i) {
+  const Timing our_hough = time_calls(kFrames, repeats, [&](std::size_t i) {
     if (hough.detect(binary[i], ours) == vision::HoughStatus::kOk) our_lines += static_cast<long>(ours.count);
-  }));
+  });
   // Diagnostic: the same detector without its contrast test (lines only, not timed).
   vision::HoughConfig hc_no_contrast = hc;
   hc_no_contrast.min_contrast = 0.0;
@@ -387,10 +420,10 @@ void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_conf
   std::vector<cv::Vec2f> cv_lines;
   cv_lines.reserve(4096);
   long ref_lines = 0;
-  const Timing reference = summarise(time_calls(kFrames, repeats, [&](std::size_t i) {
+  const Timing reference = time_calls(kFrames, repeats, [&](std::size_t i) {
     cv::HoughLines(binary[i], cv_lines, 1.0, kPi / 180.0, fc.hough_votes);
     ref_lines += static_cast<long>(cv_lines.size());
-  }));
+  });
 
   // Marker step: detector + P4P with the world's head angles and the robot's start pose.
   vision::RhombusDetector detector;
@@ -399,7 +432,7 @@ void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_conf
   long found = 0, poses = 0;
   double yaw_err_sum_sq = 0.0;
   const double true_yaw = world.T_world_humanoid().yaw_rad;
-  const Timing marker = summarise(time_calls(kFrames, repeats, [&](std::size_t i) {
+  const Timing marker = time_calls(kFrames, repeats, [&](std::size_t i) {
     vision::RhombusDetection d;
     if (detector.detect(marker_frames[i], d) != vision::RhombusStatus::kFound) return;
     ++found;
@@ -410,29 +443,29 @@ void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_conf
       const double e = wrap_angle(est.world_humanoid.yaw_rad - true_yaw);
       yaw_err_sum_sq += e * e;
     }
-  }));
+  });
 
   const double n = static_cast<double>(kFrames) * repeats;
   std::printf("floor camera %dx%d (Hough votes %d), marker camera %dx%d; %zu frames x %d passes\n", fc.width_px,
               fc.height_px, fc.hough_votes, config.camera_marker.intrinsics.width_px,
               config.camera_marker.intrinsics.height_px, kFrames, repeats);
-  std::printf("  floor  FloorObserver::observe      p50 %8.1f  p99 %8.1f  mean %8.1f us  (%.1f lines used/frame, %d landmarks)\n",
-              observe.p50_us, observe.p99_us, observe.mean_us, static_cast<double>(lines_used) / n,
-              filter->landmark_count());
-  std::printf("         our HoughDetector::detect   p50 %8.1f  p99 %8.1f  mean %8.1f us  (%.1f lines/frame)\n",
-              our_hough.p50_us, our_hough.p99_us, our_hough.mean_us, static_cast<double>(our_lines) / n);
+  print_timing("floor: FloorObserver::observe", observe,
+               format("%.1f lines used/frame, %.0f landmarks", static_cast<double>(lines_used) / n,
+                      filter->landmark_count()));
+  print_timing("       our HoughDetector::detect", our_hough,
+               format("%.1f lines/frame", static_cast<double>(our_lines) / n));
+  print_timing("       reference cv::HoughLines", reference,
+               format("%.1f lines/frame (no NMS: a thick joint gives several)", static_cast<double>(ref_lines) / n));
+  std::printf("         ratio to cv::HoughLines (CPU p50, CPU mean): observe %.2f, %.2f; our Hough %.2f, %.2f\n",
+              observe.cpu.p50_us / reference.cpu.p50_us, observe.cpu.mean_us / reference.cpu.mean_us,
+              our_hough.cpu.p50_us / reference.cpu.p50_us, our_hough.cpu.mean_us / reference.cpu.mean_us);
   std::printf("         (diagnostic: our Hough with min_contrast 0 finds %.1f lines/frame; contrast offset %d bins)\n",
               static_cast<double>(no_contrast_lines) / static_cast<double>(kFrames), hc.contrast_offset_rho_bins);
-  std::printf("         reference cv::HoughLines    p50 %8.1f  p99 %8.1f  mean %8.1f us  (%.1f lines/frame)\n",
-              reference.p50_us, reference.p99_us, reference.mean_us, static_cast<double>(ref_lines) / n);
-  std::printf("         ratio observe / cv::HoughLines: p50 %.2f, mean %.2f; our Hough / cv::HoughLines: p50 %.2f, mean %.2f\n",
-              observe.p50_us / reference.p50_us, observe.mean_us / reference.mean_us,
-              our_hough.p50_us / reference.p50_us, our_hough.mean_us / reference.mean_us);
-  std::printf("  marker detect + solve_humanoid_pose p50 %8.1f  p99 %8.1f  mean %8.1f us  (found %.0f%%, pose %.0f%%, "
-              "yaw rms %.2f deg)\n",
-              marker.p50_us, marker.p99_us, marker.mean_us, 100.0 * static_cast<double>(found) / n,
-              100.0 * static_cast<double>(poses) / n,
-              poses > 0 ? rad_to_deg(std::sqrt(yaw_err_sum_sq / static_cast<double>(poses))) : 0.0);
+  print_timing("marker: detect + solve_humanoid_pose", marker,
+               format("found %.0f%%, pose %.0f%%", 100.0 * static_cast<double>(found) / n,
+                      100.0 * static_cast<double>(poses) / n) +
+                   format(", yaw rms %.2f deg",
+                          poses > 0 ? rad_to_deg(std::sqrt(yaw_err_sum_sq / static_cast<double>(poses))) : 0.0));
 }
 
 }  // namespace
@@ -451,7 +484,7 @@ int main(int argc, char** argv) {
     }
     print_loop_table(rows, config, o);
 
-    std::printf("\nbench_host_loop part 2: the two frame steps alone (wall clock per call), world frames at the start pose\n");
+    std::printf("\nbench_host_loop part 2: the two frame steps alone (wall clock and thread CPU time per call), world frames at the start pose\n");
     for (const Resolution r : o.resolutions) run_steps(base, config, r, o);
     return 0;
   } catch (const std::exception& e) {
