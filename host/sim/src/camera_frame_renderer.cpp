@@ -6,7 +6,6 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <utility>
 
 #include <opencv2/imgproc.hpp>
 
@@ -85,7 +84,7 @@ void clip_half_plane(std::array<Eigen::Vector2d, 8>& p, std::size_t& count, cons
 }  // namespace
 
 CameraFrameRenderer::CameraFrameRenderer(const CameraIntrinsics& k, const CameraFrameOptions& options,
-                                         std::vector<FloorLine> lines, const FloorAppearance& appearance)
+                                         const std::vector<FloorLine>& lines, const FloorAppearance& appearance)
     : rays_(k, options.supersample),
       options_(options),
       half_width_m_(0.5 * appearance.line_width_m),

@@ -265,6 +265,30 @@ TEST(CameraFrameRenderer, CameraBelowTheFloorSeesItsUnderside) {
   check_matches_reference(camera(40, 30, 1.0), 2, false, camera_pose(0.3, 0.0, -0.4, 0.0, -1.2));
 }
 
+TEST(CameraFrameRenderer, APatchReachingBehindTheCameraIsDrawnWhereItIsInFront) {
+  // A wall 0.31 m to the left of the camera, from 1 m behind it to 2 m
+  // ahead: its corners behind the camera cannot be projected; clipped, the
+  // wall still fills the left of the view. (Not 0.3 m, the camera's height:
+  // the wall's foot would then image on the diagonal of the sub-sample grid,
+  // every sample there an exact tie between wall and floor.)
+  const CameraIntrinsics k = camera(48, 36, 1.2);
+  const std::vector<sim::FlatPatch> wall = {uniform(upright(0.5, 0.31, 0.0), sim::PlaneBounds::rectangle(-1.5, 1.5, 0.0, 0.57),
+                                                    cv::Vec3f(0.1f, 0.9f, 0.1f))};
+  const Eigen::Isometry3d T = camera_pose(0.0, 0.0, 0.3, 0.0, 0.0);
+  sim::CameraFrameRenderer fast(k, options(2, false), lines(), appearance());
+  cv::Mat mine, reference;
+  fast.render(T, wall, 0.0, 1, mine);
+  sim::RenderOptions o;
+  o.supersample = 2;
+  sim::render(k, T, reference_scene(wall, kBackground), o, reference);
+  const Difference d = difference(mine, reference);
+  CHECK(d.fraction_over_1 < 0.002);
+  cv::Mat green;
+  cv::inRange(mine, cv::Scalar(0, 200, 0), cv::Scalar(60, 255, 60), green);
+  CHECK(cv::countNonZero(green) > k.width_px * k.height_px / 10);
+  CHECK(cv::countNonZero(green.colRange(k.width_px / 2, k.width_px)) == 0);  // only on the left
+}
+
 TEST(CameraFrameRenderer, FloorCameraTestsOnlyTheLinesNearItsView) {
   sim::CameraFrameRenderer fast(camera(64, 48, 1.0), options(2, true), lines(), appearance());
   cv::Mat img;

@@ -82,8 +82,8 @@ class CameraFrameRenderer {
  public:
   // The floor (its lines and look) is fixed for the renderer's lifetime.
   // Throws std::invalid_argument on a non-positive image size or supersample.
-  CameraFrameRenderer(const CameraIntrinsics& k, const CameraFrameOptions& options, std::vector<FloorLine> lines,
-                      const FloorAppearance& appearance);
+  CameraFrameRenderer(const CameraIntrinsics& k, const CameraFrameOptions& options,
+                      const std::vector<FloorLine>& lines, const FloorAppearance& appearance);
 
   // The frame seen from T_world_camera (camera frame: z forward, x right,
   // y down) with `patches` standing on or above the floor. Gaussian pixel
