@@ -25,8 +25,14 @@
 // Times per call: wall clock (steady_clock: p50 / p99 / mean) and the thread's CPU
 // time (p50 / mean; steadier on a shared machine; includes ~1 us of clock_gettime).
 //
-// Options: --seed N (default 1), --mission-m D (default 1.0), --quick (a
-// 0.3 m mission unless --mission-m is given, fewer step repetitions).
+// Options (--help): --seed N (default 1), --mission-m D (default 1.0),
+// --quick (a 0.3 m mission unless --mission-m is given, fewer step
+// repetitions), --resolution WxH (only those), --camera both|floor|marker
+// (only that camera takes the resolution), --progress. The mission's timeout
+// is cut to 60 s + 30 s per metre (simulated), so a stuck run ends.
+//
+// Not a test: it prints figures (tools/bench runs it); it fails (exit 1) only
+// when it cannot start (bad option, missing scenario or configuration).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
