@@ -1,0 +1,17 @@
+# coopnav run (owner: run): the built executable's start-up errors on a
+# machine without the hardware — each a one-line message naming the thing,
+# exit status 2 — and --help. Links coopnav_ir for an in-process IRTrans server.
+coopnav_add_test(NAME test_cmd_run
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_cmd_run.cpp
+  LIBS coopnav_ir coopnav_warnings
+  LABELS unit TIMEOUT 60)
+add_dependencies(test_cmd_run coopnav)
+target_compile_definitions(test_cmd_run PRIVATE COOPNAV_EXE="$<TARGET_FILE:coopnav>"
+                                                COOPNAV_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+
+# HostLoop::request_stop() (what SIGINT/SIGTERM do in `coopnav run`).
+coopnav_add_test(NAME test_run_operator_stop
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_run_operator_stop.cpp
+  LIBS coopnav_loop coopnav_can coopnav_warnings
+  LABELS unit TIMEOUT 60)
+target_compile_definitions(test_run_operator_stop PRIVATE COOPNAV_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
