@@ -16,6 +16,13 @@ include(CoopnavModules)
 option(COOPNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(COOPNAV_BUILD_HOST "Build the host stack and its tests (off for the ARM firmware build)" ON)
 option(COOPNAV_EIGEN_NO_MALLOC_CHECK "Enable EIGEN_RUNTIME_NO_MALLOC checks (on in debug builds)" ON)
+# One Eigen configuration for every target (an ODR matter: Eigen's inline
+# allocation functions differ with and without the macro). Debug builds only;
+# the hook costs nothing while allocation is allowed, and tests forbid it around
+# real-time calls with Eigen::internal::set_is_malloc_allowed(false).
+if(COOPNAV_EIGEN_NO_MALLOC_CHECK)
+  add_compile_definitions($<$<CONFIG:Debug>:EIGEN_RUNTIME_NO_MALLOC>)
+endif()
 
 if(COOPNAV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -4,9 +4,6 @@ file(GLOB coopnav_estimation_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 add_library(coopnav_estimation STATIC ${coopnav_estimation_SOURCES})
 target_include_directories(coopnav_estimation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(coopnav_estimation PUBLIC coopnav_common PRIVATE coopnav_warnings)
-# Debug builds: Eigen's allocation hook, so tests can forbid allocation in the real-time calls
-# (Eigen::internal::set_is_malloc_allowed(false)); it costs nothing while allowed.
-if(COOPNAV_EIGEN_NO_MALLOC_CHECK)
-  target_compile_definitions(coopnav_estimation PUBLIC $<$<CONFIG:Debug>:EIGEN_RUNTIME_NO_MALLOC>)
-endif()
+# EIGEN_RUNTIME_NO_MALLOC (debug builds) is defined for every target by the top-level
+# CMakeLists.txt (option COOPNAV_EIGEN_NO_MALLOC_CHECK), not here.
 coopnav_register_host_module(coopnav_estimation)
