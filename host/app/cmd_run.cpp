@@ -360,6 +360,13 @@ int run(int argc, char** argv) {
   ir_config.repeat_period_ns = config.ir.repeat_period_ns;
   coopnav::ir::IrLink ir_link(ir_config);
   attempt([&] { ir_link.start(); });
+  // A Ctrl-C while the devices were being opened (the signals are blocked,
+  // so it is pending): do not start.
+  sigset_t pending;
+  sigemptyset(&pending);
+  if (sigpending(&pending) == 0 && (sigismember(&pending, SIGINT) == 1 || sigismember(&pending, SIGTERM) == 1)) {
+    errors.emplace_back("interrupted (SIGINT/SIGTERM) during start-up: not started");
+  }
   if (!errors.empty()) {
     ir_link.stop();
     for (const std::string& e : errors) std::fprintf(stderr, "coopnav run: error: %s\n", e.c_str());
