@@ -49,6 +49,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "coopnav/loop/host_loop.hpp"
 #include "coopnav/common/angles.hpp"
 #include "coopnav/estimation/ekf_slam.hpp"
 #include "coopnav/loop/floor_observer.hpp"
@@ -259,52 +260,6 @@ void print_loop_table(const std::vector<LoopRow>& rows, const loop::HostConfig& 
 
 // ---------------------------------------------------------------- part 2
 
-// The host loop's floor-observer and pose set-ups, from the host configuration
-// as HostLoop builds them (host_loop.cpp): not exported, so rebuilt here.
-loop::FloorObserverConfig floor_observer_config(const loop::HostConfig& c) {
-  loop::FloorObserverConfig f;
-  const loop::FloorCameraSection& cam = c.camera_floor;
-  f.width_px = cam.intrinsics.width_px;
-  f.height_px = cam.intrinsics.height_px;
-  f.threshold = cam.threshold;
-  f.hough_votes = cam.hough_votes;
-  Eigen::Matrix3d H_image_floor;
-  if (cam.has_homography) {
-    f.H_floor_image = cam.H_floor_image;
-  } else if (vision::floor_homography_from_pose(cam.intrinsics, cam.T_robot_camera, H_image_floor, f.H_floor_image) !=
-             vision::FloorHomographyStatus::kOk) {
-    throw std::runtime_error("camera_floor.mount: this camera pose does not image the floor");
-  }
-  f.noise = {cam.sigma_image_px, cam.sigma_rho_m, cam.sigma_alpha_rad};
-  return f;
-}
-
-estimation::EkfSlamConfig slam_config(const loop::HostConfig& c) {
-  estimation::EkfSlamConfig s;
-  s.geometry = {c.robot.wheel_radius_m, c.robot.wheel_radius_m, c.robot.baseline_m};
-  s.odometry_noise = {c.slam.odometry_noise_gain, c.slam.odometry_noise_gain};
-  s.initial_pose = c.robot.start;
-  const double sxy = c.robot.start_sigma_xy_m, syaw = c.robot.start_sigma_yaw_rad;
-  s.initial_pose_covariance = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
-  s.odometry_param_sigma = {c.slam.calibration_sigma_radius, c.slam.calibration_sigma_radius,
-                            c.slam.calibration_sigma_baseline};
-  s.association_rho_window_m = c.slam.association_rho_m;
-  s.association_alpha_window_rad = c.slam.association_alpha_rad;
-  s.max_landmarks = c.slam.max_landmarks;
-  return s;
-}
-
-pose::HumanoidPoseSetup pose_setup(const loop::HostConfig& c) {
-  pose::HumanoidPoseSetup s;
-  s.camera = c.camera_marker.intrinsics;
-  s.pan_tilt = c.camera_marker.pan_tilt;
-  s.T_pantilt_camera = pose::T_pantilt_camera_forward(c.camera_marker.p_pantilt_camera_m);
-  s.marker_mount = c.camera_marker.marker_mount;
-  s.marker = c.camera_marker.marker;
-  s.vertex_sigma_px = c.camera_marker.vertex_sigma_px;
-  return s;
-}
-
 struct Percentiles {
   double p50_us = 0.0, p99_us = 0.0, mean_us = 0.0;
 };
@@ -383,9 +338,9 @@ void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_conf
   }
 
   // Floor step: the loop's observer into the loop's filter.
-  const loop::FloorObserverConfig fc = floor_observer_config(config);
+  const loop::FloorObserverConfig fc = loop::floor_observer_config(config);
   loop::FloorObserver observer(fc);
-  auto filter = std::make_unique<estimation::EkfSlam>(slam_config(config));
+  auto filter = std::make_unique<estimation::EkfSlam>(loop::ekf_slam_config(config));
   long lines_used = 0;
   const Timing observe = time_calls(kFrames, repeats, [&](std::size_t i) {
     lines_used += observer.observe(floor_frames[i], *filter).lines_used;
@@ -401,12 +356,7 @@ void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_conf
       throw std::runtime_error("binarize failed on a rendered floor frame");
     }
   }
-  vision::HoughConfig hc;  // as FloorObserver configures it
-  hc.width_px = fc.width_px;
-  hc.height_px = fc.height_px;
-  hc.rho_resolution_px = 1.0;
-  hc.theta_bins = 180;
-  hc.vote_threshold = fc.hough_votes;
+  const vision::HoughConfig hc = loop::floor_hough_config(fc);  // as FloorObserver configures it
   vision::HoughDetector hough(hc);
   vision::HoughLines ours{};
   long our_lines = 0;
@@ -433,7 +383,7 @@ void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_conf
 
   // Marker step: detector + P4P with the world's head angles and the robot's start pose.
   vision::RhombusDetector detector;
-  const pose::HumanoidPoseSetup ps = pose_setup(config);
+  const pose::HumanoidPoseSetup ps = loop::humanoid_pose_setup(config);
   const pose::Pose2d robot{config.robot.start.x_m, config.robot.start.y_m, config.robot.start.yaw_rad};
   long found = 0, poses = 0;
   double yaw_err_sum_sq = 0.0;

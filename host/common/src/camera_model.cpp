@@ -37,4 +37,17 @@ Eigen::Vector3d unproject(const CameraIntrinsics& k, const Eigen::Vector2d& uv) 
   return {x.x(), x.y(), 1.0};
 }
 
+Eigen::Isometry3d pitched_camera_mount(double x_m, double y_m, double z_m, double pitch_rad) noexcept {
+  const double c = std::cos(pitch_rad), s = std::sin(pitch_rad);
+  Eigen::Matrix3d R_robot_camera;
+  // Columns: camera x (robot right), camera y (image down), camera z (optical axis).
+  R_robot_camera.col(0) = Eigen::Vector3d(0.0, -1.0, 0.0);
+  R_robot_camera.col(1) = Eigen::Vector3d(-s, 0.0, -c);
+  R_robot_camera.col(2) = Eigen::Vector3d(c, 0.0, -s);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R_robot_camera;
+  T.translation() = Eigen::Vector3d(x_m, y_m, z_m);
+  return T;
+}
+
 }  // namespace coopnav

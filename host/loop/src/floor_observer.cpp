@@ -9,25 +9,23 @@
 
 namespace coopnav::loop {
 
-namespace {
 
-vision::HoughConfig hough_config(const FloorObserverConfig& c) {
+vision::HoughConfig floor_hough_config(const FloorObserverConfig& c) noexcept {
   vision::HoughConfig h;
   h.width_px = c.width_px;
   h.height_px = c.height_px;
   h.rho_resolution_px = 1.0;
   h.theta_bins = 180;
   h.vote_threshold = c.hough_votes;
+  h.contrast_offset_rho_bins = std::max(8, (8 * c.width_px + 80) / 160);
   return h;
 }
-
-}  // namespace
 
 int default_hough_votes(int width_px, int height_px) noexcept {
   return std::max(10, std::min(width_px, height_px) / 3);
 }
 
-FloorObserver::FloorObserver(const FloorObserverConfig& config) : config_(config), hough_(hough_config(config)) {
+FloorObserver::FloorObserver(const FloorObserverConfig& config) : config_(config), hough_(floor_hough_config(config)) {
   if (config.threshold < 0 || config.threshold > 255) {
     throw std::invalid_argument("floor observer: threshold must be 0..255");
   }

@@ -60,23 +60,6 @@ enum class Need { kRequired, kOptional };
 constexpr Need kReq = Need::kRequired;
 constexpr Need kOpt = Need::kOptional;
 
-// Twin of sim::floor_camera_mount() (host/sim/src/floor_camera.cpp), which
-// coopnav_loop may not link: the camera at (x, y, z) on the robot, looking
-// forward and pitched down by pitch_rad; image x to the robot's right, image
-// up = forward. Keep the two identical (test_host_config_file compares them
-// for three mounts); the function belongs in host/common.
-Eigen::Isometry3d floor_camera_mount_twin(double x_m, double y_m, double z_m, double pitch_rad) {
-  const double c = std::cos(pitch_rad), s = std::sin(pitch_rad);
-  Eigen::Matrix3d R_robot_camera;
-  // Columns: camera x (robot right), camera y (image down), camera z (optical axis).
-  R_robot_camera.col(0) = Eigen::Vector3d(0.0, -1.0, 0.0);
-  R_robot_camera.col(1) = Eigen::Vector3d(-s, 0.0, -c);
-  R_robot_camera.col(2) = Eigen::Vector3d(c, 0.0, -s);
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = R_robot_camera;
-  T.translation() = Eigen::Vector3d(x_m, y_m, z_m);
-  return T;
-}
 
 // Linux dev_valid_name(): 1..IFNAMSIZ-1 characters, not "." or "..", no '/', ':' or white space.
 bool valid_interface_name(const std::string& s) {
@@ -307,7 +290,7 @@ class Parser {
     number(mount, km, "y_m", kAny, kReq, y_m);
     number(mount, km, "z_m", kPositive, kReq, z_m);
     angle(mount, km, "pitch_deg", open_closed(0.0, 90.0), kReq, pitch_rad);  // looking down at the floor
-    s.T_robot_camera = floor_camera_mount_twin(x_m, y_m, z_m, pitch_rad);
+    s.T_robot_camera = pitched_camera_mount(x_m, y_m, z_m, pitch_rad);
 
     const YAML::Node h = m["homography"];
     if (h) {

@@ -15,7 +15,9 @@ constexpr double kSearchPanAmplitudeRad = 0.6;  // the head sweeps ±34° while 
 constexpr double kSearchPanPeriodS = 8.0;
 constexpr double kPantiltLimitRad = 1.5;        // inside the DBC's ±π/2
 
-estimation::EkfSlamConfig slam_config(const HostConfig& c) {
+}  // namespace
+
+estimation::EkfSlamConfig ekf_slam_config(const HostConfig& c) {
   estimation::EkfSlamConfig s;
   s.geometry = {c.robot.wheel_radius_m, c.robot.wheel_radius_m, c.robot.baseline_m};
   s.odometry_noise = {c.slam.odometry_noise_gain, c.slam.odometry_noise_gain};
@@ -30,7 +32,7 @@ estimation::EkfSlamConfig slam_config(const HostConfig& c) {
   return s;
 }
 
-FloorObserverConfig floor_config(const HostConfig& c) {
+FloorObserverConfig floor_observer_config(const HostConfig& c) {
   FloorObserverConfig f;
   const FloorCameraSection& cam = c.camera_floor;
   f.width_px = cam.intrinsics.width_px;
@@ -50,7 +52,7 @@ FloorObserverConfig floor_config(const HostConfig& c) {
   return f;
 }
 
-pose::HumanoidPoseSetup pose_setup(const HostConfig& c) {
+pose::HumanoidPoseSetup humanoid_pose_setup(const HostConfig& c) {
   pose::HumanoidPoseSetup s;
   s.camera = c.camera_marker.intrinsics;
   s.pan_tilt = c.camera_marker.pan_tilt;
@@ -60,6 +62,8 @@ pose::HumanoidPoseSetup pose_setup(const HostConfig& c) {
   s.vertex_sigma_px = c.camera_marker.vertex_sigma_px;
   return s;
 }
+
+namespace {
 
 navigation::PolarControllerParams position_params(const HostConfig& c) {
   navigation::PolarControllerParams p = c.navigation.position;
@@ -97,11 +101,11 @@ HostLoop::HostLoop(const HostConfig& config, LoopIo io)
     : config_(config),
       io_(io),
       boards_(io.can, config.robot.ticks_per_rev),
-      slam_(std::make_unique<estimation::EkfSlam>(slam_config(config))),
-      floor_(std::make_unique<FloorObserver>(floor_config(config))),
+      slam_(std::make_unique<estimation::EkfSlam>(ekf_slam_config(config))),
+      floor_(std::make_unique<FloorObserver>(floor_observer_config(config))),
       detector_(std::make_unique<vision::RhombusDetector>()),
       telemetry_(std::make_unique<TelemetryRing>()),
-      pose_setup_(pose_setup(config)),
+      pose_setup_(humanoid_pose_setup(config)),
       navigator_(config.navigation.humanoid),
       follower_(config.navigation.follower),
       position_(position_params(config)) {

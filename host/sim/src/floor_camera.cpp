@@ -30,16 +30,7 @@ CameraIntrinsics floor_camera_intrinsics(const CameraFloorSpec& spec) noexcept {
 }
 
 Eigen::Isometry3d floor_camera_mount(const CameraMount& mount) noexcept {
-  const double c = std::cos(mount.pitch_rad), s = std::sin(mount.pitch_rad);
-  Eigen::Matrix3d R_robot_camera;
-  // Columns: camera x (robot right), camera y (image down), camera z (optical axis).
-  R_robot_camera.col(0) = Eigen::Vector3d(0.0, -1.0, 0.0);
-  R_robot_camera.col(1) = Eigen::Vector3d(-s, 0.0, -c);
-  R_robot_camera.col(2) = Eigen::Vector3d(c, 0.0, -s);
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = R_robot_camera;
-  T.translation() = Eigen::Vector3d(mount.x_m, mount.y_m, mount.z_m);
-  return T;
+  return pitched_camera_mount(mount.x_m, mount.y_m, mount.z_m, mount.pitch_rad);
 }
 
 FloorCamera::FloorCamera(const Scenario& scenario, FloorImageMode mode, const FloorArea& area, double texel_m)

@@ -361,8 +361,8 @@ TEST(HostConfigFile, GainsAndNoiseMustBeNonNegative) {
 }
 
 TEST(HostConfigFile, HysteresisPairsMustBeOrdered) {
-  expect_rejected("turn_start_deg: 20", "turn_start_deg: 5", "navigation.humanoid.turn_start_deg",
-                  "navigation.humanoid.turn_start_deg (5) must be greater than navigation.humanoid.turn_done_deg (5)");
+  expect_rejected("turn_start_deg: 20", "turn_start_deg: 3", "navigation.humanoid.turn_start_deg",
+                  "navigation.humanoid.turn_start_deg (3) must be greater than navigation.humanoid.turn_done_deg (3)");
   expect_rejected("walk_done_m: 0.04", "walk_done_m: 0.2", "navigation.humanoid.walk_start_m",
                   "must be greater than navigation.humanoid.walk_done_m (0.2)");
   expect_rejected("curve_step_deg: 30", "curve_step_deg: 3", "navigation.sequencer.curve_step_deg",

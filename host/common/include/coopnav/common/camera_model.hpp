@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace coopnav {
 
@@ -28,5 +29,10 @@ bool project(const CameraIntrinsics& k, const Eigen::Vector3d& p_camera, Eigen::
 
 // Pixel -> unit-depth ray (x, y, 1) in the camera frame, distortion removed.
 Eigen::Vector3d unproject(const CameraIntrinsics& k, const Eigen::Vector2d& uv) noexcept;
+
+// Pose on the robot of a camera at (x, y, z) looking forward and pitched
+// down by pitch_rad (the floor camera's mount): image x to the robot's right,
+// image up = forward. O(1), noexcept.
+Eigen::Isometry3d pitched_camera_mount(double x_m, double y_m, double z_m, double pitch_rad) noexcept;
 
 }  // namespace coopnav

@@ -51,6 +51,12 @@ struct FloorObservation {
 // A Hough threshold for a camera: a joint crossing a third of the image's smaller side.
 int default_hough_votes(int width_px, int height_px) noexcept;
 
+// The Hough detector's configuration FloorObserver uses: 1 px x 1° cells,
+// the vote threshold, and a contrast offset that grows with the image width
+// (8 bins at 160 px): a joint's width in pixels grows with the resolution, and
+// the contrast test compares a peak with cells beyond half that width.
+vision::HoughConfig floor_hough_config(const FloorObserverConfig& config) noexcept;
+
 class FloorObserver {
  public:
   // Allocates. Throws std::invalid_argument on a bad size or threshold (start-up).

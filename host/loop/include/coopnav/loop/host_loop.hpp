@@ -80,6 +80,13 @@ enum class AbortReason : std::uint8_t {
 };
 const char* to_string(AbortReason reason) noexcept;
 
+// What HostLoop builds its parts from (start-up; the benchmarks use the same).
+// floor_observer_config throws std::invalid_argument when the floor camera's
+// mount does not image the floor.
+estimation::EkfSlamConfig ekf_slam_config(const HostConfig& config);
+FloorObserverConfig floor_observer_config(const HostConfig& config);
+pose::HumanoidPoseSetup humanoid_pose_setup(const HostConfig& config);
+
 // One cycle's state for telemetry (plain data; a ring slot).
 struct CycleSnapshot {
   std::int64_t t_ns = 0;
