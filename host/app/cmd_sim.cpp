@@ -113,9 +113,11 @@ int run_sim(int argc, char** argv) {
               s.marker_lost_total_s, static_cast<unsigned long long>(s.ir_commands_sent));
   std::printf("  SLAM: %d landmarks, max rho error %.4f m, max alpha error %.3f deg\n", s.landmarks, s.max_rho_error_m,
               s.max_alpha_error_deg);
-  std::printf("  loop: period %.0f ms, %llu cycles, exec p50 %.0f us p99 %.0f us max %.0f us, overruns %llu\n",
-              s.loop.period_ms, static_cast<unsigned long long>(s.loop.cycles), s.loop.exec_p50_us, s.loop.exec_p99_us,
-              s.loop.exec_max_us, static_cast<unsigned long long>(s.loop.overruns));
+  std::printf("  loop: period %.0f ms, %llu cycles, overruns %llu; execution CPU p50 %.0f us p99 %.0f us max %.0f us, "
+              "wall p50 %.0f us p99 %.0f us max %.0f us\n",
+              s.loop.period_ms, static_cast<unsigned long long>(s.loop.cycles),
+              static_cast<unsigned long long>(s.loop.overruns), s.loop.exec_cpu_p50_us, s.loop.exec_cpu_p99_us,
+              s.loop.exec_cpu_max_us, s.loop.exec_p50_us, s.loop.exec_p99_us, s.loop.exec_max_us);
   std::printf("  wrote:");
   for (const std::string& f : coopnav::telemetry::mission_report_files()) std::printf(" %s/%s", out_dir.c_str(), f.c_str());
   std::printf("\n");

@@ -123,6 +123,8 @@ HostLoop::HostLoop(const HostConfig& config, LoopIo io)
     }
   }
   if (config.loop.period_ns <= 0) throw std::invalid_argument("loop.period_ms: must be > 0");
+  heartbeat_every_cycles_ = static_cast<std::uint64_t>(
+      std::max<std::int64_t>(1, std::int64_t{proto::HostHeartbeat::kCycleTimeMs} * 1'000'000 / config.loop.period_ns));
 }
 
 void HostLoop::observe_marker(const CameraFrame& frame, std::int64_t now_ns) noexcept {
@@ -272,7 +274,7 @@ rt::CycleResult HostLoop::cycle(std::uint64_t index, std::int64_t now_ns) noexce
   // 6. Send.
   boards_.send_wheels(left_cmd_, right_cmd_);
   boards_.send_pantilt(pan_cmd_rad_, tilt_cmd_rad_);
-  if (index % kHostHeartbeatEveryCycles == 0) {
+  if (index % heartbeat_every_cycles_ == 0) {
     boards_.send_host_heartbeat(outcome_ == MissionOutcome::kRunning ? proto::HostState::kRunning
                                                                      : proto::HostState::kStopping);
   }

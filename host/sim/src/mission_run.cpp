@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <memory>
 #include <stdexcept>
 #include <thread>
@@ -150,9 +151,19 @@ void fill_map_figures(const loop::HostLoop& host, const WorldScenario& ws, Missi
   record.summary.landmarks = host.slam().landmark_count();
 }
 
-void fill_timing(const rt::LoopStats& stats, const rt::LatencyHistogram& wall_exec, std::int64_t period_ns,
-                 MissionRecord& record) {
+// CPU time of the calling thread (the loop thread's cost without preemption).
+std::int64_t thread_cpu_ns() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+void fill_timing(const rt::LoopStats& stats, const rt::LatencyHistogram& wall_exec,
+                 const rt::LatencyHistogram& cpu_exec, std::int64_t period_ns, MissionRecord& record) {
   telemetry::LoopTiming& t = record.summary.loop;
+  t.exec_cpu_p50_us = static_cast<double>(cpu_exec.percentile_ns(0.50)) * 1e-3;
+  t.exec_cpu_p99_us = static_cast<double>(cpu_exec.percentile_ns(0.99)) * 1e-3;
+  t.exec_cpu_max_us = static_cast<double>(cpu_exec.max_ns()) * 1e-3;
   t.period_ms = static_cast<double>(period_ns) * 1e-6;
   t.exec_p50_us = static_cast<double>(wall_exec.percentile_ns(0.50)) * 1e-3;
   t.exec_p99_us = static_cast<double>(wall_exec.percentile_ns(0.99)) * 1e-3;
@@ -227,6 +238,7 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
   FrameSchedule frames{config.camera_floor.frame_period_ns, config.camera_marker.frame_period_ns};
 
   rt::LatencyHistogram wall_exec;
+  rt::LatencyHistogram cpu_exec;
   std::uint64_t wall_over_period = 0;
   std::atomic<bool> loop_done{false};
   rt::LoopStats stats;
@@ -260,9 +272,11 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
       rt::MonotonicClock wall;
       executive.run([&](std::uint64_t index, std::int64_t deadline) {
         if (options.on_loop_thread) options.on_loop_thread(index);
+        const std::int64_t c0 = thread_cpu_ns();
         const std::int64_t t0 = wall.now_ns();
         const rt::CycleResult r = host.cycle(index, deadline);
         const std::int64_t dt = wall.now_ns() - t0;
+        cpu_exec.add(thread_cpu_ns() - c0);
         wall_exec.add(dt);
         if (dt > period_ns) ++wall_over_period;
         return r;
@@ -294,9 +308,11 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
       rt::MonotonicClock clock;
       rt::PeriodicLoop<rt::MonotonicClock> executive(clock, period_ns);
       executive.run([&](std::uint64_t index, std::int64_t deadline) {
+        const std::int64_t c0 = thread_cpu_ns();
         const std::int64_t t0 = clock.now_ns();
         const rt::CycleResult r = host.cycle(index, deadline);
         const std::int64_t dt = clock.now_ns() - t0;
+        cpu_exec.add(thread_cpu_ns() - c0);
         wall_exec.add(dt);
         if (dt > period_ns) ++wall_over_period;
         return r;
@@ -342,7 +358,7 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
   s.ir_commands_sent = ir_link.status().commands_sent;
   s.duration_s = world.time_s();
   fill_map_figures(host, ws, record);
-  fill_timing(stats, wall_exec, period_ns, record);
+  fill_timing(stats, wall_exec, cpu_exec, period_ns, record);
   s.loop.wall_cycles_over_period = wall_over_period;
   return record;
 }

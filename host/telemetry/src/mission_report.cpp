@@ -65,6 +65,9 @@ std::string mission_summary_json(const MissionSummary& s, std::size_t samples) {
   j.key("exec_p999_us").value(s.loop.exec_p999_us);
   j.key("exec_max_us").value(s.loop.exec_max_us);
   j.key("exec_mean_us").value(s.loop.exec_mean_us);
+  j.key("exec_cpu_p50_us").value(s.loop.exec_cpu_p50_us);
+  j.key("exec_cpu_p99_us").value(s.loop.exec_cpu_p99_us);
+  j.key("exec_cpu_max_us").value(s.loop.exec_cpu_max_us);
   j.key("wakeup_p99_us").value(s.loop.wakeup_p99_us);
   j.key("wakeup_max_us").value(s.loop.wakeup_max_us);
   j.key("cycles").value(as_json_integer(s.loop.cycles));

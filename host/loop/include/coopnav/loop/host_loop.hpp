@@ -14,7 +14,7 @@
 //     follower (§4.7, Fig. 4.8) → the robot's reference and the pan angle, the
 //     polar PI (§1.4.1) → wheel velocities;
 //  6. send: wheel velocities and pan-tilt angles on CAN (and the host
-//     heartbeat every kHostHeartbeatEveryCycles), the IR command into the IR
+//     heartbeat at the DBC's HOST_HEARTBEAT cycle time), the IR command into the IR
 //     thread's ring, a CycleSnapshot into the telemetry ring.
 //
 // Safety (issue 8): a wheel board without a heartbeat for
@@ -64,7 +64,6 @@
 namespace coopnav::loop {
 
 inline constexpr std::size_t kTelemetryCapacity = 4096;
-inline constexpr int kHostHeartbeatEveryCycles = 5;
 inline constexpr int kStopCyclesAfterEnd = 10;
 
 enum class MissionOutcome : std::uint8_t { kRunning, kCompleted, kAborted };
@@ -195,6 +194,7 @@ class HostLoop {
   int floor_lines_ = 0;
   navigation::FollowerMode follower_mode_ = navigation::FollowerMode::kFollowing;
   LoopCounters counters_;
+  std::uint64_t heartbeat_every_cycles_ = 1;  // HOST_HEARTBEAT's GenMsgCycleTime / period
   std::atomic<bool> stop_requested_{false};
   static_assert(std::atomic<bool>::is_always_lock_free);
 };
