@@ -115,7 +115,11 @@ HostLoop::HostLoop(const HostConfig& config, LoopIo io)
                                 std::to_string(navigation::kMaxLegs) +
                                 " legs, straights > 0, turns non-zero)");
   }
-  sequencer_ = std::make_unique<navigation::MissionSequencer>(path_, config.navigation.sequencer);
+  if (!(config.navigation.sequencer.leg_done_m > config.navigation.humanoid.walk_done_m)) {
+    // Else the humanoid could stop for good inside walk_done of a leg's end but outside leg_done.
+    throw std::invalid_argument("navigation.sequencer.leg_done_m must be greater than navigation.humanoid.walk_done_m");
+  }
+    sequencer_ = std::make_unique<navigation::MissionSequencer>(path_, config.navigation.sequencer);
   for (const navigation::Box& b : config.navigation.obstacles) {
     if (!follower_.add_obstacle(b)) {
       throw std::invalid_argument("navigation.obstacles: more than " + std::to_string(navigation::kMaxObstacles) +

@@ -34,7 +34,8 @@ NavigatorDecision HumanoidNavigator::emit(int cell, double e_m, double alpha_rad
   return d;
 }
 
-NavigatorDecision HumanoidNavigator::decide(double e_m, double alpha_rad, bool walking_allowed, int cell) noexcept {
+NavigatorDecision HumanoidNavigator::decide(double e_m, double alpha_rad, bool walking_allowed, int cell,
+                                            bool final_approach) noexcept {
   const double abs_alpha = std::abs(alpha_rad);
   const bool turning = mode_ == HumanoidMode::kTurningLeft || mode_ == HumanoidMode::kTurningRight;
   if (turning) {
@@ -46,7 +47,8 @@ NavigatorDecision HumanoidNavigator::decide(double e_m, double alpha_rad, bool w
     }
     return emit(cell, e_m, alpha_rad);
   }
-  const bool far = mode_ == HumanoidMode::kWalking ? e_m > p_.walk_done_m : e_m > p_.walk_start_m;
+  const double start_m = final_approach ? p_.walk_done_m : p_.walk_start_m;
+  const bool far = mode_ == HumanoidMode::kWalking ? e_m > p_.walk_done_m : e_m > start_m;
   if (!walking_allowed || !far) {
     mode_ = HumanoidMode::kStopped;
   } else if (abs_alpha > p_.turn_start_rad) {
@@ -71,7 +73,7 @@ NavigatorDecision HumanoidNavigator::update(const estimation::Pose2D& T_world_hu
     mode_ = HumanoidMode::kStopped;
     return emit(cell, e, alpha);
   }
-  return decide(e, alpha, true, cell);
+  return decide(e, alpha, true, cell, reference.final_approach);
 }
 
 NavigatorDecision HumanoidNavigator::turn_to(const estimation::Pose2D& T_world_humanoid, double yaw_rad) noexcept {

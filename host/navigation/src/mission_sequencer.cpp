@@ -43,7 +43,7 @@ MissionDirective MissionSequencer::update(double dt_s, const estimation::Pose2D&
       along_m_ = std::min({along_m_ + p_.reference_speed_m_s * dt_s, std::max(along_m_, humanoid_along + p_.reference_lead_max_m), l.value});
       const estimation::Pose2D ref = path_.point_on_leg(leg_, along_m_);
       d.humanoid = HumanoidAction::kFollowReference;
-      d.reference = {ref.x_m, ref.y_m, a.yaw_rad};
+      d.reference = {ref.x_m, ref.y_m, a.yaw_rad, along_m_ >= l.value};
       const estimation::Pose2D end = path_.pose_at_leg_start(leg_ + 1);
       if (along_m_ >= l.value && std::hypot(H.x_m - end.x_m, H.y_m - end.y_m) < p_.leg_done_m) next_leg(H);
       break;

@@ -108,3 +108,14 @@ TEST(HumanoidNavigator, FollowsAMovingReferenceAndStaysNearThePath) {
   DOUBLES_EQUAL(0.05 * 2399 * dt, h.x_m, 0.15);
   CHECK(changes < 200);  // no chattering: a few hundred decisions at most change the command
 }
+
+// A humanoid that stopped 7 cm short of a leg's end (between walk_done 4 cm
+// and walk_start 10 cm): with P_F moving it waits, at the leg's end it walks on.
+TEST(HumanoidNavigator, FinalApproachWalksOnBelowTheStartThreshold) {
+  PathReference end = along_x(1.0);
+  CHECK(nav.update({0.93, 0, 0}, end).command == HumanoidCommand::kStop);
+  end.final_approach = true;
+  CHECK(nav.update({0.93, 0, 0}, end).command == HumanoidCommand::kWalkForward);
+  CHECK(nav.update({0.95, 0, 0}, end).command == HumanoidCommand::kWalkForward);
+  CHECK(nav.update({0.97, 0, 0}, end).command == HumanoidCommand::kStop);  // within walk_done
+}

@@ -46,6 +46,17 @@ TEST(MissionSequencer, AStraightLegEndsWhenTheHumanoidReachesItsEnd) {
   CHECK_TRUE(seq.done());
 }
 
+TEST(MissionSequencer, TheReferenceIsMarkedFinalOnceItRestsAtTheLegsEnd) {
+  const MissionLeg legs[] = {{Kind::kStraight, 0.3}};
+  CHECK_TRUE(path.build({0, 0, 0}, legs, 1));
+  MissionSequencer seq(path, params);
+  MissionDirective d = seq.update(kDt, {0.0, 0, 0}, true);
+  CHECK_FALSE(d.reference.final_approach);  // P_F still moving
+  for (int i = 0; i < 100; ++i) d = seq.update(kDt, {0.2, 0, 0}, true);
+  DOUBLES_EQUAL(0.3, d.reference.x_m, 1e-12);
+  CHECK_TRUE(d.reference.final_approach);
+}
+
 // §4.5: a 90° turn in 30° steps, the robot repositioned after each step.
 TEST(MissionSequencer, CurveManoeuvreTurnsInStepsAndRepositionsTheRobotAfterEach) {
   const MissionLeg legs[] = {{Kind::kTurn, kPi / 2}};

@@ -78,6 +78,9 @@ MissionRecord synthetic_record() {
   s.landmarks = 7;
   s.duration_s = 50.0;
   s.loop = {20.0, 110.0, 420.5, 800.0, 950.25, 130.0, 35.0, 60.0, 2500, 3, 1};
+  s.loop.exec_cpu_p50_us = 90.0;
+  s.loop.exec_cpu_p99_us = 300.25;
+  s.loop.exec_cpu_max_us = 700.5;
   s.loop.wall_cycles_over_period = 4;
   return r;
 }
@@ -197,6 +200,9 @@ TEST(MissionReport, SummaryJsonHasTheIssueKeysWithTheRecordedValues) {
   DOUBLES_EQUAL(3.0, number_at(loop, "overruns"), 0.0);
   DOUBLES_EQUAL(1.0, number_at(loop, "missed_cycles"), 0.0);
   DOUBLES_EQUAL(4.0, number_at(loop, "wall_cycles_over_period"), 0.0);
+  DOUBLES_EQUAL(90.0, number_at(loop, "exec_cpu_p50_us"), 0.0);
+  DOUBLES_EQUAL(300.25, number_at(loop, "exec_cpu_p99_us"), 0.0);
+  DOUBLES_EQUAL(700.5, number_at(loop, "exec_cpu_max_us"), 0.0);
 }
 
 TEST(MissionReport, NonFiniteSummaryNumbersAreJsonNull) {

@@ -40,6 +40,11 @@ struct HumanoidNavigatorParams {
 struct PathReference {
   double x_m = 0.0, y_m = 0.0;  // P_F
   double path_yaw_rad = 0.0;    // heading of the ideal path at P_F
+  // P_F has stopped at the end of its leg: the humanoid walks whenever it is
+  // farther than walk_done (no start hysteresis), so it cannot come to rest
+  // between walk_done and walk_start short of the end (the leg is done only
+  // within the sequencer's leg_done, which must exceed walk_done).
+  bool final_approach = false;
 };
 
 enum class HumanoidMode : std::uint8_t { kStopped, kTurningLeft, kTurningRight, kWalking };
@@ -70,7 +75,7 @@ class HumanoidNavigator {
   static int grid_cell(double x_m, double y_m, const PathReference& reference, double half_width_m) noexcept;
 
  private:
-  NavigatorDecision decide(double e_m, double alpha_rad, bool walking_allowed, int cell) noexcept;
+  NavigatorDecision decide(double e_m, double alpha_rad, bool walking_allowed, int cell, bool final_approach) noexcept;
   NavigatorDecision emit(int cell, double e_m, double alpha_rad) const noexcept;
 
   HumanoidNavigatorParams p_;

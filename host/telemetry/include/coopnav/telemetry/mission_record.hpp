@@ -32,16 +32,16 @@ struct MissionSample {
 
 struct LoopTiming {
   double period_ms = 0.0;
-  // exec_*: wall-clock execution time per cycle; exec_cpu_*: the loop
-  // thread's CPU time per cycle (CLOCK_THREAD_CPUTIME_ID), the figure that
-  // holds on a shared machine where the wall time includes preemption.
-  double exec_cpu_p50_us = 0.0, exec_cpu_p99_us = 0.0, exec_cpu_max_us = 0.0;
+  // exec_*: wall-clock execution time per cycle (see exec_cpu_* below).
   double exec_p50_us = 0.0, exec_p99_us = 0.0, exec_p999_us = 0.0, exec_max_us = 0.0, exec_mean_us = 0.0;
   double wakeup_p99_us = 0.0, wakeup_max_us = 0.0;
   std::uint64_t cycles = 0;
   std::uint64_t overruns = 0;
   std::uint64_t missed_cycles = 0;
   std::uint64_t wall_cycles_over_period = 0;  // lock-step: cycles whose wall-clock execution exceeded the period
+  // The loop thread's CPU time per cycle (CLOCK_THREAD_CPUTIME_ID): the figure
+  // that holds on a shared machine, where the wall time includes preemption.
+  double exec_cpu_p50_us = 0.0, exec_cpu_p99_us = 0.0, exec_cpu_max_us = 0.0;
 };
 
 struct LineComparison {
