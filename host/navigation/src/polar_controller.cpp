@@ -49,8 +49,10 @@ WheelCommand PolarController::update(const estimation::Pose2D& T_world_robot, co
   } else if (target.yaw_rad) {
     heading_error = wrap_angle(*target.yaw_rad - T_world_robot.yaw_rad);
   }
-  const double omega = p_.kp_heading_1_s * heading_error + p_.ki_heading_1_s2 * int_heading_;
+  const double omega_raw = p_.kp_heading_1_s * heading_error + p_.ki_heading_1_s2 * int_heading_;
+  const double omega = std::clamp(omega_raw, -p_.max_turn_rate_rad_s, p_.max_turn_rate_rad_s);
   WheelCommand w = to_wheels(v, omega, p_);
+  if (omega != omega_raw) w.saturated = true;  // anti-windup as for the wheel limit
   const bool speed_limited = std::abs(v) >= p_.max_speed_m_s;
   if (!w.saturated) {
     if (!speed_limited && s >= p_.arrive_radius_m) int_distance_ += s * dt_s;

@@ -61,6 +61,14 @@ TEST(PolarController, TargetBehindTurnsOnTheSpotFirst) {
   DOUBLES_EQUAL(-w.left_rad_s, w.right_rad_s, 1e-9);
 }
 
+TEST(PolarController, TurnRateIsLimited) {
+  PolarController c(params);
+  const WheelCommand w = c.update({0, 0, 0}, {0.0, 0.0, coopnav::kPi / 2}, 0.02);  // turn in place by 90°
+  const double omega = params.wheel_radius_m * (w.right_rad_s - w.left_rad_s) / params.wheel_base_m;
+  DOUBLES_EQUAL(params.max_turn_rate_rad_s, omega, 1e-9);  // kp alone would ask 3.1 rad/s
+  CHECK_TRUE(w.saturated);
+}
+
 TEST(PolarController, NearTargetBehindIsReachedBackwards) {
   PolarController c(params);
   const WheelCommand w = c.update({0, 0, 0}, {-0.1, 0.0, {}}, 0.02);

@@ -25,6 +25,10 @@ struct PolarControllerParams {
   double kp_heading_1_s = 2.0;       // ω = kp θ + ki ∫θ   (rad/s per rad)
   double ki_heading_1_s2 = 0.1;
   double max_speed_m_s = 0.3;
+  // |ω| limit: the floor camera's view turns by at most this times the frame
+  // period between two frames (0.6 rad/s: 3.4° per 100 ms frame), so SLAM's
+  // association is not asked to follow a 14° jump (what 10 rad/s wheels give).
+  double max_turn_rate_rad_s = 0.6;
   double max_wheel_rad_s = 10.0;     // the wheel boards' velocity limit
   double wheel_radius_m = 0.05;
   double wheel_base_m = 0.30;
