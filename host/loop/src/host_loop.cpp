@@ -171,22 +171,19 @@ void HostLoop::end(MissionOutcome outcome, AbortReason reason, std::int64_t now_
   end_ns_ = now_ns;
 }
 
-void HostLoop::navigate(std::int64_t now_ns, double dt_s) noexcept {
+void HostLoop::navigate(std::int64_t now_ns, double dt_s, bool ir_up) noexcept {
   const std::int64_t since_start = now_ns - start_ns_;
   const estimation::Pose2D R = slam_->pose();
   left_cmd_ = right_cmd_ = 0.0;
   if (!humanoid_known_) {
     // Searching: stand still, sweep the head; give up after the timeout.
     pan_cmd_rad_ = kSearchPanAmplitudeRad * std::sin(2.0 * kPi * seconds(since_start) / kSearchPanPeriodS);
-    tilt_cmd_rad_ = tilt_towards_marker(follower_.mode() == navigation::FollowerMode::kFollowing
-                                            ? config_.navigation.follower.distance_m
-                                            : config_.navigation.follower.distance_m);
+    tilt_cmd_rad_ = tilt_towards_marker(config_.navigation.follower.distance_m);
     command_humanoid(navigator_.stop().command);
     if (since_start > config_.mission.marker_search_timeout_ns) end(MissionOutcome::kAborted, AbortReason::kMarkerNeverFound, now_ns);
     return;
   }
   const bool tracking = now_ns - humanoid_seen_ns_ <= config_.ir.tracking_lost_stop_ns;
-  const bool ir_up = io_.ir.connected();
   const bool robot_ready = follower_.mode() == navigation::FollowerMode::kFollowing && tracking;
   // An IR link that is down means the humanoid obeys nothing: the mission
   // waits (the sequencer is not advanced), the humanoid is treated as stopped.
@@ -250,7 +247,8 @@ rt::CycleResult HostLoop::cycle(std::uint64_t index, std::int64_t now_ns) noexce
     end(MissionOutcome::kAborted, AbortReason::kWheelBoardSilent, now_ns);
     if (boards_.send_emergency_stop(proto::StopReason::kBoardSilent)) ++counters_.estops_sent;
   }
-  if (io_.ir.connected()) {
+  const bool ir_up = io_.ir.connected();  // read once per cycle
+  if (ir_up) {
     ir_lost_since_ns_ = -1;
   } else if (ir_lost_since_ns_ < 0) {
     ir_lost_since_ns_ = now_ns;
@@ -267,7 +265,7 @@ rt::CycleResult HostLoop::cycle(std::uint64_t index, std::int64_t now_ns) noexce
   }
 
   if (outcome_ == MissionOutcome::kRunning) {
-    navigate(now_ns, dt_s);  // 5.
+    navigate(now_ns, dt_s, ir_up);  // 5.
   }
   if (outcome_ != MissionOutcome::kRunning) {
     left_cmd_ = right_cmd_ = 0.0;
@@ -296,7 +294,7 @@ rt::CycleResult HostLoop::cycle(std::uint64_t index, std::int64_t now_ns) noexce
   s.phase = sequencer_->phase();
   s.outcome = outcome_;
   s.abort = abort_;
-  s.ir_connected = io_.ir.connected();
+  s.ir_connected = ir_up;
   s.landmarks = slam_->landmark_count();
   s.floor_lines = floor_lines_;
   s.left_cmd_rad_s = left_cmd_;

@@ -158,7 +158,7 @@ class HostLoop {
 
  private:
   void observe_marker(const CameraFrame& frame, std::int64_t now_ns) noexcept;
-  void navigate(std::int64_t now_ns, double dt_s) noexcept;
+  void navigate(std::int64_t now_ns, double dt_s, bool ir_up) noexcept;
   void end(MissionOutcome outcome, AbortReason reason, std::int64_t now_ns) noexcept;
   void command_humanoid(ir::HumanoidCommand command) noexcept;
   double tilt_towards_marker(double distance_m) const noexcept;
