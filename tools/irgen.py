@@ -8,6 +8,7 @@ Rows: name, code (hex), IRTrans remote, IRTrans command, description
 row is reported as FILE:LINE: message and the exit code is 1.
 """
 import argparse
+import os
 import re
 import sys
 
@@ -113,6 +114,8 @@ def main():
     ap.add_argument("-o", "--output", required=True)
     args = ap.parse_args()
     text = emit(parse(args.table), "protocols/" + args.table.split("/")[-1])
+    # Make (unlike Ninja) does not create an output's folder.
+    os.makedirs(os.path.dirname(os.path.abspath(args.output)), exist_ok=True)
     with open(args.output, "w", encoding="utf-8") as f:
         f.write(text)
 

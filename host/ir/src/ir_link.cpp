@@ -27,7 +27,8 @@ void sleep_ns(std::int64_t ns) noexcept {
 
 }  // namespace
 
-IrLink::IrLink(IrLinkConfig config) : config_(std::move(config)) {}
+IrLink::IrLink(IrLinkConfig config)
+    : config_(std::move(config)), schedule_(config_.repeat_period_ns), backoff_ns_(config_.backoff_initial_ns) {}
 
 IrLink::~IrLink() { stop(); }
 
@@ -59,12 +60,22 @@ void IrLink::start() {
                              " did not answer an IRTrans ASCII request");
   }
   stop_requested_.store(false);
-  thread_ = std::thread([this] { run(); });
+  schedule_.request(HumanoidCommand::kStop);
+  schedule_.sent(0);  // just sent; stepped time starts at 0, threaded time is set in run()
+  if (config_.stepped) {
+    thread_ = std::thread([this] { run_stepped(); });
+  } else {
+    thread_ = std::thread([this] { run(); });
+  }
 }
 
 void IrLink::stop() noexcept {
   if (!thread_.joinable()) return;
   stop_requested_.store(true);
+  if (config_.stepped) {
+    service_seq_.fetch_add(1, std::memory_order_release);  // wake the thread
+    service_seq_.notify_one();
+  }
   thread_.join();
   if (fd_ >= 0) {
     ::close(fd_);
@@ -90,57 +101,76 @@ IrLink::SendOutcome IrLink::send_command(HumanoidCommand command) noexcept {
   const ParsedReply parsed = parse_reply(reply);
   if (parsed.kind == ReplyParse::kOk) {
     sent_.fetch_add(1, std::memory_order_relaxed);
+    last_acked_stop_ = command == HumanoidCommand::kStop;
     return SendOutcome::kAcked;
   }
   refused_.fetch_add(1, std::memory_order_relaxed);
   return SendOutcome::kRefused;
 }
 
-void IrLink::run() noexcept {
-  RepeatScheduler schedule(config_.repeat_period_ns);
-  schedule.request(HumanoidCommand::kStop);
-  schedule.sent(monotonic_ns());  // start() just sent it
-  std::int64_t backoff_ns = config_.backoff_initial_ns;
-  std::int64_t next_connect_ns = 0;
-
-  while (!stop_requested_.load(std::memory_order_relaxed)) {
-    HumanoidCommand c;
-    while (requests_.pop(c)) schedule.request(c);
-    const std::int64_t now = monotonic_ns();
-
-    if (fd_ < 0) {
-      if (now >= next_connect_ns) {
-        int error = 0;
-        if (connect_once(error)) {
-          reconnects_.fetch_add(1, std::memory_order_relaxed);
-          backoff_ns = config_.backoff_initial_ns;
-          schedule.failed();  // re-assert the wanted command on the new connection
-        } else {
-          last_errno_.store(error, std::memory_order_relaxed);
-          next_connect_ns = now + backoff_ns;
-          backoff_ns = std::min(backoff_ns * 2, config_.backoff_max_ns);
-        }
-      }
+void IrLink::service(std::int64_t now) noexcept {
+  HumanoidCommand c;
+  while (requests_.pop(c)) schedule_.request(c);
+  if (fd_ < 0 && now >= next_connect_ns_) {
+    int error = 0;
+    if (connect_once(error)) {
+      reconnects_.fetch_add(1, std::memory_order_relaxed);
+      backoff_ns_ = config_.backoff_initial_ns;
+      schedule_.failed();  // re-assert the wanted command on the new connection
+    } else {
+      last_errno_.store(error, std::memory_order_relaxed);
+      next_connect_ns_ = now + backoff_ns_;
+      backoff_ns_ = std::min(backoff_ns_ * 2, config_.backoff_max_ns);
     }
-    if (fd_ >= 0) {
-      if (const auto due = schedule.due(now)) {
-        if (send_command(*due) == SendOutcome::kFailed) {
-          schedule.failed();
-          next_connect_ns = now + backoff_ns;
-        } else {
-          schedule.sent(now);
-        }
-      }
-    }
-    sleep_ns(config_.poll_period_ns);
   }
+  if (fd_ >= 0) {
+    if (const auto due = schedule_.due(now)) {
+      if (send_command(*due) == SendOutcome::kFailed) {
+        schedule_.failed();
+        next_connect_ns_ = now + backoff_ns_;
+      } else {
+        schedule_.sent(now);
+      }
+    }
+  }
+}
 
+void IrLink::final_stop() noexcept {
   // The mission ended or aborted: the humanoid must not walk on.
   if (fd_ < 0) {
     int error = 0;
     connect_once(error);
   }
   if (fd_ >= 0) send_command(HumanoidCommand::kStop);
+}
+
+void IrLink::run() noexcept {
+  schedule_.sent(monotonic_ns());  // start() just sent `stop`
+  while (!stop_requested_.load(std::memory_order_relaxed)) {
+    service(monotonic_ns());
+    sleep_ns(config_.poll_period_ns);
+  }
+  final_stop();
+}
+
+void IrLink::run_stepped() noexcept {
+  std::uint32_t done = service_done_seq_.load(std::memory_order_relaxed);
+  for (;;) {
+    service_seq_.wait(done, std::memory_order_acquire);
+    if (stop_requested_.load(std::memory_order_relaxed)) break;
+    done = service_seq_.load(std::memory_order_acquire);
+    service(service_now_ns_.load(std::memory_order_relaxed));
+    service_done_seq_.store(done, std::memory_order_release);
+  }
+  // The driver had the humanoid stopped through service_at() already unless
+  // the last acknowledged command was another one.
+  if (!last_acked_stop_) final_stop();
+}
+
+void IrLink::service_at(std::int64_t now_ns) noexcept {
+  service_now_ns_.store(now_ns, std::memory_order_relaxed);
+  service_seq_.fetch_add(1, std::memory_order_release);
+  service_seq_.notify_one();
 }
 
 IrLinkStatus IrLink::status() const noexcept {

@@ -203,13 +203,13 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
   loop::FrameExchange floor_frames(kf.height_px, kf.width_px, CV_8UC1);
   loop::FrameExchange marker_frames(km.height_px, km.width_px, CV_8UC3);
 
-  // The real IR client; in lock-step no wall-clock repeats (every command is
-  // sent once, so the world can wait for each).
+  // The real IR client; in lock-step it runs stepped: repeats, backoff and
+  // reconnects on the loop's clock (service_at between cycles).
   ir::IrLinkConfig ir_config;
   ir_config.host = config.ir.host;
   ir_config.port = config.ir.port;
-  ir_config.repeat_period_ns = options.realtime ? config.ir.repeat_period_ns : std::int64_t{1} << 62;
-  ir_config.poll_period_ns = options.realtime ? 5'000'000 : 200'000;
+  ir_config.repeat_period_ns = config.ir.repeat_period_ns;
+  ir_config.stepped = !options.realtime;
   ir::IrLink ir_link(ir_config);
   {
     // start() waits for the server's answer to its first `stop`: serve meanwhile.
@@ -254,13 +254,13 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
     options.progress({world.time_s(), host.path().project(H.x_m, H.y_m).progress_m, host.path().length_m(),
                       phase_name(recorder.last().phase)});
   };
-  std::uint64_t ir_deficit = 0;  // commands the link coalesced while it was down
-  auto wait_ir = [&] {
-    const std::uint64_t expected = host.ir_commands_expected();
-    if (expected <= ir_deficit) return;
-    if (!ir_link.status().connected) return;  // nothing can arrive; the loop treats the humanoid as stopped
-    if (!world.wait_ir_commands(expected - ir_deficit, kIrWaitTimeoutMs)) {
-      ir_deficit = expected - world.ir_commands_received();
+  // Lock-step: the cycle's IR command takes effect now, at the cycle's time.
+  bool ir_link_stalled = false;
+  auto serve_ir_at = [&](std::int64_t t_ns) {
+    if (ir_link_stalled) return;
+    ir_link.service_at(t_ns);
+    if (!world.serve_ir_until([&] { return ir_link.service_done(); }, kIrWaitTimeoutMs)) {
+      ir_link_stalled = true;  // never on loopback; the run goes on without IR
     }
   };
 
@@ -289,7 +289,7 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
     std::int64_t deadline = 0;
     while (clock.world_wait_turn(deadline)) {
       drain_telemetry();  // the cycle that just ran, against the truth at its time
-      wait_ir();          // its IR command takes effect now, at the cycle's time, not at some tick
+      serve_ir_at(static_cast<std::int64_t>(world.time_ns()));  // its IR command takes effect now, at the cycle's time
       if (bridge) bridge->pump_to_bus();
       world.step_ticks(static_cast<std::uint64_t>(deadline - static_cast<std::int64_t>(world.time_ns())) /
                        SimWorld::kTickNs);
@@ -345,7 +345,7 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
   }
   drain_telemetry();
   // Let the last `stop` reach the humanoid.
-  world.wait_ir_commands(host.ir_commands_expected() > ir_deficit ? host.ir_commands_expected() - ir_deficit : 0, 200);
+  if (!options.realtime) serve_ir_at(static_cast<std::int64_t>(world.time_ns()));
   ir_link.stop();
 
   telemetry::MissionSummary& s = record.summary;

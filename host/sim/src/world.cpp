@@ -5,6 +5,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "coopnav/sim/camera_rig.hpp"
 #include "coopnav/sim/floor_camera.hpp"
@@ -225,11 +226,18 @@ bool SimWorld::set_irtrans_available(bool available) noexcept {
 
 bool SimWorld::wait_ir_commands(std::uint64_t count, int timeout_ms) {
   if (!irtrans_) return count == 0;
+  return serve_ir_until([&] { return irtrans_->commands_accepted() >= count; }, timeout_ms);
+}
+
+bool SimWorld::serve_ir_until(const std::function<bool()>& done, int timeout_ms) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
-  while (irtrans_->commands_accepted() < count) {
+  while (!done()) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) return false;
-    irtrans_->poll(static_cast<int>(left.count() < 10 ? left.count() : 10), on_ir_command_);
+    // Non-blocking poll and a short sleep: done() is often true within
+    // microseconds (a pass with nothing to send), so never block for a poll.
+    if (irtrans_) irtrans_->poll(0, on_ir_command_);
+    std::this_thread::sleep_for(std::chrono::microseconds(20));
   }
   return true;
 }

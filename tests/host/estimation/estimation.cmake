@@ -5,5 +5,5 @@ coopnav_add_test(NAME test_estimation_models
   LABELS unit TIMEOUT 60)
 coopnav_add_test(NAME test_ekf_slam
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_ekf_slam.cpp
-  LIBS coopnav_estimation
+  LIBS coopnav_estimation coopnav_allocation_counter
   LABELS unit TIMEOUT 120)

@@ -9,6 +9,7 @@
 
 #include <Eigen/Cholesky>
 
+#include "allocation_counter.hpp"
 #include "coopnav/common/angles.hpp"
 #include "coopnav/estimation/ekf_slam.hpp"
 
@@ -216,26 +217,34 @@ TEST(EkfSlam, FullStateRejectsNewLinesCountsThemAndKeepsRunning) {
   CHECK(is_symmetric_positive_definite(*f));
 }
 
+// Every heap call of the thread is counted (the counting hook works in every
+// build); where the build has Eigen's runtime check, any Eigen allocation also
+// aborts the test at the line that made it.
 TEST(EkfSlam, PredictAndLineUpdatesDoNotAllocateWith40Landmarks) {
-#ifdef EIGEN_RUNTIME_NO_MALLOC
+  CHECK_TRUE(coopnav::test::allocation_counting_available());
   auto f = make_filter();
   f->begin_frame();
   for (int i = 0; i < 40; ++i) f->process_line(perfect_measurement({0, 0, 0}, {0.5 * (i / 2 + 1), (i % 2) * kPi / 2}));
   LONGS_EQUAL(40, f->landmark_count());
   const LineMeasurement seen = perfect_measurement({0.02, 0, 0}, {1.0, 0.0});
   const LineMeasurement fresh = perfect_measurement({0.02, 0, 0}, {0.8, kPi / 4});
-  Eigen::internal::set_is_malloc_allowed(false);  // any Eigen allocation now aborts the test
+#ifdef EIGEN_RUNTIME_NO_MALLOC
+  Eigen::internal::set_is_malloc_allowed(false);
+#endif
+  coopnav::test::start_counting_allocations();
   const PredictStatus p = f->predict(forward(0.02));
   f->begin_frame();
   const LineOutcome u = f->process_line(seen);
   const LineOutcome n = f->process_line(fresh);
+  const coopnav::test::AllocationCounts c = coopnav::test::stop_counting_allocations();
+#ifdef EIGEN_RUNTIME_NO_MALLOC
   Eigen::internal::set_is_malloc_allowed(true);
+#endif
   CHECK(p == PredictStatus::kOk);
   CHECK(u == LineOutcome::kUpdated);
   CHECK(n == LineOutcome::kNewLandmark);
-#else
-  FAIL("built without EIGEN_RUNTIME_NO_MALLOC: allocation cannot be checked (use a Debug build)");
-#endif
+  LONGS_EQUAL(0, c.allocations);
+  LONGS_EQUAL(0, c.frees);
 }
 
 TEST(EkfSlam, CovarianceStaysSymmetricPositiveDefiniteOver100000Steps) {

@@ -10,6 +10,15 @@
 // connections are retried with exponential backoff; stop() sends `stop` to the
 // humanoid before it closes. The thread never blocks the loop.
 //
+// Two clocks. Threaded (the default, `coopnav run`, `coopnav sim --realtime`):
+// the thread looks at the ring every poll period and times repeats and
+// backoff on CLOCK_MONOTONIC. Stepped (`IrLinkConfig::stepped`, lock-step
+// simulation): the thread acts only when the driver calls service_at(t) with
+// the loop's time t, so repeats, backoff and reconnects happen at the same
+// loop times whatever the machine's or the build's speed; the driver waits for
+// service_done() (serving the IRTrans server meanwhile when it is in the same
+// thread). Socket timeouts stay wall-clock guards in both modes.
+//
 // Memory: fixed after construction (a 64-entry ring, one line buffer).
 #pragma once
 
@@ -32,7 +41,8 @@ struct IrLinkConfig {
   int reply_timeout_ms = 1000;
   std::int64_t backoff_initial_ns = 100'000'000;   // first retry after a lost connection
   std::int64_t backoff_max_ns = 2'000'000'000;
-  std::int64_t poll_period_ns = 5'000'000;         // how often the thread looks at the ring
+  std::int64_t poll_period_ns = 5'000'000;         // how often the thread looks at the ring (threaded)
+  bool stepped = false;                            // lock-step: time comes from service_at()
 };
 
 // Snapshot of the link, readable from any thread.
@@ -57,8 +67,16 @@ class IrLink {
   // std::runtime_error naming the server and the reason when it cannot be
   // reached, so a wrong address is a clear error at start, not a silent retry.
   void start();
-  // Sends `stop` to the humanoid (best effort), then ends the thread. Idempotent.
+  // Sends `stop` to the humanoid (best effort; stepped: unless `stop` was the
+  // last command acknowledged), then ends the thread. Idempotent.
   void stop() noexcept;
+
+  // Stepped mode only: one service pass (take the ring's requests, reconnect
+  // when the backoff has run out, send what is due) at loop time now_ns, on
+  // the IR thread. Returns at once; service_done() turns true when the pass
+  // has finished. Call again only after that. Real-time safe (atomics).
+  void service_at(std::int64_t now_ns) noexcept;
+  bool service_done() const noexcept { return service_done_seq_.load(std::memory_order_acquire) == service_seq_.load(std::memory_order_relaxed); }
 
   // Real-time safe: hands the latest command to the IR thread (latest wins).
   // Returns false when the ring was full (counted in requests_dropped).
@@ -71,10 +89,20 @@ class IrLink {
   enum class SendOutcome { kAcked, kRefused, kFailed };
 
   void run() noexcept;
+  void run_stepped() noexcept;
+  // One pass of the link's logic at time now_ns (either clock).
+  void service(std::int64_t now_ns) noexcept;
+  void final_stop() noexcept;
   bool connect_once(int& error) noexcept;
   SendOutcome send_command(HumanoidCommand command) noexcept;
 
   IrLinkConfig config_;
+  RepeatScheduler schedule_;
+  std::int64_t backoff_ns_ = 0;
+  std::int64_t next_connect_ns_ = 0;
+  bool last_acked_stop_ = false;
+  std::atomic<std::int64_t> service_now_ns_{0};
+  std::atomic<std::uint32_t> service_seq_{0}, service_done_seq_{0};
   SpscRing<HumanoidCommand, 64> requests_;
   std::thread thread_;
   std::atomic<bool> stop_requested_{false};

@@ -30,10 +30,10 @@
 // frames are delivered, so the host reads everything up to now.
 //
 // Determinism: the same WorldScenario, seed and host inputs (CAN frames sent
-// between steps, IR commands made to arrive with wait_ir_commands() between
-// steps) give bit-identical truth, CAN frames and images. An IR command that
-// arrives while a step runs is handed over at the tick its bytes are read:
-// deterministic only when the host waits for it (wait_ir_commands()).
+// between steps, IR commands made to arrive with serve_ir_until() or
+// wait_ir_commands() between steps) give bit-identical truth, CAN frames and
+// images. An IR command that arrives while a step runs is handed over at the
+// tick its bytes are read: deterministic only when the host waits for it.
 //
 // Scenario use: floor, camera_floor, odometry (true geometry = nominal times
 // (1 + error), slip), robot.start, robot.step_m (slip reference) and the world
@@ -43,9 +43,9 @@
 //
 // IR client: IrLink::start() waits for the server's reply to its first `stop`,
 // so in one lock-step thread start it while the world serves
-// (wait_ir_commands(1, ...) on this thread, start() on another); configure its
-// repeat period beyond the run, so the number of commands sent is the number
-// of distinct commands requested and can be waited for.
+// (wait_ir_commands(1, ...) on this thread, start() on another). In lock-step
+// the client runs stepped (IrLinkConfig::stepped): between steps the driver
+// calls IrLink::service_at(t) and serves with serve_ir_until(service_done).
 //
 // Cameras: render_floor() (gray, the scenario's floor camera on the robot)
 // and render_marker() (BGR, the marker camera on the pan-tilt head) draw the
@@ -175,6 +175,9 @@ class SimWorld {
   // time passed; true when reached. The lock-step host calls it with its IR
   // client's sent-counter before the next step.
   bool wait_ir_commands(std::uint64_t count, int timeout_ms);
+  // Serves the IR clients (simulated time does not advance) until done()
+  // returns true or timeout_ms of wall time passed; true when done.
+  bool serve_ir_until(const std::function<bool()>& done, int timeout_ms);
   // Fault injection: the IRTrans server goes away (connections closed and
   // refused) or comes back on the same port. False if it could not listen again.
   bool set_irtrans_available(bool available) noexcept;
