@@ -195,3 +195,73 @@ TEST(IrTransServerReplies, MalformedLinesGetAnErrorAndTheConnectionSurvives) {
   CHECK(verb.kind == ReplyParse::kError);
   STRCMP_EQUAL("**00018 RESULT OK\n", exchange("Asnd robosapien,stop\r\n").c_str());
 }
+
+// Stepped (lock-step) mode: the link acts only at the loop times the driver
+// gives, whatever wall time passes in between, so repeats and reconnects fall
+// on the same loop times in any build on any machine.
+namespace {
+
+struct SteppedRig {
+  ServedHumanoid humanoid;
+  IrLink link;
+  explicit SteppedRig(IrLinkConfig c) : link(with_stepped(c, humanoid.port())) { link.start(); }
+  static IrLinkConfig with_stepped(IrLinkConfig c, std::uint16_t port) {
+    c.port = port;
+    c.stepped = true;
+    return c;
+  }
+  // One service pass at loop time t_ms; waits (wall time) until it is done.
+  void at(int t_ms) {
+    link.service_at(static_cast<std::int64_t>(t_ms) * 1'000'000);
+    for (int i = 0; i < 5000 && !link.service_done(); ++i) std::this_thread::sleep_for(1ms);
+    CHECK_TRUE(link.service_done());
+  }
+};
+
+}  // namespace
+
+TEST(IrLinkLoopback, SteppedRepeatsFollowTheLoopClockNotTheWallClock) {
+  SteppedRig rig(fast_config(0));  // repeat period 100 ms of loop time
+  CHECK_TRUE(rig.humanoid.wait_for([](const auto& r) { return r.size() == 1; }));  // start()'s stop
+  rig.link.request(HumanoidCommand::kTurnLeft);
+  rig.at(20);  // new command: sent at once
+  CHECK_TRUE(rig.humanoid.wait_for([](const auto& r) { return count(r, HumanoidCommand::kTurnLeft) == 1; }));
+  // 300 ms of wall time pass, but no loop time: no repeat.
+  std::this_thread::sleep_for(300ms);
+  rig.at(40);
+  rig.at(119);
+  LONGS_EQUAL(1, count(rig.humanoid.received(), HumanoidCommand::kTurnLeft));
+  rig.at(120);  // 100 ms of loop time after the send: repeated
+  CHECK_TRUE(rig.humanoid.wait_for([](const auto& r) { return count(r, HumanoidCommand::kTurnLeft) == 2; }));
+  rig.at(200);
+  rig.at(220);
+  CHECK_TRUE(rig.humanoid.wait_for([](const auto& r) { return count(r, HumanoidCommand::kTurnLeft) == 3; }));
+  LONGS_EQUAL(4, rig.link.status().commands_sent);  // stop + three turn_left
+  rig.link.request(HumanoidCommand::kStop);
+  rig.at(240);
+  rig.link.stop();  // `stop` was the last acknowledged command: nothing more is sent
+  LONGS_EQUAL(5, rig.link.status().commands_sent);
+}
+
+TEST(IrLinkLoopback, SteppedReconnectBackoffRunsOnLoopTime) {
+  IrLinkConfig c = fast_config(0);
+  c.backoff_initial_ns = 20'000'000;  // 20, 40, 80, 100 ms of loop time
+  SteppedRig rig(c);
+  rig.link.request(HumanoidCommand::kWalkForward);
+  rig.at(0);
+  CHECK_TRUE(rig.humanoid.wait_for([](const auto& r) { return count(r, HumanoidCommand::kWalkForward) == 1; }));
+  rig.humanoid.drop_clients();
+  rig.link.request(HumanoidCommand::kTurnRight);
+  rig.at(10);  // the send fails: disconnected, next try at 10 + 20 ms
+  CHECK_FALSE(rig.link.status().connected);
+  std::this_thread::sleep_for(200ms);  // wall time alone reconnects nothing
+  rig.at(29);
+  CHECK_FALSE(rig.link.status().connected);
+  LONGS_EQUAL(0, rig.link.status().reconnects);
+  rig.at(30);  // the backoff ran out in loop time: reconnect and send the wanted command
+  CHECK_TRUE(rig.link.status().connected);
+  LONGS_EQUAL(1, rig.link.status().reconnects);
+  CHECK_TRUE(rig.humanoid.wait_for([](const auto& r) { return count(r, HumanoidCommand::kTurnRight) == 1; }));
+  rig.link.stop();  // the last acknowledged command was turn_right: stop is sent
+  CHECK_TRUE(rig.humanoid.wait_for([](const auto& r) { return !r.empty() && r.back() == HumanoidCommand::kStop; }));
+}
