@@ -1,7 +1,9 @@
-// coopnav sim SCENARIO --out DIR — the main job in simulation (issue 8): the
+// coopnav sim SCENARIO --out DIR — the main job in simulation: the
 // host loop drives the simulated wheeled robot over CAN and the simulated
 // humanoid over IRTrans/TCP until the scenario's mission is done or aborted,
 // then writes summary.json, trajectory.csv and the plots.
+#include <unistd.h>
+
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
@@ -30,7 +32,8 @@ constexpr const char* kHelp =
     "                 bundled one: straight5m, curve90 (tools/scenarios/NAME.yaml)\n"
     "  --out DIR      output folder (created): summary.json, trajectory.csv, top_view.png,\n"
     "                 robot_xy_theta.png, humanoid_xy_theta.png, slam_map.png\n"
-    "  --seed N       seed of every random stream: slip, foot slip, pixel noise (default 1)\n"
+    "  --seed N       seed of every random stream: slip, foot slip, pixel noise (default: the\n"
+    "                 scenario's `seed`)\n"
     "  --config FILE  host configuration (loop, slam, navigation, ir, can timings); default: the\n"
     "                 bundled config/sim.yaml. The cameras, geometry and mission come from the\n"
     "                 scenario, as an exact calibration would give them.\n"
@@ -47,7 +50,7 @@ constexpr const char* kHelp =
 int run_sim(int argc, char** argv) {
   std::string scenario_arg, out_dir, config_arg = "sim", can_iface;
   coopnav::sim::MissionRunOptions options;
-  bool quiet = false;
+  bool quiet = false, seed_given = false;
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
     auto value = [&]() -> std::string {
@@ -61,6 +64,7 @@ int run_sim(int argc, char** argv) {
       out_dir = value();
     } else if (a == "--seed") {
       options.seed = coopnav::app::parse_u32(value(), "--seed");
+      seed_given = true;
     } else if (a == "--config") {
       config_arg = value();
     } else if (a == "--can") {
@@ -91,10 +95,16 @@ int run_sim(int argc, char** argv) {
   }
   const coopnav::loop::HostConfig base = coopnav::loop::load_host_config(config_path);
   options.scenario_name = scenario_arg;
+  if (!seed_given) options.seed = ws.scenario.seed;
+  // Progress: one line rewritten in place on a terminal; in a log, a line of
+  // its own every 10 s of simulated time.
+  const bool terminal = isatty(STDERR_FILENO) == 1;
   if (!quiet) {
-    options.progress = [](const coopnav::sim::MissionProgress& p) {
-      std::fprintf(stderr, "\r  t = %6.1f s  humanoid %5.2f / %.2f m along the path  (%s)        ", p.sim_time_s,
-                   p.path_progress_m, p.path_length_m, p.phase);
+    options.progress = [terminal, next_s = 0.0](const coopnav::sim::MissionProgress& p) mutable {
+      if (!terminal && p.sim_time_s < next_s) return;
+      next_s = p.sim_time_s + 10.0;
+      std::fprintf(stderr, "%s  t = %6.1f s  humanoid %5.2f / %.2f m along the path  (%s)%s", terminal ? "\r" : "",
+                   p.sim_time_s, p.path_progress_m, p.path_length_m, p.phase, terminal ? "        " : "\n");
       std::fflush(stderr);
     };
   }
@@ -102,7 +112,7 @@ int run_sim(int argc, char** argv) {
               options.realtime ? "wall clock" : "lock-step", options.can_interface.empty() ? "" : ", CAN on ",
               options.can_interface.c_str(), out_dir.c_str());
   const coopnav::telemetry::MissionRecord record = coopnav::sim::run_mission(ws, base, options);
-  if (!quiet) std::fputs("\n", stderr);
+  if (!quiet && terminal) std::fputs("\n", stderr);
   coopnav::telemetry::write_mission_report(record, out_dir);
   const coopnav::telemetry::MissionSummary& s = record.summary;
   std::printf("mission %s after %.1f s%s%s\n", s.mission_completed ? "completed" : "ABORTED", s.duration_s,

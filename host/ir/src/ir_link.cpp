@@ -55,9 +55,21 @@ void IrLink::start() {
                              " (is irserver running? check ir.host and ir.port)");
   }
   // The first exchange proves it speaks IRTrans: make the humanoid stand still.
-  if (send_command(HumanoidCommand::kStop) == SendOutcome::kFailed) {
-    throw std::runtime_error("the server at " + config_.host + ":" + std::to_string(config_.port) +
-                             " did not answer an IRTrans ASCII request");
+  // Only a well-formed acknowledgement ("**NNNNN RESULT OK") will do.
+  const SendOutcome first = send_command(HumanoidCommand::kStop);
+  if (first != SendOutcome::kAcked) {
+    const std::string where = "the server at " + config_.host + ":" + std::to_string(config_.port);
+    if (fd_ >= 0) {
+      ::close(fd_);
+      fd_ = -1;
+      connected_.store(false);
+    }
+    if (first == SendOutcome::kFailed) {
+      throw std::runtime_error(where + " did not answer an IRTrans ASCII request within " +
+                               std::to_string(config_.reply_timeout_ms) + " ms");
+    }
+    throw std::runtime_error(where + " did not acknowledge `stop` (replied \"" + last_reply_printable() +
+                             "\"; an IRTrans server replies \"**NNNNN RESULT OK\")");
   }
   stop_requested_.store(false);
   schedule_.request(HumanoidCommand::kStop);
@@ -98,6 +110,8 @@ IrLink::SendOutcome IrLink::send_command(HumanoidCommand command) noexcept {
     connected_.store(false, std::memory_order_relaxed);
     return SendOutcome::kFailed;
   }
+  last_reply_len_ = std::min(reply.size(), sizeof last_reply_);
+  std::memcpy(last_reply_, reply.data(), last_reply_len_);
   const ParsedReply parsed = parse_reply(reply);
   if (parsed.kind == ReplyParse::kOk) {
     sent_.fetch_add(1, std::memory_order_relaxed);
@@ -171,6 +185,24 @@ void IrLink::service_at(std::int64_t now_ns) noexcept {
   service_now_ns_.store(now_ns, std::memory_order_relaxed);
   service_seq_.fetch_add(1, std::memory_order_release);
   service_seq_.notify_one();
+}
+
+std::string IrLink::last_reply_printable() const {
+  std::string out;
+  for (std::size_t i = 0; i < last_reply_len_ && out.size() < 80; ++i) {
+    const unsigned char c = static_cast<unsigned char>(last_reply_[i]);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c < 0x20 || c >= 0x7f) {
+      out += '?';
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  if (last_reply_len_ > 80) out += "...";
+  return out;
 }
 
 IrLinkStatus IrLink::status() const noexcept {

@@ -9,10 +9,13 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <time.h>
+
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
-#include <utility>
 #include <cstring>
+#include <utility>
 
 namespace coopnav::ir {
 
@@ -31,10 +34,24 @@ void Fd::reset() noexcept {
 
 namespace {
 
-int wait_for(int fd, short events, int timeout_ms) noexcept {
+// Every timeout is a deadline for the whole operation, fixed when it starts:
+// a peer that drips one byte at a time, or signals that interrupt poll(),
+// cannot stretch it.
+std::int64_t monotonic_ms() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000 + ts.tv_nsec / 1'000'000;
+}
+
+std::int64_t deadline_after(int timeout_ms) noexcept { return monotonic_ms() + (timeout_ms > 0 ? timeout_ms : 0); }
+
+// Waits for `events` until the deadline: the revents, 0 at the deadline, -errno on error.
+int wait_for(int fd, short events, std::int64_t deadline_ms) noexcept {
   pollfd p{fd, events, 0};
   for (;;) {
-    const int rc = ::poll(&p, 1, timeout_ms);
+    const std::int64_t left = deadline_ms - monotonic_ms();
+    if (left <= 0) return 0;
+    const int rc = ::poll(&p, 1, static_cast<int>(left));
     if (rc < 0 && errno == EINTR) continue;
     if (rc < 0) return -errno;
     if (rc == 0) return 0;
@@ -58,6 +75,7 @@ TcpResult tcp_connect(const char* host, std::uint16_t port, int timeout_ms) noex
     return result;
   }
   result.error = ECONNREFUSED;
+  const std::int64_t deadline = deadline_after(timeout_ms);  // for all addresses together
   for (addrinfo* a = list; a != nullptr; a = a->ai_next) {
     Fd fd(::socket(a->ai_family, a->ai_socktype | SOCK_NONBLOCK | SOCK_CLOEXEC, a->ai_protocol));
     if (!fd.valid()) {
@@ -66,7 +84,7 @@ TcpResult tcp_connect(const char* host, std::uint16_t port, int timeout_ms) noex
     }
     int rc = ::connect(fd.get(), a->ai_addr, a->ai_addrlen);
     if (rc != 0 && errno == EINPROGRESS) {
-      const int ev = wait_for(fd.get(), POLLOUT, timeout_ms);
+      const int ev = wait_for(fd.get(), POLLOUT, deadline);
       if (ev == 0) {
         result.error = ETIMEDOUT;
         continue;
@@ -117,6 +135,7 @@ TcpResult tcp_listen_loopback(std::uint16_t port, std::uint16_t& bound_port) noe
 }
 
 IoStatus write_all(int fd, std::string_view data, int timeout_ms) noexcept {
+  const std::int64_t deadline = deadline_after(timeout_ms);
   while (!data.empty()) {
     const ssize_t n = ::send(fd, data.data(), data.size(), MSG_NOSIGNAL);
     if (n > 0) {
@@ -125,7 +144,7 @@ IoStatus write_all(int fd, std::string_view data, int timeout_ms) noexcept {
     }
     if (n < 0 && errno == EINTR) continue;
     if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
-      const int ev = wait_for(fd, POLLOUT, timeout_ms);
+      const int ev = wait_for(fd, POLLOUT, deadline);
       if (ev == 0) return IoStatus::kTimeout;
       if (ev < 0 || (ev & (POLLERR | POLLHUP))) return IoStatus::kClosed;
       continue;
@@ -142,7 +161,7 @@ void LineReader::compact() noexcept {
   consumed_ = 0;
 }
 
-IoStatus LineReader::fill(int fd, int timeout_ms) noexcept {
+IoStatus LineReader::fill(int fd, std::int64_t deadline_ms) noexcept {
   compact();
   if (used_ == kCapacity) return IoStatus::kTooLong;
   for (;;) {
@@ -154,7 +173,7 @@ IoStatus LineReader::fill(int fd, int timeout_ms) noexcept {
     if (n == 0) return IoStatus::kClosed;
     if (errno == EINTR) continue;
     if (errno != EAGAIN && errno != EWOULDBLOCK) return IoStatus::kClosed;
-    const int ev = wait_for(fd, POLLIN, timeout_ms);
+    const int ev = wait_for(fd, POLLIN, deadline_ms);
     if (ev == 0) return IoStatus::kTimeout;
     if (ev < 0) return IoStatus::kError;
     // POLLIN or POLLHUP/POLLERR: recv tells which.
@@ -162,6 +181,7 @@ IoStatus LineReader::fill(int fd, int timeout_ms) noexcept {
 }
 
 IoStatus LineReader::read_line(int fd, std::string_view& line, int timeout_ms) noexcept {
+  const std::int64_t deadline = deadline_after(timeout_ms);
   for (;;) {
     const char* begin = buffer_ + consumed_;
     const void* nl = std::memchr(begin, '\n', used_ - consumed_);
@@ -171,7 +191,7 @@ IoStatus LineReader::read_line(int fd, std::string_view& line, int timeout_ms) n
       consumed_ += len;
       return IoStatus::kOk;
     }
-    const IoStatus s = fill(fd, timeout_ms);
+    const IoStatus s = fill(fd, deadline);
     if (s == IoStatus::kTooLong) clear();
     if (s != IoStatus::kOk) return s;
   }
@@ -179,8 +199,9 @@ IoStatus LineReader::read_line(int fd, std::string_view& line, int timeout_ms) n
 
 IoStatus LineReader::read_exact(int fd, std::size_t n, std::string_view& bytes, int timeout_ms) noexcept {
   if (n > kCapacity) return IoStatus::kTooLong;
+  const std::int64_t deadline = deadline_after(timeout_ms);
   while (used_ - consumed_ < n) {
-    const IoStatus s = fill(fd, timeout_ms);
+    const IoStatus s = fill(fd, deadline);
     if (s != IoStatus::kOk) return s;
   }
   bytes = std::string_view(buffer_ + consumed_, n);

@@ -1,4 +1,4 @@
-# coopnav run (owner: run): the built executable's start-up errors on a
+# coopnav run: the built executable's start-up errors on a
 # machine without the hardware — each a one-line message naming the thing,
 # exit status 2 — and --help. Links coopnav_ir for an in-process IRTrans server.
 coopnav_add_test(NAME test_cmd_run
@@ -15,3 +15,12 @@ coopnav_add_test(NAME test_run_operator_stop
   LIBS coopnav_loop coopnav_can coopnav_warnings
   LABELS unit TIMEOUT 60)
 target_compile_definitions(test_run_operator_stop PRIVATE COOPNAV_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+
+# coopnav sim: the scenario's seed is the run's default seed.
+coopnav_add_test(NAME test_cmd_sim
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_cmd_sim.cpp
+  LIBS coopnav_warnings
+  LABELS unit TIMEOUT 120)
+add_dependencies(test_cmd_sim coopnav)
+target_compile_definitions(test_cmd_sim PRIVATE COOPNAV_EXE="$<TARGET_FILE:coopnav>"
+                                                COOPNAV_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/tools/scenarios")

@@ -63,9 +63,13 @@ class IrLink {
   IrLink(const IrLink&) = delete;
   IrLink& operator=(const IrLink&) = delete;
 
-  // Start-up (not real-time): connects once and starts the thread. Throws
-  // std::runtime_error naming the server and the reason when it cannot be
-  // reached, so a wrong address is a clear error at start, not a silent retry.
+  // Start-up (not real-time): connects once, sends `stop` and starts the
+  // thread. Throws std::runtime_error naming the server and the reason when it
+  // cannot be reached or does not acknowledge that `stop` with a well-formed
+  // IRTrans reply ("**NNNNN RESULT OK"; an HTTP server, "RESULT ERROR" or a
+  // wrong length field is refused), so a wrong address is a clear error at
+  // start, not a silent retry. Takes at most connect_timeout_ms plus two
+  // reply_timeout_ms (deadlines, whatever the server trickles).
   void start();
   // Sends `stop` to the humanoid (best effort; stepped: unless `stop` was the
   // last command acknowledged), then ends the thread. Idempotent.
@@ -95,12 +99,15 @@ class IrLink {
   void final_stop() noexcept;
   bool connect_once(int& error) noexcept;
   SendOutcome send_command(HumanoidCommand command) noexcept;
+  std::string last_reply_printable() const;
 
   IrLinkConfig config_;
   RepeatScheduler schedule_;
   std::int64_t backoff_ns_ = 0;
   std::int64_t next_connect_ns_ = 0;
   bool last_acked_stop_ = false;
+  char last_reply_[96] = {};  // the start of the last reply line, for start()'s message
+  std::size_t last_reply_len_ = 0;
   std::atomic<std::int64_t> service_now_ns_{0};
   std::atomic<std::uint32_t> service_seq_{0}, service_done_seq_{0};
   SpscRing<HumanoidCommand, 64> requests_;

@@ -50,7 +50,8 @@ TcpResult tcp_listen_loopback(std::uint16_t port, std::uint16_t& bound_port) noe
 
 enum class IoStatus { kOk, kTimeout, kClosed, kTooLong, kError };
 
-// Writes all of `data` within timeout_ms.
+// Writes all of `data` within timeout_ms. Every timeout in this file is a
+// deadline for the whole call (a peer trickling bytes cannot extend it).
 IoStatus write_all(int fd, std::string_view data, int timeout_ms) noexcept;
 
 // Reads bytes from a stream and hands out complete lines. Capacity is fixed.
@@ -58,7 +59,7 @@ class LineReader {
  public:
   static constexpr std::size_t kCapacity = 512;
 
-  // Waits at most timeout_ms for one complete line (newline included) and
+  // Waits at most timeout_ms in all for one complete line (newline included) and
   // sets `line` to it (valid until the next call). kTooLong: a line longer
   // than kCapacity; the buffer is then discarded.
   IoStatus read_line(int fd, std::string_view& line, int timeout_ms) noexcept;
@@ -67,7 +68,7 @@ class LineReader {
   void clear() noexcept { used_ = consumed_ = 0; }
 
  private:
-  IoStatus fill(int fd, int timeout_ms) noexcept;
+  IoStatus fill(int fd, std::int64_t deadline_ms) noexcept;  // CLOCK_MONOTONIC ms
   void compact() noexcept;
 
   char buffer_[kCapacity] = {};

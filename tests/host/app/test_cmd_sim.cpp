@@ -1,0 +1,97 @@
+// `coopnav sim` as the built executable: the scenario file's `seed:` is the
+// run's default seed, and --seed overrides it (both printed and in
+// summary.json). A 0.3 m variant of the bundled straight5m keeps it short.
+#include <CppUTest/TestHarness.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class TempDir {
+ public:
+  TempDir() {
+    char tmpl[] = "/tmp/coopnav_sim_test_XXXXXX";
+    if (mkdtemp(tmpl) == nullptr) throw std::runtime_error("mkdtemp failed");
+    path_ = tmpl;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// straight5m.yaml with `seed: 1` -> `seed: <seed>` and a 0.3 m mission.
+std::string write_scenario(const TempDir& dir, unsigned seed) {
+  std::string t = read_text(std::string(COOPNAV_SCENARIO_DIR) + "/straight5m.yaml");
+  auto replace_once = [&](const std::string& from, const std::string& to) {
+    const std::size_t pos = t.find(from);
+    if (pos == std::string::npos || t.find(from, pos + 1) != std::string::npos) {
+      throw std::logic_error("straight5m.yaml: '" + from + "' not found exactly once");
+    }
+    t.replace(pos, from.size(), to);
+  };
+  replace_once("\nseed: 1\n", "\nseed: " + std::to_string(seed) + "\n");
+  replace_once("  - straight_m: 5.0", "  - straight_m: 0.3");
+  const std::string path = dir.path() + "/short.yaml";
+  std::ofstream(path) << t;
+  return path;
+}
+
+struct Run {
+  int status = -1;
+  std::string out, summary;
+};
+
+Run run_sim(const TempDir& dir, const std::string& args) {
+  const std::string out = dir.path() + "/stdout.txt";
+  const std::string cmd = std::string("'") + COOPNAV_EXE + "' sim " + args + " --quiet >'" + out + "' 2>&1";
+  const int raw = std::system(cmd.c_str());
+  Run r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = read_text(out);
+  r.summary = read_text(dir.path() + "/out/summary.json");
+  return r;
+}
+
+}  // namespace
+
+TEST_GROUP(CmdSim){};
+
+TEST(CmdSim, TheScenarioSeedIsTheDefault) {
+  TempDir dir;
+  const std::string scenario = write_scenario(dir, 7);
+  const Run r = run_sim(dir, "'" + scenario + "' --out '" + dir.path() + "/out'");
+  LONGS_EQUAL_TEXT(0, r.status, r.out.c_str());
+  STRCMP_CONTAINS("(seed 7,", r.out.c_str());
+  STRCMP_CONTAINS("\"seed\":7,", r.summary.c_str());
+}
+
+TEST(CmdSim, SeedOptionOverridesTheScenario) {
+  TempDir dir;
+  const std::string scenario = write_scenario(dir, 7);
+  const Run r = run_sim(dir, "'" + scenario + "' --seed 3 --out '" + dir.path() + "/out'");
+  LONGS_EQUAL_TEXT(0, r.status, r.out.c_str());
+  STRCMP_CONTAINS("(seed 3,", r.out.c_str());
+  STRCMP_CONTAINS("\"seed\":3,", r.summary.c_str());
+}
