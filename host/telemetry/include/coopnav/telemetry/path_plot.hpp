@@ -3,7 +3,10 @@
 // thesis Figs. 3.7 / 3.8: lines, true vs estimated trajectory). Reusable for
 // any number of paths (e.g. both robots of a mission).
 //
-// NOT real-time code: allocates the canvas; O(pixels + points).
+// NOT real-time code: allocates the canvas; O(pixels + points), the canvas at
+// most 20000 px a side and the grid at most 40 lines per axis whatever the
+// extent; coordinates beyond 100 km (or not finite) are refused
+// (std::invalid_argument).
 #pragma once
 
 #include <string>
@@ -19,7 +22,9 @@ struct PlotPoint {
 
 class PathPlot {
  public:
-  // Frame rectangle shown (metres) and the canvas width in pixels (height follows the aspect).
+  // Frame rectangle shown (metres) and the canvas width in pixels (height
+  // follows the aspect). Throws std::invalid_argument for an empty or
+  // non-finite rectangle, one beyond 100 km, or a canvas over 20000 px a side.
   PathPlot(double x_min_m, double x_max_m, double y_min_m, double y_max_m, int width_px = 800);
 
   // Line ρ = x cos α + y sin α, clipped to the rectangle.
