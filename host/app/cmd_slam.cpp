@@ -65,8 +65,23 @@ void print_table(const coopnav::sim::ExperimentResult& r) {
                 l.estimate_world.rho_m, rad_to_deg(l.estimate_world.alpha_rad), l.rho_error_m,
                 rad_to_deg(l.alpha_error_rad));
   }
-  std::printf("\n  max error: %.4f m, %.2f deg   (thesis: 0.05 m, 3 deg; goal: 0.02 m, 1.0 deg)\n", r.max_rho_error_m,
-              rad_to_deg(r.max_alpha_error_rad));
+  // Over the lines that were found: an unobserved line has no error (it is counted instead).
+  double max_rho_m = 0.0, max_alpha_rad = 0.0;
+  int found = 0;
+  for (const auto& l : r.landmarks) {
+    if (!l.found) continue;
+    ++found;
+    max_rho_m = std::max(max_rho_m, l.rho_error_m);
+    max_alpha_rad = std::max(max_alpha_rad, l.alpha_error_rad);
+  }
+  const int not_found = static_cast<int>(r.landmarks.size()) - found;
+  if (found == 0) {
+    std::printf("\n  max error: none of the %d lines was found\n", not_found);
+  } else {
+    std::printf("\n  max error over the %d lines found: %.4f m, %.2f deg   (thesis: 0.05 m, 3 deg; goal: 0.02 m, 1.0 deg)\n",
+                found, max_rho_m, rad_to_deg(max_alpha_rad));
+    if (not_found > 0) std::printf("  lines not found: %d\n", not_found);
+  }
   std::printf("  robot position RMSE: SLAM %.4f m, odometry only %.4f m (ratio %.2f; goal <= 0.5)\n",
               r.robot_position_rmse_m, r.odometry_only_position_rmse_m,
               r.robot_position_rmse_m / std::max(1e-12, r.odometry_only_position_rmse_m));
