@@ -7,13 +7,16 @@
 
 namespace {
 
+std::FILE* g_usage_out = stdout;  // where print_usage's command list goes
+
 void print_usage(std::FILE* out) {
+  g_usage_out = out;
   std::fprintf(out,
                "usage: coopnav <command> [options]\n"
                "       coopnav <command> --help\n\n"
                "commands:\n");
   coopnav::app::for_each_command([](const coopnav::app::Command& c) {
-    std::fprintf(stdout, "  %-16.*s %.*s\n", static_cast<int>(c.name.size()), c.name.data(),
+    std::fprintf(g_usage_out, "  %-16.*s %.*s\n", static_cast<int>(c.name.size()), c.name.data(),
                  static_cast<int>(c.summary.size()), c.summary.data());
   });
 }

@@ -1,5 +1,6 @@
 #include "resources.hpp"
 
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
@@ -11,6 +12,7 @@ namespace coopnav::app {
 
 std::string resolve_bundled(const std::string& arg, const std::string& folder, const std::string& what) {
   if (fs::is_regular_file(arg)) return arg;
+  if (fs::is_directory(arg)) throw std::runtime_error("'" + arg + "' is a folder, not a " + what + " file");
   const std::string file = folder + "/" + arg + ".yaml";
   if (fs::exists(file)) return file;
   std::error_code ec;
@@ -25,9 +27,14 @@ std::string resolve_bundled(const std::string& arg, const std::string& folder, c
 
 std::uint32_t parse_u32(const std::string& s, const std::string& option) {
   char* end = nullptr;
+  errno = 0;
   const unsigned long v = std::strtoul(s.c_str(), &end, 10);
-  if (s.empty() || s[0] == '-' || *end != '\0' || v > 0xffffffffUL) {
-    throw std::runtime_error(option + " needs a non-negative integer, got '" + s + "'");
+  const std::string shown = s.size() > 40 ? s.substr(0, 40) + "..." : s;  // never echo a huge argument whole
+  if (s.empty() || s[0] == '-' || s[0] == '+' || s[0] == ' ' || *end != '\0') {
+    throw std::runtime_error(option + " needs a non-negative integer, got '" + shown + "'");
+  }
+  if (v > 0xffffffffUL || errno == ERANGE) {
+    throw std::runtime_error(option + " must be at most 4294967295, got '" + shown + "'");
   }
   return static_cast<std::uint32_t>(v);
 }

@@ -95,3 +95,33 @@ TEST(CmdSim, SeedOptionOverridesTheScenario) {
   STRCMP_CONTAINS("(seed 3,", r.out.c_str());
   STRCMP_CONTAINS("\"seed\":3,", r.summary.c_str());
 }
+
+// Bad arguments: one clear line naming the problem, exit status 2, nothing run.
+TEST(CmdSim, AFolderAsScenarioIsNamedAsAFolder) {
+  TempDir dir;
+  const Run r = run_sim(dir, "'" + dir.path() + "' --out '" + dir.path() + "/out'");
+  LONGS_EQUAL(2, r.status);
+  STRCMP_CONTAINS("is a folder, not a scenario file", r.out.c_str());
+}
+
+TEST(CmdSim, ASeedBeyond32BitsSaysTheRange) {
+  TempDir dir;
+  const std::string scenario = write_scenario(dir, 7);
+  const Run r = run_sim(dir, "'" + scenario + "' --seed 4294967296 --out '" + dir.path() + "/out'");
+  LONGS_EQUAL(2, r.status);
+  STRCMP_CONTAINS("--seed must be at most 4294967295, got '4294967296'", r.out.c_str());
+  const Run n = run_sim(dir, "'" + scenario + "' --seed -3 --out '" + dir.path() + "/out'");
+  LONGS_EQUAL(2, n.status);
+  STRCMP_CONTAINS("--seed needs a non-negative integer, got '-3'", n.out.c_str());
+}
+
+// `coopnav` without a command: the whole usage on stderr, exit 2.
+TEST(CmdSim, NoCommandPrintsTheWholeUsageOnStderr) {
+  TempDir dir;
+  const std::string out = dir.path() + "/o.txt", err = dir.path() + "/e.txt";
+  const int raw = std::system((std::string("'") + COOPNAV_EXE + "' >'" + out + "' 2>'" + err + "'").c_str());
+  LONGS_EQUAL(2, WIFEXITED(raw) ? WEXITSTATUS(raw) : -1);
+  STRCMP_EQUAL("", read_text(out).c_str());
+  STRCMP_CONTAINS("usage: coopnav <command>", read_text(err).c_str());
+  STRCMP_CONTAINS("  sim ", read_text(err).c_str());
+}
