@@ -422,6 +422,20 @@ class Parser {
       ordered(q, k, "curve_step_deg", p.curve_step_rad, "heading_done_deg", p.heading_done_rad, kToDeg,
               "a curve step no larger than the heading tolerance is done before it starts");
     }
+    // Across two sections: the key given in the file is blamed (leg_done_m first).
+    if (!(s.sequencer.leg_done_m > s.humanoid.walk_done_m)) {
+      const YAML::Node q = m["sequencer"], h = m["humanoid"];
+      const bool blame_leg = (q && q["leg_done_m"]) || !(h && h["walk_done_m"]);
+      const std::string msg = "navigation.sequencer.leg_done_m (" + fmt(s.sequencer.leg_done_m) +
+                              ") must be greater than navigation.humanoid.walk_done_m (" + fmt(s.humanoid.walk_done_m) +
+                              "): else the humanoid could stop for good within walk_done of a leg's end but outside "
+                              "leg_done, and the leg would never end";
+      if (blame_leg) {
+        r_.fail(q ? at(q, "leg_done_m") : m, "navigation.sequencer.leg_done_m", msg);
+      } else {
+        r_.fail(at(h, "walk_done_m"), "navigation.humanoid.walk_done_m", msg);
+      }
+    }
 
     if (const YAML::Node c = section(m, "navigation", "position", kOpt)) {
       const std::string k = "navigation.position";

@@ -369,6 +369,13 @@ TEST(HostConfigFile, HysteresisPairsMustBeOrdered) {
                   "must be greater than navigation.sequencer.heading_done_deg (4)");
 }
 
+// A pair across two sections is checked by the parser too, with the file,
+// line and key (the loop's constructor used to be the only check).
+TEST(HostConfigFile, LegDoneMustExceedWalkDoneAcrossSections) {
+  expect_rejected("leg_done_m: 0.06", "leg_done_m: 0.03", "navigation.sequencer.leg_done_m",
+                  "navigation.sequencer.leg_done_m (0.03) must be greater than navigation.humanoid.walk_done_m (0.04)");
+}
+
 TEST(HostConfigFile, HysteresisAgainstADefaultBlamesTheGivenKey) {
   // Only turn_done_deg given, above the default turn_start (20°): the error names turn_done_deg.
   std::string text = kMinimal;
