@@ -16,6 +16,7 @@
 #include <Eigen/LU>
 
 #include "coopnav/common/angles.hpp"
+#include "coopnav/common/yaml_file.hpp"
 #include "coopnav/estimation/ekf_slam.hpp"
 #include "coopnav/vision/floor_lines.hpp"
 
@@ -548,26 +549,12 @@ class Parser {
 }  // namespace
 
 HostConfig parse_host_config(const std::string& yaml_text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
-  if (root.IsNull()) throw ConfigError(source + ": empty configuration");
+  const YAML::Node root = parse_yaml_document(yaml_text, source);
+  if (!root.IsDefined() || root.IsNull()) throw ConfigError(source + ": empty configuration");
   return Parser(source).parse(root);
 }
 
-HostConfig load_host_config(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw ConfigError(path + ": cannot read: is a directory");
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot read: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ConfigError(path + ": cannot read: " + std::strerror(errno));
-  return parse_host_config(text.str(), path);
-}
+HostConfig load_host_config(const std::string& path) { return parse_host_config(read_yaml_file(path), path); }
 
 void require_hardware_keys(const HostConfig& config, const std::string& source) {
   if (config.camera_floor.device.empty())

@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "coopnav/common/angles.hpp"
+#include "coopnav/common/yaml_file.hpp"
 #include "coopnav/common/yaml_reader.hpp"
 
 namespace coopnav::sim {
@@ -187,21 +188,10 @@ FilterSpec parse_filter(const Reader& r, const YAML::Node& n) {
 }  // namespace
 
 YAML::Node load_scenario_yaml(const std::string& yaml_text, const std::string& source) {
-  try {
-    return YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-  }
+  return parse_yaml_document(yaml_text, source);
 }
 
-std::string read_scenario_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": cannot open the scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ScenarioError(path + ": cannot read the scenario file");
-  return text.str();
-}
+std::string read_scenario_file(const std::string& path) { return read_yaml_file(path); }
 
 Scenario parse_scenario_sections(const YAML::Node& root, const std::string& source, RobotPathRule path_rule) {
   const Reader r(source);

@@ -430,9 +430,10 @@ TEST(HostConfigFile, MountThatCannotSeeTheFloorIsRejected) {
 
 TEST(HostConfigFile, SyntaxErrorsAndUnreadableFilesAreConfigErrors) {
   // yaml-cpp notices the unclosed list at the end of the text (line 3).
-  STRCMP_CONTAINS("bad.yaml:3: YAML syntax error: end of sequence flow not found",
+  STRCMP_CONTAINS("bad.yaml:3: not valid YAML: end of sequence flow not found",
                   error_of("loop:\n  period_ms: [20\n", "bad.yaml").c_str());
   STRCMP_CONTAINS("e.yaml: empty configuration", error_of("", "e.yaml").c_str());
+  STRCMP_CONTAINS("two.yaml:3: a second YAML document", error_of("loop:\n  period_ms: 20\n---\nloop: {}\n", "two.yaml").c_str());
   STRCMP_CONTAINS("l.yaml:1: expected a mapping of the sections", error_of("- 1\n- 2\n", "l.yaml").c_str());
   try {
     load_host_config("/nonexistent/coopnav.yaml");

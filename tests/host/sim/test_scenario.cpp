@@ -1,4 +1,5 @@
-// Scenario files: the keys of issue 5, and errors that name the key and its line.
+// Scenario files: the SLAM sections' keys (docs/scenarios.md), and errors
+// that name the key and its line.
 #include <CppUTest/TestHarness.h>
 
 #include <string>
@@ -145,6 +146,34 @@ TEST(Scenario, LinesAndGridTogetherAreRejected) {
 TEST(Scenario, InvalidYamlReportsTheLine) {
   const std::string e = error_of("seed: 1\nfloor: [unclosed\n");
   CHECK_TEXT(contains(e, "not valid YAML"), e.c_str());
+}
+
+// One rule for every YAML file the project reads (coopnav/common/yaml_file.hpp):
+// a key given twice anywhere, or a second document, is an error with its line.
+TEST(Scenario, AKeyGivenTwiceIsRejectedWithBothLines) {
+  const std::string top = error_of(with("seed: 7\n", "seed: 7\nseed: 2\n"));
+  CHECK_TEXT(contains(top, "test.yaml:2: key 'seed': given twice (first on line 1)"), top.c_str());
+  const std::string nested = error_of(with("floor:\n", "floor:\n  appearance: {}\n  appearance: {}\n"));
+  CHECK_TEXT(contains(nested, "test.yaml:4: key 'floor.appearance': given twice (first on line 3)"), nested.c_str());
+}
+
+TEST(Scenario, ASecondDocumentIsRejected) {
+  const std::string e = error_of(kValid + "---\nseed: 5\n");
+  CHECK_TEXT(contains(e, "a second YAML document"), e.c_str());
+  // An empty second document is one too, named at its marker.
+  const std::string empty = error_of("seed: 1\n---\n");
+  CHECK_TEXT(contains(empty, "test.yaml:2: a second YAML document"), empty.c_str());
+}
+
+TEST(Scenario, AnOversizedOrEndlessFileIsRefusedBeforeParsing) {
+  try {
+    load_scenario("/dev/zero");  // never ends: read up to the cap, then refused
+    FAIL("no exception for /dev/zero");
+  } catch (const ScenarioError& e) {
+    CHECK_TEXT(contains(e.what(), "/dev/zero: cannot read: larger than 1024 KiB"), e.what());
+  }
+  const std::string huge = kValid + "# " + std::string(1 << 20, 'x') + "\n";
+  CHECK_TEXT(contains(error_of(huge), "larger than 1024 KiB"), error_of(huge).c_str());
 }
 
 TEST(Scenario, UnreadableFileIsNamed) {
