@@ -1,5 +1,5 @@
-# coopnav_loop: the host's real-time cycle (DESIGN.md "One cycle of the host
-# loop") and what it is configured with. Sources in src/ are picked up
+# coopnav_loop: the host's real-time cycle (docs/mission.md, "One cycle") and
+# what it is configured with. Sources in src/ are picked up
 # automatically; public headers in include/coopnav/loop/.
 file(GLOB coopnav_loop_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(coopnav_loop STATIC ${coopnav_loop_SOURCES})

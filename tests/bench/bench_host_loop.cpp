@@ -1,6 +1,6 @@
 // bench_host_loop: the host loop's cycle execution time at three camera
-// resolutions (issue 7, "Benchmark: cycle execution time percentiles for the
-// full loop at 160x120, 320x240 and 640x480").
+// resolutions: percentiles of the full loop's cycle execution time at
+// 160x120, 320x240 and 640x480.
 //
 // Part 1, the full loop: for each resolution both cameras of the bundled
 // straight5m scenario are set to it (scenario.camera_floor and

@@ -1,4 +1,4 @@
-# bench_host_loop (owner: loopbench): the full host loop (run_mission, lock-step,
+# bench_host_loop: the full host loop (run_mission, lock-step,
 # one seed) at 160x120, 320x240 and 640x480 cameras — cycle execution time
 # percentiles and the ratio to 160x120 — plus the floor step (FloorObserver)
 # against cv::HoughLines and the marker step (RhombusDetector + P4P) alone.

@@ -1,4 +1,4 @@
-# One full floor-frame step at 320x240 with 40 landmarks (owner: slam).
+# One full floor-frame step at 320x240 with 40 landmarks.
 coopnav_add_benchmark(NAME bench_slam_frame
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/bench_slam_frame.cpp
   LIBS coopnav_sim)

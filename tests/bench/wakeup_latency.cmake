@@ -1,4 +1,4 @@
-# bench_wakeup_latency (owner: rtbench): wake-up latency of the host loop's
+# bench_wakeup_latency: wake-up latency of the host loop's
 # executive (coopnav::rt::PeriodicLoop<MonotonicClock>) against cyclictest
 # (Debian's rt-tests) run in the same benchmark, one after the other, at the
 # same period, cycle count and SCHED_FIFO priority, under the same background

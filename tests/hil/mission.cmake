@@ -1,4 +1,4 @@
-# HIL: the main job with --can on vcan (owner: lead). The coopnav executable is
+# HIL: the main job with --can on vcan. The coopnav executable is
 # started as a real process; candump judges the traffic.
 coopnav_add_hil_test(NAME hil_mission_can
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_mission_can_hil.cpp

@@ -1,4 +1,4 @@
-# Protocol interop tests (owner: protocol): our generated codec against candied
+# Protocol interop tests: our generated codec against candied
 # (npm, installed by `tools/npm-install tests/interop` from package-lock.json) and
 # can-utils. See docs/protocol.md.
 find_program(NODE node)

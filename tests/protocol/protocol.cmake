@@ -1,4 +1,4 @@
-# Protocol codec tests (owner: protocol). See docs/protocol.md.
+# Protocol codec tests. See docs/protocol.md.
 
 # The codec compiled like firmware code (-fno-exceptions -fno-rtti, -Werror).
 add_library(coopnav_protocol_freestanding_probe STATIC ${CMAKE_CURRENT_SOURCE_DIR}/freestanding_probe.cpp)

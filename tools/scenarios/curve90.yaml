@@ -1,4 +1,4 @@
-# curve90 — the main job of issue 8 (thesis §4.5, Figs. 4.19-4.22): the
+# curve90 — the main job (thesis §4.5, Figs. 4.19-4.22): the
 # wheeled robot walks the humanoid 2 m straight, through a 90° curve to the
 # left (counter-clockwise, on the spot, in steps: §4.5) and 2 m straight on.
 # Everything but the floor and the mission is as in straight5m.yaml (the same

@@ -1,4 +1,4 @@
-# straight5m — the main job of issue 8 (thesis §4.8, Figs. 4.15-4.18): the
+# straight5m — the main job (thesis §4.8, Figs. 4.15-4.18): the
 # wheeled robot walks the humanoid 5 m in a straight line. The humanoid's foot
 # slip is such that, open loop, it ends >= 0.5 m off the line after 5 m
 # (tests/host/sim/test_scenario_mission.cpp checks this for seeds 1..10); the

@@ -104,7 +104,7 @@ CameraMarkerSpec parse_camera_marker(const Reader& r, const YAML::Node& n) {
   return c;
 }
 
-// `mission: [{straight_m: d} | {turn_deg: a}...]` (issue 8): metres and
+// `mission: [{straight_m: d} | {turn_deg: a}...]`: metres and
 // degrees CCW in the file, MissionLeg values in metres and radians.
 std::vector<navigation::MissionLeg> parse_mission(const Reader& r, const YAML::Node& n) {
   if (!n.IsSequence() || n.size() == 0)

@@ -1,4 +1,4 @@
-# Owner: calib (issue 6, intrinsic calibration).
+# Intrinsic camera calibration (docs/calibration.md).
 coopnav_add_test(NAME test_calibration_core
   SOURCES test_zhang_closed_form.cpp test_reprojection.cpp test_refinement.cpp
           test_pattern_spec.cpp test_camera_file.cpp

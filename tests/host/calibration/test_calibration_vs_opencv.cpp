@@ -53,7 +53,7 @@ void checkAgainstOpenCvAndTruth(const std::vector<PlanarView>& views, const char
               what, k.fx, k.fy, k.cx, k.cy, k.k1, k.k2, ours.rms_px, what, cv_.fx, cv_.fy, cv_.cx,
               cv_.cy, cv_.k1, cv_.k2, cv_.rms, what, truth.fx, truth.fy, truth.cx, truth.cy,
               truth.k1, truth.k2);
-  // Issue 6: within 0.5 % of OpenCV's fx, fy, cx, cy and 5 % of its RMS ...
+  // Within 0.5 % of OpenCV's fx, fy, cx, cy and 5 % of its RMS ...
   DOUBLES_EQUAL(cv_.fx, k.fx, 0.005 * cv_.fx);
   DOUBLES_EQUAL(cv_.fy, k.fy, 0.005 * cv_.fy);
   DOUBLES_EQUAL(cv_.cx, k.cx, 0.005 * cv_.cx);

@@ -1,4 +1,4 @@
-# host/camera (owner: run): frame conversion in place, the capture thread on a
+# host/camera: frame conversion in place, the capture thread on a
 # scripted source (publishing, wrong-size frames counted, failed reads,
 # stop), and the V4L2 source's start-up errors. No camera needed.
 coopnav_add_test(NAME test_camera

@@ -1,4 +1,4 @@
-# Estimation (owner: slam): motion model, line sensor model, EKF-SLAM.
+# Estimation: motion model, line sensor model, EKF-SLAM.
 coopnav_add_test(NAME test_estimation_models
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_odometry_model.cpp ${CMAKE_CURRENT_LIST_DIR}/test_line_model.cpp
   LIBS coopnav_estimation

@@ -16,7 +16,7 @@
 using namespace coopnav;
 using namespace coopnav::estimation;
 
-static_assert(kMaxLandmarks >= 40, "the issue asks for at least 40 landmarks");
+static_assert(kMaxLandmarks >= 40, "the map must hold at least 40 landmarks (docs/slam.md)");
 
 namespace {
 

@@ -1,4 +1,4 @@
-# The host loop's configuration file (owner: config): parser, validator, shipped examples.
+# The host loop's configuration file: parser, validator, shipped examples.
 # Links coopnav_sim only to compare the floor camera mount with sim::floor_camera_mount().
 coopnav_add_test(NAME test_host_config_file
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_host_config_file.cpp

@@ -1,4 +1,4 @@
-# Kamata's P4P, the Gauss–Newton refinement and the humanoid's pose (owner: marker).
+# Kamata's P4P, the Gauss–Newton refinement and the humanoid's pose.
 coopnav_add_test(NAME test_kamata_p4p
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_kamata_p4p.cpp
           ${CMAKE_CURRENT_LIST_DIR}/test_pose_refine.cpp

@@ -1,6 +1,6 @@
 // End to end: render the humanoid with its marker at known poses, detect the
 // rhombus, solve Kamata's P4P, compose through robot and pan-tilt, and compare
-// the humanoid's floor pose with the truth (issue 6 acceptance: 2 cm, 2° at
+// the humanoid's floor pose with the truth (within 2 cm, 2° at
 // 1.5 m, 640x480).
 #include <CppUTest/TestHarness.h>
 

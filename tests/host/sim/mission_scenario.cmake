@@ -1,4 +1,4 @@
-# Mission scenario files (owner: scenario): the `mission` section of issue 8,
+# Mission scenario files: the `mission` section (docs/scenarios.md),
 # its validation, and the bundled tools/scenarios/straight5m.yaml and curve90.yaml.
 coopnav_add_test(NAME test_scenario_mission
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_scenario_mission.cpp

@@ -1,4 +1,4 @@
-# Fast camera frames for the world simulator (owner: render): the ray cache
+# Fast camera frames for the world simulator: the ray cache
 # and CameraFrameRenderer against the reference ray caster sim::render.
 coopnav_add_test(NAME test_camera_frame_renderer
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_camera_frame_renderer.cpp

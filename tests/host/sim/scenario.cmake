@@ -1,4 +1,4 @@
-# Scenario files and differential-drive ground truth (owner: slam).
+# Scenario files and differential-drive ground truth.
 coopnav_add_test(NAME test_scenario
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_scenario.cpp ${CMAKE_CURRENT_LIST_DIR}/test_diffdrive_truth.cpp
   LIBS coopnav_sim coopnav_warnings

@@ -1,4 +1,4 @@
-# The thesis SLAM experiment (owner: slam): floor camera, pipeline, 20-seed goals and NEES.
+# The thesis SLAM experiment: floor camera, pipeline, 20-seed goals and NEES.
 coopnav_add_test(NAME test_slam_experiment
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_slam_experiment.cpp
   LIBS coopnav_sim coopnav_warnings

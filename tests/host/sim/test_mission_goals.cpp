@@ -1,4 +1,4 @@
-// Issue 8's goals, asserted on the summary figures of full simulated runs.
+// The mission goals, asserted on the summary figures of full simulated runs.
 // The seed range comes from the environment (COOPNAV_SEEDS=FIRST-LAST, see
 // mission.cmake) so that CTest runs the ten seeds as two parallel tests.
 #include <CppUTest/TestHarness.h>

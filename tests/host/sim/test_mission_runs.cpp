@@ -1,5 +1,6 @@
 // The main job's driver beyond the goals: lock-step determinism, the loop
-// thread's freedom from allocation, and the failure behaviour of issue 8.
+// thread's freedom from allocation, and the failure behaviour (docs/mission.md,
+// "Safety").
 #include <CppUTest/TestHarness.h>
 
 #include <atomic>
@@ -48,9 +49,10 @@ TEST(MissionRuns, LockStepIsDeterministic) {
         std::memcmp(&c.samples.back().humanoid_true, &a.samples.back().humanoid_true, sizeof(estimation::Pose2D)) != 0);
 }
 
-// The proof of issue 7: >= 1,000 cycles of the full loop (CAN, SLAM, marker,
-// P4P, navigation, IR ring, telemetry) after warm-up, zero heap calls from the
-// loop thread, Eigen's runtime check on where the build has it.
+// The loop thread's freedom from allocation: >= 1,000 cycles of the full
+// loop (CAN, SLAM, marker, P4P, navigation, IR ring, telemetry) after warm-up,
+// zero heap calls from the loop thread, Eigen's runtime check on where the
+// build has it.
 TEST(MissionRuns, TheLoopThreadDoesNotAllocateAfterWarmUp) {
   CHECK_TRUE(coopnav::test::allocation_counting_available());
   const WorldScenario ws = mission_test::short_straight(1.5);

@@ -1,4 +1,4 @@
-// Mission scenario files (issue 8): the `mission` section, its validation
+// Mission scenario files: the `mission` section, its validation
 // (each rule rejected with the key and its line), robot.path optional with a
 // mission, and the bundled straight5m.yaml and curve90.yaml.
 #include <CppUTest/TestHarness.h>

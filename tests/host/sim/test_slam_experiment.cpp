@@ -1,5 +1,5 @@
 // The thesis experiment (§3.5) as tests: the fast floor camera against the
-// scene renderer, bad frames, and the goals of issue 5 over 20 seeds.
+// scene renderer, bad frames, and the SLAM goals (docs/slam.md) over 20 seeds.
 #include <CppUTest/TestHarness.h>
 
 #include <algorithm>

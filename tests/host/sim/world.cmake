@@ -1,4 +1,4 @@
-# World simulator (owner: world): boards on the in-process bus, kinematics,
+# World simulator: boards on the in-process bus, kinematics,
 # IRTrans, rendering geometry, determinism, scenario sections.
 coopnav_add_test(NAME test_world
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_world_boards.cpp

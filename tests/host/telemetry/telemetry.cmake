@@ -1,4 +1,4 @@
-# Telemetry writers and plots (owner: slam).
+# Telemetry writers and plots.
 coopnav_add_test(NAME test_telemetry
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_json_writer.cpp ${CMAKE_CURRENT_LIST_DIR}/test_csv_writer.cpp
           ${CMAKE_CURRENT_LIST_DIR}/test_path_plot.cpp

@@ -1,4 +1,4 @@
-# Floor-line vision: threshold, Hough, homography, line conversion (owner: vision).
+# Floor-line vision: threshold, Hough, homography, line conversion.
 # Images are rendered with the scene renderer (coopnav_sim).
 coopnav_add_test(NAME test_floor_threshold
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_floor_threshold.cpp

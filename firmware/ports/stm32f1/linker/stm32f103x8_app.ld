@@ -1,7 +1,7 @@
 /* STM32F103x8 application image (64 KiB flash, 20 KiB SRAM), for coopnav.
  *
  * Flash map:
- *   0x0800 0000  8 KiB   BOOTLOADER  reserved for the CAN bootloader (a later issue)
+ *   0x0800 0000  8 KiB   BOOTLOADER  reserved for a CAN bootloader (not written yet)
  *   0x0800 2000 55 KiB   FLASH       this application: vector table, code, constants
  *   0x0800 FC00  1 KiB   CONFIG      the board's configuration record (one erase page)
  * The application area is 56 KiB in all (55 KiB image + its configuration page).

@@ -1,5 +1,5 @@
 // coopnav/loop/board_link.hpp — the host loop's side of the CAN bus: steps 1
-// and 6 of the cycle (DESIGN.md). It drains every frame the boards sent since
+// and 6 of the cycle (docs/mission.md). It drains every frame the boards sent since
 // the last cycle (wheel odometry, pan-tilt status, heartbeats), turns the
 // wheels' 24-bit encoder counts into wheel-angle increments for the EKF's
 // prediction, watches each board's heartbeat, and sends the cycle's commands

@@ -1,4 +1,4 @@
-// coopnav/loop/floor_observer.hpp — step 3 of the host cycle (DESIGN.md): one
+// coopnav/loop/floor_observer.hpp — step 3 of the host cycle (docs/mission.md): one
 // floor-camera frame into EKF-SLAM updates.
 //
 //   gray → threshold (dark joints set) → Hough (ρ, θ) → least-squares

@@ -1,5 +1,5 @@
 // coopnav/loop/host_loop.hpp — one cycle of the host's real-time loop
-// (DESIGN.md "One cycle of the host loop"); PeriodicLoop (host/rt) calls
+// (docs/mission.md, "One cycle"); PeriodicLoop (host/rt) calls
 // cycle() once per period on absolute deadlines.
 //
 //  1. drain CAN: wheel odometry, pan-tilt status, heartbeats (BoardLink);
@@ -17,7 +17,7 @@
 //     heartbeat at the DBC's HOST_HEARTBEAT cycle time), the IR command into the IR
 //     thread's ring, a CycleSnapshot into the telemetry ring.
 //
-// Safety (issue 8): a wheel board without a heartbeat for
+// Safety: a wheel board without a heartbeat for
 // can.heartbeat_timeout → EMERGENCY_STOP on the bus, humanoid stop, abort; a
 // marker never seen within mission.marker_search_timeout → abort (the robot
 // stands still and the head sweeps while it searches); marker unseen for
@@ -32,9 +32,10 @@
 // Memory: everything at construction — the EKF (~82 KB), the Hough
 // accumulator, the rhombus detector's buffers (~100 KiB), the telemetry ring
 // (kTelemetryCapacity snapshots, ~100 B each), all on the heap once. cycle()
-// does not allocate, block or throw (tests/host/loop/test_loop_no_alloc.cpp
-// proves it for ≥ 1,000 cycles with a counting malloc/new hook); its cost is
-// bounded by the two frames' pipelines (see tests/bench/bench_host_loop.cpp).
+// does not allocate, block or throw (TheLoopThreadDoesNotAllocateAfterWarmUp
+// in tests/host/sim/test_mission_runs.cpp proves it for ≥ 1,000 cycles after
+// warm-up with a counting malloc/new hook); its cost is bounded by the two
+// frames' pipelines (see tests/bench/bench_host_loop.cpp).
 //
 // Threads: cycle() on the loop thread only; the frame exchanges' producers,
 // the IR thread and the telemetry consumer are other threads.

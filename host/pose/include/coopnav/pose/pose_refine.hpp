@@ -1,5 +1,5 @@
 // coopnav/pose/pose_refine.hpp — a small Gauss–Newton refinement of a marker
-// pose on the four reprojection errors (issue 6: used when Kamata's closed form,
+// pose on the four reprojection errors (used when Kamata's closed form,
 // which uses only part of the eight image coordinates' information, is less
 // accurate than OpenCV's IPPE).
 //

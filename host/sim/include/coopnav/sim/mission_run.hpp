@@ -2,7 +2,7 @@
 // (host/loop) against the world simulator (world.hpp), everything real but
 // the physics — the firmware cores on their plants, the CAN protocol, both
 // cameras' images through the host's vision, the IRTrans client and server
-// over TCP — then the issue-8 figures from the ground truth.
+// over TCP — then the run's summary figures from the ground truth.
 //
 // Two threads in lock-step (the default): the loop thread runs
 // rt::PeriodicLoop on a LockStepClock whose sleep_until(deadline) hands the
@@ -12,7 +12,8 @@
 // records the previous cycle's snapshot against the truth, and hands the turn
 // back. Simulated time alone decides everything, so the same scenario and seed
 // give bit-identical results, as fast as the machine allows. The loop thread
-// allocates nothing after start-up (test_loop_no_alloc checks it).
+// allocates nothing after start-up (TheLoopThreadDoesNotAllocateAfterWarmUp
+// in tests/host/sim/test_mission_runs.cpp checks it after a warm-up).
 // Execution time is measured on the wall clock (exec_* figures); lock-step
 // overruns are counted against simulated time (a cycle takes none of it), and
 // cycles whose wall time exceeded the period are counted apart

@@ -1,6 +1,6 @@
 // coopnav/sim/world_spec.hpp — the world simulator's own scenario sections:
 // the humanoid (start pose, gait, foot slip), box obstacles, the marker camera
-// on the pan-tilt head and the mission of the main job (issue 8). They sit in
+// on the pan-tilt head and the mission of the main job. They sit in
 // the same YAML file as the SLAM sections (scenario.hpp); parse_world_scenario()
 // loads the document once and parses both from it. docs/scenarios.md
 // describes every key; tools/scenarios/straight5m.yaml and curve90.yaml are

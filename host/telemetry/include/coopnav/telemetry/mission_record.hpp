@@ -1,8 +1,8 @@
 // coopnav/telemetry/mission_record.hpp — what one run of the main job records:
 // a sample per recorded cycle (true and estimated poses of both robots) and
-// the summary figures of issue 8. The simulator driver fills them; the
-// mission report (mission_report.hpp) writes summary.json, trajectory.csv and
-// the PNG plots from them.
+// the run's summary figures (MissionSummary). The simulator driver fills
+// them; the mission report (mission_report.hpp) writes summary.json,
+// trajectory.csv and the PNG plots from them.
 //
 // Memory: MissionRecord holds std::vectors reserved at start-up by its owner
 // (the driver, never the real-time loop). Plain data, no behaviour.

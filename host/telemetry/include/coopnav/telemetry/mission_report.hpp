@@ -1,4 +1,4 @@
-// coopnav/telemetry/mission_report.hpp — the main job's outputs (issue 8) from
+// coopnav/telemetry/mission_report.hpp — the main job's outputs from
 // one MissionRecord, written into a folder:
 //   summary.json        the MissionSummary: scenario, seed, mission_completed, abort_reason ("" when
 //                       completed), humanoid_max_lateral_deviation_m, humanoid_final_position_error_m,
