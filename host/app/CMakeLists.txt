@@ -5,3 +5,6 @@ add_executable(coopnav main.cpp command.cpp resources.cpp ${COOPNAV_COMMAND_SOUR
 target_include_directories(coopnav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 get_property(COOPNAV_HOST_MODULE_LIST GLOBAL PROPERTY COOPNAV_HOST_MODULES)
 target_link_libraries(coopnav PRIVATE coopnav_warnings ${COOPNAV_HOST_MODULE_LIST})
+include(CoopnavVersion)
+coopnav_version_target(coopnav_version)
+target_link_libraries(coopnav PRIVATE coopnav_version)

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "command.hpp"
@@ -36,9 +37,10 @@ void print_help() {
       "fx, fy, cx, cy and the distortion k1, k2, p1, p2 (OpenCV's model, k3 = 0) and writes\n"
       "them as OpenCV FileStorage YAML (camera_matrix, distortion_coefficients,\n"
       "image_width, image_height, rms). Prints progress and each view's RMS reprojection\n"
-      "error. Refuses (exit 1) on unreadable images, images of different sizes, fewer\n"
-      "than %d views where the pattern was found (naming the others), or views whose\n"
-      "pattern planes are (nearly) parallel.\n\n"
+      "error. Exit 2 on bad usage, unreadable images or images of different sizes; exit 1\n"
+      "when fewer than %d views show the pattern (naming the others; an image OpenCV cannot\n"
+      "search, e.g. too small, is one of them) or the views' pattern planes are (nearly)\n"
+      "parallel.\n\n"
       "  --pattern SPEC       lines:COLSxROWS:SPACING_M   the thesis's line grid (COLS vertical,\n"
       "                                                   ROWS horizontal lines; e.g. lines:9x9:0.02)\n"
       "                       chessboard:COLSxROWS:SQUARE_M  a chessboard with COLSxROWS INNER\n"
@@ -67,7 +69,7 @@ int parse_count(const std::string& flag, const char* text, int lo, int hi) {
   char* end = nullptr;
   const long v = std::strtol(text, &end, 10);
   if (end == text || *end != '\0' || v < lo || v > hi) {
-    throw std::runtime_error(flag + " '" + text + "': expected a whole number in " +
+    throw app::UsageError(flag + " '" + text + "': expected a whole number in " +
                              std::to_string(lo) + ".." + std::to_string(hi));
   }
   return static_cast<int>(v);
@@ -78,12 +80,12 @@ Arguments parse_arguments(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&]() -> const char* {
-      if (i + 1 >= argc) throw std::runtime_error(arg + " needs a value (see --help)");
+      if (i + 1 >= argc) throw app::UsageError(arg + " needs a value (see --help)");
       return argv[++i];
     };
     if (arg == "--pattern") {
       std::string error;
-      if (!parse_pattern_spec(value(), a.pattern, error)) throw std::runtime_error(error);
+      if (!parse_pattern_spec(value(), a.pattern, error)) throw app::UsageError(error);
       a.have_pattern = true;
     } else if (arg == "--out") {
       a.out_path = value();
@@ -94,17 +96,17 @@ Arguments parse_arguments(int argc, char** argv) {
     } else if (arg == "--seed") {
       a.seed = static_cast<unsigned>(parse_count(arg, value(), 0, 1 << 30));
     } else if (!arg.empty() && arg[0] == '-') {
-      throw std::runtime_error("unknown option '" + arg + "' (see --help)");
+      throw app::UsageError("unknown option '" + arg + "' (see --help)");
     } else {
       a.images.push_back(arg);
     }
   }
-  if (!a.have_pattern) throw std::runtime_error("--pattern is required (see --help)");
+  if (!a.have_pattern) throw app::UsageError("--pattern is required (see --help)");
   if (a.render_dir.empty()) {
-    if (a.out_path.empty()) throw std::runtime_error("--out FILE.yml is required (see --help)");
-    if (a.images.empty()) throw std::runtime_error("no images given (see --help)");
+    if (a.out_path.empty()) throw app::UsageError("--out FILE.yml is required (see --help)");
+    if (a.images.empty()) throw app::UsageError("no images given (see --help)");
   } else if (!a.images.empty() || !a.out_path.empty()) {
-    throw std::runtime_error("--render-views takes no images and no --out (see --help)");
+    throw app::UsageError("--render-views takes no images and no --out (see --help)");
   }
   return a;
 }
@@ -177,8 +179,8 @@ int render_views(const Arguments& a) {
   return 0;
 }
 
-bool detect(const PatternSpec& spec, const cv::Mat& gray, std::vector<Eigen::Vector2d>& points,
-            std::string& why) {
+bool detect_pattern(const PatternSpec& spec, const cv::Mat& gray, std::vector<Eigen::Vector2d>& points,
+                    std::string& why) {
   if (spec.kind == PatternKind::kChessboard) {
     if (detect_chessboard(gray, spec.cols, spec.rows, points)) return true;
     why = "chessboard corners not found";
@@ -190,6 +192,19 @@ bool detect(const PatternSpec& spec, const cv::Mat& gray, std::vector<Eigen::Vec
   return false;
 }
 
+// detect_pattern, with OpenCV's refusals of an image (too small for its
+// filters, ...) reported as a reason for that image, not as an exception.
+bool detect(const PatternSpec& spec, const cv::Mat& gray, std::vector<Eigen::Vector2d>& points,
+            std::string& why) {
+  try {
+    return detect_pattern(spec, gray, points, why);
+  } catch (const cv::Exception& e) {
+    why = "OpenCV cannot search this " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
+          " px image: " + e.err;
+    return false;
+  }
+}
+
 int calibrate(const Arguments& a) {
   // Read everything first: a typo in one file name should not cost a detection run.
   std::vector<cv::Mat> images;
@@ -199,11 +214,11 @@ int calibrate(const Arguments& a) {
     if (gray.empty()) unreadable += (unreadable.empty() ? "" : ", ") + path;
     images.push_back(std::move(gray));
   }
-  if (!unreadable.empty()) throw std::runtime_error("cannot read image(s): " + unreadable);
+  if (!unreadable.empty()) throw app::UsageError("cannot read image(s): " + unreadable);
   const cv::Size size = images.front().size();
   for (std::size_t i = 1; i < images.size(); ++i) {
     if (images[i].size() != size) {
-      throw std::runtime_error("image '" + a.images[i] + "' is " + std::to_string(images[i].cols) +
+      throw app::UsageError("image '" + a.images[i] + "' is " + std::to_string(images[i].cols) +
                                "x" + std::to_string(images[i].rows) + " but '" + a.images[0] +
                                "' is " + std::to_string(size.width) + "x" +
                                std::to_string(size.height) + ": all views must come from one camera mode");

@@ -52,6 +52,8 @@
 
 namespace {
 
+using coopnav::app::UsageError;
+
 namespace loop = coopnav::loop;
 namespace rt = coopnav::rt;
 namespace camera = coopnav::camera;
@@ -91,11 +93,6 @@ struct Options {
   std::string config_path;
   std::string out_dir;
   bool quiet = false;
-};
-
-// Usage errors: one line, exit 2.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
 };
 
 Options parse_options(int argc, char** argv, bool& help) {

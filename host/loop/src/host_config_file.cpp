@@ -15,6 +15,7 @@
 
 #include <Eigen/LU>
 
+#include "coopnav/calibration/camera_file.hpp"
 #include "coopnav/common/angles.hpp"
 #include "coopnav/common/yaml_file.hpp"
 #include "coopnav/estimation/ekf_slam.hpp"
@@ -77,6 +78,9 @@ bool valid_host(const std::string& s) {
     if (std::isalnum(static_cast<unsigned char>(ch)) == 0 && ch != '.' && ch != '-' && ch != ':') return false;
   return true;
 }
+
+// The keys a camera file replaces.
+constexpr const char* kIntrinsicKeys[] = {"width_px", "height_px", "fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3"};
 
 class Parser {
  public:
@@ -217,8 +221,11 @@ class Parser {
     return p;
   }
 
-  // width_px, height_px, fx, fy, cx, cy required; k1, k2, p1, p2, k3 optional (0).
+  // Either `calibration: FILE` (what `coopnav calibrate` wrote; a relative
+  // path is taken from the configuration file's folder) or the keys width_px,
+  // height_px, fx, fy, cx, cy (required) and k1, k2, p1, p2, k3 (optional, 0).
   CameraIntrinsics intrinsics(const YAML::Node& m, const std::string& key) const {
+    if (m["calibration"]) return calibrated_intrinsics(m, key);
     CameraIntrinsics k;
     integer(m, key, "width_px", 1, kMaxImageSidePx, kReq, k.width_px);
     integer(m, key, "height_px", 1, kMaxImageSidePx, kReq, k.height_px);
@@ -232,6 +239,36 @@ class Parser {
     number(m, key, "p1", kAny, kOpt, k.p1);
     number(m, key, "p2", kAny, kOpt, k.p2);
     number(m, key, "k3", kAny, kOpt, k.k3);
+    return k;
+  }
+
+  CameraIntrinsics calibrated_intrinsics(const YAML::Node& m, const std::string& key) const {
+    const YAML::Node n = m["calibration"];
+    const std::string kc = join(key, "calibration");
+    for (const char* other : kIntrinsicKeys) {
+      if (m[other]) {
+        r_.fail(m[other], join(key, other),
+                "given with " + kc + " (the camera file holds the intrinsics): give one or the other");
+      }
+    }
+    const std::string name = r_.to_text(n, kc);
+    if (name.empty()) r_.fail(n, kc, "expected the path of a camera file (coopnav calibrate --out)");
+    std::filesystem::path path(name);
+    if (path.is_relative()) path = std::filesystem::path(source_).parent_path() / path;
+    CameraIntrinsics k;
+    try {
+      k = calibration::read_camera_file(path.string());
+    } catch (const std::exception& e) {
+      r_.fail(n, kc, e.what());
+    }
+    const auto bad = [&](const std::string& what) { r_.fail(n, kc, path.string() + ": " + what); };
+    if (k.width_px < 1 || k.width_px > kMaxImageSidePx || k.height_px < 1 || k.height_px > kMaxImageSidePx)
+      bad("image size " + std::to_string(k.width_px) + " x " + std::to_string(k.height_px) + " px out of range");
+    if (!(std::isfinite(k.fx) && k.fx > 0.0 && std::isfinite(k.fy) && k.fy > 0.0)) bad("fx and fy must be > 0");
+    if (!(k.cx >= 0.0 && k.cx <= k.width_px && k.cy >= 0.0 && k.cy <= k.height_px))
+      bad("the principal point (cx, cy) must lie in the image");
+    for (const double d : {k.skew, k.k1, k.k2, k.p1, k.p2, k.k3})
+      if (!std::isfinite(d)) bad("a distortion or skew value is not finite");
     return k;
   }
 
@@ -277,7 +314,7 @@ class Parser {
     const YAML::Node m = section(root, "", "camera_floor", kReq);
     const std::string k = "camera_floor";
     keys(m, k,
-         {"device", "width_px", "height_px", "fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3", "mount",
+         {"device", "calibration", "width_px", "height_px", "fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3", "mount",
           "homography", "threshold", "hough_votes", "frame_period_ms", "sigma_image_px", "sigma_rho_m",
           "sigma_alpha_deg"});
     device(m, k, s.device);
@@ -328,7 +365,7 @@ class Parser {
     const YAML::Node m = section(root, "", "camera_marker", kReq);
     const std::string k = "camera_marker";
     keys(m, k,
-         {"device", "width_px", "height_px", "fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3", "pantilt", "marker",
+         {"device", "calibration", "width_px", "height_px", "fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3", "pantilt", "marker",
           "frame_period_ms", "vertex_sigma_px"});
     device(m, k, s.device);
     s.intrinsics = intrinsics(m, k);

@@ -17,6 +17,9 @@
 //   camera_floor:  required {width_px, height_px, fx, fy, cx, cy, mount:
 //                  {x_m, y_m, z_m, pitch_deg}; optional: device, k1, k2, p1,
 //                  p2, k3 (0), homography, threshold, hough_votes,
+//                  (`calibration: FILE` instead of width_px ... k3: a camera
+//                  file of `coopnav calibrate`, relative to this file's folder;
+//                  the same in camera_marker)
 //                  frame_period_ms, sigma_image_px, sigma_rho_m, sigma_alpha_deg}
 //                  Without `homography` the image -> floor map is computed
 //                  from the intrinsics and the mount (vision::
