@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "command.hpp"
+#include "operator_stop.hpp"
 #include "resources.hpp"
 #include "coopnav/loop/host_config_file.hpp"
 #include "coopnav/sim/mission_run.hpp"
@@ -41,6 +42,9 @@ constexpr const char* kHelp =
     "                 (SCHED_FIFO, mlockall ... where permitted; the refusals are printed)\n"
     "  --can IFACE    put every CAN frame through SocketCAN on IFACE (e.g. vcan0, which must exist)\n"
     "  --quiet        no progress line\n"
+    "\n"
+    "Ctrl-C (or SIGTERM) stops the mission as the operator would: it ends \"stopped by the\n"
+    "operator\", and the outputs of what ran are written; a second Ctrl-C ends at once.\n"
     "\n"
     "Exit status: 0 mission completed, 1 mission aborted (the reason is printed), 2 bad usage or\n"
     "start-up error (e.g. the IRTrans server or the CAN interface unreachable).\n";
@@ -108,9 +112,12 @@ int run_sim(int argc, char** argv) {
       std::fflush(stderr);
     };
   }
+  // Ctrl-C: the mission stops as the operator's (outputs written, exit 1); a second one ends the process.
+  options.stop_requested = &coopnav::app::install_operator_stop();
   std::printf("coopnav sim %s (seed %u, %s%s%s) -> %s\n", scenario_path.c_str(), options.seed,
               options.realtime ? "wall clock" : "lock-step", options.can_interface.empty() ? "" : ", CAN on ",
               options.can_interface.c_str(), out_dir.c_str());
+  std::fflush(stdout);  // the header before the run, also into a pipe
   const coopnav::telemetry::MissionRecord record = coopnav::sim::run_mission(ws, base, options);
   if (!quiet && terminal) std::fputs("\n", stderr);
   coopnav::telemetry::write_mission_report(record, out_dir);

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "command.hpp"
+#include "operator_stop.hpp"
 #include "resources.hpp"
 #include "coopnav/common/angles.hpp"
 #include "coopnav/sim/scenario.hpp"
@@ -41,7 +42,10 @@ constexpr const char* kUsage =
     "  --camera MODE    raycast: the scene renderer (default; slow in debug builds),\n"
     "                   texture: pre-sampled floor warped by the camera's homography (fast)\n"
     "\n"
-    "Prints Table 3.2 (real; filter frame; corrected with the true start pose; error).\n";
+    "Prints Table 3.2 (real; filter frame; corrected with the true start pose; error).\n"
+    "Ctrl-C (or SIGTERM) ends the run after the iteration in progress; the outputs of what ran\n"
+    "are written (summary.json: stopped_by_operator, iterations) and the exit status is 1; a\n"
+    "second Ctrl-C ends at once.\n";
 
 std::string resolve_scenario(const std::string& arg) {
   return coopnav::app::resolve_bundled(arg, "tools/scenarios", "scenario");
@@ -116,6 +120,9 @@ void write_summary(const fs::path& dir, const coopnav::sim::ExperimentResult& r)
   j.key("odometry_only_position_rmse_m").value(r.odometry_only_position_rmse_m);
   j.key("nees_mean").value(r.nees_mean);
   j.key("landmarks_rejected").value(static_cast<long long>(r.counters.landmarks_rejected));
+  j.key("iterations").value(static_cast<long long>(r.steps.size()));
+  j.key("iterations_planned").value(static_cast<long long>(r.iterations_planned));
+  j.key("stopped_by_operator").value(r.stopped_early);
   j.end_object();
   coopnav::telemetry::write_text_file((dir / "summary.json").string(), j.str() + "\n");
 }
@@ -214,19 +221,28 @@ int slam_main(int argc, char** argv) {
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create the output folder '" + out_dir + "': " + ec.message());
 
+  // Ctrl-C: the run ends after the iteration in progress and what ran is written; a second one ends at once.
+  const std::atomic<bool>& stop = coopnav::app::install_operator_stop();
   std::fprintf(stderr, "slam: %s, seed %u, camera %s\n", sc.source.c_str(), seed, camera.c_str());
   coopnav::sim::SlamExperiment experiment(
       sc, camera == "texture" ? coopnav::sim::FloorImageMode::kFloorTexture : coopnav::sim::FloorImageMode::kRayCast);
-  const coopnav::sim::ExperimentResult r = experiment.run(seed, [](int done, int total) {
-    if (done % 25 == 0 || done == total) std::fprintf(stderr, "slam: iteration %d / %d\n", done, total);
-  });
+  const coopnav::sim::ExperimentResult r = experiment.run(
+      seed,
+      [](int done, int total) {
+        if (done % 25 == 0 || done == total) std::fprintf(stderr, "slam: iteration %d / %d\n", done, total);
+      },
+      &stop);
+  if (r.stopped_early) {
+    std::fprintf(stderr, "slam: stopped by the operator after %zu of %d iterations; writing what ran\n",
+                 r.steps.size(), r.iterations_planned);
+  }
   print_table(r);
   write_summary(dir, r);
   write_trajectory(dir, r, sc.robot.start);
   write_plots(dir, r, sc);
   std::printf("\nwrote %s, %s, %s, %s\n", (dir / "summary.json").c_str(), (dir / "trajectory.csv").c_str(),
               (dir / "path_world.png").c_str(), (dir / "map_filter_frame.png").c_str());
-  return 0;
+  return r.stopped_early ? coopnav::app::kExitFailed : coopnav::app::kExitDone;
 }
 
 const coopnav::app::CommandRegistration reg{

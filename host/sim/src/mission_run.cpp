@@ -247,6 +247,13 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
     loop::CycleSnapshot s;
     while (host.telemetry().pop(s)) recorder.add(s, world, record);
   };
+  bool stop_passed_on = false;
+  auto poll_operator_stop = [&] {
+    if (stop_passed_on || options.stop_requested == nullptr || !options.stop_requested->load(std::memory_order_relaxed))
+      return;
+    host.request_stop();
+    stop_passed_on = true;
+  };
   auto report_progress = [&] {
     if (!options.progress || world.time_s() < next_progress_s) return;
     next_progress_s = world.time_s() + 1.0;
@@ -297,6 +304,7 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
       if (options.on_cycle) options.on_cycle(world, world.time_s());
       frames.render_due(world, floor_frames, marker_frames);
       report_progress();
+      poll_operator_stop();
       clock.world_give_turn();
     }
     loop_thread.join();
@@ -339,6 +347,7 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
         frames.render_due(world, floor_frames, marker_frames);
       }
       report_progress();
+      poll_operator_stop();
       wall.sleep_until(t0 + static_cast<std::int64_t>(world.time_ns()) + static_cast<std::int64_t>(SimWorld::kTickNs));
     }
     loop_thread.join();

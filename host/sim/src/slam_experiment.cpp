@@ -110,7 +110,8 @@ int SlamExperiment::observe(const cv::Mat& gray, ExperimentResult& r) {
   return o.lines_used;
 }
 
-ExperimentResult SlamExperiment::run(std::uint32_t seed, const std::function<void(int, int)>& progress) {
+ExperimentResult SlamExperiment::run(std::uint32_t seed, const std::function<void(int, int)>& progress,
+                                     const std::atomic<bool>* stop) {
   ExperimentResult r;
   r.seed = seed;
   filter_->reset();
@@ -119,6 +120,7 @@ ExperimentResult SlamExperiment::run(std::uint32_t seed, const std::function<voi
   const Pose2D start = scenario_.robot.start;
   const Pose2D T_filter_world = estimation::inverse(start);
   Pose2D odometry_only{0.0, 0.0, 0.0};
+  r.iterations_planned = truth.iteration_count();
   r.steps.reserve(static_cast<std::size_t>(truth.iteration_count()));
   double sq_slam = 0.0, sq_odo = 0.0, nees_sum = 0.0;
   TruthStep t;
@@ -142,6 +144,10 @@ ExperimentResult SlamExperiment::run(std::uint32_t seed, const std::function<voi
     sq_odo += std::pow(s.truth_filter.x_m - odometry_only.x_m, 2) + std::pow(s.truth_filter.y_m - odometry_only.y_m, 2);
     r.steps.push_back(s);
     if (progress) progress(s.iteration, truth.iteration_count());
+    if (stop != nullptr && stop->load(std::memory_order_relaxed)) {
+      r.stopped_early = truth.iterations_done() < truth.iteration_count();
+      break;
+    }
   }
   const double n = static_cast<double>(std::max<std::size_t>(1, r.steps.size()));
   r.robot_position_rmse_m = std::sqrt(sq_slam / n);

@@ -24,3 +24,11 @@ coopnav_add_test(NAME test_cmd_sim
 add_dependencies(test_cmd_sim coopnav)
 target_compile_definitions(test_cmd_sim PRIVATE COOPNAV_EXE="$<TARGET_FILE:coopnav>"
                                                 COOPNAV_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/tools/scenarios")
+
+# Ctrl-C during coopnav sim / coopnav slam: the outputs of what ran are written.
+coopnav_add_test(NAME test_cmd_operator_stop
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_cmd_operator_stop.cpp
+  LIBS coopnav_warnings
+  LABELS unit TIMEOUT 300)
+add_dependencies(test_cmd_operator_stop coopnav)
+target_compile_definitions(test_cmd_operator_stop PRIVATE COOPNAV_EXE="$<TARGET_FILE:coopnav>")

@@ -125,3 +125,15 @@ TEST(CmdSim, NoCommandPrintsTheWholeUsageOnStderr) {
   STRCMP_CONTAINS("usage: coopnav <command>", read_text(err).c_str());
   STRCMP_CONTAINS("  sim ", read_text(err).c_str());
 }
+
+// `coopnav --version`: the project's version and the git commit it was built from.
+TEST(CmdSim, VersionNamesTheVersionAndTheCommit) {
+  TempDir dir;
+  const std::string out = dir.path() + "/o.txt";
+  const int raw = std::system((std::string("'") + COOPNAV_EXE + "' --version >'" + out + "' 2>&1").c_str());
+  LONGS_EQUAL(0, WIFEXITED(raw) ? WEXITSTATUS(raw) : -1);
+  const std::string text = read_text(out);
+  STRCMP_CONTAINS("coopnav 0.1.0 (git ", text.c_str());
+  CHECK_TEXT(text.size() > std::string("coopnav 0.1.0 (git )\n").size(), text.c_str());
+  CHECK_TEXT(text.back() == '\n' && text[text.size() - 2] == ')', text.c_str());
+}

@@ -34,6 +34,7 @@
 // (IRTrans server unreachable, CAN interface missing, bad mission).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -71,6 +72,11 @@ struct MissionRunOptions {
   std::function<void(const MissionProgress&)> progress;
   // Record one sample every N cycles (1 = every cycle).
   int record_every_cycles = 1;
+  // Set (e.g. by a signal handler) to stop the mission as the operator would:
+  // polled on the world thread between cycles, it becomes HostLoop::
+  // request_stop(); the run ends "stopped by the operator" and its record
+  // holds everything up to then. nullptr: not polled.
+  const std::atomic<bool>* stop_requested = nullptr;
 };
 
 inline constexpr std::uint64_t kLoopThreadEnded = ~std::uint64_t{0};

@@ -10,6 +10,7 @@
 // though the per-frame vision + EKF part it drives runs on preallocated buffers.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -50,6 +51,8 @@ struct LandmarkResult {
 
 struct ExperimentResult {
   std::uint32_t seed = 0;
+  bool stopped_early = false;  // `stop` was set: the steps are the iterations done
+  int iterations_planned = 0;
   std::vector<StepRecord> steps;
   std::vector<LandmarkResult> landmarks;  // one per true floor line
   int spurious_landmarks = 0;             // estimated landmarks matching no true line
@@ -74,8 +77,11 @@ class SlamExperiment {
   ~SlamExperiment();
 
   // One complete run with `seed` (slip and pixel noise). `progress` (optional)
-  // is called after each iteration with (done, total).
-  ExperimentResult run(std::uint32_t seed, const std::function<void(int, int)>& progress = {});
+  // is called after each iteration with (done, total). `stop` (optional) is
+  // polled after each iteration: once set, the run ends there (stopped_early)
+  // and the result covers the iterations done.
+  ExperimentResult run(std::uint32_t seed, const std::function<void(int, int)>& progress = {},
+                       const std::atomic<bool>* stop = nullptr);
 
   // The per-frame pipeline on a given gray image (threshold -> Hough -> refine ->
   // conversion -> association / update) with the filter in its current state.
