@@ -142,7 +142,8 @@ class Parser {
       return false;
     }
     const double x = r_.to_number(n, join(key, name));
-    if (!range.contains(x)) r_.fail(n, join(key, name), "must be " + range.describe() + ", got " + n.Scalar());
+    if (!range.contains(x))
+      r_.fail(n, join(key, name), "must be " + range.describe() + ", got " + YamlReader::shorten(n.Scalar()));
     v = x;
     return true;
   }
@@ -180,7 +181,7 @@ class Parser {
     const int v = r_.to_integer(n, join(key, name));
     if (v < lo || v > hi)
       r_.fail(n, join(key, name),
-              "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + n.Scalar());
+              "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + YamlReader::shorten(n.Scalar()));
     out = static_cast<Int>(v);
   }
 
@@ -193,7 +194,7 @@ class Parser {
     if (!map["device"]) return;
     const std::string d = r_.text(map, key, "device");
     if (d.size() < 2 || d.front() != '/')
-      r_.fail(map["device"], join(key, "device"), "must be an absolute device path such as /dev/video0, got '" + d + "'");
+      r_.fail(map["device"], join(key, "device"), "must be an absolute device path such as /dev/video0, got '" + YamlReader::shorten(d) + "'");
     out = d;
   }
 

@@ -19,6 +19,10 @@ using Reader = YamlReader;
 
 std::vector<FloorLine> parse_lines(const Reader& r, const YAML::Node& lines) {
   if (!lines.IsSequence()) r.fail(lines, "floor.lines", "expected a list of {rho_m, alpha_deg}");
+  if (lines.size() > kMaxFloorLines) {
+    r.fail(lines, "floor.lines",
+           "at most " + std::to_string(kMaxFloorLines) + " lines (a floor has tens), got " + std::to_string(lines.size()));
+  }
   std::vector<FloorLine> out;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const std::string key = "floor.lines[" + std::to_string(i) + "]";
@@ -43,9 +47,11 @@ FloorGrid parse_grid(const Reader& r, const YAML::Node& g) {
   grid.rotation_rad = deg_to_rad(r.number(g, key, "rotation_deg"));
   r.positive(g, key, "spacing_x_m", grid.spacing_x_m);
   r.positive(g, key, "spacing_y_m", grid.spacing_y_m);
-  r.in_range(g, key, "count_x", grid.count_x, 0, 1000);
-  r.in_range(g, key, "count_y", grid.count_y, 0, 1000);
+  r.in_range(g, key, "count_x", grid.count_x, 0, static_cast<int>(kMaxFloorLines));
+  r.in_range(g, key, "count_y", grid.count_y, 0, static_cast<int>(kMaxFloorLines));
   if (grid.count_x + grid.count_y == 0) r.fail(g, key, "needs at least one line");
+  if (grid.count_x + grid.count_y > static_cast<int>(kMaxFloorLines))
+    r.fail(g, key, "count_x + count_y: at most " + std::to_string(kMaxFloorLines) + " lines");
   return grid;
 }
 
@@ -100,6 +106,10 @@ RobotSpec parse_robot(const Reader& r, const YAML::Node& n, RobotPathRule path_r
                             "'mission' may leave it out)");
   if (path) {
     if (!path.IsSequence() || path.size() == 0) r.fail(path, "robot.path", "expected a non-empty list");
+    if (path.size() > kMaxPathSegments) {
+      r.fail(path, "robot.path", "at most " + std::to_string(kMaxPathSegments) + " entries, got " +
+                                     std::to_string(path.size()));
+    }
     for (std::size_t i = 0; i < path.size(); ++i)
       spec.path.push_back(parse_segment(r, path[i], "robot.path[" + std::to_string(i) + "]"));
   }

@@ -489,3 +489,21 @@ TEST(HostConfigFile, HardwareCheckNamesEachMissingDevice) {
     STRCMP_CONTAINS("key 'can.interface'", e.what());
   }
 }
+
+// Physical bounds: a length (any key ending in _m) within +-1000 m, and a
+// value echoed in a message cut to 40 characters.
+TEST(HostConfigFile, LengthsAndEchoedValuesAreBounded) {
+  expect_rejected("- straight_m: 2.0", "- straight_m: 1e308", "mission.legs[0].straight_m",
+                  "a length beyond +-1000 m, got 1e308");
+  expect_rejected("start: {x_m: 0.0,", "start: {x_m: -2000,", "robot.start.x_m", "a length beyond +-1000 m");
+  const std::string long_value(100000, 'x');
+  expect_rejected("wheel_radius_m: 0.030", "wheel_radius_m: " + long_value, "robot.wheel_radius_m",
+                  "got 'xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx... (100000 characters)'");
+  // A file that never ends is read up to 1 MiB, then refused (it was read until std::bad_alloc).
+  try {
+    load_host_config("/dev/zero");
+    FAIL("no error for /dev/zero");
+  } catch (const ConfigError& e) {
+    STRCMP_CONTAINS("/dev/zero: cannot read: larger than 1024 KiB", e.what());
+  }
+}

@@ -194,3 +194,30 @@ TEST(Scenario, BundledThesisScenarioHasTheThesisGeometry) {
   LONGS_EQUAL(160, s.camera_floor.width_px);
   LONGS_EQUAL(120, s.camera_floor.height_px);
 }
+
+// Physical bounds: every length within +-1000 m (1e308 "finite and > 0" made
+// the plots' grid loop spin forever), at most 500 floor lines and 1000 path
+// entries, and an echoed value cut to 40 characters.
+TEST(Scenario, LengthsListsAndEchoedValuesAreBounded) {
+  const std::string huge = error_of(with("forward_m: 0.5", "forward_m: 1e308"));
+  CHECK_TEXT(contains(huge, "test.yaml:9: key 'robot.path[0].forward_m': a length beyond +-1000 m, got 1e308"),
+             huge.c_str());
+  const std::string far = error_of(with("{x_m: 1.5,", "{x_m: -1000.5,"));
+  CHECK_TEXT(contains(far, "key 'robot.start.x_m': a length beyond +-1000 m"), far.c_str());
+  const std::string edge = error_of(with("{x_m: 1.5,", "{x_m: -1000,"));
+  CHECK_TEXT(!contains(edge, "a length beyond"), edge.c_str());  // exactly 1000 m is allowed
+
+  std::string many = "floor:\n  lines:\n";
+  for (int i = 0; i < 501; ++i) many += "    - {rho_m: " + std::to_string(0.1 * i) + ", alpha_deg: 0}\n";
+  const std::string lines = error_of(with("floor:\n  lines:\n    - {rho_m: 1.0, alpha_deg: 0}\n", many));
+  CHECK_TEXT(contains(lines, "key 'floor.lines': at most 500 lines (a floor has tens), got 502"), lines.c_str());
+
+  std::string path = "  path:\n";
+  for (int i = 0; i < 1001; ++i) path += "    - forward_m: 0.1\n";
+  const std::string segs = error_of(with("  path:\n", path));
+  CHECK_TEXT(contains(segs, "key 'robot.path': at most 1000 entries"), segs.c_str());
+
+  const std::string seed = error_of(with("seed: 7", "seed: " + std::string(100000, '9')));
+  CHECK_TEXT(contains(seed, "got '9999999999999999999999999999999999999999... (100000 characters)'"), seed.c_str());
+  CHECK_TEXT(seed.size() < 300, seed.c_str());
+}

@@ -108,17 +108,32 @@ class YamlReader {
     try {
       v = n.as<double>();
     } catch (const YAML::BadConversion&) {
-      fail(n, key, "expected a number, got '" + n.Scalar() + "'");
+      fail(n, key, "expected a number, got '" + shorten(n.Scalar()) + "'");
     }
-    if (!std::isfinite(v)) fail(n, key, "expected a finite number, got '" + n.Scalar() + "'");
+    if (!std::isfinite(v)) fail(n, key, "expected a finite number, got '" + shorten(n.Scalar()) + "'");
+    if (is_length_key(key) && std::abs(v) > kMaxLengthM) {
+      fail(n, key, "a length beyond +-" + fmt(kMaxLengthM) + " m, got " + shorten(n.Scalar()) +
+                       " (a floor, a path or a robot is metres to tens of metres)");
+    }
     return v;
+  }
+
+  // Every length key (name ending in _m) of every file: a physical bound, so
+  // that nothing downstream (plots, grids, maps) meets 1e308 metres.
+  static constexpr double kMaxLengthM = 1000.0;
+  static bool is_length_key(std::string_view key) noexcept {
+    return key.size() > 2 && key.substr(key.size() - 2) == "_m";
+  }
+  // A value as echoed in a message: at most 40 characters.
+  static std::string shorten(const std::string& text) {
+    return text.size() > 40 ? text.substr(0, 40) + "... (" + std::to_string(text.size()) + " characters)" : text;
   }
   int to_integer(const YAML::Node& n, const std::string& key) const {
     if (!n.IsScalar()) fail(n, key, "expected an integer");
     try {
       return n.as<int>();
     } catch (const YAML::BadConversion&) {
-      fail(n, key, "expected an integer, got '" + n.Scalar() + "'");
+      fail(n, key, "expected an integer, got '" + shorten(n.Scalar()) + "'");
     }
   }
 
@@ -128,7 +143,7 @@ class YamlReader {
     try {
       return n.as<bool>();
     } catch (const YAML::BadConversion&) {
-      fail(n, key, "expected true or false, got '" + n.Scalar() + "'");
+      fail(n, key, "expected true or false, got '" + shorten(n.Scalar()) + "'");
     }
   }
   // Any scalar, as written (a null value such as `key:` with nothing after it is an error).

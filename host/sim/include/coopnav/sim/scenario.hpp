@@ -30,6 +30,7 @@
 // Cost O(size of the file).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -46,6 +47,11 @@ namespace coopnav::sim {
 
 // Scenario files share the configuration reader (coopnav/common/yaml_reader.hpp).
 using ScenarioError = ConfigError;
+
+// Bounds of the lists a scenario file may hold (a floor has tens of lines, a
+// path tens of entries); every length key is within +-1000 m (YamlReader).
+inline constexpr std::size_t kMaxFloorLines = 500;
+inline constexpr std::size_t kMaxPathSegments = 1000;
 
 struct PathSegment {
   enum class Kind { kForward, kRotate, kArc };
