@@ -21,6 +21,7 @@
 // taken by sigtimedwait() here, then passed on as HostLoop::request_stop().
 #include <pthread.h>
 #include <signal.h>
+#include <sys/signalfd.h>
 
 #include <atomic>
 #include <cerrno>
@@ -356,7 +357,10 @@ int run(int argc, char** argv) {
   ir_config.port = config.ir.port;
   ir_config.repeat_period_ns = config.ir.repeat_period_ns;
   coopnav::ir::IrLink ir_link(ir_config);
-  attempt([&] { ir_link.start(); });
+  // A Ctrl-C while waiting for the server ends that wait at once: the blocked
+  // signals make this signalfd readable (it does not take them).
+  coopnav::ir::Fd stop_signal_fd(::signalfd(-1, &stop_signals, SFD_CLOEXEC | SFD_NONBLOCK));
+  attempt([&] { ir_link.start(stop_signal_fd.get()); });
   // A Ctrl-C while the devices were being opened (the signals are blocked,
   // so it is pending): do not start.
   sigset_t pending;

@@ -1,9 +1,12 @@
 #include "coopnav/ir/ir_link.hpp"
 
+#include <poll.h>
+#include <sys/eventfd.h>
 #include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <stdexcept>
 
@@ -28,18 +31,24 @@ void sleep_ns(std::int64_t ns) noexcept {
 }  // namespace
 
 IrLink::IrLink(IrLinkConfig config)
-    : config_(std::move(config)), schedule_(config_.repeat_period_ns), backoff_ns_(config_.backoff_initial_ns) {}
+    : config_(std::move(config)), schedule_(config_.repeat_period_ns), backoff_ns_(config_.backoff_initial_ns) {
+  wake_fd_ = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
+  cancel_.fd[0] = wake_fd_;
+}
 
-IrLink::~IrLink() { stop(); }
+IrLink::~IrLink() {
+  stop();
+  if (wake_fd_ >= 0) ::close(wake_fd_);
+}
 
 bool IrLink::connect_once(int& error) noexcept {
-  TcpResult r = tcp_connect(config_.host.c_str(), config_.port, config_.connect_timeout_ms);
+  TcpResult r = tcp_connect(config_.host.c_str(), config_.port, config_.connect_timeout_ms, cancel_);
   if (!r.fd.valid()) {
     error = r.error;
     return false;
   }
-  if (write_all(r.fd.get(), kAsciiModeHello, config_.reply_timeout_ms) != IoStatus::kOk) {
-    error = EPIPE;
+  if (const IoStatus w = write_all(r.fd.get(), kAsciiModeHello, config_.reply_timeout_ms, cancel_); w != IoStatus::kOk) {
+    error = w == IoStatus::kCancelled ? ECANCELED : EPIPE;
     return false;
   }
   fd_ = r.fd.release();
@@ -47,9 +56,25 @@ bool IrLink::connect_once(int& error) noexcept {
   return true;
 }
 
-void IrLink::start() {
+void IrLink::start(int interrupt_fd) {
+  // The operator's interrupt is watched during start-up only (afterwards the
+  // final `stop` must not be cancelled by it).
+  struct Watch {
+    Cancel& c;
+    ~Watch() { c.fd[1] = -1; }
+  } watch{cancel_};
+  cancel_.fd[1] = interrupt_fd;
+  const auto interrupted = [&] {
+    if (interrupt_fd < 0) return false;
+    pollfd p{interrupt_fd, POLLIN, 0};
+    return ::poll(&p, 1, 0) == 1;
+  };
   int error = 0;
   if (!connect_once(error)) {
+    if (error == ECANCELED || interrupted()) {
+      throw std::runtime_error("connecting to the IRTrans server at " + config_.host + ":" +
+                               std::to_string(config_.port) + ": interrupted");
+    }
     throw std::runtime_error("cannot reach the IRTrans server at " + config_.host + ":" +
                              std::to_string(config_.port) + ": " + std::strerror(error) +
                              " (is irserver running? check ir.host and ir.port)");
@@ -63,6 +88,9 @@ void IrLink::start() {
       ::close(fd_);
       fd_ = -1;
       connected_.store(false);
+    }
+    if (first == SendOutcome::kFailed && interrupted()) {
+      throw std::runtime_error("waiting for " + where + " to acknowledge `stop`: interrupted");
     }
     if (first == SendOutcome::kFailed) {
       throw std::runtime_error(where + " did not answer an IRTrans ASCII request within " +
@@ -84,6 +112,10 @@ void IrLink::start() {
 void IrLink::stop() noexcept {
   if (!thread_.joinable()) return;
   stop_requested_.store(true);
+  if (wake_fd_ >= 0) {
+    const std::uint64_t one = 1;
+    [[maybe_unused]] const ssize_t n = ::write(wake_fd_, &one, sizeof one);  // cancels the wait in flight
+  }
   if (config_.stepped) {
     service_seq_.fetch_add(1, std::memory_order_release);  // wake the thread
     service_seq_.notify_one();
@@ -102,8 +134,8 @@ IrLink::SendOutcome IrLink::send_command(HumanoidCommand command) noexcept {
   const std::size_t n = format_send_request(c.irtrans_remote, c.irtrans_command, line, sizeof line);
   LineReader reader;
   std::string_view reply;
-  if (n == 0 || write_all(fd_, std::string_view(line, n), config_.reply_timeout_ms) != IoStatus::kOk ||
-      reader.read_line(fd_, reply, config_.reply_timeout_ms) != IoStatus::kOk) {
+  if (n == 0 || write_all(fd_, std::string_view(line, n), config_.reply_timeout_ms, cancel_) != IoStatus::kOk ||
+      reader.read_line(fd_, reply, config_.reply_timeout_ms, cancel_) != IoStatus::kOk) {
     failures_.fetch_add(1, std::memory_order_relaxed);
     ::close(fd_);
     fd_ = -1;
@@ -150,6 +182,11 @@ void IrLink::service(std::int64_t now) noexcept {
 }
 
 void IrLink::final_stop() noexcept {
+  // The wake-up that cancelled the last wait must not cancel this exchange.
+  if (wake_fd_ >= 0) {
+    std::uint64_t count = 0;
+    [[maybe_unused]] const ssize_t n = ::read(wake_fd_, &count, sizeof count);
+  }
   // The mission ended or aborted: the humanoid must not walk on.
   if (fd_ < 0) {
     int error = 0;

@@ -45,23 +45,25 @@ std::int64_t monotonic_ms() noexcept {
 
 std::int64_t deadline_after(int timeout_ms) noexcept { return monotonic_ms() + (timeout_ms > 0 ? timeout_ms : 0); }
 
-// Waits for `events` until the deadline: the revents, 0 at the deadline, -errno on error.
-int wait_for(int fd, short events, std::int64_t deadline_ms) noexcept {
-  pollfd p{fd, events, 0};
+// Waits for `events` until the deadline: the revents, 0 at the deadline,
+// -ECANCELED when a cancel descriptor became readable, -errno on error.
+int wait_for(int fd, short events, std::int64_t deadline_ms, Cancel cancel) noexcept {
+  pollfd p[3] = {{fd, events, 0}, {cancel.fd[0], POLLIN, 0}, {cancel.fd[1], POLLIN, 0}};  // fd < 0: ignored
   for (;;) {
     const std::int64_t left = deadline_ms - monotonic_ms();
     if (left <= 0) return 0;
-    const int rc = ::poll(&p, 1, static_cast<int>(left));
+    const int rc = ::poll(p, 3, static_cast<int>(left));
     if (rc < 0 && errno == EINTR) continue;
     if (rc < 0) return -errno;
     if (rc == 0) return 0;
-    return p.revents;
+    if (p[1].revents != 0 || p[2].revents != 0) return -ECANCELED;
+    return p[0].revents;
   }
 }
 
 }  // namespace
 
-TcpResult tcp_connect(const char* host, std::uint16_t port, int timeout_ms) noexcept {
+TcpResult tcp_connect(const char* host, std::uint16_t port, int timeout_ms, Cancel cancel) noexcept {
   TcpResult result;
   addrinfo hints{};
   hints.ai_family = AF_UNSPEC;
@@ -84,7 +86,11 @@ TcpResult tcp_connect(const char* host, std::uint16_t port, int timeout_ms) noex
     }
     int rc = ::connect(fd.get(), a->ai_addr, a->ai_addrlen);
     if (rc != 0 && errno == EINPROGRESS) {
-      const int ev = wait_for(fd.get(), POLLOUT, deadline);
+      const int ev = wait_for(fd.get(), POLLOUT, deadline, cancel);
+      if (ev == -ECANCELED) {
+        result.error = ECANCELED;
+        break;
+      }
       if (ev == 0) {
         result.error = ETIMEDOUT;
         continue;
@@ -134,7 +140,7 @@ TcpResult tcp_listen_loopback(std::uint16_t port, std::uint16_t& bound_port) noe
   return result;
 }
 
-IoStatus write_all(int fd, std::string_view data, int timeout_ms) noexcept {
+IoStatus write_all(int fd, std::string_view data, int timeout_ms, Cancel cancel) noexcept {
   const std::int64_t deadline = deadline_after(timeout_ms);
   while (!data.empty()) {
     const ssize_t n = ::send(fd, data.data(), data.size(), MSG_NOSIGNAL);
@@ -144,7 +150,8 @@ IoStatus write_all(int fd, std::string_view data, int timeout_ms) noexcept {
     }
     if (n < 0 && errno == EINTR) continue;
     if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
-      const int ev = wait_for(fd, POLLOUT, deadline);
+      const int ev = wait_for(fd, POLLOUT, deadline, cancel);
+      if (ev == -ECANCELED) return IoStatus::kCancelled;
       if (ev == 0) return IoStatus::kTimeout;
       if (ev < 0 || (ev & (POLLERR | POLLHUP))) return IoStatus::kClosed;
       continue;
@@ -161,7 +168,7 @@ void LineReader::compact() noexcept {
   consumed_ = 0;
 }
 
-IoStatus LineReader::fill(int fd, std::int64_t deadline_ms) noexcept {
+IoStatus LineReader::fill(int fd, std::int64_t deadline_ms, Cancel cancel) noexcept {
   compact();
   if (used_ == kCapacity) return IoStatus::kTooLong;
   for (;;) {
@@ -173,14 +180,15 @@ IoStatus LineReader::fill(int fd, std::int64_t deadline_ms) noexcept {
     if (n == 0) return IoStatus::kClosed;
     if (errno == EINTR) continue;
     if (errno != EAGAIN && errno != EWOULDBLOCK) return IoStatus::kClosed;
-    const int ev = wait_for(fd, POLLIN, deadline_ms);
+    const int ev = wait_for(fd, POLLIN, deadline_ms, cancel);
+    if (ev == -ECANCELED) return IoStatus::kCancelled;
     if (ev == 0) return IoStatus::kTimeout;
     if (ev < 0) return IoStatus::kError;
     // POLLIN or POLLHUP/POLLERR: recv tells which.
   }
 }
 
-IoStatus LineReader::read_line(int fd, std::string_view& line, int timeout_ms) noexcept {
+IoStatus LineReader::read_line(int fd, std::string_view& line, int timeout_ms, Cancel cancel) noexcept {
   const std::int64_t deadline = deadline_after(timeout_ms);
   for (;;) {
     const char* begin = buffer_ + consumed_;
@@ -191,17 +199,18 @@ IoStatus LineReader::read_line(int fd, std::string_view& line, int timeout_ms) n
       consumed_ += len;
       return IoStatus::kOk;
     }
-    const IoStatus s = fill(fd, deadline);
+    const IoStatus s = fill(fd, deadline, cancel);
     if (s == IoStatus::kTooLong) clear();
     if (s != IoStatus::kOk) return s;
   }
 }
 
-IoStatus LineReader::read_exact(int fd, std::size_t n, std::string_view& bytes, int timeout_ms) noexcept {
+IoStatus LineReader::read_exact(int fd, std::size_t n, std::string_view& bytes, int timeout_ms,
+                                Cancel cancel) noexcept {
   if (n > kCapacity) return IoStatus::kTooLong;
   const std::int64_t deadline = deadline_after(timeout_ms);
   while (used_ - consumed_ < n) {
-    const IoStatus s = fill(fd, deadline);
+    const IoStatus s = fill(fd, deadline, cancel);
     if (s != IoStatus::kOk) return s;
   }
   bytes = std::string_view(buffer_ + consumed_, n);

@@ -6,10 +6,14 @@
 // (in-process) passes its check. No hardware needed.
 #include <CppUTest/TestHarness.h>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -21,6 +25,7 @@
 #include <vector>
 
 #include "coopnav/ir/irtrans_server.hpp"
+#include "coopnav/ir/tcp.hpp"
 
 namespace {
 
@@ -222,4 +227,40 @@ TEST(CmdRun, HelpDescribesOptionsAndExitStatus) {
   CHECK(contains(r.out, "SIGINT/SIGTERM"));
   CHECK(contains(r.out, "Exit status: 0 mission completed, 1 mission aborted"));
   CHECK(r.err.empty());
+}
+
+// Ctrl-C while start-up waits for an IRTrans server that accepted the
+// connection and says nothing: the wait ends at once ("interrupted"), not at
+// the reply deadline ("did not answer ... within 1000 ms"), and nothing starts.
+TEST(CmdRun, CtrlCWhileWaitingForTheIrServerEndsStartUp) {
+  TempDir dir;
+  std::uint16_t port = 0;
+  coopnav::ir::TcpResult listener = coopnav::ir::tcp_listen_loopback(0, port);
+  CHECK_TRUE(listener.fd.valid());
+  Variant v;
+  v.ir_port = port;
+  const std::string config = write_variant(dir, v);
+  const std::string err = dir.path() + "/stderr.txt";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, STDERR_FILENO);
+    ::execl(COOPNAV_EXE, COOPNAV_EXE, "run", "--config", config.c_str(), "--quiet", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait for the connection (the exchange is then in flight), then Ctrl-C.
+  coopnav::ir::Fd client;
+  for (int i = 0; i < 1000 && !client.valid(); ++i) {
+    client = coopnav::ir::Fd(::accept4(listener.fd.get(), nullptr, nullptr, SOCK_CLOEXEC | SOCK_NONBLOCK));
+    if (!client.valid()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  CHECK_TRUE(client.valid());
+  ::kill(pid, SIGINT);
+  int raw = 0;
+  ::waitpid(pid, &raw, 0);
+  const std::string e = read_text(err);
+  LONGS_EQUAL_TEXT(2, WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, e.c_str());
+  CHECK_TEXT(contains(e, "to acknowledge `stop`: interrupted"), e.c_str());
+  CHECK_TEXT(contains(e, "interrupted (SIGINT/SIGTERM) during start-up: not started"), e.c_str());
+  CHECK_TEXT(!contains(e, "did not answer"), e.c_str());
 }

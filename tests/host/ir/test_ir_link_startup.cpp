@@ -3,7 +3,9 @@
 // deadline that a server trickling bytes cannot stretch.
 #include <CppUTest/TestHarness.h>
 
+#include <sys/eventfd.h>
 #include <sys/socket.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -125,4 +127,49 @@ TEST(IrLinkStartup, ATricklingServerCannotHoldStartUpPastTheReplyDeadline) {
   STRCMP_CONTAINS("did not answer an IRTrans ASCII request within 1000 ms", m.c_str());
   CHECK_TEXT(took_s < 2.5, std::to_string(took_s).c_str());
   CHECK(took_s >= 0.9);
+}
+
+// The operator's Ctrl-C (here an eventfd standing for coopnav run's signalfd)
+// ends a start-up that waits on a silent server at once, not at the deadline.
+TEST(IrLinkStartup, AnInterruptEndsTheWaitAtOnce) {
+  ScriptedServer server("", 0ms);  // accepts, reads, never answers
+  IrLinkConfig c = config_for(server.port());
+  c.reply_timeout_ms = 5000;
+  IrLink link(c);
+  Fd interrupt(::eventfd(0, EFD_CLOEXEC));
+  CHECK_TRUE(interrupt.valid());
+  std::thread operator_thread([&] {
+    std::this_thread::sleep_for(200ms);
+    const std::uint64_t one = 1;
+    CHECK_EQUAL(8, ::write(interrupt.get(), &one, sizeof one));
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string m;
+  try {
+    link.start(interrupt.get());
+  } catch (const std::runtime_error& e) {
+    m = e.what();
+  }
+  const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  operator_thread.join();
+  STRCMP_CONTAINS("to acknowledge `stop`: interrupted", m.c_str());
+  CHECK_TEXT(took_s < 2.0, std::to_string(took_s).c_str());  // the deadline was 5 s
+}
+
+// stop() cancels an exchange in flight with a server that went silent: it
+// then costs one final exchange (its deadline), not the one in flight too.
+TEST(IrLinkStartup, StopCancelsTheExchangeInFlight) {
+  ScriptedServer server("**00018 RESULT OK\n", 0ms);  // acknowledges the first stop, then silent
+  IrLinkConfig c = config_for(server.port());
+  c.reply_timeout_ms = 3000;
+  c.repeat_period_ns = 50'000'000;
+  IrLink link(c);
+  link.start();
+  CHECK_TRUE(link.request(HumanoidCommand::kWalkForward));
+  std::this_thread::sleep_for(300ms);  // the walk request is sent and its reply awaited
+  const auto t0 = std::chrono::steady_clock::now();
+  link.stop();
+  const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // Without cancelling: ~2.7 s of the walk's wait + 3 s of the final stop's.
+  CHECK_TEXT(took_s < 4.5, std::to_string(took_s).c_str());
 }

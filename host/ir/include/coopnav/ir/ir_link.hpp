@@ -27,6 +27,7 @@
 #include <string>
 #include <thread>
 
+#include "coopnav/ir/tcp.hpp"
 #include "coopnav/ir/ir_codes.hpp"
 #include "coopnav/ir/repeat_scheduler.hpp"
 #include "coopnav/shared/spsc_ring.hpp"
@@ -70,9 +71,15 @@ class IrLink {
   // wrong length field is refused), so a wrong address is a clear error at
   // start, not a silent retry. Takes at most connect_timeout_ms plus two
   // reply_timeout_ms (deadlines, whatever the server trickles).
-  void start();
-  // Sends `stop` to the humanoid (best effort; stepped: unless `stop` was the
-  // last command acknowledged), then ends the thread. Idempotent.
+  // `interrupt_fd` (optional; e.g. a signalfd of SIGINT/SIGTERM): readable
+  // means the operator gave up, and start() throws "interrupted" at once
+  // instead of waiting out the deadlines.
+  void start(int interrupt_fd = -1);
+  // Ends the thread: an exchange in flight (a silent or trickling server) is
+  // cancelled at once, then `stop` is sent to the humanoid (best effort, one
+  // exchange within its deadlines; stepped: unless `stop` was the last
+  // command acknowledged). Returns within connect_timeout_ms + 3 x
+  // reply_timeout_ms whatever the server does. Idempotent.
   void stop() noexcept;
 
   // Stepped mode only: one service pass (take the ring's requests, reconnect
@@ -114,6 +121,10 @@ class IrLink {
   std::thread thread_;
   std::atomic<bool> stop_requested_{false};
   int fd_ = -1;
+  // eventfd: stop() makes it readable to cancel the thread's wait (-1 if the
+  // kernel refused one: stop() then waits out the deadlines).
+  int wake_fd_ = -1;
+  Cancel cancel_{};  // what the waits of connect_once/send_command watch
 
   std::atomic<bool> connected_{false};
   std::atomic<std::uint64_t> sent_{0}, refused_{0}, failures_{0}, reconnects_{0};

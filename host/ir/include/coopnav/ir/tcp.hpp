@@ -37,22 +37,29 @@ class Fd {
   int fd_ = -1;
 };
 
+// Up to two descriptors that cancel a wait as soon as one is readable (an
+// eventfd a stop() writes, a signalfd of the operator's Ctrl-C); -1: none.
+struct Cancel {
+  int fd[2] = {-1, -1};
+};
+
 struct TcpResult {
   Fd fd;
   int error = 0;  // errno on failure (ETIMEDOUT for a timeout); 0 on success
 };
 
-// Connects to host:port (numeric IPv4/IPv6 or a name) within timeout_ms.
-TcpResult tcp_connect(const char* host, std::uint16_t port, int timeout_ms) noexcept;
+// Connects to host:port (numeric IPv4/IPv6 or a name) within timeout_ms;
+// error ECANCELED when `cancel` fired first.
+TcpResult tcp_connect(const char* host, std::uint16_t port, int timeout_ms, Cancel cancel = {}) noexcept;
 
 // Listens on 127.0.0.1:port (0 = any free port); `bound_port` receives the port.
 TcpResult tcp_listen_loopback(std::uint16_t port, std::uint16_t& bound_port) noexcept;
 
-enum class IoStatus { kOk, kTimeout, kClosed, kTooLong, kError };
+enum class IoStatus { kOk, kTimeout, kClosed, kTooLong, kError, kCancelled };  // kCancelled: `cancel` fired
 
 // Writes all of `data` within timeout_ms. Every timeout in this file is a
 // deadline for the whole call (a peer trickling bytes cannot extend it).
-IoStatus write_all(int fd, std::string_view data, int timeout_ms) noexcept;
+IoStatus write_all(int fd, std::string_view data, int timeout_ms, Cancel cancel = {}) noexcept;
 
 // Reads bytes from a stream and hands out complete lines. Capacity is fixed.
 class LineReader {
@@ -62,13 +69,13 @@ class LineReader {
   // Waits at most timeout_ms in all for one complete line (newline included) and
   // sets `line` to it (valid until the next call). kTooLong: a line longer
   // than kCapacity; the buffer is then discarded.
-  IoStatus read_line(int fd, std::string_view& line, int timeout_ms) noexcept;
+  IoStatus read_line(int fd, std::string_view& line, int timeout_ms, Cancel cancel = {}) noexcept;
   // Reads exactly n bytes (n <= kCapacity), e.g. the "ASCI" hello.
-  IoStatus read_exact(int fd, std::size_t n, std::string_view& bytes, int timeout_ms) noexcept;
+  IoStatus read_exact(int fd, std::size_t n, std::string_view& bytes, int timeout_ms, Cancel cancel = {}) noexcept;
   void clear() noexcept { used_ = consumed_ = 0; }
 
  private:
-  IoStatus fill(int fd, std::int64_t deadline_ms) noexcept;  // CLOCK_MONOTONIC ms
+  IoStatus fill(int fd, std::int64_t deadline_ms, Cancel cancel) noexcept;  // CLOCK_MONOTONIC ms
   void compact() noexcept;
 
   char buffer_[kCapacity] = {};
