@@ -27,22 +27,17 @@
 #include "coopnav/calibration/camera_file.hpp"
 #include "coopnav/loop/host_config_file.hpp"
 
+#include "temp_files.hpp"
+
 namespace {
+
+using coopnav::test::read_text;
+using coopnav::test::TempDir;
+using coopnav::test::write_text;
 
 namespace fs = std::filesystem;
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path);
-}
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -51,24 +46,6 @@ std::vector<std::string> lines_of(const std::string& text) {
   return lines;
 }
 
-class TempDir {
- public:
-  TempDir() {
-    char tmpl[] = "/tmp/coopnav_calibration_workflow_XXXXXX";
-    if (mkdtemp(tmpl) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::permissions(path_ + "/readonly.yaml", fs::perms::owner_all, ec);
-    fs::remove_all(path_, ec);
-  }
-  const std::string& path() const { return path_; }
-  std::string operator/(const std::string& name) const { return path_ + "/" + name; }
-
- private:
-  std::string path_;
-};
 
 struct Run {
   int status = -1;

@@ -27,21 +27,17 @@
 #include "coopnav/ir/irtrans_server.hpp"
 #include "coopnav/ir/tcp.hpp"
 
+#include "temp_files.hpp"
+
 namespace {
+
+using coopnav::test::read_text;
+using coopnav::test::TempDir;
+using coopnav::test::write_text;
 
 namespace fs = std::filesystem;
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-}
 
 // Replaces the one occurrence of `from` in `text`; fails the test if absent.
 std::string replace_once(std::string text, const std::string& from, const std::string& to) {
@@ -68,22 +64,6 @@ struct Run {
   std::string out, err;
 };
 
-class TempDir {
- public:
-  TempDir() {
-    char tmpl[] = "/tmp/coopnav_run_test_XXXXXX";
-    if (mkdtemp(tmpl) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
 
 Run run_coopnav(const TempDir& dir, const std::string& args) {
   const std::string out = dir.path() + "/stdout.txt", err = dir.path() + "/stderr.txt";

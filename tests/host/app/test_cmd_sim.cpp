@@ -13,33 +13,17 @@
 #include <stdexcept>
 #include <string>
 
+#include "temp_files.hpp"
+
 namespace {
+
+using coopnav::test::read_text;
+using coopnav::test::TempDir;
+using coopnav::test::write_text;
 
 namespace fs = std::filesystem;
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
-class TempDir {
- public:
-  TempDir() {
-    char tmpl[] = "/tmp/coopnav_sim_test_XXXXXX";
-    if (mkdtemp(tmpl) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
 
 // straight5m.yaml with `seed: 1` -> `seed: <seed>` and a 0.3 m mission.
 std::string write_scenario(const TempDir& dir, unsigned seed) {
