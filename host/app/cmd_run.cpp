@@ -252,7 +252,7 @@ std::string summary_json(const Options& o, const loop::HostConfig& config, const
   j.key("mission_completed").value(r.outcome == loop::MissionOutcome::kCompleted);
   j.key("abort_reason").value(r.outcome == loop::MissionOutcome::kAborted ? loop::to_string(r.abort) : "");
   j.key("duration_s").value(r.duration_s);
-  const coopnav::estimation::Pose2D R = host.slam().pose();
+  const coopnav::Pose2D R = host.slam().pose();
   j.key("robot_final_estimate").begin_object();
   j.key("x_m").value(R.x_m).key("y_m").value(R.y_m).key("yaw_deg").value(coopnav::rad_to_deg(R.yaw_rad));
   j.end_object();

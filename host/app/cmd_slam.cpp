@@ -24,7 +24,7 @@
 namespace {
 
 using coopnav::rad_to_deg;
-using coopnav::estimation::Pose2D;
+using coopnav::Pose2D;
 namespace fs = std::filesystem;
 
 constexpr const char* kUsage =
@@ -133,8 +133,8 @@ void write_trajectory(const fs::path& dir, const coopnav::sim::ExperimentResult&
                                      "filter_est_y_m", "filter_est_yaw_deg", "sigma_x_m", "sigma_y_m", "sigma_yaw_deg",
                                      "nees", "lines_detected", "landmarks"});
   for (const auto& s : r.steps) {
-    const Pose2D est = coopnav::estimation::compose(start, s.estimate);  // corrected into the world
-    const Pose2D odo = coopnav::estimation::compose(start, s.odometry_only);
+    const Pose2D est = coopnav::compose(start, s.estimate);  // corrected into the world
+    const Pose2D odo = coopnav::compose(start, s.odometry_only);
     csv.row({static_cast<double>(s.iteration), s.truth_world.x_m, s.truth_world.y_m, rad_to_deg(s.truth_world.yaw_rad),
              est.x_m, est.y_m, rad_to_deg(est.yaw_rad), odo.x_m, odo.y_m, rad_to_deg(odo.yaw_rad), s.estimate.x_m,
              s.estimate.y_m, rad_to_deg(s.estimate.yaw_rad), std::sqrt(s.covariance(0, 0)), std::sqrt(s.covariance(1, 1)),
@@ -151,8 +151,8 @@ void write_plots(const fs::path& dir, const coopnav::sim::ExperimentResult& r, c
   std::vector<PlotPoint> truth, est, odo, est_filter;
   for (const auto& s : r.steps) {
     truth.push_back({s.truth_world.x_m, s.truth_world.y_m});
-    const Pose2D e = coopnav::estimation::compose(start, s.estimate);
-    const Pose2D o = coopnav::estimation::compose(start, s.odometry_only);
+    const Pose2D e = coopnav::compose(start, s.estimate);
+    const Pose2D o = coopnav::compose(start, s.odometry_only);
     est.push_back({e.x_m, e.y_m});
     odo.push_back({o.x_m, o.y_m});
     est_filter.push_back({s.estimate.x_m, s.estimate.y_m});

@@ -384,7 +384,7 @@ void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_conf
   // Marker step: detector + P4P with the world's head angles and the robot's start pose.
   vision::RhombusDetector detector;
   const pose::HumanoidPoseSetup ps = loop::humanoid_pose_setup(config);
-  const pose::Pose2d robot{config.robot.start.x_m, config.robot.start.y_m, config.robot.start.yaw_rad};
+  const coopnav::Pose2D robot = config.robot.start;
   long found = 0, poses = 0;
   double yaw_err_sum_sq = 0.0;
   const double true_yaw = world.T_world_humanoid().yaw_rad;

@@ -113,7 +113,7 @@ int main() {
       o.supersample = 2;
       sim::CameraFrameRenderer floor_only(world.marker_camera_intrinsics(), o, world.scenario().scenario.floor.lines,
                                           world.scenario().scenario.floor.appearance);
-      const auto humanoid = sim::humanoid_patches(sim::to_isometry(world.T_world_humanoid()), sim::HumanoidLook{},
+      const auto humanoid = sim::humanoid_patches(coopnav::to_isometry(world.T_world_humanoid()), sim::HumanoidLook{},
                                                   sim::RhombusMarkerLook{});
       const Cost no_patch =
           ms_per_frame(fast_frames, [&] { floor_only.render(world.T_world_marker_camera(), {}, 2.0, 1, bgr); });

@@ -210,11 +210,11 @@ class Parser {
   }
 
   // {x_m, y_m, yaw_deg}, all required; the yaw wrapped to (-pi, pi].
-  estimation::Pose2D pose(const YAML::Node& map, const std::string& key, const char* name) const {
+  coopnav::Pose2D pose(const YAML::Node& map, const std::string& key, const char* name) const {
     const YAML::Node m = section(map, key, name, kReq);
     const std::string k = join(key, name);
     keys(m, k, {"x_m", "y_m", "yaw_deg"});
-    estimation::Pose2D p;
+    coopnav::Pose2D p;
     number(m, k, "x_m", kAny, kReq, p.x_m);
     number(m, k, "y_m", kAny, kReq, p.y_m);
     angle(m, k, "yaw_deg", kAny, kReq, p.yaw_rad);

@@ -136,15 +136,15 @@ void HostLoop::observe_marker(const CameraFrame& frame, std::int64_t now_ns) noe
   vision::RhombusDetection d;
   if (detector_->detect(frame.image, d) != vision::RhombusStatus::kFound) return;
   ++counters_.marker_found;
-  const estimation::Pose2D R = slam_->pose();
+  const coopnav::Pose2D R = slam_->pose();
   pose::HumanoidPoseEstimate est;
   // Thesis §4.8: the humanoid in the world through the robot's SLAM pose and the head's angles.
-  if (pose::solve_humanoid_pose(pose_setup_, d.vertices_px, {R.x_m, R.y_m, R.yaw_rad}, boards_.pan_rad(),
+  if (pose::solve_humanoid_pose(pose_setup_, d.vertices_px, R, boards_.pan_rad(),
                                 boards_.tilt_rad(), est) != pose::HumanoidPoseStatus::kOk) {
     ++counters_.pose_failures;
     return;
   }
-  humanoid_ = {est.world_humanoid.x_m, est.world_humanoid.y_m, est.world_humanoid.yaw_rad};
+  humanoid_ = est.world_humanoid;
   humanoid_known_ = true;
   humanoid_fresh_ = true;
   humanoid_seen_ns_ = now_ns;
@@ -173,7 +173,7 @@ void HostLoop::end(MissionOutcome outcome, AbortReason reason, std::int64_t now_
 
 void HostLoop::navigate(std::int64_t now_ns, double dt_s, bool ir_up) noexcept {
   const std::int64_t since_start = now_ns - start_ns_;
-  const estimation::Pose2D R = slam_->pose();
+  const coopnav::Pose2D R = slam_->pose();
   left_cmd_ = right_cmd_ = 0.0;
   if (!humanoid_known_) {
     // Searching: stand still, sweep the head; give up after the timeout.

@@ -7,7 +7,7 @@
 
 namespace coopnav::navigation {
 
-double viewing_angle(const estimation::Pose2D& T_world_humanoid, double camera_x_m, double camera_y_m) noexcept {
+double viewing_angle(const coopnav::Pose2D& T_world_humanoid, double camera_x_m, double camera_y_m) noexcept {
   // Line of sight: from the camera to the humanoid. Lateral axis: yaw + 90°.
   const double sight = std::atan2(T_world_humanoid.y_m - camera_y_m, T_world_humanoid.x_m - camera_x_m);
   const double between = std::abs(wrap_angle(sight - (T_world_humanoid.yaw_rad + kPi / 2)));
@@ -58,7 +58,7 @@ bool Follower::line_of_sight(double x0, double y0, double x1, double y1) const n
   return true;
 }
 
-PolarTarget Follower::reposition_target(const estimation::Pose2D& H, bool& sees_marker) const noexcept {
+PolarTarget Follower::reposition_target(const coopnav::Pose2D& H, bool& sees_marker) const noexcept {
   // Candidates on the circle of radius d, starting straight behind the humanoid
   // (θ = 90°, the thesis's P_D) and moving away from it on both sides.
   const double behind = H.yaw_rad + kPi;
@@ -89,12 +89,12 @@ PolarTarget Follower::reposition_target(const estimation::Pose2D& H, bool& sees_
   return {H.x_m + p_.distance_m * std::cos(behind), H.y_m + p_.distance_m * std::sin(behind), H.yaw_rad};
 }
 
-void Follower::begin_reposition(const estimation::Pose2D& H) noexcept {
+void Follower::begin_reposition(const coopnav::Pose2D& H) noexcept {
   reposition_ = reposition_target(H, reposition_sees_marker_);
   mode_ = FollowerMode::kRepositioning;
 }
 
-FollowerOutput Follower::update(const estimation::Pose2D& R, const estimation::Pose2D& H) noexcept {
+FollowerOutput Follower::update(const coopnav::Pose2D& R, const coopnav::Pose2D& H) noexcept {
   FollowerOutput out;
   out.viewing_angle_rad = viewing_angle(H, R.x_m, R.y_m);
   const double to_h = std::atan2(H.y_m - R.y_m, H.x_m - R.x_m);

@@ -59,7 +59,7 @@ NavigatorDecision HumanoidNavigator::decide(double e_m, double alpha_rad, bool w
   return emit(cell, e_m, alpha_rad);
 }
 
-NavigatorDecision HumanoidNavigator::update(const estimation::Pose2D& T_world_humanoid,
+NavigatorDecision HumanoidNavigator::update(const coopnav::Pose2D& T_world_humanoid,
                                             const PathReference& reference) noexcept {
   const double dx = reference.x_m - T_world_humanoid.x_m;
   const double dy = reference.y_m - T_world_humanoid.y_m;
@@ -76,7 +76,7 @@ NavigatorDecision HumanoidNavigator::update(const estimation::Pose2D& T_world_hu
   return decide(e, alpha, true, cell, reference.final_approach);
 }
 
-NavigatorDecision HumanoidNavigator::turn_to(const estimation::Pose2D& T_world_humanoid, double yaw_rad) noexcept {
+NavigatorDecision HumanoidNavigator::turn_to(const coopnav::Pose2D& T_world_humanoid, double yaw_rad) noexcept {
   const double alpha = wrap_angle(yaw_rad - T_world_humanoid.yaw_rad);
   const bool turning = mode_ == HumanoidMode::kTurningLeft || mode_ == HumanoidMode::kTurningRight;
   // Start only beyond 1.5 v_done, stop within v_done: the hysteresis band of the heading turn.

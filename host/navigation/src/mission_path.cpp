@@ -8,7 +8,7 @@
 
 namespace coopnav::navigation {
 
-bool MissionPath::build(const estimation::Pose2D& start, const MissionLeg* legs, std::size_t count) noexcept {
+bool MissionPath::build(const coopnav::Pose2D& start, const MissionLeg* legs, std::size_t count) noexcept {
   if (count > kMaxLegs) return false;
   for (std::size_t i = 0; i < count; ++i) {
     const bool bad = legs[i].kind == MissionLeg::Kind::kStraight ? !(legs[i].value > 0.0) : legs[i].value == 0.0;
@@ -19,7 +19,7 @@ bool MissionPath::build(const estimation::Pose2D& start, const MissionLeg* legs,
   progress_at_[0] = 0.0;
   for (std::size_t i = 0; i < count; ++i) {
     legs_[i] = legs[i];
-    estimation::Pose2D p = poses_[i];
+    coopnav::Pose2D p = poses_[i];
     double progress = progress_at_[i];
     if (legs[i].kind == MissionLeg::Kind::kStraight) {
       p.x_m += legs[i].value * std::cos(p.yaw_rad);
@@ -35,8 +35,8 @@ bool MissionPath::build(const estimation::Pose2D& start, const MissionLeg* legs,
   return true;
 }
 
-estimation::Pose2D MissionPath::point_on_leg(std::size_t i, double along_m) const noexcept {
-  estimation::Pose2D p = poses_[i];
+coopnav::Pose2D MissionPath::point_on_leg(std::size_t i, double along_m) const noexcept {
+  coopnav::Pose2D p = poses_[i];
   if (legs_[i].kind != MissionLeg::Kind::kStraight) return p;
   const double a = std::clamp(along_m, 0.0, legs_[i].value);
   p.x_m += a * std::cos(p.yaw_rad);
@@ -49,7 +49,7 @@ PathProjection MissionPath::project(double x, double y) const noexcept {
   best.distance_m = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < count_; ++i) {
     if (legs_[i].kind != MissionLeg::Kind::kStraight) continue;
-    const estimation::Pose2D& a = poses_[i];
+    const coopnav::Pose2D& a = poses_[i];
     const double ux = std::cos(a.yaw_rad), uy = std::sin(a.yaw_rad);
     const double t = std::clamp((x - a.x_m) * ux + (y - a.y_m) * uy, 0.0, legs_[i].value);
     const double d = std::hypot(x - (a.x_m + t * ux), y - (a.y_m + t * uy));

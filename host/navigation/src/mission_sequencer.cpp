@@ -15,7 +15,7 @@ void MissionSequencer::begin_curve_step(double from_yaw_rad) noexcept {
   phase_ = MissionPhase::kCurveTurn;
 }
 
-void MissionSequencer::next_leg(const estimation::Pose2D& H) noexcept {
+void MissionSequencer::next_leg(const coopnav::Pose2D& H) noexcept {
   if (started_) ++leg_;
   started_ = true;
   if (leg_ >= path_.leg_count()) {
@@ -32,19 +32,19 @@ void MissionSequencer::next_leg(const estimation::Pose2D& H) noexcept {
   }
 }
 
-MissionDirective MissionSequencer::update(double dt_s, const estimation::Pose2D& H, bool robot_ready) noexcept {
+MissionDirective MissionSequencer::update(double dt_s, const coopnav::Pose2D& H, bool robot_ready) noexcept {
   if (!started_) next_leg(H);
   MissionDirective d;
   switch (phase_) {
     case MissionPhase::kStraight: {
       const MissionLeg& l = path_.leg(leg_);
-      const estimation::Pose2D& a = path_.pose_at_leg_start(leg_);
+      const coopnav::Pose2D& a = path_.pose_at_leg_start(leg_);
       const double humanoid_along = (H.x_m - a.x_m) * std::cos(a.yaw_rad) + (H.y_m - a.y_m) * std::sin(a.yaw_rad);
       along_m_ = std::min({along_m_ + p_.reference_speed_m_s * dt_s, std::max(along_m_, humanoid_along + p_.reference_lead_max_m), l.value});
-      const estimation::Pose2D ref = path_.point_on_leg(leg_, along_m_);
+      const coopnav::Pose2D ref = path_.point_on_leg(leg_, along_m_);
       d.humanoid = HumanoidAction::kFollowReference;
       d.reference = {ref.x_m, ref.y_m, a.yaw_rad, along_m_ >= l.value};
-      const estimation::Pose2D end = path_.pose_at_leg_start(leg_ + 1);
+      const coopnav::Pose2D end = path_.pose_at_leg_start(leg_ + 1);
       if (along_m_ >= l.value && std::hypot(H.x_m - end.x_m, H.y_m - end.y_m) < p_.leg_done_m) next_leg(H);
       break;
     }

@@ -22,14 +22,14 @@ WheelCommand to_wheels(double v_m_s, double omega_rad_s, const PolarControllerPa
   return w;
 }
 
-bool PolarController::arrived(const estimation::Pose2D& T_world_robot, const PolarTarget& target,
+bool PolarController::arrived(const coopnav::Pose2D& T_world_robot, const PolarTarget& target,
                               double yaw_tolerance_rad) const noexcept {
   const double s = std::hypot(target.x_m - T_world_robot.x_m, target.y_m - T_world_robot.y_m);
   if (s >= p_.arrive_radius_m) return false;
   return !target.yaw_rad || std::abs(wrap_angle(*target.yaw_rad - T_world_robot.yaw_rad)) <= yaw_tolerance_rad;
 }
 
-WheelCommand PolarController::update(const estimation::Pose2D& T_world_robot, const PolarTarget& target,
+WheelCommand PolarController::update(const coopnav::Pose2D& T_world_robot, const PolarTarget& target,
                                      double dt_s) noexcept {
   const double dx = target.x_m - T_world_robot.x_m;
   const double dy = target.y_m - T_world_robot.y_m;

@@ -31,14 +31,7 @@ P4PStatus solve_chain(const HumanoidPoseSetup& s, const std::array<Eigen::Vector
 
 }  // namespace
 
-Eigen::Isometry3d to_isometry(const Pose2d& p) noexcept {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::AngleAxisd(p.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  T.translation() = Eigen::Vector3d(p.x_m, p.y_m, 0.0);
-  return T;
-}
-
-Pose2d floor_pose_of(const Eigen::Isometry3d& T) noexcept {
+Pose2D floor_pose_of(const Eigen::Isometry3d& T) noexcept {
   return {T.translation().x(), T.translation().y(), std::atan2(T.linear()(1, 0), T.linear()(0, 0))};
 }
 
@@ -61,7 +54,7 @@ Eigen::Isometry3d T_pantilt_camera_forward(const Eigen::Vector3d& p_pantilt_came
 
 HumanoidPoseStatus solve_humanoid_pose(const HumanoidPoseSetup& setup,
                                        const std::array<Eigen::Vector2d, 4>& vertices_px,
-                                       const Pose2d& world_robot, double pan_rad, double tilt_rad,
+                                       const Pose2D& world_robot, double pan_rad, double tilt_rad,
                                        HumanoidPoseEstimate& out, P4PStatus* p4p_status) noexcept {
   const Eigen::Isometry3d T_world_camera =
       to_isometry(world_robot) * T_robot_pantilt(setup.pan_tilt, pan_rad, tilt_rad) * setup.T_pantilt_camera;
@@ -77,7 +70,7 @@ HumanoidPoseStatus solve_humanoid_pose(const HumanoidPoseSetup& setup,
 
 HumanoidPoseStatus estimate_humanoid_pose(const HumanoidPoseSetup& setup,
                                           const std::array<Eigen::Vector2d, 4>& vertices_px,
-                                          const Pose2d& world_robot, double pan_rad, double tilt_rad,
+                                          const Pose2D& world_robot, double pan_rad, double tilt_rad,
                                           const Eigen::Matrix3d& robot_covariance, HumanoidPoseEstimate& out,
                                           P4PStatus* p4p_status) noexcept {
   const Eigen::Isometry3d T_world_camera =
@@ -88,7 +81,7 @@ HumanoidPoseStatus estimate_humanoid_pose(const HumanoidPoseSetup& setup,
   const P4PStatus st = solve_chain(setup, vertices_px, T_world_camera, T_marker_humanoid, nominal);
   if (p4p_status != nullptr) *p4p_status = st;
   if (st != P4PStatus::kOk) return HumanoidPoseStatus::kP4PFailed;
-  const Pose2d pose = floor_pose_of(nominal.T_world_humanoid);
+  const Pose2D pose = floor_pose_of(nominal.T_world_humanoid);
 
   // J: d(x, y, θ) / d(u_i, v_i), central differences.
   Eigen::Matrix<double, 3, 8> J;
@@ -101,7 +94,7 @@ HumanoidPoseStatus estimate_humanoid_pose(const HumanoidPoseSetup& setup,
         solve_chain(setup, minus, T_world_camera, T_marker_humanoid, rm) != P4PStatus::kOk) {
       return HumanoidPoseStatus::kCovarianceFailed;
     }
-    const Pose2d a = floor_pose_of(rp.T_world_humanoid), b = floor_pose_of(rm.T_world_humanoid);
+    const Pose2D a = floor_pose_of(rp.T_world_humanoid), b = floor_pose_of(rm.T_world_humanoid);
     J.col(c) = Eigen::Vector3d(a.x_m - b.x_m, a.y_m - b.y_m, wrap_angle(a.yaw_rad - b.yaw_rad)) /
                (2.0 * kDerivativeStep_px);
   }

@@ -37,11 +37,4 @@ Eigen::Isometry3d T_robot_marker_camera(const PanTiltMount& mount, double pan_ra
   return T_robot_head * T_head_camera;
 }
 
-Eigen::Isometry3d to_isometry(const estimation::Pose2D& p) noexcept {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::AngleAxisd(p.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  T.translation() = Eigen::Vector3d(p.x_m, p.y_m, 0.0);
-  return T;
-}
-
 }  // namespace coopnav::sim

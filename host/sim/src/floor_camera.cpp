@@ -10,7 +10,7 @@
 namespace coopnav::sim {
 namespace {
 
-Eigen::Isometry3d world_from_pose(const estimation::Pose2D& p) {
+Eigen::Isometry3d world_from_pose(const coopnav::Pose2D& p) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = Eigen::AngleAxisd(p.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   T.translation() = Eigen::Vector3d(p.x_m, p.y_m, 0.0);
@@ -62,7 +62,7 @@ FloorCamera::FloorCamera(const Scenario& scenario, FloorImageMode mode, const Fl
   noise_.create(k_.height_px, k_.width_px, CV_32FC1);
 }
 
-void FloorCamera::render(const estimation::Pose2D& T_world_robot, std::uint32_t noise_seed, cv::Mat& gray) {
+void FloorCamera::render(const coopnav::Pose2D& T_world_robot, std::uint32_t noise_seed, cv::Mat& gray) {
   if (mode_ == FloorImageMode::kFloorTexture) {
     render_texture(T_world_robot, noise_seed, gray);
     return;
@@ -75,7 +75,7 @@ void FloorCamera::render(const estimation::Pose2D& T_world_robot, std::uint32_t 
   sim::render(k_, world_from_pose(T_world_robot) * T_robot_camera_, scene_, o, gray);
 }
 
-void FloorCamera::render_texture(const estimation::Pose2D& T_world_robot, std::uint32_t noise_seed, cv::Mat& gray) {
+void FloorCamera::render_texture(const coopnav::Pose2D& T_world_robot, std::uint32_t noise_seed, cv::Mat& gray) {
   // Image -> world floor: the camera's homography, with the camera posed in the world.
   Eigen::Matrix3d H_image_floor, H_floor_image;
   const Eigen::Isometry3d T_world_camera = world_from_pose(T_world_robot) * T_robot_camera_;

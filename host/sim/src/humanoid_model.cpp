@@ -6,7 +6,7 @@
 
 namespace coopnav::sim {
 
-HumanoidModel::HumanoidModel(const HumanoidParams& params, const estimation::Pose2D& T_world_humanoid,
+HumanoidModel::HumanoidModel(const HumanoidParams& params, const coopnav::Pose2D& T_world_humanoid,
                              std::uint64_t seed)
     : params_(params), pose_(T_world_humanoid), rng_(seed) {
   // The drift's sign is a property of this humanoid's feet on this floor: one draw per run.

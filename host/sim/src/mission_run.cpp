@@ -72,7 +72,7 @@ class Recorder {
     }
     prev_ns_ = s.t_ns;
     last_ = s;
-    const estimation::Pose2D H = world.T_world_humanoid();
+    const coopnav::Pose2D H = world.T_world_humanoid();
     if (s.outcome == loop::MissionOutcome::kRunning) {
       record.summary.humanoid_max_lateral_deviation_m =
           std::max(record.summary.humanoid_max_lateral_deviation_m, path_.project(H.x_m, H.y_m).distance_m);
@@ -257,7 +257,7 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
   auto report_progress = [&] {
     if (!options.progress || world.time_s() < next_progress_s) return;
     next_progress_s = world.time_s() + 1.0;
-    const estimation::Pose2D H = world.T_world_humanoid();
+    const coopnav::Pose2D H = world.T_world_humanoid();
     options.progress({world.time_s(), host.path().project(H.x_m, H.y_m).progress_m, host.path().length_m(),
                       phase_name(recorder.last().phase)});
   };
@@ -360,8 +360,8 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
   telemetry::MissionSummary& s = record.summary;
   s.mission_completed = host.outcome() == loop::MissionOutcome::kCompleted;
   s.abort_reason = host.outcome() == loop::MissionOutcome::kAborted ? loop::to_string(host.abort_reason()) : "";
-  const estimation::Pose2D H = world.T_world_humanoid();
-  const estimation::Pose2D end = host.path().end_pose();
+  const coopnav::Pose2D H = world.T_world_humanoid();
+  const coopnav::Pose2D end = host.path().end_pose();
   s.humanoid_final_position_error_m = std::hypot(H.x_m - end.x_m, H.y_m - end.y_m);
   s.humanoid_final_heading_error_deg = std::abs(rad_to_deg(wrap_angle(H.yaw_rad - end.yaw_rad)));
   s.ir_commands_sent = ir_link.status().commands_sent;

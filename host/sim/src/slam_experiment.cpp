@@ -15,7 +15,7 @@
 namespace coopnav::sim {
 
 using estimation::Line2D;
-using estimation::Pose2D;
+using coopnav::Pose2D;
 
 namespace {
 
@@ -118,7 +118,7 @@ ExperimentResult SlamExperiment::run(std::uint32_t seed, const std::function<voi
   DiffDriveTruth truth(scenario_.robot, scenario_.odometry, seed);
   const estimation::DiffDriveGeometry nominal = nominal_geometry(scenario_.odometry);
   const Pose2D start = scenario_.robot.start;
-  const Pose2D T_filter_world = estimation::inverse(start);
+  const Pose2D T_filter_world = coopnav::inverse(start);
   Pose2D odometry_only{0.0, 0.0, 0.0};
   r.iterations_planned = truth.iteration_count();
   r.steps.reserve(static_cast<std::size_t>(truth.iteration_count()));
@@ -131,7 +131,7 @@ ExperimentResult SlamExperiment::run(std::uint32_t seed, const std::function<voi
     s.iteration = truth.iterations_done();
     s.lines_detected = process_frame(t.T_world_robot, seed * 100003u + static_cast<std::uint32_t>(s.iteration), r);
     s.truth_world = t.T_world_robot;
-    s.truth_filter = estimation::compose(T_filter_world, t.T_world_robot);
+    s.truth_filter = coopnav::compose(T_filter_world, t.T_world_robot);
     s.estimate = filter_->pose();
     s.odometry_only = odometry_only;
     s.covariance = filter_->pose_covariance();

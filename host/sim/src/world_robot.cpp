@@ -10,7 +10,7 @@ estimation::DiffDriveGeometry true_geometry(const OdometrySpec& o) noexcept {
           o.baseline_m * (1.0 + o.baseline_error)};
 }
 
-TrueDiffDrive::TrueDiffDrive(const OdometrySpec& odometry, double slip_reference_m, const estimation::Pose2D& start,
+TrueDiffDrive::TrueDiffDrive(const OdometrySpec& odometry, double slip_reference_m, const coopnav::Pose2D& start,
                              std::uint32_t seed) noexcept
     : geometry_(true_geometry(odometry)),
       slip_sigma_(odometry.slip_sigma),

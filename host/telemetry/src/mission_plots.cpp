@@ -72,7 +72,7 @@ Extent extent_of(const MissionRecord& record) {
     truth.add(m.robot_true.x_m, m.robot_true.y_m);
     truth.add(m.humanoid_true.x_m, m.humanoid_true.y_m);
   }
-  for (const estimation::Pose2D& p : record.ideal_path) truth.add(p.x_m, p.y_m);
+  for (const coopnav::Pose2D& p : record.ideal_path) truth.add(p.x_m, p.y_m);
   Extent e = truth;
   const auto add_estimate = [&](double x, double y) {
     if (truth.empty()) {
@@ -91,13 +91,13 @@ Extent extent_of(const MissionRecord& record) {
 
 // One path per run of usable samples (valid and finite); coordinates bounded so that PathPlot's pixel
 // arithmetic stays within int (drawing clips what lies outside the view).
-void add_pose_path(PathPlot& plot, const std::vector<MissionSample>& samples, estimation::Pose2D MissionSample::*pose,
+void add_pose_path(PathPlot& plot, const std::vector<MissionSample>& samples, coopnav::Pose2D MissionSample::*pose,
                    bool only_valid_humanoid_estimates, const cv::Scalar& bgr, int thickness_px,
                    const std::string& label) {
   std::vector<PlotPoint> run;
   run.reserve(samples.size());
   for (const MissionSample& m : samples) {
-    const estimation::Pose2D& p = m.*pose;
+    const coopnav::Pose2D& p = m.*pose;
     const bool usable = (!only_valid_humanoid_estimates || m.humanoid_estimate_valid) && std::isfinite(p.x_m) &&
                         std::isfinite(p.y_m);
     if (usable) {
@@ -112,7 +112,7 @@ void add_pose_path(PathPlot& plot, const std::vector<MissionSample>& samples, es
 
 std::vector<PlotPoint> ideal_path_points(const MissionRecord& record) {
   std::vector<PlotPoint> out;
-  for (const estimation::Pose2D& p : record.ideal_path)
+  for (const coopnav::Pose2D& p : record.ideal_path)
     if (std::isfinite(p.x_m) && std::isfinite(p.y_m)) out.push_back({p.x_m, p.y_m});
   return out;
 }
@@ -152,8 +152,8 @@ void write_xy_theta_png(const std::vector<MissionSample>& samples, TrackedRobot 
   double unwrapped_deg = 0.0;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const MissionSample& m = samples[i];
-    const estimation::Pose2D& truth = m.*true_pose;
-    const estimation::Pose2D& estimate = m.*estimate_pose;
+    const coopnav::Pose2D& truth = m.*true_pose;
+    const coopnav::Pose2D& estimate = m.*estimate_pose;
     const double yaw_deg = rad_to_deg(truth.yaw_rad);
     // θ unwrapped along the true series; the estimate on the branch nearest the truth.
     unwrapped_deg = i == 0 ? wrap_deg(yaw_deg) : unwrapped_deg + wrap_deg(yaw_deg - unwrapped_deg);

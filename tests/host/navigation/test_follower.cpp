@@ -7,7 +7,7 @@
 
 using coopnav::deg_to_rad;
 using coopnav::kPi;
-using coopnav::estimation::Pose2D;
+using coopnav::Pose2D;
 using namespace coopnav::navigation;
 
 TEST_GROUP(Follower) {

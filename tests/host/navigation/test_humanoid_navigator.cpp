@@ -6,7 +6,7 @@
 #include "coopnav/navigation/humanoid_navigator.hpp"
 
 using coopnav::deg_to_rad;
-using coopnav::estimation::Pose2D;
+using coopnav::Pose2D;
 using coopnav::ir::HumanoidCommand;
 using namespace coopnav::navigation;
 

@@ -7,7 +7,7 @@
 #include "coopnav/navigation/mission_sequencer.hpp"
 
 using coopnav::kPi;
-using coopnav::estimation::Pose2D;
+using coopnav::Pose2D;
 using namespace coopnav::navigation;
 
 namespace {

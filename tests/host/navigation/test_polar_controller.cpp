@@ -6,7 +6,7 @@
 #include "coopnav/common/angles.hpp"
 #include "coopnav/navigation/polar_controller.hpp"
 
-using coopnav::estimation::Pose2D;
+using coopnav::Pose2D;
 using namespace coopnav::navigation;
 
 namespace {

@@ -25,16 +25,16 @@ inline pose::HumanoidPoseSetup vga_setup() {
 }
 
 // The camera's pose in the world through the same chain the estimator composes.
-inline Eigen::Isometry3d T_world_camera_of(const pose::HumanoidPoseSetup& s, const pose::Pose2d& robot,
+inline Eigen::Isometry3d T_world_camera_of(const pose::HumanoidPoseSetup& s, const coopnav::Pose2D& robot,
                                            double pan_rad, double tilt_rad) {
-  return pose::to_isometry(robot) * pose::T_robot_pantilt(s.pan_tilt, pan_rad, tilt_rad) * s.T_pantilt_camera;
+  return coopnav::to_isometry(robot) * pose::T_robot_pantilt(s.pan_tilt, pan_rad, tilt_rad) * s.T_pantilt_camera;
 }
 
 // Exact (distorted) pixel positions of the vertices of the marker on a humanoid at `humanoid`.
 inline bool vertices_of(const pose::HumanoidPoseSetup& s, const Eigen::Isometry3d& T_world_camera,
-                        const pose::Pose2d& humanoid, std::array<Eigen::Vector2d, 4>& px) {
+                        const coopnav::Pose2D& humanoid, std::array<Eigen::Vector2d, 4>& px) {
   const Eigen::Isometry3d T_camera_marker =
-      T_world_camera.inverse() * pose::to_isometry(humanoid) * pose::T_humanoid_marker(s.marker_mount);
+      T_world_camera.inverse() * coopnav::to_isometry(humanoid) * pose::T_humanoid_marker(s.marker_mount);
   const pose::ModelPoints model = pose::rhombus_model_points(s.marker);
   for (std::size_t i = 0; i < 4; ++i) {
     if (!project(s.camera, T_camera_marker * model[i], px[i])) return false;
@@ -45,7 +45,7 @@ inline bool vertices_of(const pose::HumanoidPoseSetup& s, const Eigen::Isometry3
 // A humanoid `distance_m` ahead of the camera's pivot along the robot's heading
 // turned by `pan_rad`, `lateral_m` to the side, heading `relative_yaw_rad` away
 // from the robot's line of sight.
-inline pose::Pose2d humanoid_ahead(const pose::Pose2d& robot, double pan_rad, double distance_m, double lateral_m,
+inline coopnav::Pose2D humanoid_ahead(const coopnav::Pose2D& robot, double pan_rad, double distance_m, double lateral_m,
                                    double relative_yaw_rad) {
   const double bearing = robot.yaw_rad + pan_rad;
   return {robot.x_m + distance_m * std::cos(bearing) - lateral_m * std::sin(bearing),

@@ -30,10 +30,10 @@ struct Case {
 // camera panned towards them.
 const Case kCases[] = {{0.0, 0.0, 0.0}, {0.15, 25.0, 5.0}, {-0.10, -40.0, -8.0}};
 
-const Pose2d kRobot{0.4, 0.2, deg_to_rad(15.0)};
+const Pose2D kRobot{0.4, 0.2, deg_to_rad(15.0)};
 constexpr double kTilt_rad = 0.0;
 
-cv::Mat render_humanoid(const HumanoidPoseSetup& s, const Eigen::Isometry3d& T_world_camera, const Pose2d& humanoid,
+cv::Mat render_humanoid(const HumanoidPoseSetup& s, const Eigen::Isometry3d& T_world_camera, const Pose2D& humanoid,
                         std::uint32_t seed) {
   sim::HumanoidLook body;
   body.mount = s.marker_mount;
@@ -65,7 +65,7 @@ TEST(HumanoidEndToEnd, RecoversTheHumanoidsFloorPoseWithin2cmAnd2DegAt1p5m) {
   std::uint32_t seed = 11;
   for (const Case& c : kCases) {
     const double pan_rad = deg_to_rad(c.pan_deg);
-    const Pose2d truth = humanoid_ahead(kRobot, pan_rad, 1.5, c.lateral_m, deg_to_rad(c.relative_yaw_deg));
+    const Pose2D truth = humanoid_ahead(kRobot, pan_rad, 1.5, c.lateral_m, deg_to_rad(c.relative_yaw_deg));
     const cv::Mat img = render_humanoid(s, T_world_camera_of(s, kRobot, pan_rad, kTilt_rad), truth, seed++);
 
     vision::RhombusDetection d;

@@ -14,7 +14,7 @@ using namespace coopnav::test;
 
 namespace {
 
-const Pose2d kRobot{1.0, -0.5, deg_to_rad(30.0)};
+const Pose2D kRobot{1.0, -0.5, deg_to_rad(30.0)};
 const double kPan = deg_to_rad(-10.0), kTilt = deg_to_rad(4.0);
 
 HumanoidPoseStatus estimate(const HumanoidPoseSetup& s, const std::array<Eigen::Vector2d, 4>& px,
@@ -41,8 +41,8 @@ TEST(HumanoidPose, PositiveTiltLooksDown) {
 }
 
 TEST(HumanoidPose, FloorPoseRoundTripsThroughTheIsometry) {
-  const Pose2d p{0.3, -1.2, deg_to_rad(-135.0)};
-  const Pose2d q = floor_pose_of(to_isometry(p));
+  const Pose2D p{0.3, -1.2, deg_to_rad(-135.0)};
+  const Pose2D q = floor_pose_of(to_isometry(p));
   DOUBLES_EQUAL(p.x_m, q.x_m, 1e-15);
   DOUBLES_EQUAL(p.y_m, q.y_m, 1e-15);
   DOUBLES_EQUAL(p.yaw_rad, q.yaw_rad, 1e-15);
@@ -50,7 +50,7 @@ TEST(HumanoidPose, FloorPoseRoundTripsThroughTheIsometry) {
 
 TEST(HumanoidPose, ExactVerticesGiveTheHumanoidsPoseExactly) {
   const HumanoidPoseSetup s = vga_setup();
-  const Pose2d truth = humanoid_ahead(kRobot, kPan, 1.5, 0.1, deg_to_rad(25.0));
+  const Pose2D truth = humanoid_ahead(kRobot, kPan, 1.5, 0.1, deg_to_rad(25.0));
   std::array<Eigen::Vector2d, 4> px;
   CHECK(vertices_of(s, T_world_camera_of(s, kRobot, kPan, kTilt), truth, px));
   HumanoidPoseEstimate e;
@@ -65,7 +65,7 @@ TEST(HumanoidPose, CovarianceMatchesTheSpreadOfNoisySolutions) {
   // error of a 0.2 m marker at 1.5 m is not Gaussian: see docs/pose.md).
   HumanoidPoseSetup s = vga_setup();
   s.vertex_sigma_px = 0.05;
-  const Pose2d truth = humanoid_ahead(kRobot, kPan, 1.5, 0.0, deg_to_rad(20.0));
+  const Pose2D truth = humanoid_ahead(kRobot, kPan, 1.5, 0.0, deg_to_rad(20.0));
   std::array<Eigen::Vector2d, 4> px;
   CHECK(vertices_of(s, T_world_camera_of(s, kRobot, kPan, kTilt), truth, px));
   HumanoidPoseEstimate nominal;
@@ -95,7 +95,7 @@ TEST(HumanoidPose, CovarianceMatchesTheSpreadOfNoisySolutions) {
 TEST(HumanoidPose, RobotPoseCovarianceIsPropagatedThroughTheLeverArm) {
   HumanoidPoseSetup s = vga_setup();
   s.vertex_sigma_px = 0.0;
-  const Pose2d truth = humanoid_ahead(kRobot, kPan, 1.5, 0.0, 0.0);
+  const Pose2D truth = humanoid_ahead(kRobot, kPan, 1.5, 0.0, 0.0);
   std::array<Eigen::Vector2d, 4> px;
   CHECK(vertices_of(s, T_world_camera_of(s, kRobot, kPan, kTilt), truth, px));
   Eigen::Matrix3d robot_cov = Eigen::Matrix3d::Zero();
@@ -114,7 +114,7 @@ TEST(HumanoidPose, DegenerateVerticesGiveAnErrorAndLeaveTheOutputUntouched) {
   const std::array<Eigen::Vector2d, 4> on_a_line{Eigen::Vector2d(300, 240), Eigen::Vector2d(310, 240),
                                                  Eigen::Vector2d(320, 240), Eigen::Vector2d(330, 240)};
   HumanoidPoseEstimate e;
-  e.world_humanoid = Pose2d{9.0, 9.0, 0.5};
+  e.world_humanoid = Pose2D{9.0, 9.0, 0.5};
   P4PStatus why = P4PStatus::kOk;
   CHECK(HumanoidPoseStatus::kP4PFailed ==
         estimate_humanoid_pose(s, on_a_line, kRobot, kPan, kTilt, Eigen::Matrix3d::Zero(), e, &why));

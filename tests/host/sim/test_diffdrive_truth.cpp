@@ -28,7 +28,7 @@ OdometrySpec perfect_odometry() {
   return o;
 }
 
-estimation::Pose2D run_to_end(DiffDriveTruth& t) {
+coopnav::Pose2D run_to_end(DiffDriveTruth& t) {
   TruthStep s;
   while (t.step(s)) {
   }
@@ -52,7 +52,7 @@ TEST(DiffDriveTruth, WithoutErrorsTheRobotFollowsThePathExactly) {
   DiffDriveTruth t(robot_with({{PathSegment::Kind::kForward, 1.0, 0.0, 0.0},
                                {PathSegment::Kind::kArc, 0.0, kPi / 2, 0.5}}),
                    perfect_odometry(), 1);
-  const estimation::Pose2D end = run_to_end(t);
+  const coopnav::Pose2D end = run_to_end(t);
   DOUBLES_EQUAL(2.5, end.x_m, 1e-9);
   DOUBLES_EQUAL(2.5, end.y_m, 1e-9);
   DOUBLES_EQUAL(kPi / 2, end.yaw_rad, 1e-9);
@@ -62,7 +62,7 @@ TEST(DiffDriveTruth, LargerTrueBaselineTurnsLessThanCommanded) {
   OdometrySpec o = perfect_odometry();
   o.baseline_error = 0.02;
   DiffDriveTruth t(robot_with({{PathSegment::Kind::kRotate, 0.0, kPi, 0.0}}), o, 1);
-  const estimation::Pose2D end = run_to_end(t);
+  const coopnav::Pose2D end = run_to_end(t);
   DOUBLES_EQUAL(kPi / 1.02, end.yaw_rad, 1e-9);
 }
 
@@ -87,7 +87,7 @@ TEST(DiffDriveTruth, SlipIsSeededAndMakesOdometryDrift) {
   o.slip_sigma = 0.02;
   const RobotSpec r = robot_with({{PathSegment::Kind::kForward, 3.0, 0.0, 0.0}});
   DiffDriveTruth a(r, o, 5), b(r, o, 5), c(r, o, 6);
-  const estimation::Pose2D pa = run_to_end(a), pb = run_to_end(b), pc = run_to_end(c);
+  const coopnav::Pose2D pa = run_to_end(a), pb = run_to_end(b), pc = run_to_end(c);
   DOUBLES_EQUAL(pa.x_m, pb.x_m, 0.0);  // same seed, same truth
   CHECK(std::abs(pa.x_m - pc.x_m) > 1e-6);
   CHECK(std::abs(pa.yaw_rad) > 1e-4);  // slip turned the robot; the encoders cannot see it

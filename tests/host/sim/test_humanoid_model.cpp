@@ -5,7 +5,7 @@
 #include "coopnav/common/angles.hpp"
 #include "coopnav/sim/humanoid_model.hpp"
 
-using coopnav::estimation::Pose2D;
+using coopnav::Pose2D;
 using coopnav::ir::HumanoidCommand;
 using coopnav::sim::HumanoidModel;
 using coopnav::sim::HumanoidParams;

@@ -46,7 +46,7 @@ TEST(MissionRuns, LockStepIsDeterministic) {
   o.seed = 4;
   const telemetry::MissionRecord c = run_mission(ws, base, o);
   CHECK(c.samples.size() != a.samples.size() ||
-        std::memcmp(&c.samples.back().humanoid_true, &a.samples.back().humanoid_true, sizeof(estimation::Pose2D)) != 0);
+        std::memcmp(&c.samples.back().humanoid_true, &a.samples.back().humanoid_true, sizeof(coopnav::Pose2D)) != 0);
 }
 
 // The loop thread's freedom from allocation: >= 1,000 cycles of the full
@@ -107,7 +107,7 @@ TEST(MissionRuns, IrServerUnreachableAtStartIsAClearError) {
 // humanoid was treated as stopped meanwhile, the mission resumes and ends.
 TEST(MissionRuns, IrServerLostBrieflyTheMissionResumes) {
   double stood_from_s = -1.0, moved_while_away_m = 0.0;
-  estimation::Pose2D at_loss{};
+  coopnav::Pose2D at_loss{};
   MissionRunOptions o;
   o.on_cycle = [&](SimWorld& w, double t) {
     if (t >= 6.0 && stood_from_s < 0) {

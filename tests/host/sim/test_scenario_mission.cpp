@@ -90,8 +90,8 @@ navigation::MissionPath ideal_path(const WorldScenario& w) {
 
 // The robot starts 1.2 m behind the humanoid, with the same heading, looking at it.
 void check_robot_behind_humanoid(const WorldScenario& w) {
-  const estimation::Pose2D& robot = w.scenario.robot.start;
-  const estimation::Pose2D& humanoid = w.world.humanoid.start;
+  const coopnav::Pose2D& robot = w.scenario.robot.start;
+  const coopnav::Pose2D& humanoid = w.world.humanoid.start;
   DOUBLES_EQUAL(1.2, std::hypot(humanoid.x_m - robot.x_m, humanoid.y_m - robot.y_m), 1e-9);
   DOUBLES_EQUAL(0.0, wrap_angle(humanoid.yaw_rad - robot.yaw_rad), 1e-12);
   const double bearing = std::atan2(humanoid.y_m - robot.y_m, humanoid.x_m - robot.x_m);
@@ -104,7 +104,7 @@ void check_floor_covers(const WorldScenario& w, double margin_m, double spacing_
   const navigation::MissionPath path = ideal_path(w);
   double lo_x = w.scenario.robot.start.x_m, hi_x = lo_x, lo_y = w.scenario.robot.start.y_m, hi_y = lo_y;
   for (std::size_t i = 0; i <= path.leg_count(); ++i) {
-    const estimation::Pose2D& p = path.pose_at_leg_start(i);
+    const coopnav::Pose2D& p = path.pose_at_leg_start(i);
     lo_x = std::min(lo_x, p.x_m), hi_x = std::max(hi_x, p.x_m);
     lo_y = std::min(lo_y, p.y_m), hi_y = std::max(hi_y, p.y_m);
   }
@@ -128,7 +128,7 @@ void check_floor_covers(const WorldScenario& w, double margin_m, double spacing_
 // Open loop, the file's humanoid ends at least `min_drift_m` off its straight
 // line after walking 5 m, for every seed (the reason the robot is needed).
 void check_open_loop_drift(const WorldScenario& w, double min_drift_m) {
-  const estimation::Pose2D& s = w.world.humanoid.start;
+  const coopnav::Pose2D& s = w.world.humanoid.start;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     HumanoidModel h(w.world.humanoid.params, s, seed);
     h.command(ir::HumanoidCommand::kWalkForward, 0.0);

@@ -43,8 +43,8 @@ TEST(SlamExperiment, TextureCameraMatchesTheSceneRenderer) {
   FloorCamera reference(s, FloorImageMode::kRayCast);
   FloorCamera fast(s, FloorImageMode::kFloorTexture, {0.0, 4.0, 0.0, 4.0}, 0.0015);
   cv::Mat a, b, diff;
-  for (const estimation::Pose2D& p : {estimation::Pose2D{3.2, 3.0, deg_to_rad(-110.0)},
-                                      estimation::Pose2D{2.0, 2.2, deg_to_rad(-135.0)}}) {
+  for (const coopnav::Pose2D& p : {coopnav::Pose2D{3.2, 3.0, deg_to_rad(-110.0)},
+                                      coopnav::Pose2D{2.0, 2.2, deg_to_rad(-135.0)}}) {
     reference.render(p, 1, a);
     fast.render(p, 1, b);
     cv::absdiff(a, b, diff);

@@ -81,7 +81,7 @@ TEST_GROUP(WorldBoards) {};
 
 TEST(WorldBoards, EqualWheelCommandsOverCanDriveTheRobotStraightByTheWheelTravel) {
   sim::SimWorld world(sim::test::world_scenario(), 11, no_ir());
-  const coopnav::estimation::Pose2D start = world.T_world_robot();
+  const coopnav::Pose2D start = world.T_world_robot();
   HostInbox inbox;
   std::uint8_t counter = 0;
   drive(world, 6.0F, 6.0F, 2.0, inbox, counter);
@@ -102,7 +102,7 @@ TEST(WorldBoards, EqualWheelCommandsOverCanDriveTheRobotStraightByTheWheelTravel
 TEST(WorldBoards, OppositeWheelsTurnTheRobotWithTheTrueRadiiAndBaseline) {
   // Right wheel 2 % large, left 1 % small, baseline 3 % wide: the truth, not the nominal geometry.
   sim::SimWorld world(sim::test::world_scenario(0.02, -0.01, 0.03), 11, no_ir());
-  const coopnav::estimation::Pose2D start = world.T_world_robot();
+  const coopnav::Pose2D start = world.T_world_robot();
   HostInbox inbox;
   std::uint8_t counter = 0;
   drive(world, -4.0F, 4.0F, 1.0, inbox, counter);

@@ -40,7 +40,7 @@ TEST(WorldIrTrans, CommandsFromTheRealIrClientMoveTheHumanoid) {
   CHECK(world.irtrans_port() != 0);
   ir::IrLink link(sim::test::lockstep_link(world.irtrans_port()));
   CHECK(sim::test::start_link(world, link));  // command 1: the client's initial stop
-  const coopnav::estimation::Pose2D start = world.T_world_humanoid();
+  const coopnav::Pose2D start = world.T_world_humanoid();
 
   world.step(0.5);
   CHECK(link.request(ir::HumanoidCommand::kWalkForward));
@@ -66,7 +66,7 @@ TEST(WorldIrTrans, CommandsFromTheRealIrClientMoveTheHumanoid) {
   CHECK(link.request(ir::HumanoidCommand::kStop));
   CHECK(world.wait_ir_commands(4, 5000));
   world.step(0.2);
-  const coopnav::estimation::Pose2D stopped = world.T_world_humanoid();
+  const coopnav::Pose2D stopped = world.T_world_humanoid();
   world.step(1.0);
   DOUBLES_EQUAL(stopped.x_m, world.T_world_humanoid().x_m, 1e-12);
   DOUBLES_EQUAL(stopped.yaw_rad, world.T_world_humanoid().yaw_rad, 1e-12);

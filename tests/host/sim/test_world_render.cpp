@@ -266,7 +266,7 @@ TEST(WorldRender, RenderingReusesTheCallersBuffer) {
 namespace {
 
 struct Outputs {
-  coopnav::estimation::Pose2D robot, humanoid;
+  coopnav::Pose2D robot, humanoid;
   double pan = 0, tilt = 0;
   std::uint32_t can_crc = 0, floor_crc = 0, marker_crc = 0;  // CAN frames received (data, timestamps), images
   std::uint64_t frames_received = 0;

@@ -43,7 +43,7 @@ struct RobotSection {
   double baseline_m = 0.30;
   int ticks_per_rev = 2000;       // encoder counts per wheel revolution (after the gearbox)
   double max_wheel_rad_s = 10.0;  // the wheel boards' velocity limit
-  estimation::Pose2D start{};     // the known start pose (the thesis assumes it known)
+  coopnav::Pose2D start{};     // the known start pose (the thesis assumes it known)
   double start_sigma_xy_m = 0.005;
   double start_sigma_yaw_rad = 0.0087;
 };
@@ -122,7 +122,7 @@ struct IrSection {
 // mission: {humanoid_start: {x_m, y_m, yaw_deg}, legs: [{straight_m} | {turn_deg}...],
 //           marker_search_timeout_ms, timeout_s}
 struct MissionSection {
-  estimation::Pose2D humanoid_start{1.2, 0.0, 0.0};
+  coopnav::Pose2D humanoid_start{1.2, 0.0, 0.0};
   std::vector<navigation::MissionLeg> legs;
   std::int64_t marker_search_timeout_ns = 5'000'000'000;  // never found: abort
   std::int64_t timeout_ns = 600'000'000'000;               // whole mission

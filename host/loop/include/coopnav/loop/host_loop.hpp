@@ -91,8 +91,8 @@ pose::HumanoidPoseSetup humanoid_pose_setup(const HostConfig& config);
 struct CycleSnapshot {
   std::int64_t t_ns = 0;
   std::uint64_t cycle = 0;
-  estimation::Pose2D robot;            // EKF estimate
-  estimation::Pose2D humanoid;         // last marker pose
+  coopnav::Pose2D robot;            // EKF estimate
+  coopnav::Pose2D humanoid;         // last marker pose
   bool humanoid_valid = false;         // a marker pose arrived this cycle
   bool marker_seen_recently = false;   // within ir.tracking_lost_stop
   double pan_rad = 0.0, tilt_rad = 0.0;  // as the board reports them
@@ -186,7 +186,7 @@ class HostLoop {
   bool humanoid_known_ = false;
   bool humanoid_fresh_ = false;
   std::int64_t humanoid_seen_ns_ = 0;
-  estimation::Pose2D humanoid_{};
+  coopnav::Pose2D humanoid_{};
   std::int64_t ir_lost_since_ns_ = -1;
   // The IR link sends `stop` when it starts: that is the command in force.
   ir::HumanoidCommand last_command_ = ir::HumanoidCommand::kStop;

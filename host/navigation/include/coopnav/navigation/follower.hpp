@@ -58,7 +58,7 @@ struct FollowerOutput {
 };
 
 // θ: angle in [0, π/2] between the humanoid's lateral axis and the line of sight.
-double viewing_angle(const estimation::Pose2D& T_world_humanoid, double camera_x_m, double camera_y_m) noexcept;
+double viewing_angle(const coopnav::Pose2D& T_world_humanoid, double camera_x_m, double camera_y_m) noexcept;
 
 class Follower {
  public:
@@ -67,14 +67,14 @@ class Follower {
   bool add_obstacle(const Box& box) noexcept;  // false when kMaxObstacles are already set
 
   // One period, from the robot's and the humanoid's estimated poses.
-  FollowerOutput update(const estimation::Pose2D& T_world_robot, const estimation::Pose2D& T_world_humanoid) noexcept;
+  FollowerOutput update(const coopnav::Pose2D& T_world_robot, const coopnav::Pose2D& T_world_humanoid) noexcept;
 
   FollowerMode mode() const noexcept { return mode_; }
   // The curve manoeuvre (§4.5): send the robot to P_D now (the humanoid is
   // stopped until the robot is there and centred), whatever θ is.
-  void begin_reposition(const estimation::Pose2D& T_world_humanoid) noexcept;
+  void begin_reposition(const coopnav::Pose2D& T_world_humanoid) noexcept;
   // The reposition pose P_D (or its obstacle-free substitute) for a humanoid pose.
-  PolarTarget reposition_target(const estimation::Pose2D& T_world_humanoid, bool& sees_marker) const noexcept;
+  PolarTarget reposition_target(const coopnav::Pose2D& T_world_humanoid, bool& sees_marker) const noexcept;
   bool collides(double x_m, double y_m) const noexcept;
   bool line_of_sight(double x0, double y0, double x1, double y1) const noexcept;
 

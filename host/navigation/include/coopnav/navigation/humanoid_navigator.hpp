@@ -62,9 +62,9 @@ class HumanoidNavigator {
   explicit HumanoidNavigator(const HumanoidNavigatorParams& params) noexcept : p_(params) {}
 
   // Follow the reference position P_F.
-  NavigatorDecision update(const estimation::Pose2D& T_world_humanoid, const PathReference& reference) noexcept;
+  NavigatorDecision update(const coopnav::Pose2D& T_world_humanoid, const PathReference& reference) noexcept;
   // Stand and turn to a heading (curve manoeuvre); done() tells when it is reached.
-  NavigatorDecision turn_to(const estimation::Pose2D& T_world_humanoid, double yaw_rad) noexcept;
+  NavigatorDecision turn_to(const coopnav::Pose2D& T_world_humanoid, double yaw_rad) noexcept;
   // Stop now (tracking lost, critical angle, mission end).
   NavigatorDecision stop() noexcept;
 

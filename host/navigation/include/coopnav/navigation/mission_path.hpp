@@ -35,23 +35,23 @@ class MissionPath {
  public:
   // Builds the path from `start` (the humanoid's start pose). Returns false on
   // more than kMaxLegs legs, a non-positive straight or a zero turn.
-  bool build(const estimation::Pose2D& start, const MissionLeg* legs, std::size_t count) noexcept;
+  bool build(const coopnav::Pose2D& start, const MissionLeg* legs, std::size_t count) noexcept;
 
   std::size_t leg_count() const noexcept { return count_; }
   const MissionLeg& leg(std::size_t i) const noexcept { return legs_[i]; }
   // Pose at the start of leg i (its position, and heading before a turn) ; i == leg_count(): the end.
-  const estimation::Pose2D& pose_at_leg_start(std::size_t i) const noexcept { return poses_[i]; }
-  const estimation::Pose2D& end_pose() const noexcept { return poses_[count_]; }
+  const coopnav::Pose2D& pose_at_leg_start(std::size_t i) const noexcept { return poses_[i]; }
+  const coopnav::Pose2D& end_pose() const noexcept { return poses_[count_]; }
   double length_m() const noexcept { return length_m_; }
 
   // Nearest point of the path (its straight legs) to (x, y).
   PathProjection project(double x_m, double y_m) const noexcept;
   // Point at `progress_m` along straight leg i (clamped to the leg).
-  estimation::Pose2D point_on_leg(std::size_t i, double along_m) const noexcept;
+  coopnav::Pose2D point_on_leg(std::size_t i, double along_m) const noexcept;
 
  private:
   std::array<MissionLeg, kMaxLegs> legs_{};
-  std::array<estimation::Pose2D, kMaxLegs + 1> poses_{};
+  std::array<coopnav::Pose2D, kMaxLegs + 1> poses_{};
   std::array<double, kMaxLegs + 1> progress_at_{};  // path length at the start of each leg
   std::size_t count_ = 0;
   double length_m_ = 0.0;

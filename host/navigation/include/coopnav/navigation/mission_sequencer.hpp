@@ -52,14 +52,14 @@ class MissionSequencer {
   MissionSequencer(const MissionPath& path, const SequencerParams& params) noexcept : path_(path), p_(params) {}
 
   // One period of dt_s. `robot_ready`: the wheeled robot is following and sees the marker.
-  MissionDirective update(double dt_s, const estimation::Pose2D& T_world_humanoid, bool robot_ready) noexcept;
+  MissionDirective update(double dt_s, const coopnav::Pose2D& T_world_humanoid, bool robot_ready) noexcept;
 
   MissionPhase phase() const noexcept { return phase_; }
   bool done() const noexcept { return phase_ == MissionPhase::kDone; }
   double reference_progress_m() const noexcept { return along_m_; }
 
  private:
-  void next_leg(const estimation::Pose2D& T_world_humanoid) noexcept;
+  void next_leg(const coopnav::Pose2D& T_world_humanoid) noexcept;
   void begin_curve_step(double from_yaw_rad) noexcept;
 
   const MissionPath& path_;

@@ -56,10 +56,10 @@ class PolarController {
   explicit PolarController(const PolarControllerParams& params) noexcept : p_(params) {}
 
   // One control period of dt_s: from the robot's pose to wheel commands.
-  WheelCommand update(const estimation::Pose2D& T_world_robot, const PolarTarget& target, double dt_s) noexcept;
+  WheelCommand update(const coopnav::Pose2D& T_world_robot, const PolarTarget& target, double dt_s) noexcept;
   // Zeroes the integrators (a new reference).
   void reset() noexcept { int_distance_ = int_heading_ = 0.0; }
-  bool arrived(const estimation::Pose2D& T_world_robot, const PolarTarget& target, double yaw_tolerance_rad) const noexcept;
+  bool arrived(const coopnav::Pose2D& T_world_robot, const PolarTarget& target, double yaw_tolerance_rad) const noexcept;
 
   const PolarControllerParams& params() const noexcept { return p_; }
 

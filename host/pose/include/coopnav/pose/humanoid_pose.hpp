@@ -26,20 +26,16 @@
 #include <Eigen/Geometry>
 
 #include "coopnav/common/camera_model.hpp"
+#include "coopnav/common/pose2d.hpp"
 #include "coopnav/pose/kamata_p4p.hpp"
 #include "coopnav/pose/pose_refine.hpp"
 #include "coopnav/pose/rhombus_marker_model.hpp"
 
 namespace coopnav::pose {
 
-struct Pose2d {
-  double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
-};
-
-// The floor pose as a 3-D transform (z = 0, rotation about z).
-Eigen::Isometry3d to_isometry(const Pose2d& p) noexcept;
+using coopnav::Pose2D;  // common/pose2d.hpp, with to_isometry()
 // (x, y) of the origin and heading of the x axis projected on the floor.
-Pose2d floor_pose_of(const Eigen::Isometry3d& T_world_body) noexcept;
+Pose2D floor_pose_of(const Eigen::Isometry3d& T_world_body) noexcept;
 
 // Pan about the robot's z axis, then tilt about the panned y axis (positive
 // tilt looks down), both axes through `pivot_robot_m`.
@@ -64,7 +60,7 @@ struct HumanoidPoseSetup {
 };
 
 struct HumanoidPoseEstimate {
-  Pose2d world_humanoid;                                       // (x, y, θ) in the world
+  Pose2D world_humanoid;                                       // (x, y, θ) in the world
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();        // of (x_m, y_m, yaw_rad)
   Eigen::Isometry3d T_camera_marker = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d T_world_humanoid = Eigen::Isometry3d::Identity();
@@ -80,7 +76,7 @@ enum class HumanoidPoseStatus : std::uint8_t {
 // solve. On failure `out` is left untouched.
 HumanoidPoseStatus solve_humanoid_pose(const HumanoidPoseSetup& setup,
                                        const std::array<Eigen::Vector2d, 4>& vertices_px,
-                                       const Pose2d& world_robot, double pan_rad, double tilt_rad,
+                                       const Pose2D& world_robot, double pan_rad, double tilt_rad,
                                        HumanoidPoseEstimate& out, P4PStatus* p4p_status = nullptr) noexcept;
 
 // The pose and its covariance. vertices_px: left, top, right, bottom
@@ -88,7 +84,7 @@ HumanoidPoseStatus solve_humanoid_pose(const HumanoidPoseSetup& setup,
 // left untouched.
 HumanoidPoseStatus estimate_humanoid_pose(const HumanoidPoseSetup& setup,
                                           const std::array<Eigen::Vector2d, 4>& vertices_px,
-                                          const Pose2d& world_robot, double pan_rad, double tilt_rad,
+                                          const Pose2D& world_robot, double pan_rad, double tilt_rad,
                                           const Eigen::Matrix3d& robot_covariance, HumanoidPoseEstimate& out,
                                           P4PStatus* p4p_status = nullptr) noexcept;
 

@@ -26,7 +26,5 @@ CameraIntrinsics marker_camera_intrinsics(const CameraMarkerSpec& spec) noexcept
 // Pose of the marker camera in the robot frame for the head at (pan, tilt).
 Eigen::Isometry3d T_robot_marker_camera(const PanTiltMount& mount, double pan_rad, double tilt_rad) noexcept;
 
-// The planar pose as a 3-D transform (z = 0, rotation about z).
-Eigen::Isometry3d to_isometry(const estimation::Pose2D& T_world_robot) noexcept;
 
 }  // namespace coopnav::sim

@@ -29,7 +29,7 @@ std::vector<estimation::RobotDisplacement> plan_iterations(const RobotSpec& robo
 estimation::DiffDriveGeometry nominal_geometry(const OdometrySpec& odometry) noexcept;
 
 struct TruthStep {
-  estimation::Pose2D T_world_robot;       // true pose after the iteration
+  coopnav::Pose2D T_world_robot;       // true pose after the iteration
   estimation::WheelIncrement odometry;     // encoder increments (quantised)
   estimation::WheelIncrement wheel_true;   // the wheels' true rotation
 };
@@ -43,13 +43,13 @@ class DiffDriveTruth {
 
   int iteration_count() const noexcept { return static_cast<int>(plan_.size()); }
   int iterations_done() const noexcept { return next_; }
-  const estimation::Pose2D& pose() const noexcept { return pose_; }
+  const coopnav::Pose2D& pose() const noexcept { return pose_; }
 
  private:
   std::vector<estimation::RobotDisplacement> plan_;
   OdometrySpec odometry_;
   estimation::DiffDriveGeometry nominal_;
-  estimation::Pose2D pose_;
+  coopnav::Pose2D pose_;
   std::mt19937 rng_;
   std::normal_distribution<double> slip_{0.0, 1.0};
   double wheel_angle_right_rad_ = 0.0, wheel_angle_left_rad_ = 0.0;  // cumulative, true

@@ -52,14 +52,14 @@ class FloorCamera {
 
   // Gray image (CV_8UC1, width x height, reused) seen at T_world_robot.
   // `noise_seed` seeds this frame's pixel noise.
-  void render(const estimation::Pose2D& T_world_robot, std::uint32_t noise_seed, cv::Mat& gray);
+  void render(const coopnav::Pose2D& T_world_robot, std::uint32_t noise_seed, cv::Mat& gray);
 
   const CameraIntrinsics& intrinsics() const noexcept { return k_; }
   const Eigen::Isometry3d& T_robot_camera() const noexcept { return T_robot_camera_; }
   FloorImageMode mode() const noexcept { return mode_; }
 
  private:
-  void render_texture(const estimation::Pose2D& T_world_robot, std::uint32_t noise_seed, cv::Mat& gray);
+  void render_texture(const coopnav::Pose2D& T_world_robot, std::uint32_t noise_seed, cv::Mat& gray);
 
   FloorImageMode mode_;
   CameraIntrinsics k_;

@@ -34,14 +34,14 @@ struct HumanoidParams {
 
 class HumanoidModel {
  public:
-  HumanoidModel(const HumanoidParams& params, const estimation::Pose2D& T_world_humanoid, std::uint64_t seed);
+  HumanoidModel(const HumanoidParams& params, const coopnav::Pose2D& T_world_humanoid, std::uint64_t seed);
 
   // A command arrived over IR at time t_s; it takes effect after the latency.
   void command(ir::HumanoidCommand c, double t_s) noexcept;
   // Advances the true pose from t_s to t_s + dt_s (dt_s > 0).
   void step(double t_s, double dt_s) noexcept;
 
-  const estimation::Pose2D& pose() const noexcept { return pose_; }
+  const coopnav::Pose2D& pose() const noexcept { return pose_; }
   ir::HumanoidCommand active_command() const noexcept { return active_; }
   double walked_m() const noexcept { return walked_m_; }
   // The constant yaw drift drawn for this run (rad per metre walked).
@@ -49,7 +49,7 @@ class HumanoidModel {
 
  private:
   HumanoidParams params_;
-  estimation::Pose2D pose_;
+  coopnav::Pose2D pose_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> unit_normal_{0.0, 1.0};
   double drift_rad_per_m_ = 0.0;

@@ -67,7 +67,7 @@ struct FloorSpec {
 };
 
 struct RobotSpec {
-  estimation::Pose2D start;       // T_world_robot at the start (unknown to the filter)
+  coopnav::Pose2D start;       // T_world_robot at the start (unknown to the filter)
   std::vector<PathSegment> path;  // empty only in a file with a `mission` (RobotPathRule::kOptional)
   double step_m = 0.03;           // an iteration moves at most this far ...
   double step_rad = 0.1047;       // ... or turns at most this much (6°)

@@ -30,10 +30,10 @@ namespace coopnav::sim {
 
 struct StepRecord {
   int iteration = 0;
-  estimation::Pose2D truth_world;     // T_world_robot
-  estimation::Pose2D truth_filter;    // the same pose in the filter's frame (true start = origin)
-  estimation::Pose2D estimate;        // EKF, filter frame
-  estimation::Pose2D odometry_only;   // dead reckoning of the same encoder data, filter frame
+  coopnav::Pose2D truth_world;     // T_world_robot
+  coopnav::Pose2D truth_filter;    // the same pose in the filter's frame (true start = origin)
+  coopnav::Pose2D estimate;        // EKF, filter frame
+  coopnav::Pose2D odometry_only;   // dead reckoning of the same encoder data, filter frame
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   double nees = 0.0;                  // robot-pose NEES (3 dof)
   int lines_detected = 0;
@@ -95,7 +95,7 @@ class SlamExperiment {
   const FloorCamera& camera() const noexcept { return *camera_; }
 
  private:
-  int process_frame(const estimation::Pose2D& T_world_robot, std::uint32_t noise_seed, ExperimentResult& r);
+  int process_frame(const coopnav::Pose2D& T_world_robot, std::uint32_t noise_seed, ExperimentResult& r);
 
   Scenario scenario_;
   std::unique_ptr<FloorCamera> camera_;
@@ -107,7 +107,7 @@ class SlamExperiment {
 
 // Matches estimated landmarks (filter frame) to the true lines after correcting
 // them with the true start pose; fills landmarks, spurious_landmarks and the max errors.
-void evaluate_map(const std::vector<estimation::Line2D>& estimated_filter, const estimation::Pose2D& true_start,
+void evaluate_map(const std::vector<estimation::Line2D>& estimated_filter, const coopnav::Pose2D& true_start,
                   const std::vector<FloorLine>& truth_world, ExperimentResult& result);
 
 }  // namespace coopnav::sim

@@ -148,8 +148,8 @@ class SimWorld {
   Scene reference_scene() const;
 
   // Ground truth.
-  const estimation::Pose2D& T_world_robot() const noexcept { return robot_.pose(); }
-  const estimation::Pose2D& T_world_humanoid() const noexcept { return humanoid_.pose(); }
+  const coopnav::Pose2D& T_world_robot() const noexcept { return robot_.pose(); }
+  const coopnav::Pose2D& T_world_humanoid() const noexcept { return humanoid_.pose(); }
   double pan_rad() const noexcept { return pantilt_->pan_rad(); }
   double tilt_rad() const noexcept { return pantilt_->tilt_rad(); }
   Eigen::Isometry3d T_world_floor_camera() const noexcept;

@@ -28,13 +28,13 @@ estimation::DiffDriveGeometry true_geometry(const OdometrySpec& odometry) noexce
 
 class TrueDiffDrive {
  public:
-  TrueDiffDrive(const OdometrySpec& odometry, double slip_reference_m, const estimation::Pose2D& start,
+  TrueDiffDrive(const OdometrySpec& odometry, double slip_reference_m, const coopnav::Pose2D& start,
                 std::uint32_t seed) noexcept;
 
   // The wheels turned by these angles (rad, positive = driving forward) during one tick.
   void advance(const estimation::WheelIncrement& wheels) noexcept;
 
-  const estimation::Pose2D& pose() const noexcept { return pose_; }
+  const coopnav::Pose2D& pose() const noexcept { return pose_; }
   const estimation::DiffDriveGeometry& geometry() const noexcept { return geometry_; }
   double travelled_m() const noexcept { return travelled_m_; }
 
@@ -42,7 +42,7 @@ class TrueDiffDrive {
   estimation::DiffDriveGeometry geometry_;
   double slip_sigma_;
   double slip_reference_m_;
-  estimation::Pose2D pose_;
+  coopnav::Pose2D pose_;
   std::mt19937 rng_;
   std::normal_distribution<double> unit_normal_{0.0, 1.0};
   double travelled_m_ = 0.0;

@@ -48,7 +48,7 @@ struct BoxObstacle {
 };
 
 struct HumanoidSpec {
-  estimation::Pose2D start{1.0, 0.0, 0.0};  // T_world_humanoid at t = 0
+  coopnav::Pose2D start{1.0, 0.0, 0.0};  // T_world_humanoid at t = 0
   HumanoidParams params{};
 };
 

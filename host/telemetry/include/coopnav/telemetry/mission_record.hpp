@@ -18,10 +18,10 @@ namespace coopnav::telemetry {
 
 struct MissionSample {
   double t_s = 0.0;
-  estimation::Pose2D robot_true;       // T_world_robot, ground truth
-  estimation::Pose2D robot_estimate;   // EKF-SLAM
-  estimation::Pose2D humanoid_true;    // T_world_humanoid, ground truth
-  estimation::Pose2D humanoid_estimate;  // from the marker (last valid; see humanoid_estimate_valid)
+  coopnav::Pose2D robot_true;       // T_world_robot, ground truth
+  coopnav::Pose2D robot_estimate;   // EKF-SLAM
+  coopnav::Pose2D humanoid_true;    // T_world_humanoid, ground truth
+  coopnav::Pose2D humanoid_estimate;  // from the marker (last valid; see humanoid_estimate_valid)
   bool humanoid_estimate_valid = false;  // a marker pose was available this cycle
   double pan_rad = 0.0;                // pan-tilt head, as the board reports it
   int humanoid_command = 0;            // ir::HumanoidCommand as an integer (see ir_codes.hpp)
@@ -71,7 +71,7 @@ struct MissionSummary {
 
 struct MissionRecord {
   std::vector<MissionSample> samples;
-  std::vector<estimation::Pose2D> ideal_path;   // corner points of the ideal path (legs' starts and the end)
+  std::vector<coopnav::Pose2D> ideal_path;   // corner points of the ideal path (legs' starts and the end)
   std::vector<LineComparison> lines;            // true floor lines and the matched SLAM landmarks
   MissionSummary summary;
 };
