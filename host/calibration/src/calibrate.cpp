@@ -68,7 +68,7 @@ CalibrationResult calibrate_camera(const std::vector<PlanarView>& views, int wid
       result.bad_view = static_cast<int>(v);
       return result;
     }
-    if (estimate_homography(views[v].pattern_xy_m, views[v].image_px, H[v]) !=
+    if (estimate_view_homography(views[v].pattern_xy_m, views[v].image_px, H[v]) !=
         HomographyStatus::kOk) {
       result.status = CalibrationStatus::kDegenerateView;
       result.bad_view = static_cast<int>(v);

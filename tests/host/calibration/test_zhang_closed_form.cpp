@@ -1,5 +1,8 @@
 #include <CppUTest/TestHarness.h>
 
+#include <cstdint>
+#include <string>
+
 #include "calibration_fixtures.hpp"
 #include "coopnav/calibration/homography.hpp"
 #include "coopnav/calibration/zhang_closed_form.hpp"
@@ -11,7 +14,7 @@ namespace {
 std::vector<Eigen::Matrix3d> homographiesOf(const std::vector<PlanarView>& views) {
   std::vector<Eigen::Matrix3d> H(views.size());
   for (std::size_t i = 0; i < views.size(); ++i) {
-    CHECK(estimate_homography(views[i].pattern_xy_m, views[i].image_px, H[i]) == HomographyStatus::kOk);
+    CHECK(estimate_view_homography(views[i].pattern_xy_m, views[i].image_px, H[i]) == HomographyStatus::kOk);
   }
   return H;
 }
@@ -26,17 +29,19 @@ TEST(Homography, MapsNoiseFreePatternPointsOntoTheirImages) {
   const auto k = pinholeTruth();
   const auto views = calib_test::syntheticViews(k, calib_test::viewPoses(k, 1));
   Eigen::Matrix3d H;
-  CHECK(estimate_homography(views[0].pattern_xy_m, views[0].image_px, H) == HomographyStatus::kOk);
+  CHECK(estimate_view_homography(views[0].pattern_xy_m, views[0].image_px, H) == HomographyStatus::kOk);
   DOUBLES_EQUAL(1.0, H(2, 2), 1e-15);
   for (std::size_t i = 0; i < views[0].pattern_xy_m.size(); ++i) {
-    CHECK((apply_homography(H, views[0].pattern_xy_m[i]) - views[0].image_px[i]).norm() < 1e-8);
+    Eigen::Vector2d uv;
+    CHECK(coopnav::vision::apply_homography(H, views[0].pattern_xy_m[i], uv));
+    CHECK((uv - views[0].image_px[i]).norm() < 1e-8);
   }
 }
 
 TEST(Homography, RefusesFewerThanFourPoints) {
   const std::vector<Eigen::Vector2d> xy{{0, 0}, {1, 0}, {0, 1}}, uv{{10, 10}, {20, 10}, {10, 20}};
   Eigen::Matrix3d H;
-  CHECK(estimate_homography(xy, uv, H) == HomographyStatus::kTooFewPoints);
+  CHECK(estimate_view_homography(xy, uv, H) == HomographyStatus::kTooFewPoints);
 }
 
 TEST(Homography, RefusesCollinearPoints) {
@@ -46,7 +51,33 @@ TEST(Homography, RefusesCollinearPoints) {
     uv.emplace_back(100.0 + 7.0 * i, 50.0 + 3.0 * i);
   }
   Eigen::Matrix3d H;
-  CHECK(estimate_homography(xy, uv, H) == HomographyStatus::kDegenerate);
+  CHECK(estimate_view_homography(xy, uv, H) == HomographyStatus::kDegenerate);
+}
+
+// The Gauss-Newton step is what this adds to the plain DLT: on noisy image
+// points its image-space error is no larger (and here smaller).
+TEST(Homography, RefinementLowersTheImageErrorOfTheDlt) {
+  const auto k = pinholeTruth();
+  auto views = calib_test::syntheticViews(k, calib_test::viewPoses(k, 1));
+  std::uint32_t state = 12345;
+  for (auto& p : views[0].image_px) {
+    state = state * 1664525u + 1013904223u;
+    p.x() += 0.5 * (static_cast<double>(state >> 8) / 16777216.0 - 0.5);
+    state = state * 1664525u + 1013904223u;
+    p.y() += 0.5 * (static_cast<double>(state >> 8) / 16777216.0 - 0.5);
+  }
+  Eigen::Matrix3d H_dlt, H_ml;
+  CHECK(coopnav::vision::estimate_homography(views[0].pattern_xy_m, views[0].image_px, H_dlt) ==
+        HomographyStatus::kOk);
+  CHECK(estimate_view_homography(views[0].pattern_xy_m, views[0].image_px, H_ml) == HomographyStatus::kOk);
+  auto cost = [&](const Eigen::Matrix3d& H) {
+    double c = 0.0;
+    for (std::size_t i = 0; i < views[0].pattern_xy_m.size(); ++i) {
+      c += ((H * views[0].pattern_xy_m[i].homogeneous()).hnormalized() - views[0].image_px[i]).squaredNorm();
+    }
+    return c;
+  };
+  CHECK_TEXT(cost(H_ml) < cost(H_dlt), (std::to_string(cost(H_ml)) + " vs " + std::to_string(cost(H_dlt))).c_str());
 }
 
 TEST_GROUP(ZhangClosedForm){};
