@@ -162,23 +162,6 @@ class TrajectoryFile {
   std::uint64_t rows_ = 0;
 };
 
-const char* phase_name(coopnav::navigation::MissionPhase p) noexcept {
-  using coopnav::navigation::MissionPhase;
-  switch (p) {
-    case MissionPhase::kStraight:
-      return "straight";
-    case MissionPhase::kCurveTurn:
-      return "curve: turning";
-    case MissionPhase::kCurveReposition:
-      return "curve: repositioning";
-    case MissionPhase::kFinalAlign:
-      return "final alignment";
-    case MissionPhase::kDone:
-      return "done";
-  }
-  return "";
-}
-
 const char* outcome_name(loop::MissionOutcome o) noexcept {
   switch (o) {
     case loop::MissionOutcome::kRunning:
@@ -187,18 +170,6 @@ const char* outcome_name(loop::MissionOutcome o) noexcept {
       return "completed";
     case loop::MissionOutcome::kAborted:
       return "aborted";
-  }
-  return "";
-}
-
-const char* step_name(rt::StepResult r) noexcept {
-  switch (r) {
-    case rt::StepResult::kNotRequested:
-      return "not requested";
-    case rt::StepResult::kDone:
-      return "done";
-    case rt::StepResult::kRefused:
-      return "refused";
   }
   return "";
 }
@@ -265,12 +236,12 @@ std::string summary_json(const Options& o, const loop::HostConfig& config, const
   write_histogram(j, "wakeup_latency", stats.wakeup_latency);
   write_histogram(j, "execution", stats.execution);
   j.key("rt").begin_object();
-  j.key("sched_fifo").value(step_name(rt_report.sched_fifo));
-  j.key("affinity").value(step_name(rt_report.affinity));
-  j.key("lock_memory").value(step_name(rt_report.lock_memory));
-  j.key("tune_malloc").value(step_name(rt_report.tune_malloc));
-  j.key("prefault_stack").value(step_name(rt_report.prefault_stack));
-  j.key("prefault_heap").value(step_name(rt_report.prefault_heap));
+  j.key("sched_fifo").value(rt::to_string(rt_report.sched_fifo));
+  j.key("affinity").value(rt::to_string(rt_report.affinity));
+  j.key("lock_memory").value(rt::to_string(rt_report.lock_memory));
+  j.key("tune_malloc").value(rt::to_string(rt_report.tune_malloc));
+  j.key("prefault_stack").value(rt::to_string(rt_report.prefault_stack));
+  j.key("prefault_heap").value(rt::to_string(rt_report.prefault_heap));
   j.end_object();
   j.end_object();
   const loop::LoopCounters& c = host.counters();
@@ -441,7 +412,7 @@ int run(int argc, char** argv) {
       std::fprintf(stderr,
                    "\r  t = %6.1f s  robot (%6.2f, %6.2f, %6.1f deg)  %s  landmarks %d  frames %llu/%llu  IR %s        ",
                    static_cast<double>(now_ns - t0_ns) * 1e-9, last.robot.x_m, last.robot.y_m,
-                   coopnav::rad_to_deg(last.robot.yaw_rad), phase_name(last.phase), last.landmarks,
+                   coopnav::rad_to_deg(last.robot.yaw_rad), coopnav::navigation::phase_name(last.phase), last.landmarks,
                    static_cast<unsigned long long>(fs.frames_published),
                    static_cast<unsigned long long>(ms.frames_published), last.ir_connected ? "up" : "DOWN");
       std::fflush(stderr);

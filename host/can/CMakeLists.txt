@@ -4,7 +4,7 @@ file(GLOB coopnav_can_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 if(coopnav_can_SOURCES)
   add_library(coopnav_can STATIC ${coopnav_can_SOURCES})
   target_include_directories(coopnav_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(coopnav_can PUBLIC coopnav_shared coopnav_protocol PRIVATE coopnav_warnings)
+  target_link_libraries(coopnav_can PUBLIC coopnav_shared coopnav_protocol PRIVATE coopnav_common coopnav_warnings)
 else()  # headers only, so far
   add_library(coopnav_can INTERFACE)
   target_include_directories(coopnav_can INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)

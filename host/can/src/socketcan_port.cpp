@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "coopnav/common/monotonic.hpp"
 #include "coopnav/can/socketcan_frame.hpp"
 #include "monotonic_clock.hpp"
 
@@ -35,11 +36,6 @@ void wait_fd(int fd, short events, std::uint64_t duration_ns) noexcept {
   pollfd pfd{fd, events, 0};
   const timespec ts = to_timespec(duration_ns);
   (void)ppoll(&pfd, 1, &ts, nullptr);
-}
-
-void sleep_ns(std::uint64_t duration_ns) noexcept {
-  const timespec ts = to_timespec(duration_ns);
-  (void)nanosleep(&ts, nullptr);
 }
 
 }  // namespace
@@ -201,7 +197,7 @@ CanStatus SocketCanPort::send(const CanFrame& frame, std::uint64_t timeout_ns) n
       if (err == EAGAIN) {
         wait_fd(fd_, POLLOUT, wait);
       } else {
-        sleep_ns(wait);
+        coopnav::sleep_ns(static_cast<std::int64_t>(wait));
       }
       continue;
     }
@@ -265,7 +261,7 @@ CanStatus SocketCanPort::receive(CanFrame& out, std::uint64_t timeout_ns) noexce
     std::uint64_t now = monotonic_now_ns();
     if (!ensure_open(now)) {
       if (now >= deadline || !configured_) return CanStatus::kInterfaceDown;
-      sleep_ns(std::min(deadline, std::max(next_reopen_ns_, now + 1)) - now);
+      coopnav::sleep_ns(static_cast<std::int64_t>(std::min(deadline, std::max(next_reopen_ns_, now + 1)) - now));
       continue;
     }
     const CanStatus status = read_one(out);

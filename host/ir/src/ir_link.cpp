@@ -10,25 +10,11 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "coopnav/common/monotonic.hpp"
 #include "coopnav/ir/irtrans_protocol.hpp"
 #include "coopnav/ir/tcp.hpp"
 
 namespace coopnav::ir {
-namespace {
-
-std::int64_t monotonic_ns() noexcept {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
-void sleep_ns(std::int64_t ns) noexcept {
-  timespec ts{static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
-  while (nanosleep(&ts, &ts) != 0) {
-  }
-}
-
-}  // namespace
 
 IrLink::IrLink(IrLinkConfig config)
     : config_(std::move(config)), schedule_(config_.repeat_period_ns), backoff_ns_(config_.backoff_initial_ns) {

@@ -17,6 +17,8 @@
 #include <cstring>
 #include <utility>
 
+#include "coopnav/common/monotonic.hpp"
+
 namespace coopnav::ir {
 
 Fd& Fd::operator=(Fd&& other) noexcept {
@@ -37,11 +39,7 @@ namespace {
 // Every timeout is a deadline for the whole operation, fixed when it starts:
 // a peer that drips one byte at a time, or signals that interrupt poll(),
 // cannot stretch it.
-std::int64_t monotonic_ms() noexcept {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1000 + ts.tv_nsec / 1'000'000;
-}
+std::int64_t monotonic_ms() noexcept { return coopnav::monotonic_ns() / 1'000'000; }
 
 std::int64_t deadline_after(int timeout_ms) noexcept { return monotonic_ms() + (timeout_ms > 0 ? timeout_ms : 0); }
 

@@ -7,6 +7,22 @@
 
 namespace coopnav::navigation {
 
+const char* phase_name(MissionPhase phase) noexcept {
+  switch (phase) {
+    case MissionPhase::kStraight:
+      return "straight";
+    case MissionPhase::kCurveTurn:
+      return "curve: turning";
+    case MissionPhase::kCurveReposition:
+      return "curve: repositioning";
+    case MissionPhase::kFinalAlign:
+      return "final alignment";
+    case MissionPhase::kDone:
+      return "done";
+  }
+  return "";
+}
+
 void MissionSequencer::begin_curve_step(double from_yaw_rad) noexcept {
   // Steps are taken from the previous step's heading, not from where the
   // humanoid stopped inside the tolerance, so a turn of N steps takes N steps.

@@ -25,7 +25,9 @@ namespace {
   if (bytes > kChunk) touch_stack(bytes - kChunk);
 }
 
-const char* step_text(StepResult r) noexcept {
+}  // namespace
+
+const char* to_string(StepResult r) noexcept {
   switch (r) {
     case StepResult::kDone: return "done";
     case StepResult::kRefused: return "refused";
@@ -33,8 +35,6 @@ const char* step_text(StepResult r) noexcept {
   }
   return "not requested";
 }
-
-}  // namespace
 
 RtSetupReport apply_rt_setup(const RtSetupRequest& request) noexcept {
   RtSetupReport report;
@@ -86,9 +86,9 @@ void print_rt_setup_report(const RtSetupRequest& request, const RtSetupReport& r
   auto line = [out](const char* what, StepResult r, int err) {
     if (r == StepResult::kNotRequested) return;
     if (err != 0) {
-      std::fprintf(out, "rt: %s: %s (%s)\n", what, step_text(r), std::strerror(err));
+      std::fprintf(out, "rt: %s: %s (%s)\n", what, to_string(r), std::strerror(err));
     } else {
-      std::fprintf(out, "rt: %s: %s\n", what, step_text(r));
+      std::fprintf(out, "rt: %s: %s\n", what, to_string(r));
     }
   };
   char fifo[64];

@@ -32,22 +32,6 @@ using telemetry::MissionSample;
 
 constexpr int kIrWaitTimeoutMs = 2000;  // a command is acknowledged in well under 1 ms on loopback
 
-const char* phase_name(navigation::MissionPhase p) noexcept {
-  switch (p) {
-    case navigation::MissionPhase::kStraight:
-      return "straight";
-    case navigation::MissionPhase::kCurveTurn:
-      return "curve: turning";
-    case navigation::MissionPhase::kCurveReposition:
-      return "curve: repositioning";
-    case navigation::MissionPhase::kFinalAlign:
-      return "final alignment";
-    case navigation::MissionPhase::kDone:
-      return "done";
-  }
-  return "";
-}
-
 // What the world thread keeps from the loop's snapshots, besides the samples.
 class Recorder {
  public:
@@ -259,7 +243,7 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
     next_progress_s = world.time_s() + 1.0;
     const coopnav::Pose2D H = world.T_world_humanoid();
     options.progress({world.time_s(), host.path().project(H.x_m, H.y_m).progress_m, host.path().length_m(),
-                      phase_name(recorder.last().phase)});
+                      navigation::phase_name(recorder.last().phase)});
   };
   // Lock-step: the cycle's IR command takes effect now, at the cycle's time.
   bool ir_link_stalled = false;

@@ -35,6 +35,9 @@ struct SequencerParams {
 };
 
 enum class MissionPhase : std::uint8_t { kStraight, kCurveTurn, kCurveReposition, kFinalAlign, kDone };
+// "straight", "curve: turning", "curve: repositioning", "final alignment",
+// "done": how progress lines and telemetry name a phase. Real-time safe.
+const char* phase_name(MissionPhase phase) noexcept;
 
 enum class HumanoidAction : std::uint8_t { kFollowReference, kTurnTo, kStop };
 

@@ -23,6 +23,8 @@ struct RtSetupRequest {
 };
 
 enum class StepResult { kNotRequested, kDone, kRefused };
+// "not requested", "done", "refused" (reports and summary.json). Real-time safe.
+const char* to_string(StepResult r) noexcept;
 
 struct RtSetupReport {
   StepResult sched_fifo = StepResult::kNotRequested;
