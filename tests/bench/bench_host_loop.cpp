@@ -361,7 +361,7 @@ void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_conf
   vision::HoughLines ours{};
   long our_lines = 0;
   const Timing our_hough = time_calls(kFrames, repeats, [&](std::size_t i) {
-    if (hough.detect(binary[i], ours) == vision::HoughStatus::kOk) our_lines += static_cast<long>(ours.count);
+    if (hough.detect(binary[i], ours) == vision::HoughStatus::kOk) our_lines += static_cast<long>(ours.lines.size());
   });
   // Diagnostic: the same detector without its contrast test (lines only, not timed).
   vision::HoughConfig hc_no_contrast = hc;
@@ -370,7 +370,7 @@ void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_conf
   long no_contrast_lines = 0;
   for (std::size_t i = 0; i < kFrames; ++i) {
     if (hough_no_contrast.detect(binary[i], ours) == vision::HoughStatus::kOk) {
-      no_contrast_lines += static_cast<long>(ours.count);
+      no_contrast_lines += static_cast<long>(ours.lines.size());
     }
   }
   std::vector<cv::Vec2f> cv_lines;

@@ -115,7 +115,7 @@ int main() {
     std::size_t our_lines = 0, their_lines = 0, set_pixels = 0;
     for (const cv::Mat& b : c.binaries) {
       detector.detect(b, lines);
-      our_lines += lines.count;
+      our_lines += lines.lines.size();
       set_pixels += detector.set_pixel_count();
       cv::HoughLines(b, cv_lines, 1.0, CV_PI / 180, hc.vote_threshold);
       their_lines += cv_lines.size();

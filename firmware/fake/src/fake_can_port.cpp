@@ -37,16 +37,18 @@ CanStatus FakeCanPort::receive(CanFrame& out, std::uint64_t /*timeout_ns*/) noex
 
 CanStatus FakeCanPort::set_filters(const CanFilter* filters, std::size_t count) noexcept {
   if (count > kMaxFilters || (count > 0 && filters == nullptr)) return CanStatus::kInvalidArgument;
-  for (std::size_t i = 0; i < count; ++i) filters_[i] = filters[i];
-  filter_count_ = count;
+  filters_.clear();
+  for (std::size_t i = 0; i < count; ++i) filters_.push_back(filters[i]);  // count <= kMaxFilters
   return CanStatus::kOk;
 }
 
 bool FakeCanPort::passes_filters(const CanFrame& frame) const noexcept {
   // Error frames bypass the id filters, as on SocketCAN (CAN_RAW_ERR_FILTER).
-  if (filter_count_ == 0 || frame.is_error()) return true;
-  for (std::size_t i = 0; i < filter_count_; ++i) {
-    if ((frame.id & filters_[i].mask) == (filters_[i].id & filters_[i].mask)) return true;
+  if (filters_.empty() || frame.is_error()) return true;
+  for (const CanFilter& f : filters_) {
+    // Id and mask only, whatever the frame format: extended and remote frames
+    // reach the board, whose protocol code must count and drop them.
+    if ((frame.id & f.mask) == (f.id & f.mask)) return true;
   }
   return false;
 }
@@ -65,7 +67,7 @@ bool FakeCanPort::pop_sent(CanFrame& out) noexcept { return tx_.pop(out); }
 void FakeCanPort::clear() noexcept {
   rx_.head = rx_.size = 0;
   tx_.head = tx_.size = 0;
-  filter_count_ = 0;
+  filters_.clear();
   counters_ = CanCounters{};
   bus_state_ = CanBusState::kErrorActive;
   tx_blocked_ = false;

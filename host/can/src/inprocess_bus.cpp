@@ -45,8 +45,8 @@ CanStatus InProcessNode::set_filters(const CanFilter* filters, std::size_t count
   if (count > kMaxFilters || (count > 0 && filters == nullptr)) return CanStatus::kInvalidArgument;
   if (bus_ == nullptr) return CanStatus::kInterfaceDown;
   const std::lock_guard lock(bus_->mutex_);
-  std::copy(filters, filters + count, filters_);
-  filter_count_ = count;
+  filters_.clear();
+  for (std::size_t i = 0; i < count; ++i) filters_.push_back(filters[i]);  // count <= kMaxFilters
   return CanStatus::kOk;
 }
 
@@ -67,9 +67,9 @@ std::size_t InProcessNode::queued() const noexcept {
 }
 
 bool InProcessNode::accepts(const CanFrame& frame) const noexcept {
-  if (filter_count_ == 0) return true;
-  for (std::size_t i = 0; i < filter_count_; ++i) {
-    if (filters_[i].matches(frame)) return true;
+  if (filters_.empty()) return true;
+  for (const CanFilter& f : filters_) {
+    if (f.matches(frame)) return true;
   }
   return false;
 }

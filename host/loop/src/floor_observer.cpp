@@ -42,9 +42,9 @@ FloorObservation FloorObserver::observe(const cv::Mat& gray, estimation::EkfSlam
   if (hough_.detect(binary_, lines_) != vision::HoughStatus::kOk) return o;
   o.frame_ok = true;
   o.hough_dropped = lines_.dropped;
-  o.lines_detected = static_cast<int>(lines_.count);
+  o.lines_detected = static_cast<int>(lines_.lines.size());
   filter.begin_frame();  // footnote 5: one update per line per frame
-  for (std::size_t i = 0; i < lines_.count; ++i) {
+  for (std::size_t i = 0; i < lines_.lines.size(); ++i) {
     double rho_px = lines_.lines[i].rho_px, theta_rad = lines_.lines[i].theta_rad;
     vision::refine_line(binary_, kLineRefineBandPx, rho_px, theta_rad);
     // §3.4.2: two image points of the line -> floor of M -> (ρM, αM).

@@ -17,14 +17,11 @@ double viewing_angle(const coopnav::Pose2D& T_world_humanoid, double camera_x_m,
 }
 
 bool Follower::add_obstacle(const Box& box) noexcept {
-  if (obstacle_count_ == kMaxObstacles) return false;
-  obstacles_[obstacle_count_++] = box;
-  return true;
+  return obstacles_.push_back(box);
 }
 
 bool Follower::collides(double x, double y) const noexcept {
-  for (std::size_t i = 0; i < obstacle_count_; ++i) {
-    const Box& b = obstacles_[i];
+  for (const Box& b : obstacles_) {
     const double cx = std::clamp(x, b.x_min_m, b.x_max_m);
     const double cy = std::clamp(y, b.y_min_m, b.y_max_m);
     if (std::hypot(x - cx, y - cy) < p_.robot_radius_m) return true;
@@ -34,8 +31,7 @@ bool Follower::collides(double x, double y) const noexcept {
 
 bool Follower::line_of_sight(double x0, double y0, double x1, double y1) const noexcept {
   // Slab test of the segment against each box.
-  for (std::size_t i = 0; i < obstacle_count_; ++i) {
-    const Box& b = obstacles_[i];
+  for (const Box& b : obstacles_) {
     double t0 = 0.0, t1 = 1.0;
     const double d[2] = {x1 - x0, y1 - y0};
     const double o[2] = {x0, y0};

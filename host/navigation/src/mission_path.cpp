@@ -14,11 +14,11 @@ bool MissionPath::build(const coopnav::Pose2D& start, const MissionLeg* legs, st
     const bool bad = legs[i].kind == MissionLeg::Kind::kStraight ? !(legs[i].value > 0.0) : legs[i].value == 0.0;
     if (bad || !std::isfinite(legs[i].value)) return false;
   }
-  count_ = count;
+  legs_.clear();
   poses_[0] = start;
   progress_at_[0] = 0.0;
   for (std::size_t i = 0; i < count; ++i) {
-    legs_[i] = legs[i];
+    legs_.push_back(legs[i]);  // count <= kMaxLegs: never full
     coopnav::Pose2D p = poses_[i];
     double progress = progress_at_[i];
     if (legs[i].kind == MissionLeg::Kind::kStraight) {
@@ -47,7 +47,7 @@ coopnav::Pose2D MissionPath::point_on_leg(std::size_t i, double along_m) const n
 PathProjection MissionPath::project(double x, double y) const noexcept {
   PathProjection best;
   best.distance_m = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < count_; ++i) {
+  for (std::size_t i = 0; i < legs_.size(); ++i) {
     if (legs_[i].kind != MissionLeg::Kind::kStraight) continue;
     const coopnav::Pose2D& a = poses_[i];
     const double ux = std::cos(a.yaw_rad), uy = std::sin(a.yaw_rad);

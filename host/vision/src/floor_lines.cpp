@@ -80,15 +80,14 @@ LineConversionStatus image_line_to_robot_floor(const Eigen::Matrix3d& H_floor_im
 
 void image_lines_to_robot_floor(const Eigen::Matrix3d& H_floor_image, const HoughLines& image_lines,
                                 int width_px, int height_px, RobotFloorLines& out) noexcept {
-  out.count = 0;
+  out.lines.clear();
   out.rejected = 0;
-  for (std::size_t i = 0; i < image_lines.count; ++i) {
-    const HoughLine& l = image_lines.lines[i];
-    RobotFloorLine& dst = out.lines[out.count];
+  for (const HoughLine& l : image_lines.lines) {
+    RobotFloorLine dst;
     if (image_line_to_robot_floor(H_floor_image, l.rho_px, l.theta_rad,
                                   width_px, height_px, dst) == LineConversionStatus::kOk) {
       dst.votes = l.votes;
-      ++out.count;
+      out.lines.push_back(dst);  // never full: at most one per image line
     } else {
       ++out.rejected;
     }

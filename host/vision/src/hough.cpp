@@ -236,7 +236,7 @@ HoughLine HoughDetector::refine(int n, int r, int v) const noexcept {
 }
 
 void HoughDetector::find_peaks(HoughLines& out) const noexcept {
-  out.count = 0;
+  out.lines.clear();
   out.dropped = 0;
   const int threshold = config_.vote_threshold;
   for (int n = 0; n < config_.theta_bins; ++n) {
@@ -247,25 +247,23 @@ void HoughDetector::find_peaks(HoughLines& out) const noexcept {
       if (v <= threshold) continue;
       if (!is_peak(n, r, v) || !passes_contrast(n, r, v)) continue;
       // Insert into the fixed-capacity list, strongest first (ties: scan order).
-      std::size_t pos = out.count;
+      std::size_t pos = out.lines.size();
       while (pos > 0 && out.lines[pos - 1].votes < v) --pos;
       if (pos >= kMaxLinesPerFrame) {
         ++out.dropped;
         continue;
       }
-      if (out.count == kMaxLinesPerFrame) {
-        ++out.dropped;  // the weakest falls off the end
-      } else {
-        ++out.count;
+      if (out.lines.full()) {
+        out.lines.pop_back();  // the weakest falls off the end
+        ++out.dropped;
       }
-      for (std::size_t i = out.count - 1; i > pos; --i) out.lines[i] = out.lines[i - 1];
-      out.lines[pos] = refine(n, r, v);
+      out.lines.insert(pos, refine(n, r, v));
     }
   }
 }
 
 HoughStatus HoughDetector::detect(const cv::Mat& binary, HoughLines& out) noexcept {
-  out.count = 0;
+  out.lines.clear();
   out.dropped = 0;
   if (binary.type() != CV_8UC1 || binary.cols != config_.width_px || binary.rows != config_.height_px) {
     return HoughStatus::kWrongImage;

@@ -106,7 +106,7 @@ bool RhombusDetector::attempt(const cv::Mat& image, const Eigen::Vector2d& seed,
       b.v_min = std::min(b.v_min, pairs_[i].upper_px.y() - 1.0);
       b.v_max = std::max(b.v_max, pairs_[i].lower_px.y() + 1.0);
     }
-    if (rejected_count_ < kMaxRhombusAttemptsPerFrame) rejected_[static_cast<std::size_t>(rejected_count_++)] = b;
+    rejected_.push_back(b);  // full: the region is tried again (attempts are bounded anyway)
     return false;
   }
   out.vertices_px = edges.vertices_px;
@@ -120,8 +120,7 @@ bool RhombusDetector::attempt(const cv::Mat& image, const Eigen::Vector2d& seed,
 }
 
 bool RhombusDetector::already_rejected(const Eigen::Vector2d& p) const noexcept {
-  for (int i = 0; i < rejected_count_; ++i) {
-    const Box& b = rejected_[static_cast<std::size_t>(i)];
+  for (const Box& b : rejected_) {
     if (p.x() >= b.u_min && p.x() <= b.u_max && p.y() >= b.v_min && p.y() <= b.v_max) return true;
   }
   return false;
@@ -136,7 +135,7 @@ bool RhombusDetector::try_seed(const cv::Mat& image, const Eigen::Vector2d& p, R
 
 RhombusStatus RhombusDetector::detect(const cv::Mat& image, RhombusDetection& out) noexcept {
   attempts_ = 0;
-  rejected_count_ = 0;
+  rejected_.clear();
   last_reject_ = RhombusReject::kNoMemberPixel;
   if (!supported_marker_image(image)) {
     last_reject_ = RhombusReject::kUnsupportedImage;

@@ -68,7 +68,7 @@ std::vector<Bin> opencv_lines(const cv::Mat& binary, const HoughConfig& c) {
 
 std::vector<Bin> our_bins(const HoughLines& lines) {
   std::vector<Bin> out;
-  for (std::size_t i = 0; i < lines.count; ++i) {
+  for (std::size_t i = 0; i < lines.lines.size(); ++i) {
     out.push_back({lines.lines[i].bin_rho_px, lines.lines[i].bin_theta_rad, lines.lines[i].votes});
   }
   return out;
@@ -144,7 +144,7 @@ TEST(FloorHough, VerticalLineIsFoundAtItsColumnWithOneVotePerPixel) {
   HoughDetector detector(c);
   HoughLines lines;
   CHECK(detector.detect(binary_with_line(160, 120, {37, 0}, {37, 119}), lines) == HoughStatus::kOk);
-  LONGS_EQUAL(1, lines.count);
+  LONGS_EQUAL(1, lines.lines.size());
   LONGS_EQUAL(120, lines.lines[0].votes);
   DOUBLES_EQUAL(37.0, lines.lines[0].bin_rho_px, 1e-6);
   DOUBLES_EQUAL(0.0, lines.lines[0].bin_theta_rad, 1e-6);
@@ -156,14 +156,14 @@ TEST(FloorHough, AllBlackFrameYieldsNoLines) {
   HoughDetector detector(config_for(160, 120, 40));
   HoughLines lines;
   CHECK(detector.detect(cv::Mat(120, 160, CV_8UC1, cv::Scalar(0)), lines) == HoughStatus::kOk);
-  LONGS_EQUAL(0, lines.count);
+  LONGS_EQUAL(0, lines.lines.size());
 }
 
 TEST(FloorHough, AllWhiteFrameYieldsNoLines) {
   HoughDetector detector(config_for(160, 120, 40));
   HoughLines lines;
   CHECK(detector.detect(cv::Mat(120, 160, CV_8UC1, cv::Scalar(255)), lines) == HoughStatus::kTooManySetPixels);
-  LONGS_EQUAL(0, lines.count);
+  LONGS_EQUAL(0, lines.lines.size());
 }
 
 TEST(FloorHough, NoiseFramesYieldNoLines) {
@@ -177,7 +177,7 @@ TEST(FloorHough, NoiseFramesYieldNoLines) {
     }
     HoughLines lines;
     CHECK(detector.detect(noise, lines) == HoughStatus::kOk);
-    LONGS_EQUAL(0, lines.count);
+    LONGS_EQUAL(0, lines.lines.size());
     // The frame did vote: OpenCV's transform finds many "lines" in it.
     if (density > 0.1) {
       std::vector<cv::Vec2f> cv_lines;
@@ -206,11 +206,11 @@ TEST(FloorHough, KeepsTheStrongestKMaxLinesPerFrameAndCountsTheRest) {
   HoughDetector detector(c);
   HoughLines lines;
   CHECK(detector.detect(img, lines) == HoughStatus::kOk);
-  LONGS_EQUAL(kMaxLinesPerFrame, lines.count);
+  LONGS_EQUAL(kMaxLinesPerFrame, lines.lines.size());
   LONGS_EQUAL(40 - kMaxLinesPerFrame, lines.dropped);
   LONGS_EQUAL(80, lines.lines[0].votes);  // strongest first
-  for (std::size_t i = 1; i < lines.count; ++i) CHECK(lines.lines[i - 1].votes >= lines.lines[i].votes);
-  CHECK(lines.lines[lines.count - 1].votes > 80 - static_cast<int>(kMaxLinesPerFrame) - 1);
+  for (std::size_t i = 1; i < lines.lines.size(); ++i) CHECK(lines.lines[i - 1].votes >= lines.lines[i].votes);
+  CHECK(lines.lines[lines.lines.size() - 1].votes > 80 - static_cast<int>(kMaxLinesPerFrame) - 1);
 }
 
 TEST(FloorHough, RefinementLocatesAThickLineBetterThanItsBin) {
@@ -226,7 +226,7 @@ TEST(FloorHough, RefinementLocatesAThickLineBetterThanItsBin) {
   HoughDetector detector(config_for(w, h, 40));
   HoughLines lines;
   CHECK(detector.detect(img, lines) == HoughStatus::kOk);
-  LONGS_EQUAL(1, lines.count);
+  LONGS_EQUAL(1, lines.lines.size());
   const auto& l = lines.lines[0];
   DOUBLES_EQUAL(rho, l.rho_px, 0.3);
   DOUBLES_EQUAL(theta, l.theta_rad, coopnav::deg_to_rad(0.3));
@@ -240,7 +240,7 @@ TEST(FloorHough, DetectDoesNotAllocate) {
   coopnav::test::CountAllocations counter;
   for (int i = 0; i < 3; ++i) CHECK(detector.detect(binary, lines) == HoughStatus::kOk);
   LONGS_EQUAL(0, counter.stop().allocations);
-  CHECK(lines.count > 0);
+  CHECK(lines.lines.size() > 0);
 }
 
 TEST(FloorHough, AllocationCounterSeesAnAllocation) {
@@ -252,9 +252,9 @@ TEST(FloorHough, AllocationCounterSeesAnAllocation) {
 TEST(FloorHough, WrongImageIsRejected) {
   HoughDetector detector(config_for(160, 120, 40));
   HoughLines lines;
-  lines.count = 3;
+  for (int i = 0; i < 3; ++i) lines.lines.push_back(coopnav::vision::HoughLine{});
   CHECK(detector.detect(cv::Mat(120, 161, CV_8UC1, cv::Scalar(0)), lines) == HoughStatus::kWrongImage);
-  LONGS_EQUAL(0, lines.count);
+  LONGS_EQUAL(0, lines.lines.size());
   CHECK(detector.detect(cv::Mat(120, 160, CV_8UC3, cv::Scalar(0)), lines) == HoughStatus::kWrongImage);
 }
 
@@ -285,7 +285,7 @@ TEST(FloorHough, OddThetaBinCountVotesTheLastRowToo) {
   HoughDetector detector(c);
   HoughLines lines;
   CHECK(detector.detect(img, lines) == HoughStatus::kOk);
-  CHECK(lines.count >= 1);
+  CHECK(lines.lines.size() >= 1);
   std::vector<cv::Vec3f> cv_lines;
   cv::HoughLines(img, cv_lines, 1.0, coopnav::kPi / 179, 40);
   CHECK(!cv_lines.empty());

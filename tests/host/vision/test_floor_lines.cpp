@@ -172,10 +172,10 @@ TEST(FloorLines, RenderedFloorLinesComeOutInTheRobotFrameWhereTheGeometryPutsThe
     CHECK(hough.detect(binary, image_lines) == coopnav::vision::HoughStatus::kOk);
     coopnav::vision::RobotFloorLines lines;
     coopnav::vision::image_lines_to_robot_floor(m.H_floor_image, image_lines, kW, kH, lines);
-    LONGS_EQUAL(image_lines.count, lines.count);
+    LONGS_EQUAL(image_lines.lines.size(), lines.lines.size());
     LONGS_EQUAL(0, lines.rejected);
-    CHECK(lines.count > 0);
-    for (std::size_t i = 0; i < lines.count; ++i) {
+    CHECK(lines.lines.size() > 0);
+    for (std::size_t i = 0; i < lines.lines.size(); ++i) {
       // The nearest true line, in the robot frame.
       double best = 1e9, best_rho = 0, best_alpha = 0;
       for (const auto& wl : world_lines) {
@@ -249,5 +249,5 @@ TEST(FloorLines, FrameFrontEndThresholdHoughConversionDoesNotAllocate) {
   CHECK(hough.detect(binary, image_lines) == coopnav::vision::HoughStatus::kOk);
   coopnav::vision::image_lines_to_robot_floor(m.H_floor_image, image_lines, kW, kH, lines);
   LONGS_EQUAL(0, counter.stop().allocations);
-  CHECK(lines.count > 0);
+  CHECK(lines.lines.size() > 0);
 }

@@ -39,6 +39,7 @@
 #include <mutex>
 
 #include "coopnav/shared/can_port.hpp"
+#include "coopnav/shared/fixed_vector.hpp"
 
 namespace coopnav::can {
 
@@ -79,8 +80,7 @@ class InProcessNode final : public CanPort {
   InProcessBus* bus_ = nullptr;
   std::size_t index_ = 0;
   InProcessNodeConfig config_{};
-  CanFilter filters_[kMaxFilters] = {};
-  std::size_t filter_count_ = 0;
+  FixedVector<CanFilter, kMaxFilters> filters_;
   std::array<CanFrame, kQueueCapacity> queue_{};
   std::size_t head_ = 0;  // next to pop
   std::size_t size_ = 0;

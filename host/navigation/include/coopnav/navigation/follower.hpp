@@ -26,6 +26,7 @@
 
 #include "coopnav/estimation/pose2d.hpp"
 #include "coopnav/navigation/polar_controller.hpp"
+#include "coopnav/shared/fixed_vector.hpp"
 
 namespace coopnav::navigation {
 
@@ -80,8 +81,7 @@ class Follower {
 
  private:
   FollowerParams p_;
-  std::array<Box, kMaxObstacles> obstacles_{};
-  std::size_t obstacle_count_ = 0;
+  FixedVector<Box, kMaxObstacles> obstacles_;
   FollowerMode mode_ = FollowerMode::kFollowing;
   PolarTarget reposition_{};
   bool reposition_sees_marker_ = true;

@@ -15,6 +15,7 @@
 #include <cstddef>
 
 #include "coopnav/estimation/pose2d.hpp"
+#include "coopnav/shared/fixed_vector.hpp"
 
 namespace coopnav::navigation {
 
@@ -37,11 +38,11 @@ class MissionPath {
   // more than kMaxLegs legs, a non-positive straight or a zero turn.
   bool build(const coopnav::Pose2D& start, const MissionLeg* legs, std::size_t count) noexcept;
 
-  std::size_t leg_count() const noexcept { return count_; }
+  std::size_t leg_count() const noexcept { return legs_.size(); }
   const MissionLeg& leg(std::size_t i) const noexcept { return legs_[i]; }
   // Pose at the start of leg i (its position, and heading before a turn) ; i == leg_count(): the end.
   const coopnav::Pose2D& pose_at_leg_start(std::size_t i) const noexcept { return poses_[i]; }
-  const coopnav::Pose2D& end_pose() const noexcept { return poses_[count_]; }
+  const coopnav::Pose2D& end_pose() const noexcept { return poses_[legs_.size()]; }
   double length_m() const noexcept { return length_m_; }
 
   // Nearest point of the path (its straight legs) to (x, y).
@@ -50,10 +51,9 @@ class MissionPath {
   coopnav::Pose2D point_on_leg(std::size_t i, double along_m) const noexcept;
 
  private:
-  std::array<MissionLeg, kMaxLegs> legs_{};
-  std::array<coopnav::Pose2D, kMaxLegs + 1> poses_{};
-  std::array<double, kMaxLegs + 1> progress_at_{};  // path length at the start of each leg
-  std::size_t count_ = 0;
+  FixedVector<MissionLeg, kMaxLegs> legs_;
+  std::array<coopnav::Pose2D, kMaxLegs + 1> poses_{};  // legs_.size() + 1 used: the start of each leg, the end
+  std::array<double, kMaxLegs + 1> progress_at_{};     // path length at the start of each leg
   double length_m_ = 0.0;
 };
 

@@ -28,8 +28,7 @@ struct RobotFloorLine {
 };
 
 struct RobotFloorLines {
-  std::array<RobotFloorLine, kMaxLinesPerFrame> lines{};
-  std::size_t count = 0;
+  FixedVector<RobotFloorLine, kMaxLinesPerFrame> lines;
   std::size_t rejected = 0;  // image lines that could not be converted (see LineConversionStatus)
 };
 

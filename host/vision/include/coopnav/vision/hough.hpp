@@ -24,6 +24,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "coopnav/shared/fixed_vector.hpp"
+
 namespace coopnav::vision {
 
 // Capacity of a frame's line list: lines beyond it (the weakest) are dropped
@@ -66,13 +68,12 @@ struct HoughLine {
 
 // Fixed-capacity result, sorted by votes (strongest first).
 struct HoughLines {
-  std::array<HoughLine, kMaxLinesPerFrame> lines{};
-  std::size_t count = 0;
+  FixedVector<HoughLine, kMaxLinesPerFrame> lines;
   std::size_t dropped = 0;  // peaks beyond kMaxLinesPerFrame (weakest), not in `lines`
 };
 
 enum class HoughStatus {
-  kOk,                 // lines/count filled (count may be 0)
+  kOk,                 // lines filled (maybe none)
   kWrongImage,         // not CV_8UC1 or not width_px x height_px: count = 0
   kTooManySetPixels,   // set fraction > max_set_fraction: count = 0
 };

@@ -30,6 +30,7 @@
 #include "coopnav/vision/rhombus_edge_lines.hpp"
 #include "coopnav/vision/rhombus_edge_scan.hpp"
 #include "coopnav/vision/rhombus_membership.hpp"
+#include "coopnav/shared/fixed_vector.hpp"
 
 namespace coopnav::vision {
 
@@ -99,8 +100,7 @@ class RhombusDetector {
 
   RhombusDetectorConfig config_;
   std::vector<BoundaryPair> pairs_;
-  std::array<Box, kMaxRhombusAttemptsPerFrame> rejected_{};
-  int rejected_count_ = 0;
+  FixedVector<Box, kMaxRhombusAttemptsPerFrame> rejected_;
   int attempts_ = 0;
   Eigen::Vector2d p0_px_{0.0, 0.0};
   bool has_track_ = false;

@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "coopnav/firmware/hal/can.hpp"
+#include "coopnav/shared/fixed_vector.hpp"
 
 namespace coopnav::firmware::fake {
 
@@ -32,7 +33,7 @@ class FakeCanPort final : public CanPort {
   bool pop_sent(CanFrame& out) noexcept;
   std::size_t sent_pending() const noexcept { return tx_.size; }
   std::size_t received_pending() const noexcept { return rx_.size; }
-  std::size_t filter_count() const noexcept { return filter_count_; }
+  std::size_t filter_count() const noexcept { return filters_.size(); }
   const CanFilter& filter(std::size_t i) const noexcept { return filters_[i]; }
   void set_bus_state(CanBusState state) noexcept { bus_state_ = state; }
   void count_bus_off() noexcept { ++counters_.bus_off_events; }
@@ -52,8 +53,7 @@ class FakeCanPort final : public CanPort {
 
   Ring rx_;
   Ring tx_;
-  CanFilter filters_[kMaxFilters] = {};
-  std::size_t filter_count_ = 0;
+  FixedVector<CanFilter, kMaxFilters> filters_;
   CanCounters counters_{};
   CanBusState bus_state_ = CanBusState::kErrorActive;
   bool tx_blocked_ = false;

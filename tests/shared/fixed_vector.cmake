@@ -1,0 +1,1 @@
+coopnav_add_test(NAME test_fixed_vector SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_fixed_vector.cpp LIBS coopnav_shared coopnav_allocation_counter)
