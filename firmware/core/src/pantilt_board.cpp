@@ -4,7 +4,7 @@
 namespace coopnav::firmware {
 
 PanTiltBoard::PanTiltBoard(const PanTiltBoardHal& hal) noexcept
-    : hal_(hal), status_period_(pantilt_status_period_ticks()), heartbeat_period_(heartbeat_period_ticks()) {}
+    : BoardBase(hal.can, hal.watchdog, pantilt_status_period_ticks()), hal_(hal) {}
 
 PanTiltConfigStatus PanTiltBoard::configure(const PanTiltConfig& config, bool watchdog_reset) noexcept {
   const PanTiltConfigStatus status = validate(config);
@@ -24,8 +24,7 @@ PanTiltConfigStatus PanTiltBoard::configure(const PanTiltConfig& config, bool wa
   command_watchdog_.configure(config_.command_timeout_ms);
   flags_ = 0;
   if (!config_valid_) {
-    error_flags_ = static_cast<std::uint8_t>(error_flags_ | error_flag::kInvalidConfig);
-    enter(BoardState::kFault);
+    latch(error_flag::kInvalidConfig);
     apply_output();
     return status == PanTiltConfigStatus::kOk ? PanTiltConfigStatus::kBadPanCalibration : status;
   }
@@ -40,70 +39,21 @@ void PanTiltBoard::configure_failed(bool watchdog_reset) noexcept {
   configure(invalid, watchdog_reset);
 }
 
-void PanTiltBoard::tick() noexcept {
-  if (state_ == BoardState::kBoot) return;
-  ++ticks_;
-  command_watchdog_.advance();
-  drain_rx();
-  if (state_ == BoardState::kRunning && command_watchdog_.expired()) enter(BoardState::kTimeout);
-  apply_output();
-  if (state_changed_) {
-    state_changed_ = false;
-    send_status();
-    status_period_.restart();
-  } else if (status_period_.due()) {
-    send_status();
-  }
-  if (heartbeat_period_.due()) {
-    check_bus();
-    send_heartbeat();
-  }
-  hal_.watchdog.kick();
-}
-
-void PanTiltBoard::drain_rx() noexcept {
-  CanFrame frame;
-  for (std::size_t i = 0; i < kMaxRxFramesPerTick; ++i) {
-    if (hal_.can.receive(frame, 0) != CanStatus::kOk) return;
-    const RxMessage message = classify_frame(frame, config_.node_id);
-    rx_.count(message.kind);
-    if (!is_bad(message.kind)) handle(message);
+void PanTiltBoard::handle_command(const RxMessage& message) noexcept {
+  if (message.kind != RxKind::kPanTiltCommand) return;
+  if (state_ == BoardState::kIdle || state_ == BoardState::kRunning || state_ == BoardState::kTimeout) {
+    const float requested[2] = {message.pan_rad, message.tilt_rad};
+    for (std::size_t i = 0; i < 2; ++i) commanded_rad_[i] = clamp_angle(config_.servo[i], requested[i]);
+    flags_ = static_cast<std::uint8_t>(flags_ & ~(pantilt_flag::kPanAtLimit | pantilt_flag::kTiltAtLimit));
+    if (commanded_rad_[0] != requested[0]) flags_ |= pantilt_flag::kPanAtLimit;
+    if (commanded_rad_[1] != requested[1]) flags_ |= pantilt_flag::kTiltAtLimit;
+    command_watchdog_.feed();
+    enter(BoardState::kRunning);
   }
 }
 
-void PanTiltBoard::handle(const RxMessage& message) noexcept {
-  switch (message.kind) {
-    case RxKind::kEmergencyStop:
-      enter(BoardState::kEstop);
-      apply_output();  // pulses off now
-      break;
-    case RxKind::kClearErrors:
-      error_flags_ = config_valid_ ? std::uint8_t{0} : error_flag::kInvalidConfig;
-      if ((state_ == BoardState::kEstop || state_ == BoardState::kFault) && config_valid_) {
-        for (std::size_t i = 0; i < 2; ++i) commanded_rad_[i] = slew_[i].value();  // hold where it is
-        enter(BoardState::kIdle);
-      }
-      break;
-    case RxKind::kPanTiltCommand:
-      if (state_ == BoardState::kIdle || state_ == BoardState::kRunning || state_ == BoardState::kTimeout) {
-        const float requested[2] = {message.pan_rad, message.tilt_rad};
-        for (std::size_t i = 0; i < 2; ++i) commanded_rad_[i] = clamp_angle(config_.servo[i], requested[i]);
-        flags_ = static_cast<std::uint8_t>(flags_ & ~(pantilt_flag::kPanAtLimit | pantilt_flag::kTiltAtLimit));
-        if (commanded_rad_[0] != requested[0]) flags_ |= pantilt_flag::kPanAtLimit;
-        if (commanded_rad_[1] != requested[1]) flags_ |= pantilt_flag::kTiltAtLimit;
-        command_watchdog_.feed();
-        enter(BoardState::kRunning);
-      }
-      break;
-    default:
-      break;
-  }
-}
-
-void PanTiltBoard::enter(BoardState next) noexcept {
-  if (next == state_) return;
-  state_ = next;
-  state_changed_ = true;  // reported at the end of this tick, with the outputs it set
+void PanTiltBoard::on_cleared() noexcept {
+  for (std::size_t i = 0; i < 2; ++i) commanded_rad_[i] = slew_[i].value();  // hold where it is
 }
 
 void PanTiltBoard::apply_output() noexcept {
@@ -136,16 +86,6 @@ void PanTiltBoard::apply_output() noexcept {
   }
 }
 
-void PanTiltBoard::check_bus() noexcept {
-  const CanCounters counters = hal_.can.counters();
-  const CanBusState bus = hal_.can.bus_state();
-  if (counters.bus_off_events != bus_off_events_seen_ || bus == CanBusState::kBusOff ||
-      bus == CanBusState::kErrorPassive) {
-    bus_off_events_seen_ = counters.bus_off_events;
-    error_flags_ = static_cast<std::uint8_t>(error_flags_ | error_flag::kCanErrors);
-  }
-}
-
 void PanTiltBoard::send_status() noexcept {
   PanTiltStatus status;
   status.pan_commanded_rad = commanded_rad_[PanTiltConfig::kPan];
@@ -158,20 +98,6 @@ void PanTiltBoard::send_status() noexcept {
   CanFrame frame;
   encode_pantilt_status(status, frame);
   send(frame);
-}
-
-void PanTiltBoard::send_heartbeat() noexcept {
-  BoardHeartbeat heartbeat;
-  heartbeat.state = state_;
-  heartbeat.error_flags = error_flags_;
-  heartbeat.bad_frames = rx_.bad_total();
-  heartbeat.uptime_ms = static_cast<std::uint32_t>(ticks_);
-  CanFrame frame;
-  if (encode_heartbeat(config_.node_id, heartbeat, frame)) send(frame);
-}
-
-void PanTiltBoard::send(const CanFrame& frame) noexcept {
-  if (hal_.can.send(frame, 0) != CanStatus::kOk) ++tx_failures_;
 }
 
 }  // namespace coopnav::firmware

@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "coopnav/firmware/core/board_base.hpp"
 #include "coopnav/firmware/core/board_state.hpp"
 #include "coopnav/firmware/core/command_watchdog.hpp"
 #include "coopnav/firmware/core/pantilt_config.hpp"
@@ -38,9 +39,8 @@ struct PanTiltBoardHal {
   hal::Watchdog& watchdog;
 };
 
-class PanTiltBoard {
+class PanTiltBoard : public BoardBase<PanTiltBoard> {
  public:
-  static constexpr std::size_t kMaxRxFramesPerTick = 16;
   static constexpr float kPeriodS = 0.001F;
 
   explicit PanTiltBoard(const PanTiltBoardHal& hal) noexcept;
@@ -53,46 +53,32 @@ class PanTiltBoard {
   // kInvalidConfig under the default node id, outputs off, still reporting.
   void configure_failed(bool watchdog_reset) noexcept;
 
-  void tick() noexcept;
-
-  BoardState state() const noexcept { return state_; }
-  std::uint8_t error_flags() const noexcept { return error_flags_; }
+  // tick(), state(), error_flags(), rx_counters(), ticks(), tx_failures():
+  // BoardBase (board_base.hpp).
+  std::uint8_t node_id() const noexcept { return config_.node_id; }
   std::uint8_t flags() const noexcept { return flags_; }
   // Commanded (after limits) and current (after the slew limit) angles.
   float commanded_rad(std::size_t servo) const noexcept { return commanded_rad_[servo]; }
   float current_rad(std::size_t servo) const noexcept { return slew_[servo].value(); }
   bool outputs_enabled() const noexcept { return outputs_enabled_; }
-  const RxCounters& rx_counters() const noexcept { return rx_; }
-  std::uint64_t ticks() const noexcept { return ticks_; }
 
  private:
-  void drain_rx() noexcept;
-  void handle(const RxMessage& message) noexcept;
-  void enter(BoardState next) noexcept;
+  friend class BoardBase<PanTiltBoard>;
+  // BoardBase's hooks.
+  void update_inputs() noexcept {}
+  void handle_command(const RxMessage& message) noexcept;
+  void on_enter(BoardState, BoardState) noexcept {}
+  void on_cleared() noexcept;
   void apply_output() noexcept;
-  void check_bus() noexcept;
   void send_status() noexcept;
-  void send_heartbeat() noexcept;
-  void send(const CanFrame& frame) noexcept;
 
   PanTiltBoardHal hal_;
   PanTiltConfig config_{};
   RateLimiter slew_[2];
   float commanded_rad_[2] = {0.0F, 0.0F};
-  CommandWatchdog command_watchdog_;
-  Periodic status_period_;
-  Periodic heartbeat_period_;
-  RxCounters rx_;
-  BoardState state_ = BoardState::kBoot;
-  std::uint8_t error_flags_ = 0;
   std::uint8_t flags_ = 0;
   std::uint8_t status_sequence_ = 0;
-  bool config_valid_ = false;
-  bool state_changed_ = false;
   bool outputs_enabled_ = false;
-  std::uint64_t ticks_ = 0;
-  std::uint64_t tx_failures_ = 0;
-  std::uint64_t bus_off_events_seen_ = 0;
 };
 
 }  // namespace coopnav::firmware

@@ -23,6 +23,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "coopnav/firmware/core/board_base.hpp"
 #include "coopnav/firmware/core/board_state.hpp"
 #include "coopnav/firmware/core/command_watchdog.hpp"
 #include "coopnav/firmware/core/encoder_tracker.hpp"
@@ -46,12 +47,8 @@ struct WheelBoardHal {
   hal::Watchdog& watchdog;
 };
 
-class WheelBoard {
+class WheelBoard : public BoardBase<WheelBoard> {
  public:
-  // Frames drained per tick; more wait for the next tick (a flood cannot
-  // starve the control loop). 16 frames/ms is above a 1 Mbit/s bus's ~8.
-  static constexpr std::size_t kMaxRxFramesPerTick = 16;
-
   explicit WheelBoard(const WheelBoardHal& hal) noexcept;
 
   // Applies a configuration and sets the CAN filters. On an invalid one the
@@ -64,32 +61,25 @@ class WheelBoard {
   // kInvalidConfig under the default node id, outputs off, still reporting.
   void configure_failed(bool watchdog_reset) noexcept;
 
-  // One 1 kHz control period.
-  void tick() noexcept;
-
-  BoardState state() const noexcept { return state_; }
-  std::uint8_t error_flags() const noexcept { return error_flags_; }
+  // tick(), state(), error_flags(), rx_counters(), ticks(), tx_failures():
+  // BoardBase (board_base.hpp).
   std::uint8_t node_id() const noexcept { return config_.node_id; }
   float duty() const noexcept { return duty_; }
   float velocity_rad_s() const noexcept { return velocity_.velocity_rad_s(); }
   float setpoint_rad_s() const noexcept { return loop_.setpoint_rad_s(); }
   float target_rad_s() const noexcept { return target_rad_s_; }
   std::int64_t position_counts() const noexcept { return encoder_.position_counts(); }
-  const RxCounters& rx_counters() const noexcept { return rx_; }
-  std::uint64_t ticks() const noexcept { return ticks_; }
-  std::uint64_t tx_failures() const noexcept { return tx_failures_; }
   const WheelVelocityLoop& loop() const noexcept { return loop_; }
 
  private:
-  void drain_rx() noexcept;
-  void handle(const RxMessage& message) noexcept;
-  void enter(BoardState next) noexcept;
-  void latch(std::uint8_t flags) noexcept;
+  friend class BoardBase<WheelBoard>;
+  // BoardBase's hooks.
+  void update_inputs() noexcept;
+  void handle_command(const RxMessage& message) noexcept;
+  void on_enter(BoardState from, BoardState to) noexcept;
+  void on_cleared() noexcept {}
   void apply_output() noexcept;
-  void check_bus() noexcept;
-  void send_odometry() noexcept;
-  void send_heartbeat() noexcept;
-  void send(const CanFrame& frame) noexcept;
+  void send_status() noexcept;  // the odometry/status frame
 
   WheelBoardHal hal_;
   WheelConfig config_{};
@@ -97,20 +87,9 @@ class WheelBoard {
   StallDetector stall_;
   EncoderTracker encoder_;
   VelocityEstimator velocity_;
-  CommandWatchdog command_watchdog_;
-  Periodic odometry_period_;
-  Periodic heartbeat_period_;
-  RxCounters rx_;
-  BoardState state_ = BoardState::kBoot;
-  std::uint8_t error_flags_ = 0;
   std::uint8_t odometry_sequence_ = 0;
-  bool config_valid_ = false;
-  bool state_changed_ = false;
   float target_rad_s_ = 0.0F;
   float duty_ = 0.0F;
-  std::uint64_t ticks_ = 0;
-  std::uint64_t tx_failures_ = 0;
-  std::uint64_t bus_off_events_seen_ = 0;
 };
 
 }  // namespace coopnav::firmware
