@@ -19,6 +19,7 @@
 #include "coopnav/calibration/chessboard_detector.hpp"
 #include "coopnav/calibration/line_grid_detector.hpp"
 #include "coopnav/calibration/pattern_spec.hpp"
+#include "coopnav/calibration/reference_camera.hpp"
 #include "coopnav/sim/pattern_renderer.hpp"
 
 namespace {
@@ -112,20 +113,7 @@ Arguments parse_arguments(int argc, char** argv) {
 }
 
 // The camera --render-views shows: 640 x 480 with a webcam's barrel distortion.
-CameraIntrinsics rendered_camera() {
-  CameraIntrinsics k;
-  k.fx = 520.0;
-  k.fy = 515.0;
-  k.cx = 322.5;
-  k.cy = 236.0;
-  k.k1 = -0.12;
-  k.k2 = 0.03;
-  k.p1 = 0.0008;
-  k.p2 = -0.0006;
-  k.width_px = 640;
-  k.height_px = 480;
-  return k;
-}
+CameraIntrinsics rendered_camera() { return reference_webcam_640x480(); }
 
 sim::ScenePlane pattern_plane(const PatternSpec& spec) {
   if (spec.kind == PatternKind::kLineGrid) {

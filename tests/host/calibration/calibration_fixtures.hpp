@@ -8,26 +8,14 @@
 #include <Eigen/Geometry>
 
 #include "coopnav/calibration/planar_view.hpp"
+#include "coopnav/calibration/reference_camera.hpp"
 #include "coopnav/common/camera_model.hpp"
 #include "coopnav/sim/pattern_renderer.hpp"
 
 namespace calib_test {
 
 // A 640 x 480 webcam-like camera with moderate barrel distortion.
-inline coopnav::CameraIntrinsics truthCamera() {
-  coopnav::CameraIntrinsics k;
-  k.fx = 520.0;
-  k.fy = 515.0;
-  k.cx = 322.5;
-  k.cy = 236.0;
-  k.k1 = -0.12;
-  k.k2 = 0.03;
-  k.p1 = 0.0008;
-  k.p2 = -0.0006;
-  k.width_px = 640;
-  k.height_px = 480;
-  return k;
-}
+inline coopnav::CameraIntrinsics truthCamera() { return coopnav::calibration::reference_webcam_640x480(); }
 
 inline coopnav::CameraIntrinsics withoutDistortion(coopnav::CameraIntrinsics k) {
   k.k1 = k.k2 = k.p1 = k.p2 = k.k3 = 0.0;
