@@ -42,12 +42,9 @@
 // Not supported (the world's cameras do not use them): the lighting gradient
 // and the blur of RenderOptions, arbitrary shade callbacks.
 //
-// Cost measured (bench_sim_render, 160x120, N = 2, 18 floor lines, the
-// humanoid or a box in view; process CPU time, the wall clock on the two
-// shared cores was 1.5-2.5 times that): ASan debug build 1.3 ms per floor
-// frame (gray), 2.6 ms per marker frame (BGR); 320x240 marker 7.1 ms.
-// Release 0.6 and 1.4 ms. The reference sim::render on the same frames:
-// 0.32 s (debug), 11-15 ms (release).
+// Cost: O(samples x visible floor lines + samples covered by patches) per
+// frame; the measured times (both builds, against the reference sim::render)
+// are bench_sim_render's, in the README's benchmark table.
 //
 // Memory: the ray cache (24 bytes per sample) plus 44 bytes per sample of
 // work buffers (36 for gray), allocated at construction: ~5 MiB for a BGR

@@ -60,11 +60,8 @@
 // one gray level of rounding (test_world_render). Pixel noise is
 // cv::RNG normal noise seeded from the world seed and the frame's index, so a
 // frame is reproducible byte for byte.
-// Cost measured, 160x120 at supersample 2 (bench_sim_render, CPU time; the
-// wall clock on two shared cores was 1.5-2.5 times that): ASan debug build
-// 1.3 ms per floor frame, 2.6 ms per marker frame (humanoid in view), 7.1 ms
-// for a 320x240 marker frame; release 0.6 / 1.4 ms. The reference
-// render_reference(): ~0.32 s per frame under ASan, 11-15 ms release.
+// Cost: O(samples) per frame, see camera_frame_renderer.hpp; the measured
+// times per frame are bench_sim_render's (README, "Benchmarks").
 //
 // NOT real-time code. Memory: the bus (~80 KiB) and boards inline; the box
 // and humanoid patches and both cameras' ray caches and work buffers on the
