@@ -10,7 +10,7 @@ endif()
 
 coopnav_add_test(NAME test_protocol_interop
   SOURCES
-    ${CMAKE_CURRENT_SOURCE_DIR}/protocol_interop_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_protocol_interop.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/json_reader.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/candump_log.cpp
   LIBS coopnav_protocol

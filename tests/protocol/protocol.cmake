@@ -6,17 +6,17 @@ target_link_libraries(coopnav_protocol_freestanding_probe PRIVATE coopnav_protoc
 
 coopnav_add_test(NAME test_protocol_codec
   SOURCES
-    ${CMAKE_CURRENT_SOURCE_DIR}/codec_round_trip_test.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/codec_sequence_test.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/codec_rejection_test.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/codec_family_table_test.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/freestanding_probe_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_codec_round_trip.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_codec_sequence.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_codec_rejection.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_codec_family_table.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_freestanding_probe.cpp
   LIBS coopnav_protocol coopnav_protocol_freestanding_probe
   LABELS unit
   TIMEOUT 120)
 
 coopnav_add_test(NAME test_protocol_dbcgen
-  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/dbcgen_test.cpp
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_dbcgen.cpp
   LABELS unit
   TIMEOUT 120)
 target_compile_definitions(test_protocol_dbcgen PRIVATE

@@ -13,7 +13,7 @@ namespace {
 
 constexpr double kSearchPanAmplitudeRad = 0.6;  // the head sweeps ±34° while no marker was ever seen
 constexpr double kSearchPanPeriodS = 8.0;
-constexpr double kPantiltLimitRad = 1.5;        // inside the DBC's ±π/2
+constexpr double kPanTiltLimitRad = 1.5;        // inside the DBC's ±π/2
 
 }  // namespace
 
@@ -153,7 +153,7 @@ void HostLoop::observe_marker(const CameraFrame& frame, std::int64_t now_ns) noe
 double HostLoop::tilt_towards_marker(double distance_m) const noexcept {
   const double eye_z = pose_setup_.pan_tilt.pivot_robot_m.z() + config_.camera_marker.p_pantilt_camera_m.z();
   const double drop = eye_z - config_.camera_marker.marker_mount.centre_height_m;
-  return std::clamp(std::atan2(drop, std::max(0.1, distance_m)), -kPantiltLimitRad, kPantiltLimitRad);
+  return std::clamp(std::atan2(drop, std::max(0.1, distance_m)), -kPanTiltLimitRad, kPanTiltLimitRad);
 }
 
 void HostLoop::command_humanoid(ir::HumanoidCommand command) noexcept {
@@ -195,7 +195,7 @@ void HostLoop::navigate(std::int64_t now_ns, double dt_s, bool ir_up) noexcept {
   }
   const navigation::FollowerOutput fo = follower_.update(R, humanoid_);
   follower_mode_ = fo.mode;
-  pan_cmd_rad_ = std::clamp(fo.pan_rad, -kPantiltLimitRad, kPantiltLimitRad);
+  pan_cmd_rad_ = std::clamp(fo.pan_rad, -kPanTiltLimitRad, kPanTiltLimitRad);
   tilt_cmd_rad_ = tilt_towards_marker(std::hypot(humanoid_.x_m - R.x_m, humanoid_.y_m - R.y_m));
 
   navigation::NavigatorDecision decision;
