@@ -70,8 +70,8 @@ int parse_count(const std::string& flag, const char* text, int lo, int hi) {
   char* end = nullptr;
   const long v = std::strtol(text, &end, 10);
   if (end == text || *end != '\0' || v < lo || v > hi) {
-    throw app::UsageError(flag + " '" + text + "': expected a whole number in " +
-                             std::to_string(lo) + ".." + std::to_string(hi));
+    throw app::UsageError(flag + " '" + text + "': expected a whole number in " + std::to_string(lo) + ".." +
+                          std::to_string(hi));
   }
   return static_cast<int>(v);
 }
@@ -162,8 +162,8 @@ int render_views(const Arguments& a) {
   const std::string truth = (std::filesystem::path(a.render_dir) / "truth.yml").string();
   write_camera_file(truth, k, 0.0);
   std::printf("wrote %s (the camera the views were rendered with)\n", truth.c_str());
-  std::printf("try: coopnav calibrate --pattern %s --out camera.yml %s/view_*.png\n",
-              to_string(a.pattern).c_str(), a.render_dir.c_str());
+  std::printf("try: coopnav calibrate --pattern %s --out camera.yml %s/view_*.png\n", to_string(a.pattern).c_str(),
+              a.render_dir.c_str());
   return 0;
 }
 
@@ -182,8 +182,7 @@ bool detect_pattern(const PatternSpec& spec, const cv::Mat& gray, std::vector<Ei
 
 // detect_pattern, with OpenCV's refusals of an image (too small for its
 // filters, ...) reported as a reason for that image, not as an exception.
-bool detect(const PatternSpec& spec, const cv::Mat& gray, std::vector<Eigen::Vector2d>& points,
-            std::string& why) {
+bool detect(const PatternSpec& spec, const cv::Mat& gray, std::vector<Eigen::Vector2d>& points, std::string& why) {
   try {
     return detect_pattern(spec, gray, points, why);
   } catch (const cv::Exception& e) {
@@ -206,10 +205,10 @@ int calibrate(const Arguments& a) {
   const cv::Size size = images.front().size();
   for (std::size_t i = 1; i < images.size(); ++i) {
     if (images[i].size() != size) {
-      throw app::UsageError("image '" + a.images[i] + "' is " + std::to_string(images[i].cols) +
-                               "x" + std::to_string(images[i].rows) + " but '" + a.images[0] +
-                               "' is " + std::to_string(size.width) + "x" +
-                               std::to_string(size.height) + ": all views must come from one camera mode");
+      throw app::UsageError("image '" + a.images[i] + "' is " + std::to_string(images[i].cols) + "x" +
+                            std::to_string(images[i].rows) + " but '" + a.images[0] + "' is " +
+                            std::to_string(size.width) + "x" + std::to_string(size.height) +
+                            ": all views must come from one camera mode");
     }
   }
 
@@ -222,22 +221,19 @@ int calibrate(const Arguments& a) {
     std::string why;
     if (detect(a.pattern, images[i], v.image_px, why)) {
       v.pattern_xy_m = object;
-      std::printf("[%zu/%zu] %s: %zu points\n", i + 1, images.size(), a.images[i].c_str(),
-                  v.image_px.size());
+      std::printf("[%zu/%zu] %s: %zu points\n", i + 1, images.size(), a.images[i].c_str(), v.image_px.size());
       views.push_back(std::move(v));
       used.push_back(a.images[i]);
     } else {
-      std::printf("[%zu/%zu] %s: pattern not found (%s)\n", i + 1, images.size(),
-                  a.images[i].c_str(), why.c_str());
+      std::printf("[%zu/%zu] %s: pattern not found (%s)\n", i + 1, images.size(), a.images[i].c_str(), why.c_str());
       not_found += (not_found.empty() ? "" : ", ") + a.images[i];
     }
     std::fflush(stdout);
   }
   if (static_cast<int>(views.size()) < kMinCalibrationViews) {
     throw std::runtime_error("only " + std::to_string(views.size()) + " usable view(s), need at least " +
-                             std::to_string(kMinCalibrationViews) + "; pattern " +
-                             to_string(a.pattern) + " not found in: " +
-                             (not_found.empty() ? std::string("(none)") : not_found));
+                             std::to_string(kMinCalibrationViews) + "; pattern " + to_string(a.pattern) +
+                             " not found in: " + (not_found.empty() ? std::string("(none)") : not_found));
   }
 
   const CalibrationResult r = calibrate_camera(views, size.width, size.height);
@@ -246,17 +242,16 @@ int calibrate(const Arguments& a) {
     if (r.bad_view >= 0) msg += " (" + used[static_cast<std::size_t>(r.bad_view)] + ")";
     throw std::runtime_error(msg);
   }
-  std::printf("closed form (Eq. 2.33): fx %.2f fy %.2f cx %.2f cy %.2f skew %.3f\n",
-              r.closed_form.fx, r.closed_form.fy, r.closed_form.cx, r.closed_form.cy,
-              r.closed_form.skew);
-  std::printf("refined in %d Levenberg-Marquardt iterations (rms %.4f -> %.4f px)\n",
-              r.refinement.iterations, r.refinement.initial_rms_px, r.rms_px);
+  std::printf("closed form (Eq. 2.33): fx %.2f fy %.2f cx %.2f cy %.2f skew %.3f\n", r.closed_form.fx, r.closed_form.fy,
+              r.closed_form.cx, r.closed_form.cy, r.closed_form.skew);
+  std::printf("refined in %d Levenberg-Marquardt iterations (rms %.4f -> %.4f px)\n", r.refinement.iterations,
+              r.refinement.initial_rms_px, r.rms_px);
   for (std::size_t i = 0; i < views.size(); ++i) {
     std::printf("  %s: rms %.4f px\n", used[i].c_str(), r.view_rms_px[i]);
   }
   const CameraIntrinsics& k = r.camera;
-  std::printf("fx %.3f fy %.3f cx %.3f cy %.3f  k1 %.5f k2 %.5f p1 %.6f p2 %.6f  rms %.4f px\n",
-              k.fx, k.fy, k.cx, k.cy, k.k1, k.k2, k.p1, k.p2, r.rms_px);
+  std::printf("fx %.3f fy %.3f cx %.3f cy %.3f  k1 %.5f k2 %.5f p1 %.6f p2 %.6f  rms %.4f px\n", k.fx, k.fy, k.cx, k.cy,
+              k.k1, k.k2, k.p1, k.p2, r.rms_px);
   write_camera_file(a.out_path, k, r.rms_px);
   std::printf("wrote %s\n", a.out_path.c_str());
   return 0;

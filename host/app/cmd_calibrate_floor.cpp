@@ -6,8 +6,8 @@
 // real-time.
 #include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -247,8 +247,9 @@ std::string with_floor_homography(const std::string& text, const std::string& pa
     std::string rest;
     if (key_value(line_at(i), 0, "camera_floor", rest)) {
       if (!only_comment(rest)) {
-        throw ConfigError(where(i) + "camera_floor is written on one line ({...}); write it as a block "
-                                 "(one key per line) so that its homography can be set");
+        throw ConfigError(where(i) +
+                          "camera_floor is written on one line ({...}); write it as a block "
+                          "(one key per line) so that its homography can be set");
       }
       header = i;
       break;
@@ -271,8 +272,9 @@ std::string with_floor_homography(const std::string& text, const std::string& pa
     std::string rest;
     if (key_value(l, indent, "homography", rest)) {
       if (only_comment(rest)) {
-        throw ConfigError(where(i) + "camera_floor.homography spans several lines: write it on one line "
-                                 "([h11, ..., h33]) or delete it, then run again");
+        throw ConfigError(where(i) +
+                          "camera_floor.homography spans several lines: write it on one line "
+                          "([h11, ..., h33]) or delete it, then run again");
       }
       replace = i;
     } else if (key_value(l, indent, "mount", rest)) {
@@ -301,7 +303,8 @@ void replace_file(const std::string& target, const std::string& text) {
   if ((st.st_mode & 0222) == 0) {  // read-only for everyone: a protection, also for root
     char mode[8];
     std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(st.st_mode & 07777));
-    throw ConfigError(target + ": read-only (mode " + mode + "); make it writable (chmod u+w) to update it; "
+    throw ConfigError(target + ": read-only (mode " + mode +
+                      "); make it writable (chmod u+w) to update it; "
                       "nothing changed");
   }
   if (::access(target.c_str(), W_OK) != 0) {
@@ -350,7 +353,8 @@ void write_homography(const std::string& path, const Eigen::Matrix3d& H_floor_im
   const double scale = H_floor_image.cwiseAbs().maxCoeff();
   if (!check.camera_floor.has_homography ||
       (check.camera_floor.H_floor_image - H_floor_image).cwiseAbs().maxCoeff() > 1e-12 * scale) {
-    throw std::runtime_error(path + ": the edited file does not read back as the computed homography; nothing "
+    throw std::runtime_error(path +
+                             ": the edited file does not read back as the computed homography; nothing "
                              "changed (please report this with the file)");
   }
   replace_file(target.string(), updated);
@@ -373,8 +377,9 @@ int calibrate_floor_main(int argc, char** argv) {
   // for the floor point), scaled to h33 = 1.
   Eigen::Matrix3d H_floor_image = A.inverse();
   if (!std::isfinite(H_floor_image(2, 2)) || std::abs(H_floor_image(2, 2)) < 1e-12) {
-    throw std::runtime_error("the homography maps the image's origin to infinity (h33 = 0): the points do not "
-                             "fit a floor seen by this camera");
+    throw std::runtime_error(
+        "the homography maps the image's origin to infinity (h33 = 0): the points do not "
+        "fit a floor seen by this camera");
   }
   H_floor_image /= H_floor_image(2, 2);
   std::printf("image -> floor (camera_floor.homography, h33 = 1):\n");

@@ -62,7 +62,7 @@ namespace camera = coopnav::camera;
 constexpr int kExitCompleted = 0;
 constexpr int kExitAborted = 1;
 constexpr int kExitStartup = 2;
-constexpr long kSignalPollNs = 50'000'000;          // how often the main thread drains telemetry
+constexpr long kSignalPollNs = 50'000'000;  // how often the main thread drains telemetry
 constexpr std::int64_t kProgressEveryNs = 1'000'000'000;
 
 constexpr const char* kHelp =
@@ -139,7 +139,8 @@ class TrajectoryFile {
   TrajectoryFile& operator=(const TrajectoryFile&) = delete;
 
   void add(const loop::CycleSnapshot& s) {
-    std::fprintf(file_, "%.9f,%llu,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%d,%.10g,%.10g,%d,%d,%d,%d,%d,%d,%d,%.10g,%.10g\n",
+    std::fprintf(file_,
+                 "%.9f,%llu,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%d,%.10g,%.10g,%d,%d,%d,%d,%d,%d,%d,%.10g,%.10g\n",
                  static_cast<double>(s.t_ns) * 1e-9, static_cast<unsigned long long>(s.cycle), s.robot.x_m, s.robot.y_m,
                  s.robot.yaw_rad, s.humanoid.x_m, s.humanoid.y_m, s.humanoid.yaw_rad, s.humanoid_valid ? 1 : 0,
                  s.marker_seen_recently ? 1 : 0, s.pan_rad, s.tilt_rad, static_cast<int>(s.command),
@@ -164,12 +165,9 @@ class TrajectoryFile {
 
 const char* outcome_name(loop::MissionOutcome o) noexcept {
   switch (o) {
-    case loop::MissionOutcome::kRunning:
-      return "running";
-    case loop::MissionOutcome::kCompleted:
-      return "completed";
-    case loop::MissionOutcome::kAborted:
-      return "aborted";
+    case loop::MissionOutcome::kRunning: return "running";
+    case loop::MissionOutcome::kCompleted: return "completed";
+    case loop::MissionOutcome::kAborted: return "aborted";
   }
   return "";
 }
@@ -358,11 +356,12 @@ int run(int argc, char** argv) {
   floor_capture.start();
   marker_capture.start();
 
-  std::printf("coopnav run %s: CAN %s, floor camera %s %dx%d, marker camera %s %dx%d, IRTrans %s:%u, period %.1f ms%s%s\n",
-              o.config_path.c_str(), config.can.interface.c_str(), config.camera_floor.device.c_str(), kf.width_px,
-              kf.height_px, config.camera_marker.device.c_str(), km.width_px, km.height_px, config.ir.host.c_str(),
-              static_cast<unsigned>(config.ir.port), static_cast<double>(config.loop.period_ns) * 1e-6,
-              o.out_dir.empty() ? "" : " -> ", o.out_dir.c_str());
+  std::printf(
+      "coopnav run %s: CAN %s, floor camera %s %dx%d, marker camera %s %dx%d, IRTrans %s:%u, period %.1f ms%s%s\n",
+      o.config_path.c_str(), config.can.interface.c_str(), config.camera_floor.device.c_str(), kf.width_px,
+      kf.height_px, config.camera_marker.device.c_str(), km.width_px, km.height_px, config.ir.host.c_str(),
+      static_cast<unsigned>(config.ir.port), static_cast<double>(config.loop.period_ns) * 1e-6,
+      o.out_dir.empty() ? "" : " -> ", o.out_dir.c_str());
   std::fflush(stdout);
 
   // 7. The loop thread.
@@ -409,12 +408,12 @@ int run(int argc, char** argv) {
     if (!o.quiet && have_last && now_ns >= next_progress_ns) {
       next_progress_ns = now_ns + kProgressEveryNs;
       const camera::CaptureStats fs = floor_capture.stats(), ms = marker_capture.stats();
-      std::fprintf(stderr,
-                   "\r  t = %6.1f s  robot (%6.2f, %6.2f, %6.1f deg)  %s  landmarks %d  frames %llu/%llu  IR %s        ",
-                   static_cast<double>(now_ns - t0_ns) * 1e-9, last.robot.x_m, last.robot.y_m,
-                   coopnav::rad_to_deg(last.robot.yaw_rad), coopnav::navigation::phase_name(last.phase), last.landmarks,
-                   static_cast<unsigned long long>(fs.frames_published),
-                   static_cast<unsigned long long>(ms.frames_published), last.ir_connected ? "up" : "DOWN");
+      std::fprintf(
+          stderr, "\r  t = %6.1f s  robot (%6.2f, %6.2f, %6.1f deg)  %s  landmarks %d  frames %llu/%llu  IR %s        ",
+          static_cast<double>(now_ns - t0_ns) * 1e-9, last.robot.x_m, last.robot.y_m,
+          coopnav::rad_to_deg(last.robot.yaw_rad), coopnav::navigation::phase_name(last.phase), last.landmarks,
+          static_cast<unsigned long long>(fs.frames_published), static_cast<unsigned long long>(ms.frames_published),
+          last.ir_connected ? "up" : "DOWN");
       std::fflush(stderr);
     }
   }
@@ -429,8 +428,9 @@ int run(int argc, char** argv) {
   if (!o.quiet) std::fputs("\n", stderr);
 
   // 9. Report.
-  std::printf("mission %s after %.1f s%s%s\n", result.outcome == loop::MissionOutcome::kCompleted ? "completed" : "ABORTED",
-              result.duration_s, result.outcome == loop::MissionOutcome::kAborted ? ": " : "",
+  std::printf("mission %s after %.1f s%s%s\n",
+              result.outcome == loop::MissionOutcome::kCompleted ? "completed" : "ABORTED", result.duration_s,
+              result.outcome == loop::MissionOutcome::kAborted ? ": " : "",
               result.outcome == loop::MissionOutcome::kAborted ? loop::to_string(result.abort) : "");
   std::printf("loop: period %.1f ms, %llu cycles, %llu overruns (%llu cycles skipped)\n",
               static_cast<double>(config.loop.period_ns) * 1e-6, static_cast<unsigned long long>(stats->cycles),

@@ -11,12 +11,12 @@
 #include <string_view>
 
 #include "command.hpp"
-#include "operator_stop.hpp"
-#include "resources.hpp"
 #include "coopnav/loop/host_config_file.hpp"
 #include "coopnav/sim/mission_run.hpp"
 #include "coopnav/sim/world_spec.hpp"
 #include "coopnav/telemetry/mission_report.hpp"
+#include "operator_stop.hpp"
+#include "resources.hpp"
 
 namespace {
 
@@ -94,7 +94,8 @@ int run_sim(int argc, char** argv) {
   const std::string config_path = coopnav::app::resolve_bundled(config_arg, "config", "configuration");
   const coopnav::sim::WorldScenario ws = coopnav::sim::load_world_scenario(scenario_path);
   if (ws.world.mission.empty()) {
-    throw std::runtime_error(scenario_path + ": no `mission` section: `coopnav sim` runs missions (for the SLAM "
+    throw std::runtime_error(scenario_path +
+                             ": no `mission` section: `coopnav sim` runs missions (for the SLAM "
                              "experiment use `coopnav slam`)");
   }
   const coopnav::loop::HostConfig base = coopnav::loop::load_host_config(config_path);
@@ -125,18 +126,21 @@ int run_sim(int argc, char** argv) {
   std::printf("mission %s after %.1f s%s%s\n", s.mission_completed ? "completed" : "ABORTED", s.duration_s,
               s.mission_completed ? "" : ": ", s.abort_reason.c_str());
   std::printf("  humanoid: max lateral deviation %.3f m, final position error %.3f m, final heading error %.2f deg\n",
-              s.humanoid_max_lateral_deviation_m, s.humanoid_final_position_error_m, s.humanoid_final_heading_error_deg);
+              s.humanoid_max_lateral_deviation_m, s.humanoid_final_position_error_m,
+              s.humanoid_final_heading_error_deg);
   std::printf("  marker lost: longest %.2f s, total %.2f s; IR commands sent %llu\n", s.marker_lost_max_s,
               s.marker_lost_total_s, static_cast<unsigned long long>(s.ir_commands_sent));
   std::printf("  SLAM: %d landmarks, max rho error %.4f m, max alpha error %.3f deg\n", s.landmarks, s.max_rho_error_m,
               s.max_alpha_error_deg);
-  std::printf("  loop: period %.0f ms, %llu cycles, overruns %llu; execution CPU p50 %.0f us p99 %.0f us max %.0f us, "
-              "wall p50 %.0f us p99 %.0f us max %.0f us\n",
-              s.loop.period_ms, static_cast<unsigned long long>(s.loop.cycles),
-              static_cast<unsigned long long>(s.loop.overruns), s.loop.exec_cpu_p50_us, s.loop.exec_cpu_p99_us,
-              s.loop.exec_cpu_max_us, s.loop.exec_p50_us, s.loop.exec_p99_us, s.loop.exec_max_us);
+  std::printf(
+      "  loop: period %.0f ms, %llu cycles, overruns %llu; execution CPU p50 %.0f us p99 %.0f us max %.0f us, "
+      "wall p50 %.0f us p99 %.0f us max %.0f us\n",
+      s.loop.period_ms, static_cast<unsigned long long>(s.loop.cycles),
+      static_cast<unsigned long long>(s.loop.overruns), s.loop.exec_cpu_p50_us, s.loop.exec_cpu_p99_us,
+      s.loop.exec_cpu_max_us, s.loop.exec_p50_us, s.loop.exec_p99_us, s.loop.exec_max_us);
   std::printf("  wrote:");
-  for (const std::string& f : coopnav::telemetry::mission_report_files()) std::printf(" %s/%s", out_dir.c_str(), f.c_str());
+  for (const std::string& f : coopnav::telemetry::mission_report_files())
+    std::printf(" %s/%s", out_dir.c_str(), f.c_str());
   std::printf("\n");
   return s.mission_completed ? 0 : 1;
 }

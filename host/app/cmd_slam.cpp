@@ -1,6 +1,7 @@
 // coopnav slam SCENARIO --out DIR [--seed N] [--camera raycast|texture]
 // The thesis's SLAM experiment (§3.5) in simulation; prints Table 3.2 side by
 // side and writes DIR/summary.json, DIR/trajectory.csv and two PNG plots.
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,22 +10,21 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <unistd.h>
 
 #include "command.hpp"
-#include "operator_stop.hpp"
-#include "resources.hpp"
 #include "coopnav/common/angles.hpp"
 #include "coopnav/sim/scenario.hpp"
 #include "coopnav/sim/slam_experiment.hpp"
 #include "coopnav/telemetry/csv_writer.hpp"
 #include "coopnav/telemetry/json_writer.hpp"
 #include "coopnav/telemetry/path_plot.hpp"
+#include "operator_stop.hpp"
+#include "resources.hpp"
 
 namespace {
 
-using coopnav::rad_to_deg;
 using coopnav::Pose2D;
+using coopnav::rad_to_deg;
 namespace fs = std::filesystem;
 
 constexpr const char* kUsage =
@@ -56,8 +56,8 @@ std::uint32_t parse_seed(const std::string& s) { return coopnav::app::parse_u32(
 void print_table(const coopnav::sim::ExperimentResult& r) {
   std::printf("\nTable 3.2 (thesis layout): landmarks after %zu iterations\n", r.steps.size());
   std::printf("  %-15s | %-17s | %-17s | %-15s\n", "Real", "Filter frame", "Corrected", "Error");
-  std::printf("  %7s %7s | %8s %8s | %8s %8s | %7s %7s\n", "rho m", "alpha", "rho m", "alpha", "rho m", "alpha", "rho m",
-              "alpha");
+  std::printf("  %7s %7s | %8s %8s | %8s %8s | %7s %7s\n", "rho m", "alpha", "rho m", "alpha", "rho m", "alpha",
+              "rho m", "alpha");
   for (const auto& l : r.landmarks) {
     if (!l.found) {
       std::printf("  %7.2f %7.1f | %17s | %17s | %15s\n", l.truth_world.rho_m, rad_to_deg(l.truth_world.alpha_rad),
@@ -82,8 +82,9 @@ void print_table(const coopnav::sim::ExperimentResult& r) {
   if (found == 0) {
     std::printf("\n  max error: none of the %d lines was found\n", not_found);
   } else {
-    std::printf("\n  max error over the %d lines found: %.4f m, %.2f deg   (thesis: 0.05 m, 3 deg; goal: 0.02 m, 1.0 deg)\n",
-                found, max_rho_m, rad_to_deg(max_alpha_rad));
+    std::printf(
+        "\n  max error over the %d lines found: %.4f m, %.2f deg   (thesis: 0.05 m, 3 deg; goal: 0.02 m, 1.0 deg)\n",
+        found, max_rho_m, rad_to_deg(max_alpha_rad));
     if (not_found > 0) std::printf("  lines not found: %d\n", not_found);
   }
   std::printf("  robot position RMSE: SLAM %.4f m, odometry only %.4f m (ratio %.2f; goal <= 0.5)\n",
@@ -137,9 +138,9 @@ void write_trajectory(const fs::path& dir, const coopnav::sim::ExperimentResult&
     const Pose2D odo = coopnav::compose(start, s.odometry_only);
     csv.row({static_cast<double>(s.iteration), s.truth_world.x_m, s.truth_world.y_m, rad_to_deg(s.truth_world.yaw_rad),
              est.x_m, est.y_m, rad_to_deg(est.yaw_rad), odo.x_m, odo.y_m, rad_to_deg(odo.yaw_rad), s.estimate.x_m,
-             s.estimate.y_m, rad_to_deg(s.estimate.yaw_rad), std::sqrt(s.covariance(0, 0)), std::sqrt(s.covariance(1, 1)),
-             rad_to_deg(std::sqrt(s.covariance(2, 2))), s.nees, static_cast<double>(s.lines_detected),
-             static_cast<double>(s.landmarks)});
+             s.estimate.y_m, rad_to_deg(s.estimate.yaw_rad), std::sqrt(s.covariance(0, 0)),
+             std::sqrt(s.covariance(1, 1)), rad_to_deg(std::sqrt(s.covariance(2, 2))), s.nees,
+             static_cast<double>(s.lines_detected), static_cast<double>(s.landmarks)});
   }
   coopnav::telemetry::write_text_file((dir / "trajectory.csv").string(), csv.str());
 }
@@ -169,7 +170,8 @@ void write_plots(const fs::path& dir, const coopnav::sim::ExperimentResult& r, c
   world.set_title("world frame: true vs estimated (corrected with the true start)");
   for (const auto& l : sc.floor.lines) world.add_line(l.rho_m, l.alpha_rad, cv::Scalar(160, 160, 160), 3, "true lines");
   for (const auto& l : r.landmarks)
-    if (l.found) world.add_line(l.estimate_world.rho_m, l.estimate_world.alpha_rad, cv::Scalar(0, 120, 255), 1, "estimated lines");
+    if (l.found)
+      world.add_line(l.estimate_world.rho_m, l.estimate_world.alpha_rad, cv::Scalar(0, 120, 255), 1, "estimated lines");
   world.add_path(truth, cv::Scalar(0, 0, 0), 2, "true path");
   world.add_path(odo, cv::Scalar(200, 0, 200), 1, "odometry only");
   world.add_path(est, cv::Scalar(0, 160, 0), 2, "EKF-SLAM");
@@ -185,7 +187,9 @@ void write_plots(const fs::path& dir, const coopnav::sim::ExperimentResult& r, c
   PathPlot filter(fx0 - 0.7, fx1 + 0.7, fy0 - 0.7, fy1 + 0.7);
   filter.set_title("filter frame (start at 0, 0, 0): EKF-SLAM map");
   for (const auto& l : r.landmarks)
-    if (l.found) filter.add_line(l.estimate_filter.rho_m, l.estimate_filter.alpha_rad, cv::Scalar(0, 120, 255), 2, "estimated lines");
+    if (l.found)
+      filter.add_line(l.estimate_filter.rho_m, l.estimate_filter.alpha_rad, cv::Scalar(0, 120, 255), 2,
+                      "estimated lines");
   filter.add_path(est_filter, cv::Scalar(0, 160, 0), 2, "EKF-SLAM path");
   filter.save_png((dir / "map_filter_frame.png").string());
 }
@@ -233,8 +237,8 @@ int slam_main(int argc, char** argv) {
       },
       &stop);
   if (r.stopped_early) {
-    std::fprintf(stderr, "slam: stopped by the operator after %zu of %d iterations; writing what ran\n",
-                 r.steps.size(), r.iterations_planned);
+    std::fprintf(stderr, "slam: stopped by the operator after %zu of %d iterations; writing what ran\n", r.steps.size(),
+                 r.iterations_planned);
   }
   print_table(r);
   write_summary(dir, r);

@@ -4,8 +4,8 @@
 #include <string_view>
 
 #include "command.hpp"
-#include "coopnav/version.hpp"
 #include "coopnav/common/yaml_reader.hpp"
+#include "coopnav/version.hpp"
 
 namespace {
 

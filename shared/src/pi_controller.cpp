@@ -46,8 +46,8 @@ float PiController::update(float setpoint, float measurement) noexcept {
   const float unsaturated = proportional + candidate;
   // Clamping anti-windup: integrate only when that does not drive the output
   // further into the limit it is already beyond.
-  const bool winding_up = (unsaturated > config_.output_max && error > 0.0F) ||
-                          (unsaturated < config_.output_min && error < 0.0F);
+  const bool winding_up =
+      (unsaturated > config_.output_max && error > 0.0F) || (unsaturated < config_.output_min && error < 0.0F);
   if (!winding_up) {
     integral_ = clamp(candidate, config_.output_min, config_.output_max);
   }

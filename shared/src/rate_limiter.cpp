@@ -6,8 +6,7 @@
 namespace coopnav {
 
 bool RateLimiter::configure(float max_rate_per_s, float period_s) noexcept {
-  if (!std::isfinite(max_rate_per_s) || !std::isfinite(period_s) || !(max_rate_per_s > 0.0F) ||
-      !(period_s > 0.0F)) {
+  if (!std::isfinite(max_rate_per_s) || !std::isfinite(period_s) || !(max_rate_per_s > 0.0F) || !(period_s > 0.0F)) {
     return false;
   }
   max_step_ = max_rate_per_s * period_s;

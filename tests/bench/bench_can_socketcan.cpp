@@ -166,13 +166,15 @@ Latency measure_latency(const std::string& ifname) {
     us.push_back(static_cast<double>(now_ns() - t0) * 1e-3);
   }
   std::sort(us.begin(), us.end());
-  const auto at = [&](double q) { return us.empty() ? 0.0 : us[static_cast<std::size_t>(q * static_cast<double>(us.size() - 1))]; };
+  const auto at = [&](double q) {
+    return us.empty() ? 0.0 : us[static_cast<std::size_t>(q * static_cast<double>(us.size() - 1))];
+  };
   return Latency{at(0.50), at(0.90), at(0.99), at(0.999), us.empty() ? 0.0 : us.back()};
 }
 
 void print_latency(const char* who, const Latency& l) {
-  std::printf("latency_%s_us: p50 %.1f  p90 %.1f  p99 %.1f  p99.9 %.1f  max %.1f\n", who, l.p50_us, l.p90_us,
-              l.p99_us, l.p999_us, l.max_us);
+  std::printf("latency_%s_us: p50 %.1f  p90 %.1f  p99 %.1f  p99.9 %.1f  max %.1f\n", who, l.p50_us, l.p90_us, l.p99_us,
+              l.p999_us, l.max_us);
 }
 
 bool kernel_has_vcan() {

@@ -36,8 +36,8 @@ Figures summarize(std::vector<double>& ns) {
 }
 
 void print(const char* what, const Figures& f) {
-  std::printf("%-34s min %6.2f  median %6.2f  p99 %6.2f  max %7.2f  mean %6.2f us  (mean / 1 ms period = %.4f)\n",
-              what, f.min_us, f.median_us, f.p99_us, f.max_us, f.mean_us, f.mean_us * 1e3 / kPeriodNs);
+  std::printf("%-34s min %6.2f  median %6.2f  p99 %6.2f  max %7.2f  mean %6.2f us  (mean / 1 ms period = %.4f)\n", what,
+              f.min_us, f.median_us, f.p99_us, f.max_us, f.mean_us, f.mean_us * 1e3 / kPeriodNs);
 }
 
 CanFrame wheel_command(float v, std::uint8_t counter) {
@@ -101,10 +101,11 @@ void settling(const posix::BoardOptions& options) {
     peak = std::max(peak, v);
     if (std::fabs(v - target) > 0.02 * target) settled_s = (i + 1) * 1e-3;
   }
-  std::printf("wheel step 0 -> 10 rad/s (default PI kp %.3f ki %.2f, plant tau %.0f ms): 2%% settling %.0f ms, "
-              "overshoot %.1f %%\n",
-              static_cast<double>(wheel.wheel.kp_duty_per_rad_s), static_cast<double>(wheel.wheel.ki_duty_per_rad),
-              wheel.motor.time_constant_s * 1e3, settled_s * 1e3, (peak / target - 1.0) * 100.0);
+  std::printf(
+      "wheel step 0 -> 10 rad/s (default PI kp %.3f ki %.2f, plant tau %.0f ms): 2%% settling %.0f ms, "
+      "overshoot %.1f %%\n",
+      static_cast<double>(wheel.wheel.kp_duty_per_rad_s), static_cast<double>(wheel.wheel.ki_duty_per_rad),
+      wheel.motor.time_constant_s * 1e3, settled_s * 1e3, (peak / target - 1.0) * 100.0);
 }
 
 }  // namespace

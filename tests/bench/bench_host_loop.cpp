@@ -41,20 +41,20 @@
 #include <cstring>
 #include <ctime>
 #include <exception>
-#include <stdexcept>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
 
-#include "coopnav/loop/host_loop.hpp"
 #include "coopnav/common/angles.hpp"
 #include "coopnav/estimation/ekf_slam.hpp"
 #include "coopnav/loop/floor_observer.hpp"
 #include "coopnav/loop/host_config.hpp"
 #include "coopnav/loop/host_config_file.hpp"
+#include "coopnav/loop/host_loop.hpp"
 #include "coopnav/pose/humanoid_pose.hpp"
 #include "coopnav/sim/mission_config.hpp"
 #include "coopnav/sim/mission_run.hpp"
@@ -124,7 +124,8 @@ Options parse_options(int argc, char** argv) {
       const std::string v = value();
       char* end = nullptr;
       const unsigned long s = std::strtoul(v.c_str(), &end, 10);
-      if (end == v.c_str() || *end != '\0' || s > 0xFFFFFFFFUL) throw std::runtime_error("--seed: not a 32-bit unsigned integer: " + v);
+      if (end == v.c_str() || *end != '\0' || s > 0xFFFFFFFFUL)
+        throw std::runtime_error("--seed: not a 32-bit unsigned integer: " + v);
       o.seed = static_cast<std::uint32_t>(s);
     } else if (a == "--mission-m") {
       const std::string v = value();
@@ -139,7 +140,8 @@ Options parse_options(int argc, char** argv) {
       o.quick = true;
     } else if (a == "--camera") {
       const std::string v = value();
-      if (v != "both" && v != "floor" && v != "marker") throw std::runtime_error("--camera: both, floor or marker: " + v);
+      if (v != "both" && v != "floor" && v != "marker")
+        throw std::runtime_error("--camera: both, floor or marker: " + v);
       o.vary_floor = v != "marker";
       o.vary_marker = v != "floor";
     } else if (a == "--progress") {
@@ -190,8 +192,7 @@ struct LoopRow {
   double wall_s = 0.0;
 };
 
-LoopRow run_full_loop(const sim::WorldScenario& base, const loop::HostConfig& config, Resolution r,
-                      const Options& o) {
+LoopRow run_full_loop(const sim::WorldScenario& base, const loop::HostConfig& config, Resolution r, const Options& o) {
   LoopRow row;
   row.r = r;
   const sim::WorldScenario ws = scenario_at(base, r, o);
@@ -225,12 +226,13 @@ void print_loop_table(const std::vector<LoopRow>& rows, const loop::HostConfig& 
               o.vary_floor && o.vary_marker ? "both cameras at the resolution"
               : o.vary_floor                ? "floor camera at the resolution, marker camera 320x240"
                                             : "marker camera at the resolution, floor camera 160x120");
-  std::printf("(cycle period %.0f ms; floor and marker frames every %.0f / %.0f ms; mission timeout %.0f s simulated;\n"
-              " exec = wall-clock time of HostLoop::cycle; frames = rendered per camera up to the last cycle's turn;\n"
-              " >20ms = cycles whose wall-clock execution exceeded the period)\n",
-              static_cast<double>(config.loop.period_ns) * 1e-6, frame_period_s * 1e3,
-              static_cast<double>(config.camera_marker.frame_period_ns) * 1e-6,
-              static_cast<double>(config.mission.timeout_ns) * 1e-9);
+  std::printf(
+      "(cycle period %.0f ms; floor and marker frames every %.0f / %.0f ms; mission timeout %.0f s simulated;\n"
+      " exec = wall-clock time of HostLoop::cycle; frames = rendered per camera up to the last cycle's turn;\n"
+      " >20ms = cycles whose wall-clock execution exceeded the period)\n",
+      static_cast<double>(config.loop.period_ns) * 1e-6, frame_period_s * 1e3,
+      static_cast<double>(config.camera_marker.frame_period_ns) * 1e-6,
+      static_cast<double>(config.mission.timeout_ns) * 1e-9);
   std::printf("%-9s %7s %7s %9s %9s %9s %9s %9s %8s %6s %7s %s\n", "camera", "cycles", "frames", "p50 us", "p99 us",
               "p99.9 us", "max us", "mean us", "p99/160", ">20ms", "wall s", "mission");
   double p99_160 = 0.0;
@@ -342,9 +344,8 @@ void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_conf
   loop::FloorObserver observer(fc);
   auto filter = std::make_unique<estimation::EkfSlam>(loop::ekf_slam_config(config));
   long lines_used = 0;
-  const Timing observe = time_calls(kFrames, repeats, [&](std::size_t i) {
-    lines_used += observer.observe(floor_frames[i], *filter).lines_used;
-  });
+  const Timing observe = time_calls(
+      kFrames, repeats, [&](std::size_t i) { lines_used += observer.observe(floor_frames[i], *filter).lines_used; });
   // The same binary images for our Hough alone and the reference.
   std::vector<cv::Mat> binary(kFrames);
   vision::ThresholdConfig tc;
@@ -405,9 +406,9 @@ void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_conf
   std::printf("floor camera %dx%d (Hough votes %d), marker camera %dx%d; %zu frames x %d passes\n", fc.width_px,
               fc.height_px, fc.hough_votes, config.camera_marker.intrinsics.width_px,
               config.camera_marker.intrinsics.height_px, kFrames, repeats);
-  print_timing("floor: FloorObserver::observe", observe,
-               format("%.1f lines used/frame, %.0f landmarks", static_cast<double>(lines_used) / n,
-                      filter->landmark_count()));
+  print_timing(
+      "floor: FloorObserver::observe", observe,
+      format("%.1f lines used/frame, %.0f landmarks", static_cast<double>(lines_used) / n, filter->landmark_count()));
   print_timing("       our HoughDetector::detect", our_hough,
                format("%.1f lines/frame", static_cast<double>(our_lines) / n));
   print_timing("       reference cv::HoughLines", reference,
@@ -440,7 +441,9 @@ int main(int argc, char** argv) {
     }
     print_loop_table(rows, config, o);
 
-    std::printf("\nbench_host_loop part 2: the two frame steps alone (wall clock and thread CPU time per call), world frames at the start pose\n");
+    std::printf(
+        "\nbench_host_loop part 2: the two frame steps alone (wall clock and thread CPU time per call), world frames "
+        "at the start pose\n");
     for (const Resolution r : o.resolutions) run_steps(base, config, r, o);
     return 0;
   } catch (const std::exception& e) {

@@ -30,8 +30,8 @@ struct Case {
 };
 
 // Robot poses along the thesis path area, each seeing one or more lines.
-constexpr double kPoses[][3] = {{1.5, 0.7, 30.0}, {2.0, 1.7, 80.0}, {3.0, 2.6, -110.0}, {2.5, 2.1, 200.0},
-                                {1.0, 1.2, 10.0}, {3.1, 2.8, -95.0}};
+constexpr double kPoses[][3] = {{1.5, 0.7, 30.0},  {2.0, 1.7, 80.0}, {3.0, 2.6, -110.0},
+                                {2.5, 2.1, 200.0}, {1.0, 1.2, 10.0}, {3.1, 2.8, -95.0}};
 
 Case make_case(int w, int h) {
   Case c{w, h, {}};
@@ -39,9 +39,9 @@ Case make_case(int w, int h) {
   coopnav::vision::ThresholdConfig tc;
   tc.threshold = 120;
   for (const auto& p : kPoses) {
-    const cv::Mat gray = floor_test::render_floor_gray(k, floor_test::T_world_robot(p[0], p[1], p[2]),
-                                                       floor_test::thesis_floor_lines(),
-                                                       floor_test::thesis_floor_appearance(), 2.0);
+    const cv::Mat gray =
+        floor_test::render_floor_gray(k, floor_test::T_world_robot(p[0], p[1], p[2]), floor_test::thesis_floor_lines(),
+                                      floor_test::thesis_floor_appearance(), 2.0);
     cv::Mat binary(gray.size(), CV_8UC1);
     coopnav::vision::binarize(gray, tc, binary);
     c.binaries.push_back(binary);
@@ -87,11 +87,11 @@ Timing time_interleaved(int batches, int calls_per_batch, F&& ours, G&& theirs) 
 }  // namespace
 
 int main() {
-  std::printf("bench_hough: coopnav HoughDetector vs cv::HoughLines (OpenCV %s), same binary images\n",
-              CV_VERSION);
-  std::printf("rho 1 px, theta 1 deg, threshold = width / 4; %zu rendered floor frames per size; "
-              "allocation counting: %s\n\n",
-              std::size(kPoses), coopnav::test::allocation_counting_available() ? "on" : "OFF");
+  std::printf("bench_hough: coopnav HoughDetector vs cv::HoughLines (OpenCV %s), same binary images\n", CV_VERSION);
+  std::printf(
+      "rho 1 px, theta 1 deg, threshold = width / 4; %zu rendered floor frames per size; "
+      "allocation counting: %s\n\n",
+      std::size(kPoses), coopnav::test::allocation_counting_available() ? "on" : "OFF");
   std::printf("%-9s %9s %11s %11s %7s %10s %10s %10s %10s\n", "size", "set_px", "ours_us", "opencv_us", "ratio",
               "our_lines", "cv_lines", "our_alloc", "cv_alloc");
   bool all_zero = true;
@@ -121,8 +121,7 @@ int main() {
       their_lines += cv_lines.size();
     }
     const Timing t = time_interleaved(
-        15, calls,
-        [&](int i) { detector.detect(c.binaries[static_cast<std::size_t>(i) % frames], lines); },
+        15, calls, [&](int i) { detector.detect(c.binaries[static_cast<std::size_t>(i) % frames], lines); },
         [&](int i) {
           cv::HoughLines(c.binaries[static_cast<std::size_t>(i) % frames], cv_lines, 1.0, CV_PI / 180,
                          hc.vote_threshold);
@@ -137,9 +136,10 @@ int main() {
                 static_cast<double>(our_lines) / static_cast<double>(frames),
                 static_cast<double>(their_lines) / static_cast<double>(frames), our_allocations, cv_allocations);
   }
-  std::printf("\nratio = opencv_us / ours_us (> 1: ours faster). set_px, *_lines: mean per frame. "
-              "*_alloc: heap allocations during all timed calls (%s).\n",
-              all_zero ? "ours: zero" : "ours: NOT zero");
+  std::printf(
+      "\nratio = opencv_us / ours_us (> 1: ours faster). set_px, *_lines: mean per frame. "
+      "*_alloc: heap allocations during all timed calls (%s).\n",
+      all_zero ? "ours: zero" : "ours: NOT zero");
   std::printf("our_lines are after non-maximum suppression; cv_lines include OpenCV's near-duplicate local maxima.\n");
   return all_zero ? 0 : 1;
 }

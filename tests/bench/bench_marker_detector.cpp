@@ -56,7 +56,8 @@ Frame render_frame(const CameraIntrinsics& k) {
   o.lighting_gradient_u = 0.3;
   Frame f;
   sim::render(k, T_world_camera, scene, o, f.image);
-  sim::true_vertices_px(k, T_world_camera, sim::T_world_marker_on_humanoid(T_world_humanoid, body), look.geometry, f.truth);
+  sim::true_vertices_px(k, T_world_camera, sim::T_world_marker_on_humanoid(T_world_humanoid, body), look.geometry,
+                        f.truth);
   return f;
 }
 
@@ -91,7 +92,8 @@ struct OpenCvReference {
     for (std::size_t i = 0; i < 4; ++i) q[i] = Eigen::Vector2d(quad[i].x, quad[i].y);
     auto pick = [&](auto better) {
       std::size_t b = 0;
-      for (std::size_t i = 1; i < 4; ++i) if (better(q[i], q[b])) b = i;
+      for (std::size_t i = 1; i < 4; ++i)
+        if (better(q[i], q[b])) b = i;
       return q[b];
     };
     v[0] = pick([](const auto& a, const auto& b) { return a.x() < b.x(); });
@@ -112,7 +114,10 @@ double us_per_frame(F&& f) {
 }  // namespace
 
 int main() {
-  std::printf("Rhombus detector per frame (%d frames each), marker 1.4 m away turned 20 deg, noise 2 gray levels, blur 0.7 px\n", kFrames);
+  std::printf(
+      "Rhombus detector per frame (%d frames each), marker 1.4 m away turned 20 deg, noise 2 gray levels, blur 0.7 "
+      "px\n",
+      kFrames);
   for (const int width : {160, 320, 640}) {
     const CameraIntrinsics k = camera_of_width(width);
     const Frame f = render_frame(k);
@@ -134,9 +139,12 @@ int main() {
                                       Eigen::Vector2d::Zero()};
     const bool ref_ok = ref.detect(f.image, rv);
     const double ref_us = us_per_frame([&] { sink = sink + static_cast<int>(ref.detect(f.image, rv)); });
-    std::printf("  %3dx%-3d marker %3.0f px wide: tracking %7.1f us, acquiring %7.1f us, RMS %.3f px | OpenCV contours+approxPolyDP %7.1f us, RMS %s | ratio OpenCV/tracking %.1f, OpenCV/acquiring %.1f\n",
-                k.width_px, k.height_px, (f.truth[2] - f.truth[0]).norm(), tracking_us, acquire_us, ours_rms, ref_us,
-                ref_ok ? cv::format("%.3f px", rms_error(rv, f.truth)).c_str() : "n/a", ref_us / tracking_us, ref_us / acquire_us);
+    std::printf(
+        "  %3dx%-3d marker %3.0f px wide: tracking %7.1f us, acquiring %7.1f us, RMS %.3f px | OpenCV "
+        "contours+approxPolyDP %7.1f us, RMS %s | ratio OpenCV/tracking %.1f, OpenCV/acquiring %.1f\n",
+        k.width_px, k.height_px, (f.truth[2] - f.truth[0]).norm(), tracking_us, acquire_us, ours_rms, ref_us,
+        ref_ok ? cv::format("%.3f px", rms_error(rv, f.truth)).c_str() : "n/a", ref_us / tracking_us,
+        ref_us / acquire_us);
   }
   return 0;
 }

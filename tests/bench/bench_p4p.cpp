@@ -41,7 +41,8 @@ std::vector<View> make_views(const CameraIntrinsics& k, const ModelPoints& model
     R_facing << 1, 0, 0, 0, -1, 0, 0, 0, -1;
     View v;
     v.T_true = Eigen::Isometry3d::Identity();
-    v.T_true.linear() = R_facing * Eigen::AngleAxisd(deg_to_rad(tilt(rng)), Eigen::Vector3d::UnitY()).toRotationMatrix() *
+    v.T_true.linear() = R_facing *
+                        Eigen::AngleAxisd(deg_to_rad(tilt(rng)), Eigen::Vector3d::UnitY()).toRotationMatrix() *
                         Eigen::AngleAxisd(deg_to_rad(tilt(rng) / 2), Eigen::Vector3d::UnitX()).toRotationMatrix() *
                         Eigen::AngleAxisd(deg_to_rad(roll(rng)), Eigen::Vector3d::UnitZ()).toRotationMatrix();
     v.T_true.translation() = Eigen::Vector3d(lateral(rng) * z, lateral(rng) * z, z);
@@ -83,13 +84,16 @@ double time_per_call_us(const std::vector<View>& views, Solve&& solve) {
     for (const View& v : views) solve(v);
   }
   const auto t1 = std::chrono::steady_clock::now();
-  return std::chrono::duration<double, std::micro>(t1 - t0).count() / (kTimingRepeats * static_cast<double>(views.size()));
+  return std::chrono::duration<double, std::micro>(t1 - t0).count() /
+         (kTimingRepeats * static_cast<double>(views.size()));
 }
 
 void print_row(const char* name, const Errors& e, double us) {
-  std::printf("  %-22s pos mm: median %7.2f  p90 %7.2f  p99 %8.2f | angle deg: median %6.2f  p90 %6.2f  p99 %7.2f | %7.2f us/call | failures %d\n",
-              name, percentile(e.position_mm, 0.5), percentile(e.position_mm, 0.9), percentile(e.position_mm, 0.99),
-              percentile(e.angle_deg, 0.5), percentile(e.angle_deg, 0.9), percentile(e.angle_deg, 0.99), us, e.failures);
+  std::printf(
+      "  %-22s pos mm: median %7.2f  p90 %7.2f  p99 %8.2f | angle deg: median %6.2f  p90 %6.2f  p99 %7.2f | %7.2f "
+      "us/call | failures %d\n",
+      name, percentile(e.position_mm, 0.5), percentile(e.position_mm, 0.9), percentile(e.position_mm, 0.99),
+      percentile(e.angle_deg, 0.5), percentile(e.angle_deg, 0.9), percentile(e.angle_deg, 0.99), us, e.failures);
 }
 
 }  // namespace
@@ -161,7 +165,8 @@ int main() {
     print_row("Kamata", kamata, us_kamata);
     print_row("Kamata + Gauss-Newton", refined, us_refined);
     print_row("cv::solvePnP IPPE", ippe, us_ippe);
-    std::printf("  time ratio IPPE / Kamata = %.2f, IPPE / (Kamata + GN) = %.2f\n", us_ippe / us_kamata, us_ippe / us_refined);
+    std::printf("  time ratio IPPE / Kamata = %.2f, IPPE / (Kamata + GN) = %.2f\n", us_ippe / us_kamata,
+                us_ippe / us_refined);
   }
   return 0;
 }

@@ -9,9 +9,9 @@
 // pixel noise 2 levels. Marker camera views: the humanoid ahead, and panned
 // towards the box (box faces and humanoid both in view).
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <string>
 
 #include <opencv2/core.hpp>
@@ -34,13 +34,17 @@ std::string yaml(int w, int h) {
          "rotation_deg: 0}\n"
          "  line_width_m: 0.02\n"
          "robot:\n  start: {x_m: 0.1, y_m: 0.2, yaw_deg: 0}\n  path: [{forward_m: 1.0}]\n"
-         "camera_floor: {" + size + ", hfov_deg: 60, mount: {x_m: 0.1, y_m: 0.0, z_m: 0.3, pitch_deg: 60}, "
+         "camera_floor: {" +
+         size +
+         ", hfov_deg: 60, mount: {x_m: 0.1, y_m: 0.0, z_m: 0.3, pitch_deg: 60}, "
          "supersample: 2, noise_sigma_gray: 2.0}\n"
          "odometry: {wheel_radius_m: 0.03, baseline_m: 0.25, ticks_per_rev: 2048, wheel_radius_right_error: 0.0, "
          "wheel_radius_left_error: 0.0, baseline_error: 0.0, slip_sigma: 0.0}\n"
          "humanoid:\n  start: {x_m: 1.0, y_m: 0.2, yaw_deg: 0}\n"
          "obstacles:\n  - {x_m: 1.0, y_m: 1.0, yaw_deg: 30, length_m: 0.3, width_m: 0.2, height_m: 0.25, gray: 0.5}\n"
-         "camera_marker: {" + size + ", hfov_deg: 60, mount: {x_m: 0.05, y_m: 0.0, z_m: 0.30}, supersample: 2, "
+         "camera_marker: {" +
+         size +
+         ", hfov_deg: 60, mount: {x_m: 0.05, y_m: 0.0, z_m: 0.30}, supersample: 2, "
          "noise_sigma_gray: 2.0}\n";
 }
 

@@ -57,13 +57,13 @@ namespace {
 
 using coopnav::rt::LatencyHistogram;
 
-constexpr std::size_t kLoadBufferBytes = 16u << 20;    // per load process: larger than the L2/L3 share
+constexpr std::size_t kLoadBufferBytes = 16u << 20;  // per load process: larger than the L2/L3 share
 constexpr std::size_t kCacheLineBytes = 64;
-constexpr std::int64_t kTargetRunNs = 3'000'000'000;   // default cycles: about 3 s per run ...
-constexpr std::uint64_t kMinDefaultCycles = 250;        // ... but at least this many cycles
+constexpr std::int64_t kTargetRunNs = 3'000'000'000;  // default cycles: about 3 s per run ...
+constexpr std::uint64_t kMinDefaultCycles = 250;      // ... but at least this many cycles
 constexpr std::size_t kPrefaultStackBytes = 256u << 10;
 constexpr std::size_t kPrefaultHeapBytes = 8u << 20;
-constexpr std::size_t kMaxNotesShown = 6;               // cyclictest's own messages printed on failure
+constexpr std::size_t kMaxNotesShown = 6;  // cyclictest's own messages printed on failure
 
 // ------------------------------------------------------------------ options
 
@@ -72,7 +72,7 @@ struct Options {
   std::uint64_t cycles = 0;  // 0: per period, about kTargetRunNs (at least kMinDefaultCycles)
   int priority = 80;
   int cpu = -1;
-  int load_processes = -1;   // -1: one per online CPU
+  int load_processes = -1;  // -1: one per online CPU
   std::string cyclictest = "cyclictest";
 };
 
@@ -115,8 +115,9 @@ bool parse_options(int argc, char** argv, Options& o, bool& help) {
     const char* value = argv[++i];
     auto need = [&](long long lo, long long hi) -> std::optional<long long> {
       auto v = parse_integer(value, lo, hi);
-      if (!v) std::fprintf(stderr, "bench_wakeup_latency: %s %s: expected an integer in %lld..%lld\n",
-                           arg.c_str(), value, lo, hi);
+      if (!v)
+        std::fprintf(stderr, "bench_wakeup_latency: %s %s: expected an integer in %lld..%lld\n", arg.c_str(), value, lo,
+                     hi);
       return v;
     };
     if (arg == "--cycles") {
@@ -245,9 +246,9 @@ OursResult run_ours(const Options& o, std::int64_t period_us, std::uint64_t cycl
 // ---------------------------------------------------------------- cyclictest
 
 struct CyclictestResult {
-  bool ran = false;                 // exit status 0 and samples parsed
-  std::string why;                  // when !ran: what went wrong
-  std::vector<std::string> notes;   // its non-sample output lines
+  bool ran = false;                // exit status 0 and samples parsed
+  std::string why;                 // when !ran: what went wrong
+  std::vector<std::string> notes;  // its non-sample output lines
   std::string command;
   std::unique_ptr<LatencyHistogram> latency = std::make_unique<LatencyHistogram>();
   // Its own summary from --json (cross-check); -1 when not found.
@@ -272,8 +273,18 @@ CyclictestResult run_cyclictest(const Options& o, std::int64_t period_us, std::u
   }
   close(json_fd);
 
-  std::vector<std::string> args{o.cyclictest, "-m", "-p", std::to_string(o.priority), "-i", std::to_string(period_us),
-                                "-l", std::to_string(cycles), "-N", "-v", "-q", "--default-system",
+  std::vector<std::string> args{o.cyclictest,
+                                "-m",
+                                "-p",
+                                std::to_string(o.priority),
+                                "-i",
+                                std::to_string(period_us),
+                                "-l",
+                                std::to_string(cycles),
+                                "-N",
+                                "-v",
+                                "-q",
+                                "--default-system",
                                 std::string("--json=") + json_path};
   if (o.cpu >= 0) {
     args.emplace_back("-a");
@@ -385,8 +396,7 @@ void print_machine(const Options& o, std::size_t load) {
 
 bool same_report(const coopnav::rt::RtSetupReport& a, const coopnav::rt::RtSetupReport& b) {
   return a.sched_fifo == b.sched_fifo && a.affinity == b.affinity && a.lock_memory == b.lock_memory &&
-         a.tune_malloc == b.tune_malloc && a.prefault_stack == b.prefault_stack &&
-         a.prefault_heap == b.prefault_heap;
+         a.tune_malloc == b.tune_malloc && a.prefault_stack == b.prefault_stack && a.prefault_heap == b.prefault_heap;
 }
 
 // Prints one period's table; returns false when cyclictest ran but its own

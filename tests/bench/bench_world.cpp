@@ -23,13 +23,17 @@ std::string yaml(int w, int h) {
          "  grid: {spacing_x_m: 0.5, spacing_y_m: 0.5, count_x: 9, count_y: 9, origin_x_m: -2.0, origin_y_m: -2.0, "
          "rotation_deg: 0}\n"
          "robot:\n  start: {x_m: 0.1, y_m: 0.2, yaw_deg: 0}\n  path: [{forward_m: 1.0}]\n"
-         "camera_floor: {" + size + ", hfov_deg: 60, mount: {x_m: 0.1, y_m: 0.0, z_m: 0.3, pitch_deg: 60}, "
+         "camera_floor: {" +
+         size +
+         ", hfov_deg: 60, mount: {x_m: 0.1, y_m: 0.0, z_m: 0.3, pitch_deg: 60}, "
          "supersample: 2, noise_sigma_gray: 2.0}\n"
          "odometry: {wheel_radius_m: 0.03, baseline_m: 0.25, ticks_per_rev: 2048, wheel_radius_right_error: 0.01, "
          "wheel_radius_left_error: -0.01, baseline_error: 0.02, slip_sigma: 0.02}\n"
          "humanoid:\n  start: {x_m: 1.0, y_m: 0.2, yaw_deg: 0}\n"
          "obstacles:\n  - {x_m: 1.0, y_m: 1.0, yaw_deg: 30, length_m: 0.3, width_m: 0.2, height_m: 0.25}\n"
-         "camera_marker: {" + size + ", hfov_deg: 60, mount: {x_m: 0.05, y_m: 0.0, z_m: 0.30}, supersample: 2, "
+         "camera_marker: {" +
+         size +
+         ", hfov_deg: 60, mount: {x_m: 0.05, y_m: 0.0, z_m: 0.30}, supersample: 2, "
          "noise_sigma_gray: 2.0}\n";
 }
 
@@ -75,8 +79,8 @@ int main() {
     t0 = std::chrono::steady_clock::now();
     for (int i = 0; i < kFrames; ++i) world.render_marker(bgr);
     const double marker_ms = seconds_since(t0) / kFrames * 1e3;
-    std::printf("render %dx%d supersample 2: floor %.1f ms/frame, marker %.1f ms/frame (%.2f frames/s for both)\n", w, h,
-                floor_ms, marker_ms, 1e3 / (floor_ms + marker_ms));
+    std::printf("render %dx%d supersample 2: floor %.1f ms/frame, marker %.1f ms/frame (%.2f frames/s for both)\n", w,
+                h, floor_ms, marker_ms, 1e3 / (floor_ms + marker_ms));
   }
   return 0;
 }

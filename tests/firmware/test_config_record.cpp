@@ -10,9 +10,7 @@
 
 using namespace coopnav::firmware;
 
-TEST_GROUP(ConfigRecord) {
-  fake::FakeConfigStore store;
-};
+TEST_GROUP(ConfigRecord) { fake::FakeConfigStore store; };
 
 TEST(ConfigRecord, WheelConfigRoundTrips) {
   WheelConfig saved;

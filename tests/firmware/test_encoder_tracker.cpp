@@ -10,9 +10,7 @@
 using coopnav::firmware::EncoderTracker;
 using coopnav::firmware::VelocityEstimator;
 
-TEST_GROUP(EncoderTracker) {
-  EncoderTracker tracker;
-};
+TEST_GROUP(EncoderTracker) { EncoderTracker tracker; };
 
 TEST(EncoderTracker, CountsForwardAcrossTheWrapWithoutLoss) {
   tracker.reset(65530);
@@ -57,9 +55,7 @@ TEST(EncoderTracker, PositionGoesBeyondThirtyTwoBits) {
   LONGLONGS_EQUAL(target, tracker.position_counts());
 }
 
-TEST_GROUP(VelocityEstimator) {
-  VelocityEstimator estimator;
-};
+TEST_GROUP(VelocityEstimator) { VelocityEstimator estimator; };
 
 TEST(VelocityEstimator, ConstantSpeedGivesTheExactVelocity) {
   // 1024 counts per revolution, 8 counts per 1 ms tick = 8000 counts/s

@@ -54,7 +54,7 @@ TEST(PanTiltBoard, MovesAtTheSlewLimit) {
   DOUBLES_EQUAL(-0.2, static_cast<double>(board.current_rad(1)), 1e-4);
   CHECK((board.flags() & pantilt_flag::kSlewing) != 0);
   command(0.5F, -0.2F);  // the host keeps commanding (timeout is 200 ms)
-  ticks(149);  // pan reaches 0.5 after 250 ms
+  ticks(149);            // pan reaches 0.5 after 250 ms
   DOUBLES_EQUAL(0.5, static_cast<double>(board.current_rad(0)), 1e-6);
   CHECK((board.flags() & pantilt_flag::kSlewing) == 0);
   UNSIGNED_LONGS_EQUAL(angle_to_pulse_ns(config.servo[0], 0.5F), servos.pulse_ns(0));

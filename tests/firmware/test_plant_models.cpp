@@ -10,7 +10,7 @@
 
 using namespace coopnav::firmware;
 
-TEST_GROUP(PlantModels) {};
+TEST_GROUP(PlantModels){};
 
 TEST(PlantModels, MotorReachesGainTimesVoltageMinusFriction) {
   plant::DcMotor motor;

@@ -43,7 +43,7 @@ bool contains(const std::string& text, const char* needle) { return text.find(ne
 
 }  // namespace
 
-TEST_GROUP(PosixOptions) {};
+TEST_GROUP(PosixOptions){};
 
 TEST(PosixOptions, WheelDefaultsAreNodeOneWithTheDefaultConfiguration) {
   const BoardOptions options = parse({"--type", "wheel", "--can", "vcan0"});
@@ -94,7 +94,7 @@ TEST(PosixOptions, RefusesWhatItCannotRunWithAnActionableMessage) {
   CHECK(contains(refusal({"--type", "wheel", "--can", "x", "--gear-ratio", "0"}), "must be positive"));
 }
 
-TEST_GROUP(PosixRunner) {};
+TEST_GROUP(PosixRunner){};
 
 TEST(PosixRunner, StepsTheWheelCoreAgainstThePlantOnTheInProcessBus) {
   auto bus = std::make_unique<can::InProcessBus>();

@@ -61,7 +61,7 @@ TEST(WheelBoard, WatchdogExpiresExactlyAtTheTimeoutTick) {
   command(5.0F);  // processed at tick k
   ticks(99);      // k + 99
   CHECK(board.state() == BoardState::kRunning);
-  ticks(1);       // k + 100 = k + timeout
+  ticks(1);  // k + 100 = k + timeout
   CHECK(board.state() == BoardState::kTimeout);
 }
 

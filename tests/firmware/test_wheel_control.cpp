@@ -84,9 +84,7 @@ StepResult run_step(ClosedLoop& loop, float target, double start_rad_s, double d
 
 }  // namespace
 
-TEST_GROUP(WheelControl) {
-  ClosedLoop loop;
-};
+TEST_GROUP(WheelControl) { ClosedLoop loop; };
 
 TEST(WheelControl, StepResponseSettlesWithinTheBoundFromThePlantTimeConstant) {
   // PI by pole-zero cancellation for τc = τ/2.5. The Coulomb friction is a

@@ -71,9 +71,7 @@ void Session::start_board(const std::vector<std::string>& args) {
   boards_.push_back(std::make_unique<ChildProcess>(argv));
 }
 
-double Session::now_s() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-}
+double Session::now_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
 
 void Session::drain_for(double seconds) {
   const double until = now_s() + seconds;
@@ -100,7 +98,8 @@ void Session::wait_for_boards(std::size_t heartbeats_per_board) {
     }
     if (ready >= boards_.size()) return;
   }
-  for (auto& board : boards_) std::printf("board %d output: %s\n", static_cast<int>(board->pid()), board->output().c_str());
+  for (auto& board : boards_)
+    std::printf("board %d output: %s\n", static_cast<int>(board->pid()), board->output().c_str());
   std::printf("frames received so far: %zu\n", frames_.size());
   throw std::runtime_error("the boards did not start sending heartbeats within 30 s");
 }

@@ -42,7 +42,8 @@ class Session {
   // were sent (at most `max_duration_s`), interleaved with `each_period` as
   // run() does. Returns the number of junk frames sent.
   std::size_t flood(double min_duration_s, std::size_t min_frames, double max_duration_s,
-                    const std::vector<CanFrame>& junk, double period_s, const std::function<void(double t_s)>& each_period);
+                    const std::vector<CanFrame>& junk, double period_s,
+                    const std::function<void(double t_s)>& each_period);
 
   double now_s() const;
   const std::vector<Received>& frames() const { return frames_; }

@@ -5,8 +5,8 @@
 #include <CppUTest/TestHarness.h>
 
 #include <cmath>
-#include <exception>
 #include <cstdio>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -107,7 +107,7 @@ void guarded(Body body) {
 
 }  // namespace
 
-TEST_GROUP(FirmwareHil) {};
+TEST_GROUP(FirmwareHil){};
 
 TEST(FirmwareHil, WheelVelocitiesConvergeAndStopWithinTheWatchdogBound) {
   guarded([] {
@@ -143,10 +143,14 @@ TEST(FirmwareHil, WheelVelocitiesConvergeAndStopWithinTheWatchdogBound) {
     // mean measured velocity of the last 0.3 s is within 3 % of the command.
     std::size_t left_run = 0;
     std::size_t right_run = 0;
-    const double v_left = settled_velocity(session.frames_of(proto::WheelOdometry::kIds[0], commands_from, end_of_commands), 30, left_run);
-    const double v_right = settled_velocity(session.frames_of(proto::WheelOdometry::kIds[1], commands_from, end_of_commands), 30, right_run);
-    std::printf("measured velocity: left %.3f rad/s (cmd 5), right %.3f rad/s (cmd -3) after %zu and %zu ms of "
-                "uninterrupted RUNNING\n", v_left, v_right, left_run * 10, right_run * 10);
+    const double v_left = settled_velocity(
+        session.frames_of(proto::WheelOdometry::kIds[0], commands_from, end_of_commands), 30, left_run);
+    const double v_right = settled_velocity(
+        session.frames_of(proto::WheelOdometry::kIds[1], commands_from, end_of_commands), 30, right_run);
+    std::printf(
+        "measured velocity: left %.3f rad/s (cmd 5), right %.3f rad/s (cmd -3) after %zu and %zu ms of "
+        "uninterrupted RUNNING\n",
+        v_left, v_right, left_run * 10, right_run * 10);
     CHECK(left_run >= 100 && right_run >= 100);
     DOUBLES_EQUAL(5.0, v_left, 0.15);
     DOUBLES_EQUAL(-3.0, v_right, 0.09);
@@ -170,9 +174,10 @@ TEST(FirmwareHil, WheelVelocitiesConvergeAndStopWithinTheWatchdogBound) {
           zero_speed_s = r.t_s - last_command;
         }
       }
-      std::printf("wheel %d: watchdog stop latency %.2f ms (bound %.2f ms = %g + %g + lateness %.2f), "
-                  "wheel at rest %.3f s after the last command\n",
-                  wheel + 1, stop_ms, bound_ms, kTimeoutMs, kControlPeriodMs, lateness_us / 1000.0, zero_speed_s);
+      std::printf(
+          "wheel %d: watchdog stop latency %.2f ms (bound %.2f ms = %g + %g + lateness %.2f), "
+          "wheel at rest %.3f s after the last command\n",
+          wheel + 1, stop_ms, bound_ms, kTimeoutMs, kControlPeriodMs, lateness_us / 1000.0, zero_speed_s);
       // Early by at most the same: a late tick that processed the command
       // still expires on the absolute deadline grid.
       CHECK(stop_ms >= kTimeoutMs - kControlPeriodMs - lateness_us / 1000.0);
@@ -194,11 +199,20 @@ TEST(FirmwareHil, TelemetryRatesMatchTheDbcCycleTimes) {
       std::uint32_t heartbeat_id;
     };
     const Board boards[] = {
-        {"firmware_rates_wheel_l", {"--type", "wheel", "--node", "1"}, proto::WheelOdometry::kIds[0],
-         proto::WheelOdometry::kCycleTimeMs, proto::Heartbeat::kIds[0]},
-        {"firmware_rates_wheel_r", {"--type", "wheel", "--node", "2"}, proto::WheelOdometry::kIds[1],
-         proto::WheelOdometry::kCycleTimeMs, proto::Heartbeat::kIds[1]},
-        {"firmware_rates_pantilt", {"--type", "pantilt"}, proto::PantiltStatus::kId, proto::PantiltStatus::kCycleTimeMs,
+        {"firmware_rates_wheel_l",
+         {"--type", "wheel", "--node", "1"},
+         proto::WheelOdometry::kIds[0],
+         proto::WheelOdometry::kCycleTimeMs,
+         proto::Heartbeat::kIds[0]},
+        {"firmware_rates_wheel_r",
+         {"--type", "wheel", "--node", "2"},
+         proto::WheelOdometry::kIds[1],
+         proto::WheelOdometry::kCycleTimeMs,
+         proto::Heartbeat::kIds[1]},
+        {"firmware_rates_pantilt",
+         {"--type", "pantilt"},
+         proto::PantiltStatus::kId,
+         proto::PantiltStatus::kCycleTimeMs,
          proto::Heartbeat::kIds[2]},
     };
     for (const Board& board : boards) {
@@ -262,14 +276,17 @@ TEST(FirmwareHil, PanTiltReachesCommandedAnglesAtTheSlewLimit) {
         stt += t * t;
         sta += t * pan;
       }
-      if (reached_s < 0 && std::fabs(s.pan_current_rad - 0.8F) < 0.002F && std::fabs(s.tilt_current_rad + 0.4F) < 0.002F) {
+      if (reached_s < 0 && std::fabs(s.pan_current_rad - 0.8F) < 0.002F &&
+          std::fabs(s.tilt_current_rad + 0.4F) < 0.002F) {
         reached_s = t;
       }
     }
     CHECK(n >= 5);
     const double slew = (n * sta - st * sa) / (n * stt - st * st);
-    std::printf("pan slew %.3f rad/s in board time (limit 2, %g status frames), commanded angles reached %.3f s "
-                "(board time) after the first status\n", slew, n, reached_s);
+    std::printf(
+        "pan slew %.3f rad/s in board time (limit 2, %g status frames), commanded angles reached %.3f s "
+        "(board time) after the first status\n",
+        slew, n, reached_s);
     DOUBLES_EQUAL(2.0, slew, 0.2);
     CHECK(reached_s > 0.0);
     const proto::PantiltStatus last = pantilt_of(status.back());
@@ -304,9 +321,11 @@ TEST(FirmwareHil, WheelBoardKeepsRunningWhenFloodedWithBadFrames) {
     const auto odometry = session.frames_of(proto::WheelOdometry::kIds[0], flood_from, flood_to);
     std::size_t junk_sent = 0;
     for (const Received& r : session.frames()) {
-      for (const CanFrame& j : junk) junk_sent += (r.frame.id == j.id && r.frame.dlc == j.dlc && r.frame.data[1] == j.data[1]) ? 1 : 0;
+      for (const CanFrame& j : junk)
+        junk_sent += (r.frame.id == j.id && r.frame.dlc == j.dlc && r.frame.data[1] == j.data[1]) ? 1 : 0;
     }
-    std::printf("flood: %zu bad frames sent, %zu seen on the bus in %.2f s\n", flooded, junk_sent, flood_to - flood_from);
+    std::printf("flood: %zu bad frames sent, %zu seen on the bus in %.2f s\n", flooded, junk_sent,
+                flood_to - flood_from);
     CHECK(flooded >= 1000);  // well beyond what saturates the heartbeat's BadFrames (255)
     check_rate("WHEEL_L_ODOM during the flood", odometry, proto::WheelOdometry::kCycleTimeMs,
                session.missed_deadlines());

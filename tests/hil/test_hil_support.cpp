@@ -35,7 +35,7 @@ bool process_is_dead_within(pid_t pid, std::chrono::milliseconds limit) {
 
 }  // namespace
 
-TEST_GROUP(ChildProcess) {};
+TEST_GROUP(ChildProcess){};
 
 TEST(ChildProcess, ExitCodeAndOutputAreCaptured) {
   const auto r = coopnav::hil::run({"sh", "-c", "echo out; echo err >&2; exit 3"});
@@ -76,7 +76,7 @@ TEST(ChildProcess, WaitForOutputSeesTextAsItIsPrinted) {
   CHECK_FALSE(child.wait(50ms).exited);
 }
 
-TEST_GROUP(CandumpLog) {};
+TEST_GROUP(CandumpLog){};
 
 TEST(CandumpLog, DataExtendedRemoteAndErrorFramesAreParsed) {
   const auto frames = parse_candump_log(

@@ -39,7 +39,7 @@ std::filesystem::path short_scenario(const std::filesystem::path& dir) {
 
 }  // namespace
 
-TEST_GROUP(MissionCanHil) {};
+TEST_GROUP(MissionCanHil){};
 
 TEST(MissionCanHil, AShortMissionRunsWithEveryFrameThroughSocketCan) {
   coopnav::hil::VcanInterface vcan;
@@ -66,11 +66,11 @@ TEST(MissionCanHil, AShortMissionRunsWithEveryFrameThroughSocketCan) {
   std::printf("candump: %zu frames, %zu left-wheel commands, %zu left odometry frames\n", frames.size(), commands,
               odometry);
   // The host's commands and the boards' answers all crossed the interface.
-  for (std::uint32_t id : {coopnav::proto::WheelVelocityCmd::kIds[0], coopnav::proto::WheelVelocityCmd::kIds[1],
-                           coopnav::proto::PantiltCmd::kId, coopnav::proto::HostHeartbeat::kId,
-                           coopnav::proto::WheelOdometry::kIds[0], coopnav::proto::WheelOdometry::kIds[1],
-                           coopnav::proto::PantiltStatus::kId, coopnav::proto::Heartbeat::kIds[0],
-                           coopnav::proto::Heartbeat::kIds[1], coopnav::proto::Heartbeat::kIds[2]}) {
+  for (std::uint32_t id :
+       {coopnav::proto::WheelVelocityCmd::kIds[0], coopnav::proto::WheelVelocityCmd::kIds[1],
+        coopnav::proto::PantiltCmd::kId, coopnav::proto::HostHeartbeat::kId, coopnav::proto::WheelOdometry::kIds[0],
+        coopnav::proto::WheelOdometry::kIds[1], coopnav::proto::PantiltStatus::kId, coopnav::proto::Heartbeat::kIds[0],
+        coopnav::proto::Heartbeat::kIds[1], coopnav::proto::Heartbeat::kIds[2]}) {
     CHECK_TEXT(ids.count(id) == 1, ("no frame with id " + std::to_string(id) + " on the bus").c_str());
   }
   // One command per 20 ms cycle, odometry at 100 Hz, over ~8 s simulated. In

@@ -24,7 +24,8 @@ constexpr std::uint64_t kWait_ns = 2'000'000'000ULL;
 std::string frame_text(std::uint32_t id, std::size_t dlc) {
   char buf[40];
   int n = std::snprintf(buf, sizeof(buf), "%03X#", static_cast<unsigned>(id));
-  for (std::size_t i = 0; i < dlc; ++i) n += std::snprintf(buf + n, sizeof(buf) - static_cast<std::size_t>(n), "%02X", static_cast<unsigned>(i + 1));
+  for (std::size_t i = 0; i < dlc; ++i)
+    n += std::snprintf(buf + n, sizeof(buf) - static_cast<std::size_t>(n), "%02X", static_cast<unsigned>(i + 1));
   return buf;
 }
 
@@ -39,11 +40,11 @@ TEST_GROUP(ProtocolGateHil) {
 };
 
 TEST(ProtocolGateHil, BadFramesAreCountedAndOnlyTheGoodOneIsHandedOn) {
-  cansend(vcan.name(), "7FE#00");                          // unknown id
+  cansend(vcan.name(), "7FE#00");                           // unknown id
   cansend(vcan.name(), frame_text(odom.id, odom.dlc - 1));  // wrong DLC
-  cansend(vcan.name(), "181#R");                           // remote frame
-  cansend(vcan.name(), "20000004#0004000000000000");       // error frame (controller warning)
-  cansend(vcan.name(), "00000181#0102030405060708");       // 29-bit id
+  cansend(vcan.name(), "181#R");                            // remote frame
+  cansend(vcan.name(), "20000004#0004000000000000");        // error frame (controller warning)
+  cansend(vcan.name(), "00000181#0102030405060708");        // 29-bit id
   cansend(vcan.name(), frame_text(odom.id, odom.dlc));      // good
   CanFrame out;
   CHECK(receive_protocol_frame(port, gate, out, kWait_ns) == CanStatus::kOk);
@@ -64,7 +65,7 @@ TEST(ProtocolGateHil, KernelFiltersFromTheProtocolKeepUnknownIdsOffTheSocket) {
   const std::size_t n = gate.kernel_filters(filters, coopnav::CanPort::kMaxFilters);
   CHECK(n > 0);
   CHECK(port.set_filters(filters, n) == CanStatus::kOk);
-  cansend(vcan.name(), "7FE#00");                      // unknown: dropped by the kernel
+  cansend(vcan.name(), "7FE#00");                       // unknown: dropped by the kernel
   cansend(vcan.name(), frame_text(odom.id, odom.dlc));  // passes
   CanFrame out;
   CHECK(receive_protocol_frame(port, gate, out, kWait_ns) == CanStatus::kOk);

@@ -258,7 +258,7 @@ TEST(SocketCanHil, SendReceiveAndErrorFramesDoNotAllocate) {
   UNSIGNED_LONGLONGS_EQUAL(0, counted.total());
 }
 
-TEST_GROUP(SocketCanHilOpen) {};
+TEST_GROUP(SocketCanHilOpen){};
 
 TEST(SocketCanHilOpen, PortOpenedBeforeTheInterfaceExistsStartsWorkingWhenItAppears) {
   std::string name;

@@ -38,7 +38,7 @@ std::uint32_t le32(const std::uint8_t* p) {
 
 }  // namespace
 
-TEST_GROUP(ThroughputHil) {};
+TEST_GROUP(ThroughputHil){};
 
 TEST(ThroughputHil, EightThousandFramesPerSecondForTenSecondsWithoutLoss) {
   VcanInterface vcan;
@@ -47,8 +47,8 @@ TEST(ThroughputHil, EightThousandFramesPerSecondForTenSecondsWithoutLoss) {
   config.receive_buffer_bytes = 1 << 20;  // 1 MiB: ~100 ms of slack at 8 kframes/s
   CHECK(port.open(vcan.c_name(), config) == CanStatus::kOk);
 
-  ChildProcess peer({HIL_CAN_PEER_EXE, "send", vcan.name(), std::to_string(kFramesPerSecond),
-                     std::to_string(kFrameCount), "181"});
+  ChildProcess peer(
+      {HIL_CAN_PEER_EXE, "send", vcan.name(), std::to_string(kFramesPerSecond), std::to_string(kFrameCount), "181"});
   std::uint32_t expected = 0;
   std::uint32_t out_of_order = 0;
   std::uint32_t corrupt = 0;
@@ -66,11 +66,11 @@ TEST(ThroughputHil, EightThousandFramesPerSecondForTenSecondsWithoutLoss) {
   }
   const auto status = peer.wait(std::chrono::seconds(30));
   const double span_s = last_s - first_s;
-  std::printf("\nthroughput: received %u of %u frames in %.2f s (%.0f frames/s), kernel drops %llu, "
-              "gaps %u, corrupt %u; %s\n",
-              expected, kFrameCount, span_s, span_s > 0 ? (expected - 1) / span_s : 0.0,
-              static_cast<unsigned long long>(port.counters().rx_dropped), out_of_order, corrupt,
-              peer.output().c_str());
+  std::printf(
+      "\nthroughput: received %u of %u frames in %.2f s (%.0f frames/s), kernel drops %llu, "
+      "gaps %u, corrupt %u; %s\n",
+      expected, kFrameCount, span_s, span_s > 0 ? (expected - 1) / span_s : 0.0,
+      static_cast<unsigned long long>(port.counters().rx_dropped), out_of_order, corrupt, peer.output().c_str());
   CHECK_TRUE(status.success());
   UNSIGNED_LONGS_EQUAL(kFrameCount, expected);
   UNSIGNED_LONGS_EQUAL(0, out_of_order);

@@ -12,7 +12,7 @@
 
 using coopnav::hil::VcanInterface;
 
-TEST_GROUP(VcanInterfaceHil) {};
+TEST_GROUP(VcanInterfaceHil){};
 
 TEST(VcanInterfaceHil, TwoInterfacesGetDifferentNamesAndAreUp) {
   VcanInterface a;

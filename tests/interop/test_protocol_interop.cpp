@@ -120,23 +120,23 @@ const Fixture& fixture() {
   static const Fixture fixture = [] {
     Fixture f;
     try {
-    const std::filesystem::path candied_dir = std::filesystem::path(COOPNAV_DECODE_SCRIPT).parent_path() /
-                                              "node_modules" / "candied";
-    if (!std::filesystem::exists(candied_dir)) {
-      throw std::runtime_error(candied_dir.string() + " is missing: run tools/npm-install tests/interop");
-    }
-    f.frames = make_frames();
-    f.log_path = std::string(COOPNAV_INTEROP_WORK_DIR) + "/protocol_interop.log";
-    std::ofstream log(f.log_path);
-    std::uint64_t t_us = 1700000000000000ull;
-    for (const ExpectedFrame& e : f.frames) {
-      log << candump_line(e.frame, t_us, "vcan0") << "\n";
-      t_us += 1000;
-    }
-    log.close();
-    f.candied = parse_json(run(std::string("'") + COOPNAV_NODE + "' '" + COOPNAV_DECODE_SCRIPT + "' '" +
-                               COOPNAV_PROJECT_DBC + "' '" + f.log_path + "'"));
-    f.log2long = run(std::string("'") + COOPNAV_LOG2LONG + "' < '" + f.log_path + "'");
+      const std::filesystem::path candied_dir =
+          std::filesystem::path(COOPNAV_DECODE_SCRIPT).parent_path() / "node_modules" / "candied";
+      if (!std::filesystem::exists(candied_dir)) {
+        throw std::runtime_error(candied_dir.string() + " is missing: run tools/npm-install tests/interop");
+      }
+      f.frames = make_frames();
+      f.log_path = std::string(COOPNAV_INTEROP_WORK_DIR) + "/protocol_interop.log";
+      std::ofstream log(f.log_path);
+      std::uint64_t t_us = 1700000000000000ull;
+      for (const ExpectedFrame& e : f.frames) {
+        log << candump_line(e.frame, t_us, "vcan0") << "\n";
+        t_us += 1000;
+      }
+      log.close();
+      f.candied = parse_json(run(std::string("'") + COOPNAV_NODE + "' '" + COOPNAV_DECODE_SCRIPT + "' '" +
+                                 COOPNAV_PROJECT_DBC + "' '" + f.log_path + "'"));
+      f.log2long = run(std::string("'") + COOPNAV_LOG2LONG + "' < '" + f.log_path + "'");
     } catch (const std::exception& e) {
       f.error = e.what();
     }
@@ -154,11 +154,10 @@ const Json* candied_message(std::uint32_t id) {
 
 }  // namespace
 
-TEST_GROUP(CandiedInterop) {
-  void setup() override {
-    if (!fixture().error.empty()) FAIL(fixture().error.c_str());
-  }
-};
+TEST_GROUP(CandiedInterop){void setup() override{if (!fixture().error.empty()) FAIL(fixture().error.c_str());
+}
+}
+;
 
 TEST(CandiedInterop, ParsesTheDbcWithoutErrors) {
   const Json& errors = fixture().candied.at("errors");
@@ -225,11 +224,10 @@ TEST(CandiedInterop, DecodesEveryFrameWithinOneLsbOfOurDecoder) {
   }
 }
 
-TEST_GROUP(CanUtilsInterop) {
-  void setup() override {
-    if (!fixture().error.empty()) FAIL(fixture().error.c_str());
-  }
-};
+TEST_GROUP(CanUtilsInterop){void setup() override{if (!fixture().error.empty()) FAIL(fixture().error.c_str());
+}
+}
+;
 
 TEST(CanUtilsInterop, Log2longReadsTheSameIdsAndData) {
   std::vector<CanFrame> read;

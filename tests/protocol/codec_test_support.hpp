@@ -115,7 +115,9 @@ void for_each_type(TypeList<Ts...> /*types*/, F&& f) {
 
 // Node argument helpers: families take a node, single messages do not.
 template <typename Msg>
-constexpr bool is_family_v = requires { Msg::kIds; };
+constexpr bool is_family_v = requires {
+  Msg::kIds;
+};
 
 template <typename Msg>
 EncodeStatus encode_for(const Msg& msg, std::uint8_t node, CanFrame& frame) {

@@ -124,12 +124,12 @@ TEST(ProtocolTable, RowsAgreeWithTheCodecStructs) {
 }
 
 TEST(ProtocolTable, CycleTimesOfThePeriodicMessages) {
-  LONGS_EQUAL(10, WheelOdometry::kCycleTimeMs);   // 100 Hz
-  LONGS_EQUAL(100, Heartbeat::kCycleTimeMs);      // 10 Hz
-  LONGS_EQUAL(100, HostHeartbeat::kCycleTimeMs);  // 10 Hz
-  LONGS_EQUAL(20, PantiltStatus::kCycleTimeMs);   // 50 Hz
-  LONGS_EQUAL(0, EmergencyStop::kCycleTimeMs);    // on event
-  LONGS_EQUAL(20, WheelVelocityCmd::kCycleTimeMs); // the host loop's default period
+  LONGS_EQUAL(10, WheelOdometry::kCycleTimeMs);     // 100 Hz
+  LONGS_EQUAL(100, Heartbeat::kCycleTimeMs);        // 10 Hz
+  LONGS_EQUAL(100, HostHeartbeat::kCycleTimeMs);    // 10 Hz
+  LONGS_EQUAL(20, PantiltStatus::kCycleTimeMs);     // 50 Hz
+  LONGS_EQUAL(0, EmergencyStop::kCycleTimeMs);      // on event
+  LONGS_EQUAL(20, WheelVelocityCmd::kCycleTimeMs);  // the host loop's default period
   LONGS_EQUAL(20, PantiltCmd::kCycleTimeMs);
 }
 

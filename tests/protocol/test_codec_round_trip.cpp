@@ -80,8 +80,8 @@ TEST(ProtocolRoundTrip, EveryMessageAtMaximum) {
 }
 
 TEST(ProtocolRoundTrip, EveryMessageAtZero) {
-  const std::size_t ids = check_every_message(
-      []<typename T>(const SignalInfo& sig, std::mt19937_64&) { return zero_raw<T>(sig); }, 1);
+  const std::size_t ids =
+      check_every_message([]<typename T>(const SignalInfo& sig, std::mt19937_64&) { return zero_raw<T>(sig); }, 1);
   LONGS_EQUAL(kMessageCount, ids);
 }
 
@@ -119,6 +119,4 @@ static_assert(constexpr_round_trip(), "encode/decode must work at compile time")
 
 }  // namespace
 
-TEST(ProtocolRoundTrip, RoundTripAlsoRunsAtRunTime) {
-  CHECK(constexpr_round_trip());
-}
+TEST(ProtocolRoundTrip, RoundTripAlsoRunsAtRunTime) { CHECK(constexpr_round_trip()); }

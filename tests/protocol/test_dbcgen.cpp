@@ -7,10 +7,10 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <map>
-#include <sstream>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -22,8 +22,8 @@ struct Run {
 
 Run run_generator(const std::string& dbc_path, const std::string& extra = "--check") {
   // stderr to the pipe, stdout discarded.
-  const std::string command = std::string("'") + COOPNAV_PYTHON + "' '" + COOPNAV_DBCGEN + "' '" + dbc_path + "' " +
-                              extra + " 2>&1 >/dev/null";
+  const std::string command =
+      std::string("'") + COOPNAV_PYTHON + "' '" + COOPNAV_DBCGEN + "' '" + dbc_path + "' " + extra + " 2>&1 >/dev/null";
   Run run;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return run;
@@ -53,8 +53,8 @@ std::string unescape(const std::string& text) {
 // single Python process (dbcgen_batch.py): one interpreter start-up for the whole suite.
 const std::map<std::string, Run>& bad_runs() {
   static const std::map<std::string, Run> runs = [] {
-    std::string command = std::string("'") + COOPNAV_PYTHON + "' '" + COOPNAV_DBCGEN_BATCH + "' '" + COOPNAV_DBCGEN +
-                          "'";
+    std::string command =
+        std::string("'") + COOPNAV_PYTHON + "' '" + COOPNAV_DBCGEN_BATCH + "' '" + COOPNAV_DBCGEN + "'";
     for (const auto& entry : std::filesystem::directory_iterator(COOPNAV_BAD_DBC_DIR)) {
       if (entry.path().extension() == ".dbc") command += " '" + entry.path().string() + "'";
     }
@@ -150,8 +150,8 @@ namespace {
 // `dbcgen.py coopnav.dbc --markdown -`, run once.
 const std::string& markdown() {
   static const std::string text = [] {
-    const std::string command = std::string("'") + COOPNAV_PYTHON + "' '" + COOPNAV_DBCGEN + "' '" +
-                                COOPNAV_PROJECT_DBC + "' --markdown -";
+    const std::string command =
+        std::string("'") + COOPNAV_PYTHON + "' '" + COOPNAV_DBCGEN + "' '" + COOPNAV_PROJECT_DBC + "' --markdown -";
     std::string out;
     FILE* pipe = popen(command.c_str(), "r");
     if (pipe == nullptr) return out;

@@ -5,7 +5,7 @@
 
 #include "coopnav/shared/crc32.hpp"
 
-TEST_GROUP(Crc32) {};
+TEST_GROUP(Crc32){};
 
 TEST(Crc32, MatchesTheStandardCheckValue) {
   const std::uint8_t text[] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};

@@ -25,9 +25,7 @@ void windUpIntegrator(coopnav::PiController& pi, int steps) {
 
 }  // namespace
 
-TEST_GROUP(PiController) {
-  coopnav::PiController pi;
-};
+TEST_GROUP(PiController) { coopnav::PiController pi; };
 
 TEST(PiController, ProportionalOnlyOutputIsKpTimesError) {
   CHECK(pi.configure(gains(0.5F, 0.0F)) == coopnav::PiConfigStatus::kOk);

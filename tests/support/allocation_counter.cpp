@@ -38,7 +38,7 @@ bool allocation_counting_available() noexcept { return true; }
 
 // ASan owns malloc; it calls these hooks on every allocation and free.
 extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
-                                                          void (*free_hook)(const volatile void*));
+                                                         void (*free_hook)(const volatile void*));
 
 namespace {
 void malloc_hook(const volatile void*, std::size_t) { coopnav::test::on_allocation(); }

@@ -32,7 +32,9 @@ bool allocation_counting_available() noexcept;
 class CountAllocations {
  public:
   CountAllocations() noexcept { start_counting_allocations(); }
-  ~CountAllocations() { if (!stopped_) stop_counting_allocations(); }
+  ~CountAllocations() {
+    if (!stopped_) stop_counting_allocations();
+  }
   AllocationCounts stop() noexcept {
     stopped_ = true;
     return stop_counting_allocations();

@@ -40,8 +40,9 @@ class TempDir {
   ~TempDir() {
     std::error_code ec;
     for (const auto& e : std::filesystem::recursive_directory_iterator(path_, ec)) {
-      if (!e.is_symlink(ec)) std::filesystem::permissions(e.path(), std::filesystem::perms::owner_all,
-                                                          std::filesystem::perm_options::add, ec);
+      if (!e.is_symlink(ec))
+        std::filesystem::permissions(e.path(), std::filesystem::perms::owner_all, std::filesystem::perm_options::add,
+                                     ec);
     }
     std::filesystem::remove_all(path_, ec);
   }

@@ -94,8 +94,7 @@ RxMessage classify_frame(const CanFrame& frame, std::uint8_t node_id) noexcept {
       }
       return message;
     }
-    default:
-      break;
+    default: break;
   }
   if (proto::WheelVelocityCmd::node_from_id(frame.id) == node_id) {
     proto::WheelVelocityCmd command;
@@ -116,8 +115,8 @@ RxMessage classify_frame(const CanFrame& frame, std::uint8_t node_id) noexcept {
     message.kind = classify_foreign(frame, *info);
     return message;
   }
-  message.kind = (frame.id >= kBootloaderFirstId && frame.id <= kBootloaderLastId) ? RxKind::kIgnored
-                                                                                     : RxKind::kBadUnknownId;
+  message.kind =
+      (frame.id >= kBootloaderFirstId && frame.id <= kBootloaderLastId) ? RxKind::kIgnored : RxKind::kBadUnknownId;
   return message;
 }
 
@@ -149,8 +148,8 @@ bool encode_heartbeat(std::uint8_t node_id, const BoardHeartbeat& heartbeat, Can
   message.error_flags = static_cast<std::uint8_t>(heartbeat.error_flags & proto::BoardErrorFlags::kAll);
   message.firmware_major = kFirmwareVersionMajor;
   message.firmware_minor = kFirmwareVersionMinor;
-  message.bad_frames = static_cast<std::uint8_t>(heartbeat.bad_frames > kBadFramesMax ? kBadFramesMax
-                                                                                      : heartbeat.bad_frames);
+  message.bad_frames =
+      static_cast<std::uint8_t>(heartbeat.bad_frames > kBadFramesMax ? kBadFramesMax : heartbeat.bad_frames);
   message.uptime_s = static_cast<double>(heartbeat.uptime_ms) * 0.001;
   return encode(message, node_id, out) == proto::EncodeStatus::kOk;
 }

@@ -34,8 +34,6 @@ float VelocityEstimator::update(std::int64_t position_counts) noexcept {
   return velocity_rad_s_;
 }
 
-float VelocityEstimator::delay_s() const noexcept {
-  return 0.5F * static_cast<float>(window_) * period_s_;
-}
+float VelocityEstimator::delay_s() const noexcept { return 0.5F * static_cast<float>(window_) * period_s_; }
 
 }  // namespace coopnav::firmware

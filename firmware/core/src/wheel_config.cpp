@@ -34,8 +34,8 @@ WheelConfigStatus validate(const WheelConfig& config) noexcept {
   if (!std::isfinite(config.max_accel_rad_s2) || !(config.max_accel_rad_s2 > 0.0F)) {
     return WheelConfigStatus::kBadAccelLimit;
   }
-  if (!std::isfinite(config.counts_per_rev) || !(config.counts_per_rev >= 1.0F) ||
-      config.velocity_window_ticks < 1 || config.velocity_window_ticks > VelocityEstimator::kMaxWindow) {
+  if (!std::isfinite(config.counts_per_rev) || !(config.counts_per_rev >= 1.0F) || config.velocity_window_ticks < 1 ||
+      config.velocity_window_ticks > VelocityEstimator::kMaxWindow) {
     return WheelConfigStatus::kBadEncoder;
   }
   if (config.stall_time_ms == 0 || !std::isfinite(config.stall_duty) || !(config.stall_duty > 0.0F) ||

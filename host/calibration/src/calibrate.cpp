@@ -53,8 +53,8 @@ const char* describe(CalibrationStatus status) noexcept {
   return "unknown status";
 }
 
-CalibrationResult calibrate_camera(const std::vector<PlanarView>& views, int width_px,
-                                   int height_px, const CalibrationOptions& options) {
+CalibrationResult calibrate_camera(const std::vector<PlanarView>& views, int width_px, int height_px,
+                                   const CalibrationOptions& options) {
   CalibrationResult result;
   if (static_cast<int>(views.size()) < std::max(options.min_views, kMinClosedFormViews)) {
     result.status = CalibrationStatus::kTooFewViews;
@@ -68,8 +68,7 @@ CalibrationResult calibrate_camera(const std::vector<PlanarView>& views, int wid
       result.bad_view = static_cast<int>(v);
       return result;
     }
-    if (estimate_view_homography(views[v].pattern_xy_m, views[v].image_px, H[v]) !=
-        HomographyStatus::kOk) {
+    if (estimate_view_homography(views[v].pattern_xy_m, views[v].image_px, H[v]) != HomographyStatus::kOk) {
       result.status = CalibrationStatus::kDegenerateView;
       result.bad_view = static_cast<int>(v);
       return result;
@@ -112,8 +111,7 @@ CalibrationResult calibrate_camera(const std::vector<PlanarView>& views, int wid
   // Refinement starts from the closed form with skew 0 (OpenCV's model) and no distortion.
   result.camera = result.closed_form;
   result.camera.skew = 0.0;
-  result.refinement =
-      refine_calibration(views, result.camera, result.T_camera_pattern, options.refinement);
+  result.refinement = refine_calibration(views, result.camera, result.T_camera_pattern, options.refinement);
   if (result.refinement.status == RefinementStatus::kPointBehindCamera ||
       result.refinement.status == RefinementStatus::kSizeMismatch) {
     result.status = CalibrationStatus::kRefinementFailed;

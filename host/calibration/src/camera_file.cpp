@@ -41,8 +41,7 @@ CameraIntrinsics read_camera_file(const std::string& path, double* rms_px) {
     throw std::runtime_error("camera file '" + path + "': camera_matrix missing or not 3x3");
   }
   if (D.total() < 4 || D.total() > 5 || (D.rows != 1 && D.cols != 1)) {
-    throw std::runtime_error("camera file '" + path +
-                             "': distortion_coefficients missing or not 4 or 5 values");
+    throw std::runtime_error("camera file '" + path + "': distortion_coefficients missing or not 4 or 5 values");
   }
   if (fs["image_width"].empty() || fs["image_height"].empty()) {
     throw std::runtime_error("camera file '" + path + "': image_width or image_height missing");

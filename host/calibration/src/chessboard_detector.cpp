@@ -29,8 +29,7 @@ double smallest_spacing(const std::vector<cv::Point2f>& c, int cols, int rows) {
 
 }  // namespace
 
-bool detect_chessboard(const cv::Mat& image, int cols, int rows,
-                       std::vector<Eigen::Vector2d>& corners_px) {
+bool detect_chessboard(const cv::Mat& image, int cols, int rows, std::vector<Eigen::Vector2d>& corners_px) {
   if (image.empty() || cols < 2 || rows < 2) return false;
   cv::Mat gray;
   if (image.channels() == 3) {
@@ -42,8 +41,8 @@ bool detect_chessboard(const cv::Mat& image, int cols, int rows,
   const int flags = cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE;
   if (!cv::findChessboardCorners(gray, cv::Size(cols, rows), corners, flags)) return false;
   if (corners.size() != static_cast<std::size_t>(cols * rows)) return false;
-  const int half = std::clamp(static_cast<int>(0.4 * smallest_spacing(corners, cols, rows)), 2,
-                              kMaxCornerSubPixHalfWindowPx);
+  const int half =
+      std::clamp(static_cast<int>(0.4 * smallest_spacing(corners, cols, rows)), 2, kMaxCornerSubPixHalfWindowPx);
   cv::cornerSubPix(gray, corners, cv::Size(half, half), cv::Size(-1, -1),
                    cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 100, 1e-4));
   // OpenCV may start from either end of a board; the pattern is symmetric under

@@ -31,8 +31,8 @@ Eigen::Vector2d perpendicular(const Eigen::Vector2d& d) { return {-d.y(), d.x()}
 
 }  // namespace
 
-CrossingStatus refine_crossing(const cv::Mat& strength, double radius_px,
-                               const CrossingOptions& options, CrossingEstimate& estimate) noexcept {
+CrossingStatus refine_crossing(const cv::Mat& strength, double radius_px, const CrossingOptions& options,
+                               CrossingEstimate& estimate) noexcept {
   CrossingEstimate e = estimate;
   const int r = static_cast<int>(std::ceil(radius_px));
   const double r2 = radius_px * radius_px;

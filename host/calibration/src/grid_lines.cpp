@@ -13,9 +13,7 @@ namespace coopnav::calibration {
 namespace {
 
 // Doubled-angle unit vector: a line's direction without its 180-degree ambiguity.
-Eigen::Vector2d doubled(const ImageLine& l) {
-  return {std::cos(2.0 * l.theta_rad), std::sin(2.0 * l.theta_rad)};
-}
+Eigen::Vector2d doubled(const ImageLine& l) { return {std::cos(2.0 * l.theta_rad), std::sin(2.0 * l.theta_rad)}; }
 
 double angle_between_deg(const ImageLine& a, const ImageLine& b) {
   const double d = std::abs(wrap_angle(2.0 * (a.theta_rad - b.theta_rad))) / 2.0;
@@ -40,9 +38,8 @@ ImageLine oriented(ImageLine l, const Eigen::Vector2d& reference) {
 // Orders a family across the image along `axis`, merges duplicates closer
 // than merge_gap_fraction of the median gap, drops the weakest lines down to
 // `wanted`. Returns false when fewer than `wanted` remain.
-bool order_family(std::vector<ImageLine> family, const Eigen::Vector2d& axis,
-                  const Eigen::Vector2d& centre, std::size_t wanted, double merge_gap_fraction,
-                  std::vector<ImageLine>& out) {
+bool order_family(std::vector<ImageLine> family, const Eigen::Vector2d& axis, const Eigen::Vector2d& centre,
+                  std::size_t wanted, double merge_gap_fraction, std::vector<ImageLine>& out) {
   if (family.size() < wanted) return false;
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   for (const auto& l : family) mean += doubled(l) * l.votes;
@@ -59,8 +56,7 @@ bool order_family(std::vector<ImageLine> family, const Eigen::Vector2d& axis,
   for (std::size_t i = 1; i < keyed.size(); ++i) gaps.push_back(keyed[i].first - keyed[i - 1].first);
   if (!gaps.empty()) {
     std::vector<double> sorted = gaps;
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
-                     sorted.end());
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
     const double median_gap = sorted[sorted.size() / 2];
     std::vector<std::pair<double, ImageLine>> merged{keyed.front()};
     for (std::size_t i = 1; i < keyed.size(); ++i) {
@@ -76,9 +72,8 @@ bool order_family(std::vector<ImageLine> family, const Eigen::Vector2d& axis,
   // through crossings) have far fewer votes than the pattern's lines: drop the
   // weakest until the pattern's count is left.
   while (keyed.size() > wanted) {
-    keyed.erase(std::min_element(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
-      return a.second.votes < b.second.votes;
-    }));
+    keyed.erase(std::min_element(keyed.begin(), keyed.end(),
+                                 [](const auto& a, const auto& b) { return a.second.votes < b.second.votes; }));
   }
   if (keyed.size() < wanted) return false;
   out.clear();
@@ -101,8 +96,8 @@ bool intersect(const ImageLine& a, const ImageLine& b, Eigen::Vector2d& p) noexc
   return true;
 }
 
-GridLinesStatus find_grid_lines(const cv::Mat& binary, int cols, int rows,
-                                const GridLineOptions& options, GridLines& out) {
+GridLinesStatus find_grid_lines(const cv::Mat& binary, int cols, int rows, const GridLineOptions& options,
+                                GridLines& out) {
   const cv::Moments m = cv::moments(binary, true);
   if (m.m00 < 10.0) return GridLinesStatus::kNoLines;
   const Eigen::Vector2d centre(m.m10 / m.m00, m.m01 / m.m00);  // the pattern's centre
@@ -161,10 +156,10 @@ GridLinesStatus find_grid_lines(const cv::Mat& binary, int cols, int rows,
   const std::vector<ImageLine>& col_lines = family[family0_is_columns ? 0 : 1];
   const std::vector<ImageLine>& row_lines = family[family0_is_columns ? 1 : 0];
   GridLines result;
-  if (!order_family(col_lines, {1.0, 0.0}, centre, static_cast<std::size_t>(cols),
-                    options.merge_gap_fraction, result.columns) ||
-      !order_family(row_lines, {0.0, 1.0}, centre, static_cast<std::size_t>(rows),
-                    options.merge_gap_fraction, result.rows)) {
+  if (!order_family(col_lines, {1.0, 0.0}, centre, static_cast<std::size_t>(cols), options.merge_gap_fraction,
+                    result.columns) ||
+      !order_family(row_lines, {0.0, 1.0}, centre, static_cast<std::size_t>(rows), options.merge_gap_fraction,
+                    result.rows)) {
     return GridLinesStatus::kTooFewLines;
   }
   out = std::move(result);

@@ -36,8 +36,7 @@ const char* describe(LineGridStatus status) noexcept {
   return "unknown status";
 }
 
-LineGridStatus detect_line_grid(const cv::Mat& image, int cols, int rows,
-                                const LineGridOptions& options,
+LineGridStatus detect_line_grid(const cv::Mat& image, int cols, int rows, const LineGridOptions& options,
                                 std::vector<Eigen::Vector2d>& points_px) {
   if (image.empty() || image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3)) {
     return LineGridStatus::kBadImage;
@@ -52,8 +51,7 @@ LineGridStatus detect_line_grid(const cv::Mat& image, int cols, int rows,
   const int k = 2 * options.max_line_width_px + 1;
   const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k));
   cv::Mat blackhat;
-  cv::morphologyEx(gray, blackhat, cv::MORPH_BLACKHAT, disc, cv::Point(-1, -1), 1,
-                   cv::BORDER_REPLICATE);
+  cv::morphologyEx(gray, blackhat, cv::MORPH_BLACKHAT, disc, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
   cv::Mat binary;
   const double otsu = cv::threshold(blackhat, binary, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
 
@@ -85,9 +83,8 @@ LineGridStatus detect_line_grid(const cv::Mat& image, int cols, int rows,
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
       const std::size_t i = static_cast<std::size_t>(r * cols + c);
-      const double radius =
-          std::clamp(options.window_fraction * nearest_neighbour_px(coarse, cols, rows, r, c),
-                     options.min_window_radius_px, options.max_window_radius_px);
+      const double radius = std::clamp(options.window_fraction * nearest_neighbour_px(coarse, cols, rows, r, c),
+                                       options.min_window_radius_px, options.max_window_radius_px);
       CrossingEstimate e{coarse[i], lines.columns[static_cast<std::size_t>(c)].direction(),
                          lines.rows[static_cast<std::size_t>(r)].direction()};
       const CrossingStatus s = refine_crossing(strength, radius, crossing, e);

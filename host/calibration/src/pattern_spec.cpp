@@ -43,20 +43,18 @@ bool parse_pattern_spec(std::string_view text, PatternSpec& spec, std::string& e
     return false;
   }
   const std::size_t x = size.find('x');
-  if (x == std::string_view::npos || !parse_int(size.substr(0, x), s.cols) ||
-      !parse_int(size.substr(x + 1), s.rows)) {
+  if (x == std::string_view::npos || !parse_int(size.substr(0, x), s.cols) || !parse_int(size.substr(x + 1), s.rows)) {
     error = "pattern size '" + std::string(size) + "' is not COLSxROWS: " + expected;
     return false;
   }
   if (s.cols < kMinPatternLines || s.rows < kMinPatternLines || s.cols > kMaxPatternLines ||
       s.rows > kMaxPatternLines) {
-    error = "pattern size '" + std::string(size) + "': COLS and ROWS must be in " +
-            std::to_string(kMinPatternLines) + ".." + std::to_string(kMaxPatternLines);
+    error = "pattern size '" + std::string(size) + "': COLS and ROWS must be in " + std::to_string(kMinPatternLines) +
+            ".." + std::to_string(kMaxPatternLines);
     return false;
   }
   if (!parse_double(spacing, s.spacing_m) || !(s.spacing_m > 0.0) || !std::isfinite(s.spacing_m)) {
-    error = "pattern spacing '" + std::string(spacing) + "' is not a positive length in metres: " +
-            expected;
+    error = "pattern spacing '" + std::string(spacing) + "' is not a positive length in metres: " + expected;
     return false;
   }
   spec = s;
@@ -76,9 +74,8 @@ std::vector<Eigen::Vector2d> pattern_points(const PatternSpec& spec) {
 
 std::string to_string(const PatternSpec& spec) {
   char buf[96];
-  std::snprintf(buf, sizeof buf, "%s:%dx%d:%g",
-                spec.kind == PatternKind::kLineGrid ? "lines" : "chessboard", spec.cols, spec.rows,
-                spec.spacing_m);
+  std::snprintf(buf, sizeof buf, "%s:%dx%d:%g", spec.kind == PatternKind::kLineGrid ? "lines" : "chessboard", spec.cols,
+                spec.rows, spec.spacing_m);
   return buf;
 }
 

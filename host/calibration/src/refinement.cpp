@@ -28,8 +28,7 @@ std::size_t point_count(const std::vector<PlanarView>& views) {
 }
 
 // Normal equations J^T J and J^T r over all points; false if a point is behind the camera.
-bool accumulate_normal_equations(const std::vector<PlanarView>& views,
-                                 const CameraIntrinsics& camera,
+bool accumulate_normal_equations(const std::vector<PlanarView>& views, const CameraIntrinsics& camera,
                                  const std::vector<Eigen::Isometry3d>& poses, Eigen::MatrixXd& JtJ,
                                  Eigen::VectorXd& Jtr) {
   JtJ.setZero();
@@ -51,8 +50,7 @@ bool accumulate_normal_equations(const std::vector<PlanarView>& views,
       Jtr.head<kIntrinsicParams>().noalias() += Ji.transpose() * r;
       Jtr.segment<kPoseParams>(o).noalias() += Jp.transpose() * r;
     }
-    JtJ.block<kPoseParams, kIntrinsicParams>(o, 0) =
-        JtJ.block<kIntrinsicParams, kPoseParams>(0, o).transpose();
+    JtJ.block<kPoseParams, kIntrinsicParams>(o, 0) = JtJ.block<kIntrinsicParams, kPoseParams>(0, o).transpose();
   }
   return true;
 }
@@ -64,8 +62,7 @@ bool view_squared_error(const PlanarView& view, const CameraIntrinsics& camera,
   double sum = 0.0;
   for (std::size_t i = 0; i < view.pattern_xy_m.size(); ++i) {
     Eigen::Vector2d uv;
-    if (!project_pattern_point(camera, T_camera_pattern, view.pattern_xy_m[i], uv, nullptr,
-                               nullptr)) {
+    if (!project_pattern_point(camera, T_camera_pattern, view.pattern_xy_m[i], uv, nullptr, nullptr)) {
       return false;
     }
     sum += (uv - view.image_px[i]).squaredNorm();

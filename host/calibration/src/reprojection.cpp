@@ -12,8 +12,8 @@ Eigen::Matrix3d skew_matrix(const Eigen::Vector3d& w) {
 }  // namespace
 
 bool project_pattern_point(const CameraIntrinsics& k, const Eigen::Isometry3d& T_camera_pattern,
-                           const Eigen::Vector2d& pattern_xy_m, Eigen::Vector2d& uv_px,
-                           IntrinsicJacobian* J_intrinsics, PoseJacobian* J_pose) noexcept {
+                           const Eigen::Vector2d& pattern_xy_m, Eigen::Vector2d& uv_px, IntrinsicJacobian* J_intrinsics,
+                           PoseJacobian* J_pose) noexcept {
   const Eigen::Vector3d X(pattern_xy_m.x(), pattern_xy_m.y(), 0.0);
   const Eigen::Vector3d RX = T_camera_pattern.linear() * X;
   const Eigen::Vector3d p = RX + T_camera_pattern.translation();
@@ -33,10 +33,10 @@ bool project_pattern_point(const CameraIntrinsics& k, const Eigen::Isometry3d& T
   if (J_intrinsics != nullptr) {
     IntrinsicJacobian& J = *J_intrinsics;
     J.setZero();
-    J(0, 0) = xd.x();  // du/dfx
-    J(1, 1) = xd.y();  // dv/dfy
-    J(0, 2) = 1.0;     // du/dcx
-    J(1, 3) = 1.0;     // dv/dcy
+    J(0, 0) = xd.x();         // du/dfx
+    J(1, 1) = xd.y();         // dv/dfy
+    J(0, 2) = 1.0;            // du/dcx
+    J(1, 3) = 1.0;            // dv/dcy
     J(0, 4) = k.fx * x * r2;  // k1
     J(1, 4) = k.fy * y * r2;
     J(0, 5) = k.fx * x * r2 * r2;  // k2
@@ -67,8 +67,7 @@ bool project_pattern_point(const CameraIntrinsics& k, const Eigen::Isometry3d& T
   return true;
 }
 
-void apply_intrinsic_increment(CameraIntrinsics& k,
-                               const Eigen::Matrix<double, kIntrinsicParams, 1>& delta) noexcept {
+void apply_intrinsic_increment(CameraIntrinsics& k, const Eigen::Matrix<double, kIntrinsicParams, 1>& delta) noexcept {
   k.fx += delta(0);
   k.fy += delta(1);
   k.cx += delta(2);

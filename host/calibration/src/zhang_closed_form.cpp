@@ -11,15 +11,15 @@ namespace {
 Eigen::Matrix<double, 1, 6> v_ij(const Eigen::Matrix3d& H, int i, int j) {
   const Eigen::Vector3d hi = H.col(i), hj = H.col(j);
   Eigen::Matrix<double, 1, 6> v;
-  v << hi(0) * hj(0), hi(0) * hj(1) + hi(1) * hj(0), hi(1) * hj(1),
-      hi(2) * hj(0) + hi(0) * hj(2), hi(2) * hj(1) + hi(1) * hj(2), hi(2) * hj(2);
+  v << hi(0) * hj(0), hi(0) * hj(1) + hi(1) * hj(0), hi(1) * hj(1), hi(2) * hj(0) + hi(0) * hj(2),
+      hi(2) * hj(1) + hi(1) * hj(2), hi(2) * hj(2);
   return v;
 }
 
 }  // namespace
 
-ClosedFormStatus zhang_intrinsics(const std::vector<Eigen::Matrix3d>& H_image_pattern,
-                                  int width_px, int height_px, ClosedFormIntrinsics& out) {
+ClosedFormStatus zhang_intrinsics(const std::vector<Eigen::Matrix3d>& H_image_pattern, int width_px, int height_px,
+                                  ClosedFormIntrinsics& out) {
   const std::size_t n = H_image_pattern.size();
   if (n < static_cast<std::size_t>(kMinClosedFormViews)) return ClosedFormStatus::kTooFewViews;
 
@@ -36,7 +36,7 @@ ClosedFormStatus zhang_intrinsics(const std::vector<Eigen::Matrix3d>& H_image_pa
     Eigen::Matrix3d H = N * H_image_pattern[k];
     H /= H.norm();
     const Eigen::Index r = static_cast<Eigen::Index>(2 * k);
-    V.row(r) = v_ij(H, 0, 1);                    // Eq. 2.28 as Eq. 2.31, first row
+    V.row(r) = v_ij(H, 0, 1);                      // Eq. 2.28 as Eq. 2.31, first row
     V.row(r + 1) = v_ij(H, 0, 0) - v_ij(H, 1, 1);  // Eq. 2.29 as Eq. 2.31, second row
   }
   if (add_zero_skew) V.row(V.rows() - 1) << 0, 1, 0, 0, 0, 0;  // gamma = 0 (§2.5, n = 2)
@@ -67,8 +67,7 @@ ClosedFormStatus zhang_intrinsics(const std::vector<Eigen::Matrix3d>& H_image_pa
   return ClosedFormStatus::kOk;
 }
 
-Eigen::Isometry3d zhang_extrinsics(const Eigen::Matrix3d& A,
-                                   const Eigen::Matrix3d& H_image_pattern) noexcept {
+Eigen::Isometry3d zhang_extrinsics(const Eigen::Matrix3d& A, const Eigen::Matrix3d& H_image_pattern) noexcept {
   const Eigen::Matrix3d A_inv = A.inverse();
   const Eigen::Vector3d a1 = A_inv * H_image_pattern.col(0);
   const Eigen::Vector3d a2 = A_inv * H_image_pattern.col(1);

@@ -6,10 +6,8 @@ namespace coopnav::camera {
 
 const char* to_string(PixelFormat format) noexcept {
   switch (format) {
-    case PixelFormat::kGray:
-      return "gray";
-    case PixelFormat::kBgr:
-      return "BGR";
+    case PixelFormat::kGray: return "gray";
+    case PixelFormat::kBgr: return "BGR";
   }
   return "unknown";
 }
@@ -18,16 +16,11 @@ int cv_type_of(PixelFormat format) noexcept { return format == PixelFormat::kGra
 
 const char* to_string(ConvertResult result) noexcept {
   switch (result) {
-    case ConvertResult::kOk:
-      return "ok";
-    case ConvertResult::kEmpty:
-      return "empty frame";
-    case ConvertResult::kWrongSize:
-      return "frame of the wrong size";
-    case ConvertResult::kUnsupportedType:
-      return "unsupported pixel type";
-    case ConvertResult::kReallocated:
-      return "the destination buffer was replaced";
+    case ConvertResult::kOk: return "ok";
+    case ConvertResult::kEmpty: return "empty frame";
+    case ConvertResult::kWrongSize: return "frame of the wrong size";
+    case ConvertResult::kUnsupportedType: return "unsupported pixel type";
+    case ConvertResult::kReallocated: return "the destination buffer was replaced";
   }
   return "unknown";
 }

@@ -51,8 +51,9 @@ V4l2Source::V4l2Source(const V4l2Spec& spec) {
   const int width = static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_WIDTH));
   const int height = static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_HEIGHT));
   if (width != spec.width_px || height != spec.height_px) {
-    fail(spec, "gives " + size_text(width, height) + ", not the configured " + size_text(spec.width_px, spec.height_px) +
-                   " (width_px, height_px); `v4l2-ctl -d " + spec.device + " --list-formats-ext` lists its sizes");
+    fail(spec, "gives " + size_text(width, height) + ", not the configured " +
+                   size_text(spec.width_px, spec.height_px) + " (width_px, height_px); `v4l2-ctl -d " + spec.device +
+                   " --list-formats-ext` lists its sizes");
   }
   cv::Mat first;
   if (!capture_.read(first) || first.empty()) fail(spec, "opened, but delivered no frame");

@@ -50,9 +50,7 @@ CanStatus InProcessNode::set_filters(const CanFilter* filters, std::size_t count
   return CanStatus::kOk;
 }
 
-CanBusState InProcessNode::bus_state() const noexcept {
-  return bus_ == nullptr ? CanBusState::kDown : bus_->state();
-}
+CanBusState InProcessNode::bus_state() const noexcept { return bus_ == nullptr ? CanBusState::kDown : bus_->state(); }
 
 CanCounters InProcessNode::counters() const noexcept {
   if (bus_ == nullptr) return counters_;
@@ -179,8 +177,6 @@ CanBusState InProcessBus::state() const noexcept {
   return state_;
 }
 
-std::uint64_t InProcessBus::now_ns() const noexcept {
-  return manual_clock_ ? time_ns_ : detail::monotonic_now_ns();
-}
+std::uint64_t InProcessBus::now_ns() const noexcept { return manual_clock_ ? time_ns_ : detail::monotonic_now_ns(); }
 
 }  // namespace coopnav::can

@@ -8,9 +8,9 @@
 namespace coopnav::can {
 
 ProtocolRxFilter::ProtocolRxFilter(std::span<const proto::MessageInfo> table) noexcept : table_(table) {
-  valid_ = std::adjacent_find(table_.begin(), table_.end(), [](const proto::MessageInfo& a, const proto::MessageInfo& b) {
-             return a.id >= b.id;
-           }) == table_.end();
+  valid_ = std::adjacent_find(table_.begin(), table_.end(),
+                              [](const proto::MessageInfo& a, const proto::MessageInfo& b) { return a.id >= b.id; }) ==
+           table_.end();
 }
 
 const proto::MessageInfo* ProtocolRxFilter::find(std::uint32_t id) const noexcept {

@@ -11,8 +11,7 @@ std::unique_ptr<SocketCanPort> open_socketcan(const std::string& interface_name,
   auto port = std::make_unique<SocketCanPort>();
   const CanStatus status = port->open(interface_name.c_str(), config);
   switch (status) {
-    case CanStatus::kOk:
-      return port;
+    case CanStatus::kOk: return port;
     case CanStatus::kInvalidArgument:
       throw std::runtime_error("CAN interface name '" + interface_name + "' is empty or longer than " +
                                std::to_string(SocketCanPort::kMaxInterfaceName) + " characters");
@@ -21,10 +20,10 @@ std::unique_ptr<SocketCanPort> open_socketcan(const std::string& interface_name,
       throw std::runtime_error("CAN interface '" + interface_name +
                                "' is absent or down: bring a real adapter up with `ip link set " + interface_name +
                                " up type can bitrate 1000000 restart-ms 100`, or make a virtual bus with "
-                               "`ip link add dev " + interface_name + " type vcan && ip link set up " +
-                               interface_name + "`; see docs/can.md");
-    default:
-      break;
+                               "`ip link add dev " +
+                               interface_name + " type vcan && ip link set up " + interface_name +
+                               "`; see docs/can.md");
+    default: break;
   }
   const int err = port->last_errno();
   throw std::runtime_error("cannot open a CAN_RAW socket on '" + interface_name + "': " + std::strerror(err) +

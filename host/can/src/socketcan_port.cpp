@@ -14,8 +14,8 @@
 #include <algorithm>
 #include <cstring>
 
-#include "coopnav/common/monotonic.hpp"
 #include "coopnav/can/socketcan_frame.hpp"
+#include "coopnav/common/monotonic.hpp"
 #include "monotonic_clock.hpp"
 
 namespace coopnav::can {

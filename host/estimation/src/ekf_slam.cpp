@@ -68,12 +68,12 @@ PredictStatus EkfSlam::predict(const WheelIncrement& u) noexcept {
   }
   const Pose2D before = pose();
   const Eigen::Vector3d c = odometry_params();
-  const DiffDriveGeometry g = corrected_geometry(config_.geometry, c);  // the calibrated geometry
-  const Eigen::Matrix3d G = jacobian_G(before, g, u);                           // Eq. 3.15
-  const Eigen::Matrix<double, 3, 2> V = jacobian_V(before, g, u);               // Eq. 3.16
-  const Eigen::Matrix2d M = noise_M(config_.odometry_noise, u);                 // Eq. 3.17
+  const DiffDriveGeometry g = corrected_geometry(config_.geometry, c);           // the calibrated geometry
+  const Eigen::Matrix3d G = jacobian_G(before, g, u);                            // Eq. 3.15
+  const Eigen::Matrix<double, 3, 2> V = jacobian_V(before, g, u);                // Eq. 3.16
+  const Eigen::Matrix2d M = noise_M(config_.odometry_noise, u);                  // Eq. 3.17
   const Eigen::Matrix3d Gc = jacobian_geometry(before, config_.geometry, c, u);  // ∂p/∂c
-  const Pose2D after = predict_pose(before, g, u);                              // Eq. 3.8 / 3.10
+  const Pose2D after = predict_pose(before, g, u);                               // Eq. 3.8 / 3.10
   mu_(0) = after.x_m;
   mu_(1) = after.y_m;
   mu_(2) = after.yaw_rad;
@@ -108,8 +108,8 @@ bool EkfSlam::innovation_for(const LineMeasurement& z, int i, Eigen::Vector2d& n
   const Eigen::Matrix<double, 3, 2> srl = sigma_.block<3, 2>(0, j);
   const Eigen::Matrix2d sll = sigma_.block<2, 2>(j, j);
   const Eigen::Matrix2d cross = H.robot * srl * H.landmark.transpose();
-  S = H.robot * srr * H.robot.transpose() + cross + cross.transpose() +
-      H.landmark * sll * H.landmark.transpose() + z.covariance;
+  S = H.robot * srr * H.robot.transpose() + cross + cross.transpose() + H.landmark * sll * H.landmark.transpose() +
+      z.covariance;
   return is_positive_definite(S);
 }
 
@@ -127,8 +127,8 @@ Association EkfSlam::associate(const LineMeasurement& z) const noexcept {
       d_alpha = d_alpha_flip;
       d_rho = -lm.rho_m - predicted_F.rho_m;
     }
-    const bool in_window = std::abs(d_alpha) < config_.association_alpha_window_rad &&
-                           std::abs(d_rho) < config_.association_rho_window_m;
+    const bool in_window =
+        std::abs(d_alpha) < config_.association_alpha_window_rad && std::abs(d_rho) < config_.association_rho_window_m;
     Eigen::Vector2d nu;
     SensorJacobian H;
     Eigen::Matrix2d S;

@@ -14,7 +14,7 @@ RobotDisplacement robot_displacement(const DiffDriveGeometry& g, const WheelIncr
 
 MotionCase motion_case(const DiffDriveGeometry& g, const WheelIncrement& u) noexcept {
   return std::abs(robot_displacement(g, u).angular_rad) < kStraightThresholdRad ? MotionCase::kStraight
-                                                                                  : MotionCase::kArc;
+                                                                                : MotionCase::kArc;
 }
 
 Pose2D predict_pose(const Pose2D& pose, const DiffDriveGeometry& g, const WheelIncrement& u) noexcept {
@@ -22,14 +22,13 @@ Pose2D predict_pose(const Pose2D& pose, const DiffDriveGeometry& g, const WheelI
   const double th = pose.yaw_rad;
   if (std::abs(d.angular_rad) < kStraightThresholdRad) {
     // Eq. 3.10 (θ keeps Δθ, see the header).
-    return {pose.x_m + d.linear_m * std::cos(th), pose.y_m + d.linear_m * std::sin(th),
-            wrap_angle(th + d.angular_rad)};
+    return {pose.x_m + d.linear_m * std::cos(th), pose.y_m + d.linear_m * std::sin(th), wrap_angle(th + d.angular_rad)};
   }
   // Eq. 3.8.
   const double radius_m = d.linear_m / d.angular_rad;
   const double beta = th + d.angular_rad;
-  return {pose.x_m + radius_m * (std::sin(beta) - std::sin(th)),
-          pose.y_m - radius_m * (std::cos(beta) - std::cos(th)), wrap_angle(beta)};
+  return {pose.x_m + radius_m * (std::sin(beta) - std::sin(th)), pose.y_m - radius_m * (std::cos(beta) - std::cos(th)),
+          wrap_angle(beta)};
 }
 
 Eigen::Matrix3d jacobian_G(const Pose2D& pose, const DiffDriveGeometry& g, const WheelIncrement& u) noexcept {
@@ -108,7 +107,8 @@ Eigen::Matrix3d jacobian_geometry(const Pose2D& pose, const DiffDriveGeometry& n
   Eigen::Matrix3d J;
   J.col(0) = V.col(0) * (u.right_rad / (1.0 + c(0)));
   J.col(1) = V.col(1) * (u.left_rad / (1.0 + c(1)));
-  J.col(2) = -nominal.baseline_m * 0.5 * d_theta * (V.col(0) / g.wheel_radius_right_m - V.col(1) / g.wheel_radius_left_m);
+  J.col(2) =
+      -nominal.baseline_m * 0.5 * d_theta * (V.col(0) / g.wheel_radius_right_m - V.col(1) / g.wheel_radius_left_m);
   return J;
 }
 

@@ -33,7 +33,8 @@ bool IrLink::connect_once(int& error) noexcept {
     error = r.error;
     return false;
   }
-  if (const IoStatus w = write_all(r.fd.get(), kAsciiModeHello, config_.reply_timeout_ms, cancel_); w != IoStatus::kOk) {
+  if (const IoStatus w = write_all(r.fd.get(), kAsciiModeHello, config_.reply_timeout_ms, cancel_);
+      w != IoStatus::kOk) {
     error = w == IoStatus::kCancelled ? ECANCELED : EPIPE;
     return false;
   }
@@ -61,9 +62,8 @@ void IrLink::start(int interrupt_fd) {
       throw std::runtime_error("connecting to the IRTrans server at " + config_.host + ":" +
                                std::to_string(config_.port) + ": interrupted");
     }
-    throw std::runtime_error("cannot reach the IRTrans server at " + config_.host + ":" +
-                             std::to_string(config_.port) + ": " + std::strerror(error) +
-                             " (is irserver running? check ir.host and ir.port)");
+    throw std::runtime_error("cannot reach the IRTrans server at " + config_.host + ":" + std::to_string(config_.port) +
+                             ": " + std::strerror(error) + " (is irserver running? check ir.host and ir.port)");
   }
   // The first exchange proves it speaks IRTrans: make the humanoid stand still.
   // Only a well-formed acknowledgement ("**NNNNN RESULT OK") will do.

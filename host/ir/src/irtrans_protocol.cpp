@@ -87,8 +87,7 @@ std::size_t format_reply(std::string_view error, char* out, std::size_t capacity
 
 ParsedReply parse_reply(std::string_view line) noexcept {
   ParsedReply r;
-  if (line.size() < kHeaderBytes + 1 || line[0] != '*' || line[1] != '*' || line[7] != ' ' ||
-      line.back() != '\n') {
+  if (line.size() < kHeaderBytes + 1 || line[0] != '*' || line[1] != '*' || line[7] != ' ' || line.back() != '\n') {
     return r;
   }
   std::size_t length = 0;

@@ -78,7 +78,7 @@ bool IrTransServer::serve(Client& c, const CommandHandler& on_command, int& answ
   if (!c.ascii_mode) {
     std::string_view hello;
     const IoStatus s = c.reader.read_exact(c.fd.get(), kAsciiModeHello.size(), hello, 0);
-    if (s == IoStatus::kTimeout) return true;  // not all 4 bytes yet
+    if (s == IoStatus::kTimeout) return true;                          // not all 4 bytes yet
     if (s != IoStatus::kOk || hello != kAsciiModeHello) return false;  // binary clients are not served
     c.ascii_mode = true;
   }

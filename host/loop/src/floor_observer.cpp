@@ -9,7 +9,6 @@
 
 namespace coopnav::loop {
 
-
 vision::HoughConfig floor_hough_config(const FloorObserverConfig& c) noexcept {
   vision::HoughConfig h;
   h.width_px = c.width_px;
@@ -59,15 +58,9 @@ FloorObservation FloorObserver::observe(const cv::Mat& gray, estimation::EkfSlam
     const Eigen::Matrix2d Q = vision::floor_line_covariance(config_.H_floor_image, p0, p1, line, config_.noise);
     ++o.lines_used;
     switch (filter.process_line({{line.rho_m, line.alpha_rad}, Q})) {  // Eq. 3.21 measurement
-      case estimation::LineOutcome::kUpdated:
-        ++o.updates;
-        break;
-      case estimation::LineOutcome::kNewLandmark:
-        ++o.new_landmarks;
-        break;
-      default:
-        ++o.rejected;
-        break;
+      case estimation::LineOutcome::kUpdated: ++o.updates; break;
+      case estimation::LineOutcome::kNewLandmark: ++o.new_landmarks; break;
+      default: ++o.rejected; break;
     }
   }
   return o;

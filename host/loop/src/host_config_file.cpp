@@ -37,9 +37,7 @@ struct Range {
   double lo = -kInf, hi = kInf;
   bool lo_open = false, hi_open = false;
 
-  bool contains(double v) const noexcept {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
+  bool contains(double v) const noexcept { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
   std::string describe() const {
     if (hi == kInf) return std::string(lo_open ? "> " : ">= ") + fmt(lo);
     std::string s = "in ";
@@ -62,7 +60,6 @@ enum class Need { kRequired, kOptional };
 constexpr Need kReq = Need::kRequired;
 constexpr Need kOpt = Need::kOptional;
 
-
 // Linux dev_valid_name(): 1..IFNAMSIZ-1 characters, not "." or "..", no '/', ':' or white space.
 bool valid_interface_name(const std::string& s) {
   if (s.empty() || s.size() > kMaxInterfaceNameChars || s == "." || s == "..") return false;
@@ -80,7 +77,8 @@ bool valid_host(const std::string& s) {
 }
 
 // The keys a camera file replaces.
-constexpr const char* kIntrinsicKeys[] = {"width_px", "height_px", "fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3"};
+constexpr const char* kIntrinsicKeys[] = {"width_px", "height_px", "fx", "fy", "cx", "cy",
+                                          "k1",       "k2",        "p1", "p2", "k3"};
 
 class Parser {
  public:
@@ -91,8 +89,7 @@ class Parser {
       throw ConfigError(source_ + ":" + std::to_string(root.Mark().line + 1) +
                         ": expected a mapping of the sections loop, robot, camera_floor, camera_marker, slam, "
                         "navigation, can, ir, mission");
-    keys(root, "",
-         {"loop", "robot", "camera_floor", "camera_marker", "slam", "navigation", "can", "ir", "mission"});
+    keys(root, "", {"loop", "robot", "camera_floor", "camera_marker", "slam", "navigation", "can", "ir", "mission"});
     HostConfig c;
     parse_loop(root, c.loop);
     parse_robot(root, c.robot);
@@ -181,7 +178,8 @@ class Parser {
     const int v = r_.to_integer(n, join(key, name));
     if (v < lo || v > hi)
       r_.fail(n, join(key, name),
-              "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + YamlReader::shorten(n.Scalar()));
+              "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                  YamlReader::shorten(n.Scalar()));
     out = static_cast<Int>(v);
   }
 
@@ -194,7 +192,8 @@ class Parser {
     if (!map["device"]) return;
     const std::string d = r_.text(map, key, "device");
     if (d.size() < 2 || d.front() != '/')
-      r_.fail(map["device"], join(key, "device"), "must be an absolute device path such as /dev/video0, got '" + YamlReader::shorten(d) + "'");
+      r_.fail(map["device"], join(key, "device"),
+              "must be an absolute device path such as /dev/video0, got '" + YamlReader::shorten(d) + "'");
     out = d;
   }
 
@@ -315,8 +314,26 @@ class Parser {
     const YAML::Node m = section(root, "", "camera_floor", kReq);
     const std::string k = "camera_floor";
     keys(m, k,
-         {"device", "calibration", "width_px", "height_px", "fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3", "mount",
-          "homography", "threshold", "hough_votes", "frame_period_ms", "sigma_image_px", "sigma_rho_m",
+         {"device",
+          "calibration",
+          "width_px",
+          "height_px",
+          "fx",
+          "fy",
+          "cx",
+          "cy",
+          "k1",
+          "k2",
+          "p1",
+          "p2",
+          "k3",
+          "mount",
+          "homography",
+          "threshold",
+          "hough_votes",
+          "frame_period_ms",
+          "sigma_image_px",
+          "sigma_rho_m",
           "sigma_alpha_deg"});
     device(m, k, s.device);
     s.intrinsics = intrinsics(m, k);
@@ -349,8 +366,9 @@ class Parser {
       const vision::FloorHomographyStatus st =
           vision::floor_homography_from_pose(s.intrinsics, s.T_robot_camera, H_image_floor, s.H_floor_image);
       if (st != vision::FloorHomographyStatus::kOk)
-        r_.fail(mount, km, "this mount does not image the floor (no homography from it); fix it or give "
-                           "camera_floor.homography");
+        r_.fail(mount, km,
+                "this mount does not image the floor (no homography from it); fix it or give "
+                "camera_floor.homography");
       s.has_homography = false;
     }
 
@@ -366,8 +384,8 @@ class Parser {
     const YAML::Node m = section(root, "", "camera_marker", kReq);
     const std::string k = "camera_marker";
     keys(m, k,
-         {"device", "calibration", "width_px", "height_px", "fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3", "pantilt", "marker",
-          "frame_period_ms", "vertex_sigma_px"});
+         {"device", "calibration", "width_px", "height_px", "fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3",
+          "pantilt", "marker", "frame_period_ms", "vertex_sigma_px"});
     device(m, k, s.device);
     s.intrinsics = intrinsics(m, k);
 
@@ -554,9 +572,9 @@ class Parser {
     if (!legs.IsSequence() || legs.size() == 0)
       r_.fail(legs, "mission.legs", "expected a non-empty list of {straight_m: ...} or {turn_deg: ...}");
     if (legs.size() > navigation::kMaxLegs)
-      r_.fail(legs, "mission.legs",
-              "at most " + std::to_string(navigation::kMaxLegs) + " legs (kMaxLegs), got " +
-                  std::to_string(legs.size()));
+      r_.fail(
+          legs, "mission.legs",
+          "at most " + std::to_string(navigation::kMaxLegs) + " legs (kMaxLegs), got " + std::to_string(legs.size()));
     s.legs.clear();
     for (std::size_t i = 0; i < legs.size(); ++i) {
       const YAML::Node leg = legs[i];
@@ -596,7 +614,8 @@ HostConfig load_host_config(const std::string& path) { return parse_host_config(
 
 void require_hardware_keys(const HostConfig& config, const std::string& source) {
   if (config.camera_floor.device.empty())
-    throw ConfigError(source + ": key 'camera_floor.device': required on real hardware (coopnav run), e.g. /dev/video0");
+    throw ConfigError(source +
+                      ": key 'camera_floor.device': required on real hardware (coopnav run), e.g. /dev/video0");
   if (config.camera_marker.device.empty())
     throw ConfigError(source +
                       ": key 'camera_marker.device': required on real hardware (coopnav run), e.g. /dev/video1");

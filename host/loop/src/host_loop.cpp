@@ -13,7 +13,7 @@ namespace {
 
 constexpr double kSearchPanAmplitudeRad = 0.6;  // the head sweeps ±34° while no marker was ever seen
 constexpr double kSearchPanPeriodS = 8.0;
-constexpr double kPanTiltLimitRad = 1.5;        // inside the DBC's ±π/2
+constexpr double kPanTiltLimitRad = 1.5;  // inside the DBC's ±π/2
 
 }  // namespace
 
@@ -79,20 +79,15 @@ double seconds(std::int64_t ns) noexcept { return static_cast<double>(ns) * 1e-9
 
 const char* to_string(AbortReason reason) noexcept {
   switch (reason) {
-    case AbortReason::kNone:
-      return "none";
+    case AbortReason::kNone: return "none";
     case AbortReason::kWheelBoardSilent:
       return "a wheel board sent no heartbeat within can.heartbeat_timeout_ms: emergency stop";
     case AbortReason::kMarkerNeverFound:
       return "the humanoid's marker was not found within mission.marker_search_timeout_ms";
-    case AbortReason::kIrServerLost:
-      return "the IRTrans server was unreachable for ir.server_lost_abort_ms";
-    case AbortReason::kMissionTimeout:
-      return "the mission did not end within mission.timeout_s";
-    case AbortReason::kBadMission:
-      return "the mission path could not be built";
-    case AbortReason::kOperatorStop:
-      return "stopped by the operator (SIGINT/SIGTERM)";
+    case AbortReason::kIrServerLost: return "the IRTrans server was unreachable for ir.server_lost_abort_ms";
+    case AbortReason::kMissionTimeout: return "the mission did not end within mission.timeout_s";
+    case AbortReason::kBadMission: return "the mission path could not be built";
+    case AbortReason::kOperatorStop: return "stopped by the operator (SIGINT/SIGTERM)";
   }
   return "unknown";
 }
@@ -112,14 +107,13 @@ HostLoop::HostLoop(const HostConfig& config, LoopIo io)
   if (config.mission.legs.empty() ||
       !path_.build(config.mission.humanoid_start, config.mission.legs.data(), config.mission.legs.size())) {
     throw std::invalid_argument("mission.legs: the mission path could not be built (1.." +
-                                std::to_string(navigation::kMaxLegs) +
-                                " legs, straights > 0, turns non-zero)");
+                                std::to_string(navigation::kMaxLegs) + " legs, straights > 0, turns non-zero)");
   }
   if (!(config.navigation.sequencer.leg_done_m > config.navigation.humanoid.walk_done_m)) {
     // Else the humanoid could stop for good inside walk_done of a leg's end but outside leg_done.
     throw std::invalid_argument("navigation.sequencer.leg_done_m must be greater than navigation.humanoid.walk_done_m");
   }
-    sequencer_ = std::make_unique<navigation::MissionSequencer>(path_, config.navigation.sequencer);
+  sequencer_ = std::make_unique<navigation::MissionSequencer>(path_, config.navigation.sequencer);
   for (const navigation::Box& b : config.navigation.obstacles) {
     if (!follower_.add_obstacle(b)) {
       throw std::invalid_argument("navigation.obstacles: more than " + std::to_string(navigation::kMaxObstacles) +
@@ -139,8 +133,8 @@ void HostLoop::observe_marker(const CameraFrame& frame, std::int64_t now_ns) noe
   const coopnav::Pose2D R = slam_->pose();
   pose::HumanoidPoseEstimate est;
   // Thesis §4.8: the humanoid in the world through the robot's SLAM pose and the head's angles.
-  if (pose::solve_humanoid_pose(pose_setup_, d.vertices_px, R, boards_.pan_rad(),
-                                boards_.tilt_rad(), est) != pose::HumanoidPoseStatus::kOk) {
+  if (pose::solve_humanoid_pose(pose_setup_, d.vertices_px, R, boards_.pan_rad(), boards_.tilt_rad(), est) !=
+      pose::HumanoidPoseStatus::kOk) {
     ++counters_.pose_failures;
     return;
   }
@@ -180,7 +174,8 @@ void HostLoop::navigate(std::int64_t now_ns, double dt_s, bool ir_up) noexcept {
     pan_cmd_rad_ = kSearchPanAmplitudeRad * std::sin(2.0 * kPi * seconds(since_start) / kSearchPanPeriodS);
     tilt_cmd_rad_ = tilt_towards_marker(config_.navigation.follower.distance_m);
     command_humanoid(navigator_.stop().command);
-    if (since_start > config_.mission.marker_search_timeout_ns) end(MissionOutcome::kAborted, AbortReason::kMarkerNeverFound, now_ns);
+    if (since_start > config_.mission.marker_search_timeout_ns)
+      end(MissionOutcome::kAborted, AbortReason::kMarkerNeverFound, now_ns);
     return;
   }
   const bool tracking = now_ns - humanoid_seen_ns_ <= config_.ir.tracking_lost_stop_ns;
@@ -231,8 +226,8 @@ rt::CycleResult HostLoop::cycle(std::uint64_t index, std::int64_t now_ns) noexce
   humanoid_fresh_ = false;
   floor_lines_ = 0;
 
-  boards_.drain(now_ns);                    // 1.
-  slam_->predict(boards_.take_increment());  // 2. Eq. 3.8–3.10
+  boards_.drain(now_ns);                                    // 1.
+  slam_->predict(boards_.take_increment());                 // 2. Eq. 3.8–3.10
   if (const CameraFrame* f = io_.floor_frames.acquire()) {  // 3.
     ++counters_.floor_frames;
     floor_lines_ = floor_->observe(f->image, *slam_).lines_used;
@@ -241,9 +236,8 @@ rt::CycleResult HostLoop::cycle(std::uint64_t index, std::int64_t now_ns) noexce
 
   // Safety before navigation.
   const std::int64_t hb_timeout = config_.can.heartbeat_timeout_ns;
-  if (outcome_ == MissionOutcome::kRunning &&
-      (boards_.silent(kWheelLeftNode, now_ns, start_ns_, hb_timeout) ||
-       boards_.silent(kWheelRightNode, now_ns, start_ns_, hb_timeout))) {
+  if (outcome_ == MissionOutcome::kRunning && (boards_.silent(kWheelLeftNode, now_ns, start_ns_, hb_timeout) ||
+                                               boards_.silent(kWheelRightNode, now_ns, start_ns_, hb_timeout))) {
     end(MissionOutcome::kAborted, AbortReason::kWheelBoardSilent, now_ns);
     if (boards_.send_emergency_stop(proto::StopReason::kBoardSilent)) ++counters_.estops_sent;
   }
@@ -301,8 +295,7 @@ rt::CycleResult HostLoop::cycle(std::uint64_t index, std::int64_t now_ns) noexce
   s.right_cmd_rad_s = right_cmd_;
   if (!telemetry_->push(s)) ++counters_.telemetry_dropped;
 
-  if (outcome_ != MissionOutcome::kRunning &&
-      now_ns - end_ns_ >= kStopCyclesAfterEnd * config_.loop.period_ns) {
+  if (outcome_ != MissionOutcome::kRunning && now_ns - end_ns_ >= kStopCyclesAfterEnd * config_.loop.period_ns) {
     return rt::CycleResult::kStop;
   }
   return rt::CycleResult::kContinue;

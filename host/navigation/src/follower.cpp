@@ -16,9 +16,7 @@ double viewing_angle(const coopnav::Pose2D& T_world_humanoid, double camera_x_m,
   return folded;
 }
 
-bool Follower::add_obstacle(const Box& box) noexcept {
-  return obstacles_.push_back(box);
-}
+bool Follower::add_obstacle(const Box& box) noexcept { return obstacles_.push_back(box); }
 
 bool Follower::collides(double x, double y) const noexcept {
   for (const Box& b : obstacles_) {

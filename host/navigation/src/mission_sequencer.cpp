@@ -9,16 +9,11 @@ namespace coopnav::navigation {
 
 const char* phase_name(MissionPhase phase) noexcept {
   switch (phase) {
-    case MissionPhase::kStraight:
-      return "straight";
-    case MissionPhase::kCurveTurn:
-      return "curve: turning";
-    case MissionPhase::kCurveReposition:
-      return "curve: repositioning";
-    case MissionPhase::kFinalAlign:
-      return "final alignment";
-    case MissionPhase::kDone:
-      return "done";
+    case MissionPhase::kStraight: return "straight";
+    case MissionPhase::kCurveTurn: return "curve: turning";
+    case MissionPhase::kCurveReposition: return "curve: repositioning";
+    case MissionPhase::kFinalAlign: return "final alignment";
+    case MissionPhase::kDone: return "done";
   }
   return "";
 }
@@ -56,7 +51,8 @@ MissionDirective MissionSequencer::update(double dt_s, const coopnav::Pose2D& H,
       const MissionLeg& l = path_.leg(leg_);
       const coopnav::Pose2D& a = path_.pose_at_leg_start(leg_);
       const double humanoid_along = (H.x_m - a.x_m) * std::cos(a.yaw_rad) + (H.y_m - a.y_m) * std::sin(a.yaw_rad);
-      along_m_ = std::min({along_m_ + p_.reference_speed_m_s * dt_s, std::max(along_m_, humanoid_along + p_.reference_lead_max_m), l.value});
+      along_m_ = std::min({along_m_ + p_.reference_speed_m_s * dt_s,
+                           std::max(along_m_, humanoid_along + p_.reference_lead_max_m), l.value});
       const coopnav::Pose2D ref = path_.point_on_leg(leg_, along_m_);
       d.humanoid = HumanoidAction::kFollowReference;
       d.reference = {ref.x_m, ref.y_m, a.yaw_rad, along_m_ >= l.value};
@@ -94,9 +90,7 @@ MissionDirective MissionSequencer::update(double dt_s, const coopnav::Pose2D& H,
       }
       break;
     }
-    case MissionPhase::kDone:
-      d.humanoid = HumanoidAction::kStop;
-      break;
+    case MissionPhase::kDone: d.humanoid = HumanoidAction::kStop; break;
   }
   d.phase = phase_;
   d.leg = leg_;

@@ -68,20 +68,20 @@ Eigen::Matrix4d compute_ATR(const ModelPoints& R) noexcept {
   const double Rx0 = R[0].x(), Ry0 = R[0].y(), Rz0 = R[0].z();
 
   Eigen::Matrix4d A;
-  A(0, 0) = cb * ct;                                           // Eq. 2.38
-  A(0, 1) = cb * st;                                           // Eq. 2.39
-  A(0, 2) = -sb;                                               // Eq. 2.40
-  A(0, 3) = -Rx0 * cb * ct - Ry0 * cb * st + Rz0 * sb;         // Eq. 2.41
-  A(1, 0) = -ca * st + sa * sb * ct;                           // Eq. 2.42
-  A(1, 1) = ca * ct + sa * sb * st;                            // Eq. 2.43
-  A(1, 2) = sa * cb;                                           // Eq. 2.44
-  A(1, 3) = -Rx0 * A(1, 0) - Ry0 * A(1, 1) - Rz0 * A(1, 2);    // Eq. 2.45
-  A(2, 0) = sa * st + ca * sb * ct;                            // Eq. 2.46
-  A(2, 1) = -sa * ct + ca * sb * st;                           // Eq. 2.47
-  A(2, 2) = ca * cb;                                           // Eq. 2.48
-  A(2, 3) = -Rx0 * A(2, 0) - Ry0 * A(2, 1) - Rz0 * A(2, 2);    // Eq. 2.49
-  A(3, 0) = A(3, 1) = A(3, 2) = 0.0;                           // Eq. 2.50
-  A(3, 3) = 1.0;                                               // Eq. 2.51
+  A(0, 0) = cb * ct;                                         // Eq. 2.38
+  A(0, 1) = cb * st;                                         // Eq. 2.39
+  A(0, 2) = -sb;                                             // Eq. 2.40
+  A(0, 3) = -Rx0 * cb * ct - Ry0 * cb * st + Rz0 * sb;       // Eq. 2.41
+  A(1, 0) = -ca * st + sa * sb * ct;                         // Eq. 2.42
+  A(1, 1) = ca * ct + sa * sb * st;                          // Eq. 2.43
+  A(1, 2) = sa * cb;                                         // Eq. 2.44
+  A(1, 3) = -Rx0 * A(1, 0) - Ry0 * A(1, 1) - Rz0 * A(1, 2);  // Eq. 2.45
+  A(2, 0) = sa * st + ca * sb * ct;                          // Eq. 2.46
+  A(2, 1) = -sa * ct + ca * sb * st;                         // Eq. 2.47
+  A(2, 2) = ca * cb;                                         // Eq. 2.48
+  A(2, 3) = -Rx0 * A(2, 0) - Ry0 * A(2, 1) - Rz0 * A(2, 2);  // Eq. 2.49
+  A(3, 0) = A(3, 1) = A(3, 2) = 0.0;                         // Eq. 2.50
+  A(3, 3) = 1.0;                                             // Eq. 2.51
   return A;
 }
 
@@ -98,10 +98,8 @@ Eigen::Matrix4d compute_CTB(const ImagePoints& I) noexcept {
   const double cr = std::cos(rho), sr = std::sin(rho);
 
   Eigen::Matrix4d C;  // Eq. 2.55
-  C << cf * cr + sf * sw * sr, -cf * sr + sf * sw * cr, sf * cw, 0.0,
-       cw * sr, cw * cr, -sw, 0.0,
-       -sf * cr + cf * sw * sr, sf * sr + cf * sw * cr, cf * cw, 0.0,
-       0.0, 0.0, 0.0, 1.0;
+  C << cf * cr + sf * sw * sr, -cf * sr + sf * sw * cr, sf * cw, 0.0, cw * sr, cw * cr, -sw, 0.0,
+      -sf * cr + cf * sw * sr, sf * sr + cf * sw * cr, cf * cw, 0.0, 0.0, 0.0, 0.0, 1.0;
   return C;
 }
 
@@ -130,8 +128,8 @@ Eigen::Matrix3d orthonormalize_rotation(const Eigen::Matrix3d& m) noexcept {
   return U * V.transpose();
 }
 
-P4PStatus solve_kamata_p4p(const ModelPoints& p_marker_m, const ImagePoints& xn,
-                           Eigen::Isometry3d& T_camera_marker, const P4PTolerances& tol) noexcept {
+P4PStatus solve_kamata_p4p(const ModelPoints& p_marker_m, const ImagePoints& xn, Eigen::Isometry3d& T_camera_marker,
+                           const P4PTolerances& tol) noexcept {
   if (!all_finite(p_marker_m, xn)) return P4PStatus::kNonFiniteInput;
   if (const P4PStatus s = check_model(p_marker_m, tol); s != P4PStatus::kOk) return s;
   if (image_edge_on(xn, tol)) return P4PStatus::kMarkerEdgeOn;
@@ -157,14 +155,14 @@ P4PStatus solve_kamata_p4p(const ModelPoints& p_marker_m, const ImagePoints& xn,
   }
 
   const double Ax1 = A[1].x(), Ax2 = A[2].x(), Ay2 = A[2].y(), Ax3 = A[3].x(), Ay3 = A[3].y();
-  const double b1 = k * (Ax2 * Ay3 - Ax3 * Ay2);             // Eq. 2.56
-  const double b2 = Bx[2] * Ax2 * Ay3 - Bx[3] * Ax3 * Ay2;   // Eq. 2.57
-  const double b3 = (Bx[2] - Bx[3]) * Ay2 * Ay3;             // Eq. 2.58
-  const double b4 = Bx[2] * Ay3 - Bx[3] * Ay2;               // Eq. 2.59
-  const double b5 = By[2] * Ax2 * Ay3 - By[3] * Ax3 * Ay2;   // Eq. 2.60
-  const double b6 = (By[2] - By[3]) * Ay2 * Ay3;             // Eq. 2.61
-  const double b7 = By[2] * Ay3 - By[3] * Ay2;               // Eq. 2.62
-  const double b8 = k * Ax1 * (b4 * b6 - b7 * b3) - Bx[1] * b1 * b6;       // Eq. 2.63
+  const double b1 = k * (Ax2 * Ay3 - Ax3 * Ay2);                                // Eq. 2.56
+  const double b2 = Bx[2] * Ax2 * Ay3 - Bx[3] * Ax3 * Ay2;                      // Eq. 2.57
+  const double b3 = (Bx[2] - Bx[3]) * Ay2 * Ay3;                                // Eq. 2.58
+  const double b4 = Bx[2] * Ay3 - Bx[3] * Ay2;                                  // Eq. 2.59
+  const double b5 = By[2] * Ax2 * Ay3 - By[3] * Ax3 * Ay2;                      // Eq. 2.60
+  const double b6 = (By[2] - By[3]) * Ay2 * Ay3;                                // Eq. 2.61
+  const double b7 = By[2] * Ay3 - By[3] * Ay2;                                  // Eq. 2.62
+  const double b8 = k * Ax1 * (b4 * b6 - b7 * b3) - Bx[1] * b1 * b6;            // Eq. 2.63
   const double b9 = Bx[1] * (Ax1 * (b4 * b6 - b7 * b3) - (b2 * b6 - b5 * b3));  // Eq. 2.64
   if (!(std::abs(Bx[1]) > tol.min_b9_factor_Bx1)) return P4PStatus::kDegenerateB9;
   if (!(std::abs(b9) > tol.min_b9_ratio * (std::abs(b8) + std::abs(b9)))) return P4PStatus::kDegenerateB9;
@@ -177,19 +175,16 @@ P4PStatus solve_kamata_p4p(const ModelPoints& p_marker_m, const ImagePoints& xn,
   // Eq. 2.68. Both forms are exact on consistent data; the thesis takes the
   // first unless b6 = 0. We take the one with the larger divisor, which is the
   // thesis's rule made robust to b6 ≈ 0 under noise.
-  const double c32 = (std::abs(b6) >= std::abs(b3)) ? -(b5 * c31 + b7 * c34) / b6
-                                                    : -(b1 * c11 + b2 * c31 + b4 * c34) / b3;
+  const double c32 =
+      (std::abs(b6) >= std::abs(b3)) ? -(b5 * c31 + b7 * c34) / b6 : -(b1 * c11 + b2 * c31 + b4 * c34) / b3;
   const double c12 = (k * Ax2 * c11 + Bx[2] * Ax2 * c31 + Bx[2] * Ay2 * c32 + Bx[2] * c34) / (-k * Ay2);  // Eq. 2.67
-  const double c22 = -By[2] * (Ax2 * c31 + Ay2 * c32 + c34) / (k * Ay2);  // Eq. 2.69
-  const double c13 = -c22 * c31;                                          // Eq. 2.70
-  const double c23 = c12 * c31 - c11 * c32;                               // Eq. 2.71
-  const double c33 = c11 * c22;                                           // Eq. 2.73
+  const double c22 = -By[2] * (Ax2 * c31 + Ay2 * c32 + c34) / (k * Ay2);                                  // Eq. 2.69
+  const double c13 = -c22 * c31;                                                                          // Eq. 2.70
+  const double c23 = c12 * c31 - c11 * c32;                                                               // Eq. 2.71
+  const double c33 = c11 * c22;                                                                           // Eq. 2.73
 
   Eigen::Matrix4d BTA;  // c14 = c21 = c24 = c41 = c42 = c43 = 0 (Eq. 2.72), c44 = 1 (Eq. 2.74)
-  BTA << c11, c12, c13, 0.0,
-         0.0, c22, c23, 0.0,
-         c31, c32, c33, c34,
-         0.0, 0.0, 0.0, 1.0;
+  BTA << c11, c12, c13, 0.0, 0.0, c22, c23, 0.0, c31, c32, c33, c34, 0.0, 0.0, 0.0, 1.0;
 
   const Eigen::Matrix4d CTR = CTB * BTA * ATR;  // Eq. 2.34
   if (!CTR.allFinite()) return P4PStatus::kDegenerateB9;

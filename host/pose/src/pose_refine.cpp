@@ -60,8 +60,8 @@ double refine_pose_gauss_newton(const ModelPoints& p_marker_m, const ImagePoints
     Eigen::Isometry3d candidate = T_camera_marker;
     const double angle_rad = xi.head<3>().norm();
     const Eigen::Matrix3d dR = angle_rad > 0.0
-        ? Eigen::AngleAxisd(angle_rad, xi.head<3>() / angle_rad).toRotationMatrix()
-        : Eigen::Matrix3d::Identity();
+                                   ? Eigen::AngleAxisd(angle_rad, xi.head<3>() / angle_rad).toRotationMatrix()
+                                   : Eigen::Matrix3d::Identity();
     candidate.linear() = dR * T_camera_marker.linear();
     candidate.translation() = dR * T_camera_marker.translation() + xi.tail<3>();
     const double candidate_rms = reprojection_rms(p_marker_m, xn, candidate);

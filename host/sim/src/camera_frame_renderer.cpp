@@ -38,9 +38,10 @@ bool finite_bounds(const PlaneBounds& b) noexcept {
 // False when no part is in front.
 bool normalised_box(const Eigen::Isometry3d& T_camera_patch, const PlaneBounds& b, double& x_min, double& x_max,
                     double& y_min, double& y_max) {
-  const std::array<Eigen::Vector3d, 4> quad = {
-      T_camera_patch * Eigen::Vector3d(b.x_min_m, b.y_min_m, 0.0), T_camera_patch * Eigen::Vector3d(b.x_max_m, b.y_min_m, 0.0),
-      T_camera_patch * Eigen::Vector3d(b.x_max_m, b.y_max_m, 0.0), T_camera_patch * Eigen::Vector3d(b.x_min_m, b.y_max_m, 0.0)};
+  const std::array<Eigen::Vector3d, 4> quad = {T_camera_patch * Eigen::Vector3d(b.x_min_m, b.y_min_m, 0.0),
+                                               T_camera_patch * Eigen::Vector3d(b.x_max_m, b.y_min_m, 0.0),
+                                               T_camera_patch * Eigen::Vector3d(b.x_max_m, b.y_max_m, 0.0),
+                                               T_camera_patch * Eigen::Vector3d(b.x_min_m, b.y_max_m, 0.0)};
   std::array<Eigen::Vector3d, 8> kept;
   std::size_t count = 0;
   for (std::size_t i = 0; i < quad.size(); ++i) {

@@ -13,8 +13,7 @@ namespace coopnav::sim {
 CornerRays corner_rays(const CameraIntrinsics& k) {
   CornerRays c;
   c.stride = k.width_px + 1;
-  const std::size_t count =
-      static_cast<std::size_t>(c.stride) * static_cast<std::size_t>(k.height_px + 1);
+  const std::size_t count = static_cast<std::size_t>(c.stride) * static_cast<std::size_t>(k.height_px + 1);
   c.x.resize(count);
   c.y.resize(count);
   for (int v = 0; v <= k.height_px; ++v) {
@@ -31,9 +30,9 @@ CornerRays corner_rays(const CameraIntrinsics& k) {
 
 CameraRayCache::CameraRayCache(const CameraIntrinsics& k, int supersample) : k_(k), n_(supersample) {
   if (k.width_px <= 0 || k.height_px <= 0 || supersample < 1) {
-    throw std::invalid_argument("camera ray cache: image size and supersample must be positive (width_px=" +
-                                std::to_string(k.width_px) + ", height_px=" + std::to_string(k.height_px) +
-                                ", supersample=" + std::to_string(supersample) + ")");
+    throw std::invalid_argument(
+        "camera ray cache: image size and supersample must be positive (width_px=" + std::to_string(k.width_px) +
+        ", height_px=" + std::to_string(k.height_px) + ", supersample=" + std::to_string(supersample) + ")");
   }
   const CornerRays corners = corner_rays(k);
   rays64_.create(k.height_px * n_, k.width_px * n_, CV_64FC2);
@@ -72,8 +71,7 @@ CameraRayCache::CameraRayCache(const CameraIntrinsics& k, int supersample) : k_(
   y_max_ = *std::max_element(row_y_max_.begin(), row_y_max_.end());
 }
 
-bool CameraRayCache::sample_box(double x_min, double x_max, double y_min, double y_max,
-                                cv::Rect& box) const noexcept {
+bool CameraRayCache::sample_box(double x_min, double x_max, double y_min, double y_max, cv::Rect& box) const noexcept {
   int c0 = -1, c1 = -1, r0 = -1, r1 = -1;
   for (std::size_t c = 0; c < col_x_min_.size(); ++c) {
     if (col_x_max_[c] >= x_min && col_x_min_[c] <= x_max) {

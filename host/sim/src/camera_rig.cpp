@@ -23,9 +23,9 @@ CameraIntrinsics marker_camera_intrinsics(const CameraMarkerSpec& spec) noexcept
 Eigen::Isometry3d T_robot_marker_camera(const PanTiltMount& mount, double pan_rad, double tilt_rad) noexcept {
   Eigen::Isometry3d T_robot_head = Eigen::Isometry3d::Identity();
   T_robot_head.translation() = Eigen::Vector3d(mount.x_m, mount.y_m, mount.z_m);
-  T_robot_head.linear() = (Eigen::AngleAxisd(pan_rad, Eigen::Vector3d::UnitZ()) *
-                           Eigen::AngleAxisd(tilt_rad, Eigen::Vector3d::UnitY()))
-                              .toRotationMatrix();
+  T_robot_head.linear() =
+      (Eigen::AngleAxisd(pan_rad, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(tilt_rad, Eigen::Vector3d::UnitY()))
+          .toRotationMatrix();
   Eigen::Isometry3d T_head_camera = Eigen::Isometry3d::Identity();
   Eigen::Matrix3d R;
   // Columns: camera x (head right), camera y (head down), camera z (head forward).

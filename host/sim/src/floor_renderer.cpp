@@ -32,8 +32,7 @@ std::vector<FloorLine> grid_lines(const FloorGrid& grid) {
     lines.push_back(canonical_line({origin_on_x + i * grid.spacing_x_m, grid.rotation_rad}));
   }
   for (int j = 0; j < grid.count_y; ++j) {
-    lines.push_back(
-        canonical_line({origin_on_y + j * grid.spacing_y_m, grid.rotation_rad + kPi / 2.0}));
+    lines.push_back(canonical_line({origin_on_y + j * grid.spacing_y_m, grid.rotation_rad + kPi / 2.0}));
   }
   return lines;
 }
@@ -48,8 +47,8 @@ ShadeFn make_floor_shade(std::vector<FloorLine> lines, const FloorAppearance& ap
     normals.push_back({std::cos(l.alpha_rad), std::sin(l.alpha_rad), l.rho_m});
   }
   const double half_width_m = 0.5 * appearance.line_width_m;
-  return [normals = std::move(normals), half_width_m, tile = appearance.tile_bgr,
-          joint = appearance.line_bgr](double x_m, double y_m) -> cv::Vec3f {
+  return [normals = std::move(normals), half_width_m, tile = appearance.tile_bgr, joint = appearance.line_bgr](
+             double x_m, double y_m) -> cv::Vec3f {
     for (const Normal& n : normals) {
       // Eq. 2.9: signed distance of (x, y) from the line.
       if (std::abs(x_m * n.cos_a + y_m * n.sin_a - n.rho_m) <= half_width_m) return joint;

@@ -6,8 +6,7 @@
 
 namespace coopnav::sim {
 
-HumanoidModel::HumanoidModel(const HumanoidParams& params, const coopnav::Pose2D& T_world_humanoid,
-                             std::uint64_t seed)
+HumanoidModel::HumanoidModel(const HumanoidParams& params, const coopnav::Pose2D& T_world_humanoid, std::uint64_t seed)
     : params_(params), pose_(T_world_humanoid), rng_(seed) {
   // The drift's sign is a property of this humanoid's feet on this floor: one draw per run.
   drift_rad_per_m_ = (rng_() & 1u) ? params_.yaw_drift_rad_per_m : -params_.yaw_drift_rad_per_m;
@@ -41,7 +40,8 @@ void HumanoidModel::step(double t_s, double dt_s) noexcept {
     const double ds = speed * dt_s;
     const double dist = std::abs(ds);
     // Heading changes over the step: constant drift plus a random walk.
-    const double dyaw = drift_rad_per_m_ * dist + params_.yaw_noise_rad_per_sqrt_m * std::sqrt(dist) * unit_normal_(rng_);
+    const double dyaw =
+        drift_rad_per_m_ * dist + params_.yaw_noise_rad_per_sqrt_m * std::sqrt(dist) * unit_normal_(rng_);
     const double mid_yaw = pose_.yaw_rad + 0.5 * dyaw;
     const double lateral = params_.lateral_slip_ratio * dist * unit_normal_(rng_);
     pose_.x_m += ds * std::cos(mid_yaw) - lateral * std::sin(mid_yaw);

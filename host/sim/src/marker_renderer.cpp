@@ -35,8 +35,8 @@ std::array<FlatPatch, 2> humanoid_patches(const Eigen::Isometry3d& T_world_human
   back.T_world_patch = T_world_marker;
   back.T_world_patch.translate(Eigen::Vector3d(0.0, 0.0, -0.01));
   const double centre_m = body.mount.centre_height_m;
-  back.bounds = PlaneBounds::rectangle(-body.torso_width_m / 2, body.torso_width_m / 2,
-                                       body.torso_bottom_m - centre_m, body.torso_top_m - centre_m);
+  back.bounds = PlaneBounds::rectangle(-body.torso_width_m / 2, body.torso_width_m / 2, body.torso_bottom_m - centre_m,
+                                       body.torso_top_m - centre_m);
   back.shade = FlatPatch::Shade::kUniform;
   back.bgr = body.body_bgr;
   return {back, make_marker_patch(T_world_marker, look)};
@@ -53,8 +53,8 @@ ScenePlane make_plain_floor(cv::Vec3f bgr) {
   return p;
 }
 
-ScenePlane make_blob_plane(const Eigen::Isometry3d& T_world_plane, BlobShape shape, double width_m,
-                           double height_m, const RhombusMarkerLook& look) {
+ScenePlane make_blob_plane(const Eigen::Isometry3d& T_world_plane, BlobShape shape, double width_m, double height_m,
+                           const RhombusMarkerLook& look) {
   const double a = width_m / 2, b = height_m / 2;
   ScenePlane p;
   p.T_world_plane = T_world_plane;
@@ -63,7 +63,9 @@ ScenePlane make_blob_plane(const Eigen::Isometry3d& T_world_plane, BlobShape sha
   const cv::Vec3f blob = look.marker_bgr, card = look.card_bgr;
   switch (shape) {
     case BlobShape::kEllipse:
-      p.shade = [a, b, blob, card](double x, double y) { return (x * x) / (a * a) + (y * y) / (b * b) <= 1.0 ? blob : card; };
+      p.shade = [a, b, blob, card](double x, double y) {
+        return (x * x) / (a * a) + (y * y) / (b * b) <= 1.0 ? blob : card;
+      };
       break;
     case BlobShape::kRectangle:
       p.shade = [a, b, blob, card](double x, double y) { return std::abs(x) <= a && std::abs(y) <= b ? blob : card; };

@@ -10,7 +10,8 @@
 
 namespace coopnav::sim {
 
-loop::HostConfig mission_host_config(const WorldScenario& ws, const loop::HostConfig& base, std::uint16_t irtrans_port) {
+loop::HostConfig mission_host_config(const WorldScenario& ws, const loop::HostConfig& base,
+                                     std::uint16_t irtrans_port) {
   const Scenario& s = ws.scenario;
   const WorldSpec& w = ws.world;
   if (w.mission.empty()) throw std::invalid_argument(s.source + ": the scenario has no `mission` section");

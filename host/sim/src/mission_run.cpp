@@ -215,9 +215,11 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
   MissionRecord record;
   record.summary.scenario = options.scenario_name;
   record.summary.seed = options.seed;
-  for (std::size_t i = 0; i <= host.path().leg_count(); ++i) record.ideal_path.push_back(host.path().pose_at_leg_start(i));
+  for (std::size_t i = 0; i <= host.path().leg_count(); ++i)
+    record.ideal_path.push_back(host.path().pose_at_leg_start(i));
   const std::int64_t period_ns = config.loop.period_ns;
-  record.samples.reserve(static_cast<std::size_t>(config.mission.timeout_ns / period_ns / options.record_every_cycles) + 16);
+  record.samples.reserve(static_cast<std::size_t>(config.mission.timeout_ns / period_ns / options.record_every_cycles) +
+                         16);
   Recorder recorder(host.path(), config.camera_marker.frame_period_ns, options.record_every_cycles);
   FrameSchedule frames{config.camera_floor.frame_period_ns, config.camera_marker.frame_period_ns};
 

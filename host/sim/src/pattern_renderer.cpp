@@ -25,8 +25,7 @@ std::vector<Eigen::Vector2d> grid_points(int cols, int rows, double spacing_m) {
   return p;
 }
 
-bool board_inside_image(const CameraIntrinsics& k, const PlaneBounds& b, const Eigen::Isometry3d& T,
-                        double border_px) {
+bool board_inside_image(const CameraIntrinsics& k, const PlaneBounds& b, const Eigen::Isometry3d& T, double border_px) {
   // The board's outline, sampled densely enough for the distortion's curvature.
   constexpr int kSamplesPerEdge = 16;
   for (int e = 0; e < 4; ++e) {
@@ -53,8 +52,8 @@ bool board_inside_image(const CameraIntrinsics& k, const PlaneBounds& b, const E
 }  // namespace
 
 ScenePlane make_line_grid_plane(const LineGridPattern& p, const Eigen::Isometry3d& T_world_pattern) {
-  if (p.cols < 2 || p.rows < 2 || !(p.spacing_m > 0.0) || !(p.line_width_m > 0.0) ||
-      !(p.overhang_m >= 0.0) || !(p.margin_m >= 0.0)) {
+  if (p.cols < 2 || p.rows < 2 || !(p.spacing_m > 0.0) || !(p.line_width_m > 0.0) || !(p.overhang_m >= 0.0) ||
+      !(p.margin_m >= 0.0)) {
     throw std::invalid_argument(
         "make_line_grid_plane: need >= 2 x 2 lines, positive spacing and width, "
         "non-negative overhang and margin");
@@ -66,10 +65,9 @@ ScenePlane make_line_grid_plane(const LineGridPattern& p, const Eigen::Isometry3
   plane.bounds = PlaneBounds::rectangle(-margin, x_end + margin, -margin, y_end + margin);
   plane.shade = [p, x_end, y_end, ext](double x_m, double y_m) -> cv::Vec3f {
     const double half_w = 0.5 * p.line_width_m;
-    const bool on_vertical = y_m >= -ext && y_m <= y_end + ext &&
-                             distance_to_lines(x_m, p.spacing_m, p.cols) <= half_w;
-    const bool on_horizontal = x_m >= -ext && x_m <= x_end + ext &&
-                               distance_to_lines(y_m, p.spacing_m, p.rows) <= half_w;
+    const bool on_vertical = y_m >= -ext && y_m <= y_end + ext && distance_to_lines(x_m, p.spacing_m, p.cols) <= half_w;
+    const bool on_horizontal =
+        x_m >= -ext && x_m <= x_end + ext && distance_to_lines(y_m, p.spacing_m, p.rows) <= half_w;
     return on_vertical || on_horizontal ? p.ink_bgr : p.board_bgr;
   };
   return plane;
@@ -86,8 +84,7 @@ ScenePlane make_chessboard_plane(const ChessboardPattern& p, const Eigen::Isomet
   const double x_lo = -s, x_hi = p.inner_cols * s, y_lo = -s, y_hi = p.inner_rows * s;
   ScenePlane plane;
   plane.T_world_plane = T_world_pattern;
-  plane.bounds = PlaneBounds::rectangle(x_lo - p.margin_m, x_hi + p.margin_m, y_lo - p.margin_m,
-                                        y_hi + p.margin_m);
+  plane.bounds = PlaneBounds::rectangle(x_lo - p.margin_m, x_hi + p.margin_m, y_lo - p.margin_m, y_hi + p.margin_m);
   plane.shade = [p, x_lo, x_hi, y_lo, y_hi](double x_m, double y_m) -> cv::Vec3f {
     if (x_m < x_lo || x_m >= x_hi || y_m < y_lo || y_m >= y_hi) return p.light_bgr;
     const long i = static_cast<long>(std::floor(x_m / p.square_m));
@@ -110,14 +107,13 @@ PlaneBounds board_bounds(const ScenePlane& pattern_plane) noexcept { return patt
 std::vector<Eigen::Isometry3d> generate_view_poses(const CameraIntrinsics& k, const PlaneBounds& board,
                                                    const ViewPoseOptions& o) {
   if (o.count < 1) throw std::invalid_argument("generate_view_poses: count must be >= 1");
-  if (!std::isfinite(board.x_min_m) || !std::isfinite(board.x_max_m) ||
-      !std::isfinite(board.y_min_m) || !std::isfinite(board.y_max_m)) {
+  if (!std::isfinite(board.x_min_m) || !std::isfinite(board.x_max_m) || !std::isfinite(board.y_min_m) ||
+      !std::isfinite(board.y_max_m)) {
     throw std::invalid_argument("generate_view_poses: the board must be bounded");
   }
   std::mt19937 rng(o.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const Eigen::Vector3d centre(0.5 * (board.x_min_m + board.x_max_m),
-                               0.5 * (board.y_min_m + board.y_max_m), 0.0);
+  const Eigen::Vector3d centre(0.5 * (board.x_min_m + board.x_max_m), 0.5 * (board.y_min_m + board.y_max_m), 0.0);
   const double board_w = board.x_max_m - board.x_min_m;
   const double base_distance_m = k.fx * board_w / (o.fill_fraction * k.width_px);
 
@@ -151,8 +147,7 @@ std::vector<Eigen::Isometry3d> generate_view_poses(const CameraIntrinsics& k, co
 }
 
 void render_pattern_view(const CameraIntrinsics& k, const ScenePlane& pattern_plane,
-                         const Eigen::Isometry3d& T_camera_pattern, const RenderOptions& options,
-                         cv::Mat& out) {
+                         const Eigen::Isometry3d& T_camera_pattern, const RenderOptions& options, cv::Mat& out) {
   Scene scene;
   ScenePlane plane = pattern_plane;
   plane.T_world_plane = Eigen::Isometry3d::Identity();  // the pattern's frame is the world

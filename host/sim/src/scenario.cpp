@@ -20,8 +20,9 @@ using Reader = YamlReader;
 std::vector<FloorLine> parse_lines(const Reader& r, const YAML::Node& lines) {
   if (!lines.IsSequence()) r.fail(lines, "floor.lines", "expected a list of {rho_m, alpha_deg}");
   if (lines.size() > kMaxFloorLines) {
-    r.fail(lines, "floor.lines",
-           "at most " + std::to_string(kMaxFloorLines) + " lines (a floor has tens), got " + std::to_string(lines.size()));
+    r.fail(
+        lines, "floor.lines",
+        "at most " + std::to_string(kMaxFloorLines) + " lines (a floor has tens), got " + std::to_string(lines.size()));
   }
   std::vector<FloorLine> out;
   for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -36,7 +37,8 @@ std::vector<FloorLine> parse_lines(const Reader& r, const YAML::Node& lines) {
 
 FloorGrid parse_grid(const Reader& r, const YAML::Node& g) {
   const std::string key = "floor.grid";
-  r.check_keys(g, key, {"spacing_x_m", "spacing_y_m", "count_x", "count_y", "origin_x_m", "origin_y_m", "rotation_deg"});
+  r.check_keys(g, key,
+               {"spacing_x_m", "spacing_y_m", "count_x", "count_y", "origin_x_m", "origin_y_m", "rotation_deg"});
   FloorGrid grid;
   grid.spacing_x_m = r.number(g, key, "spacing_x_m");
   grid.spacing_y_m = r.number(g, key, "spacing_y_m");
@@ -102,13 +104,14 @@ RobotSpec parse_robot(const Reader& r, const YAML::Node& n, RobotPathRule path_r
                 wrap_angle(deg_to_rad(r.number(start, "robot.start", "yaw_deg")))};
   const YAML::Node path = n["path"];
   if (!path && path_rule == RobotPathRule::kRequired)
-    r.fail(n, "robot.path", "missing (the SLAM experiment drives the robot along it; only a file with a "
-                            "'mission' may leave it out)");
+    r.fail(n, "robot.path",
+           "missing (the SLAM experiment drives the robot along it; only a file with a "
+           "'mission' may leave it out)");
   if (path) {
     if (!path.IsSequence() || path.size() == 0) r.fail(path, "robot.path", "expected a non-empty list");
     if (path.size() > kMaxPathSegments) {
-      r.fail(path, "robot.path", "at most " + std::to_string(kMaxPathSegments) + " entries, got " +
-                                     std::to_string(path.size()));
+      r.fail(path, "robot.path",
+             "at most " + std::to_string(kMaxPathSegments) + " entries, got " + std::to_string(path.size()));
     }
     for (std::size_t i = 0; i < path.size(); ++i)
       spec.path.push_back(parse_segment(r, path[i], "robot.path[" + std::to_string(i) + "]"));
@@ -151,8 +154,9 @@ CameraFloorSpec parse_camera(const Reader& r, const YAML::Node& n) {
 
 OdometrySpec parse_odometry(const Reader& r, const YAML::Node& n) {
   const std::string key = "odometry";
-  r.check_keys(n, key, {"wheel_radius_m", "baseline_m", "ticks_per_rev", "wheel_radius_right_error",
-                        "wheel_radius_left_error", "baseline_error", "slip_sigma", "noise_gain"});
+  r.check_keys(n, key,
+               {"wheel_radius_m", "baseline_m", "ticks_per_rev", "wheel_radius_right_error", "wheel_radius_left_error",
+                "baseline_error", "slip_sigma", "noise_gain"});
   OdometrySpec o;
   o.wheel_radius_m = r.number(n, key, "wheel_radius_m");
   o.baseline_m = r.number(n, key, "baseline_m");
@@ -175,15 +179,17 @@ OdometrySpec parse_odometry(const Reader& r, const YAML::Node& n) {
 
 FilterSpec parse_filter(const Reader& r, const YAML::Node& n) {
   const std::string key = "filter";
-  r.check_keys(n, key, {"sigma_image_px", "sigma_rho_m", "sigma_alpha_deg", "initial_sigma_xy_m", "initial_sigma_yaw_deg",
-                        "calibration_sigma_radius", "calibration_sigma_baseline"});
+  r.check_keys(n, key,
+               {"sigma_image_px", "sigma_rho_m", "sigma_alpha_deg", "initial_sigma_xy_m", "initial_sigma_yaw_deg",
+                "calibration_sigma_radius", "calibration_sigma_baseline"});
   FilterSpec f;
   f.sigma_image_px = r.number_or(n, key, "sigma_image_px", f.sigma_image_px);
   r.positive(n, key, "sigma_image_px", f.sigma_image_px);
   f.sigma_rho_m = r.number_or(n, key, "sigma_rho_m", f.sigma_rho_m);
   f.sigma_alpha_rad = deg_to_rad(r.number_or(n, key, "sigma_alpha_deg", rad_to_deg(f.sigma_alpha_rad)));
   f.initial_sigma_xy_m = r.number_or(n, key, "initial_sigma_xy_m", f.initial_sigma_xy_m);
-  f.initial_sigma_yaw_rad = deg_to_rad(r.number_or(n, key, "initial_sigma_yaw_deg", rad_to_deg(f.initial_sigma_yaw_rad)));
+  f.initial_sigma_yaw_rad =
+      deg_to_rad(r.number_or(n, key, "initial_sigma_yaw_deg", rad_to_deg(f.initial_sigma_yaw_rad)));
   r.positive(n, key, "sigma_rho_m", f.sigma_rho_m);
   r.positive(n, key, "sigma_alpha_deg", f.sigma_alpha_rad);
   r.positive(n, key, "initial_sigma_xy_m", f.initial_sigma_xy_m);

@@ -36,8 +36,7 @@ PreparedPlane prepare(const ScenePlane& p) {
 
 // Plain-double ray casting (the inner loop of render(); Eigen temporaries
 // would dominate its cost in unoptimised sanitizer builds).
-bool trace_prepared(const std::vector<PreparedPlane>& planes, const double o[3], const double d[3],
-                    cv::Vec3f& colour) {
+bool trace_prepared(const std::vector<PreparedPlane>& planes, const double o[3], const double d[3], cv::Vec3f& colour) {
   double best_t = std::numeric_limits<double>::infinity();
   const PreparedPlane* best = nullptr;
   double best_x = 0.0, best_y = 0.0;
@@ -48,10 +47,8 @@ bool trace_prepared(const std::vector<PreparedPlane>& planes, const double o[3],
     const double t = (pp.normal[0] * q[0] + pp.normal[1] * q[1] + pp.normal[2] * q[2]) / denom;
     if (!(t > 1e-9) || t >= best_t) continue;
     const double r[3] = {t * d[0] - q[0], t * d[1] - q[1], t * d[2] - q[2]};  // hit - origin
-    const double x = pp.R_plane_world[0][0] * r[0] + pp.R_plane_world[0][1] * r[1] +
-                     pp.R_plane_world[0][2] * r[2];
-    const double y = pp.R_plane_world[1][0] * r[0] + pp.R_plane_world[1][1] * r[1] +
-                     pp.R_plane_world[1][2] * r[2];
+    const double x = pp.R_plane_world[0][0] * r[0] + pp.R_plane_world[0][1] * r[1] + pp.R_plane_world[0][2] * r[2];
+    const double y = pp.R_plane_world[1][0] * r[0] + pp.R_plane_world[1][1] * r[1] + pp.R_plane_world[1][2] * r[2];
     if (!pp.plane->bounds.contains(x, y)) continue;
     best_t = t;
     best = &pp;
@@ -65,13 +62,11 @@ bool trace_prepared(const std::vector<PreparedPlane>& planes, const double o[3],
 
 void check_arguments(const CameraIntrinsics& k, const Scene& scene, const RenderOptions& options) {
   if (k.width_px <= 0 || k.height_px <= 0) {
-    throw std::invalid_argument("render: camera image size must be positive (width_px=" +
-                                std::to_string(k.width_px) +
+    throw std::invalid_argument("render: camera image size must be positive (width_px=" + std::to_string(k.width_px) +
                                 ", height_px=" + std::to_string(k.height_px) + ")");
   }
   if (options.supersample < 1) {
-    throw std::invalid_argument("render: supersample must be >= 1 (got " +
-                                std::to_string(options.supersample) + ")");
+    throw std::invalid_argument("render: supersample must be >= 1 (got " + std::to_string(options.supersample) + ")");
   }
   for (const ScenePlane& p : scene.planes) {
     if (!p.shade) throw std::invalid_argument("render: a scene plane has no shade function");
@@ -86,8 +81,8 @@ double lighting_gain(const RenderOptions& o, int u, int v, int w, int h) {
 
 }  // namespace
 
-bool trace_ray(const Scene& scene, const Eigen::Vector3d& origin_world,
-               const Eigen::Vector3d& direction_world, cv::Vec3f& colour_bgr) {
+bool trace_ray(const Scene& scene, const Eigen::Vector3d& origin_world, const Eigen::Vector3d& direction_world,
+               cv::Vec3f& colour_bgr) {
   std::vector<PreparedPlane> planes;
   planes.reserve(scene.planes.size());
   for (const ScenePlane& p : scene.planes) planes.push_back(prepare(p));
@@ -96,8 +91,8 @@ bool trace_ray(const Scene& scene, const Eigen::Vector3d& origin_world,
   return trace_prepared(planes, o, d, colour_bgr);
 }
 
-void render(const CameraIntrinsics& k, const Eigen::Isometry3d& T_world_camera,
-            const Scene& scene, const RenderOptions& options, cv::Mat& out) {
+void render(const CameraIntrinsics& k, const Eigen::Isometry3d& T_world_camera, const Scene& scene,
+            const RenderOptions& options, cv::Mat& out) {
   check_arguments(k, scene, options);
   const int w = k.width_px, h = k.height_px, n = options.supersample;
 
@@ -137,8 +132,7 @@ void render(const CameraIntrinsics& k, const Eigen::Isometry3d& T_world_camera,
   }
 
   if (options.blur_sigma_px > 0.0) {
-    cv::GaussianBlur(work, work, cv::Size(0, 0), options.blur_sigma_px, options.blur_sigma_px,
-                     cv::BORDER_REPLICATE);
+    cv::GaussianBlur(work, work, cv::Size(0, 0), options.blur_sigma_px, options.blur_sigma_px, cv::BORDER_REPLICATE);
   }
   if (options.gray_output) cv::cvtColor(work, work, cv::COLOR_BGR2GRAY);
 

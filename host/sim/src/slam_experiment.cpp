@@ -14,8 +14,8 @@
 
 namespace coopnav::sim {
 
-using estimation::Line2D;
 using coopnav::Pose2D;
+using estimation::Line2D;
 
 namespace {
 
@@ -23,12 +23,13 @@ namespace {
 FloorArea path_area(const Scenario& s, const FloorCamera& camera) {
   double reach_m = 0.0;  // farthest floor point of the image corners from the robot origin
   const CameraIntrinsics& k = camera.intrinsics();
-  for (const Eigen::Vector2d& uv : {Eigen::Vector2d(-0.5, -0.5), Eigen::Vector2d(k.width_px - 0.5, -0.5),
-                                   Eigen::Vector2d(-0.5, k.height_px - 0.5),
-                                   Eigen::Vector2d(k.width_px - 0.5, k.height_px - 0.5)}) {
+  for (const Eigen::Vector2d& uv :
+       {Eigen::Vector2d(-0.5, -0.5), Eigen::Vector2d(k.width_px - 0.5, -0.5), Eigen::Vector2d(-0.5, k.height_px - 0.5),
+        Eigen::Vector2d(k.width_px - 0.5, k.height_px - 0.5)}) {
     const Eigen::Vector3d d = camera.T_robot_camera().linear() * unproject(k, uv);
     if (!(d.z() < -1e-6)) throw std::invalid_argument("camera_floor: an image corner looks above the horizon");
-    const Eigen::Vector3d p = camera.T_robot_camera().translation() - d * (camera.T_robot_camera().translation().z() / d.z());
+    const Eigen::Vector3d p =
+        camera.T_robot_camera().translation() - d * (camera.T_robot_camera().translation().z() / d.z());
     reach_m = std::max(reach_m, p.head<2>().norm());
   }
   const double margin_m = reach_m + 0.3;  // + the truth's drift from the nominal path

@@ -179,9 +179,7 @@ void SimWorld::pose_humanoid_patches() noexcept {
   std::copy(humanoid.begin(), humanoid.end(), patches_.begin() + static_cast<std::ptrdiff_t>(humanoid_patch_index_));
 }
 
-std::uint32_t SimWorld::frame_seed() noexcept {
-  return low32(mix(sub_seed(seed_, Stream::kFrames) + frames_++));
-}
+std::uint32_t SimWorld::frame_seed() noexcept { return low32(mix(sub_seed(seed_, Stream::kFrames) + frames_++)); }
 
 void SimWorld::render_floor(cv::Mat& gray) {
   pose_humanoid_patches();
@@ -232,7 +230,8 @@ bool SimWorld::wait_ir_commands(std::uint64_t count, int timeout_ms) {
 bool SimWorld::serve_ir_until(const std::function<bool()>& done, int timeout_ms) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
   while (!done()) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) return false;
     // Non-blocking poll and a short sleep: done() is often true within
     // microseconds (a pass with nothing to send), so never block for a poll.

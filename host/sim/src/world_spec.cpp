@@ -17,8 +17,9 @@ using Reader = YamlReader;
 
 HumanoidSpec parse_humanoid(const Reader& r, const YAML::Node& n) {
   const std::string key = "humanoid";
-  r.check_keys(n, key, {"start", "walk_speed_m_s", "backward_speed_m_s", "turn_rate_deg_s", "yaw_drift_deg_per_m",
-                        "yaw_noise_deg_per_sqrt_m", "lateral_slip_ratio", "turn_rate_noise_ratio", "command_latency_s"});
+  r.check_keys(n, key,
+               {"start", "walk_speed_m_s", "backward_speed_m_s", "turn_rate_deg_s", "yaw_drift_deg_per_m",
+                "yaw_noise_deg_per_sqrt_m", "lateral_slip_ratio", "turn_rate_noise_ratio", "command_latency_s"});
   HumanoidSpec h;
   const YAML::Node start = n["start"];
   if (!start) r.fail(n, "humanoid.start", "missing");
@@ -72,8 +73,9 @@ std::vector<BoxObstacle> parse_obstacles(const Reader& r, const YAML::Node& n) {
 
 CameraMarkerSpec parse_camera_marker(const Reader& r, const YAML::Node& n) {
   const std::string key = "camera_marker";
-  r.check_keys(n, key, {"width_px", "height_px", "hfov_deg", "k1", "k2", "p1", "p2", "k3", "mount",
-                        "noise_sigma_gray", "supersample"});
+  r.check_keys(
+      n, key,
+      {"width_px", "height_px", "hfov_deg", "k1", "k2", "p1", "p2", "k3", "mount", "noise_sigma_gray", "supersample"});
   CameraMarkerSpec c;
   c.width_px = r.integer(n, key, "width_px");
   c.height_px = r.integer(n, key, "height_px");
@@ -110,8 +112,9 @@ std::vector<navigation::MissionLeg> parse_mission(const Reader& r, const YAML::N
   if (!n.IsSequence() || n.size() == 0)
     r.fail(n, "mission", "expected a non-empty list of legs, each {straight_m: d} or {turn_deg: a}");
   if (n.size() > navigation::kMaxLegs)
-    r.fail(n, "mission", "at most " + std::to_string(navigation::kMaxLegs) + " legs (navigation::kMaxLegs), got " +
-                             std::to_string(n.size()));
+    r.fail(n, "mission",
+           "at most " + std::to_string(navigation::kMaxLegs) + " legs (navigation::kMaxLegs), got " +
+               std::to_string(n.size()));
   std::vector<navigation::MissionLeg> legs;
   legs.reserve(n.size());
   for (std::size_t i = 0; i < n.size(); ++i) {

@@ -56,7 +56,8 @@ PathPlot fitted_path_plot(Extent e) {
   e.y_max += margin_m;
   const double scale_px_per_m =
       std::min(kMaxInnerWidthPx / (e.x_max - e.x_min), kMaxInnerHeightPx / (e.y_max - e.y_min));
-  if ((e.x_max - e.x_min) * scale_px_per_m < kMinInnerWidthPx) widen(e.x_min, e.x_max, kMinInnerWidthPx / scale_px_per_m);
+  if ((e.x_max - e.x_min) * scale_px_per_m < kMinInnerWidthPx)
+    widen(e.x_min, e.x_max, kMinInnerWidthPx / scale_px_per_m);
   if ((e.y_max - e.y_min) * scale_px_per_m < kMinInnerHeightPx)
     widen(e.y_min, e.y_max, kMinInnerHeightPx / scale_px_per_m);
   e.x_max += kLegendWidthPx / scale_px_per_m;
@@ -98,8 +99,8 @@ void add_pose_path(PathPlot& plot, const std::vector<MissionSample>& samples, co
   run.reserve(samples.size());
   for (const MissionSample& m : samples) {
     const coopnav::Pose2D& p = m.*pose;
-    const bool usable = (!only_valid_humanoid_estimates || m.humanoid_estimate_valid) && std::isfinite(p.x_m) &&
-                        std::isfinite(p.y_m);
+    const bool usable =
+        (!only_valid_humanoid_estimates || m.humanoid_estimate_valid) && std::isfinite(p.x_m) && std::isfinite(p.y_m);
     if (usable) {
       run.push_back({std::clamp(p.x_m, -kDrawBound_m, kDrawBound_m), std::clamp(p.y_m, -kDrawBound_m, kDrawBound_m)});
       continue;
@@ -173,7 +174,8 @@ void write_xy_theta_png(const std::vector<MissionSample>& samples, TrackedRobot 
   const std::string est_label = wheeled ? "robot estimate" : "humanoid (marker)";
   TimePlot x_panel("x (m)", kPanelWidthPx, kPanelHeightPx), y_panel("y (m)", kPanelWidthPx, kPanelHeightPx),
       yaw_panel("theta (deg)", kPanelWidthPx, kPanelHeightPx);
-  x_panel.set_title((wheeled ? "wheeled robot" : "humanoid") + std::string(": x, y, theta over time, true vs estimated"));
+  x_panel.set_title((wheeled ? "wheeled robot" : "humanoid") +
+                    std::string(": x, y, theta over time, true vs estimated"));
   const bool timed = samples.size() >= 2 && samples.back().t_s > samples.front().t_s;
   for (TimePlot* panel : {&x_panel, &y_panel, &yaw_panel})
     if (timed) panel->set_time_range(samples.front().t_s, samples.back().t_s);
@@ -190,13 +192,14 @@ void write_slam_map_png(const MissionRecord& record, const std::string& path) {
   PathPlot plot = fitted_path_plot(extent_of(record));
   std::size_t found = 0;
   for (const LineComparison& line : record.lines) found += line.found ? 1U : 0U;
-  plot.set_title(cv::format("SLAM map: %zu/%zu lines, max err %.3f m, %.2f deg", found,
-                            record.lines.size(), record.summary.max_rho_error_m, record.summary.max_alpha_error_deg));
+  plot.set_title(cv::format("SLAM map: %zu/%zu lines, max err %.3f m, %.2f deg", found, record.lines.size(),
+                            record.summary.max_rho_error_m, record.summary.max_alpha_error_deg));
   for (const LineComparison& line : record.lines)
     if (finite_line(line.true_rho_m, line.true_alpha_rad))
       plot.add_line(line.true_rho_m, line.true_alpha_rad, colours::kTrueLine, 3, "true lines");
   for (const LineComparison& line : record.lines)
-    if (line.found && finite_line(line.estimate_rho_m, line.estimate_alpha_rad)) plot.add_line(line.estimate_rho_m, line.estimate_alpha_rad, colours::kLandmark, 1, "SLAM landmarks");
+    if (line.found && finite_line(line.estimate_rho_m, line.estimate_alpha_rad))
+      plot.add_line(line.estimate_rho_m, line.estimate_alpha_rad, colours::kLandmark, 1, "SLAM landmarks");
   add_pose_path(plot, record.samples, &MissionSample::robot_estimate, false, colours::kRobotEstimate, 1,
                 "robot estimate");
   plot.save_png(path);

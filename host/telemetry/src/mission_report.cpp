@@ -86,15 +86,24 @@ std::string mission_trajectory_csv(const std::vector<MissionSample>& samples) {
   for (const MissionSample& m : samples) {
     const bool valid = m.humanoid_estimate_valid;
     row = {m.t_s,
-           m.robot_true.x_m, m.robot_true.y_m, yaw_deg(m.robot_true.yaw_rad),
-           m.robot_estimate.x_m, m.robot_estimate.y_m, yaw_deg(m.robot_estimate.yaw_rad),
-           m.humanoid_true.x_m, m.humanoid_true.y_m, yaw_deg(m.humanoid_true.yaw_rad),
+           m.robot_true.x_m,
+           m.robot_true.y_m,
+           yaw_deg(m.robot_true.yaw_rad),
+           m.robot_estimate.x_m,
+           m.robot_estimate.y_m,
+           yaw_deg(m.robot_estimate.yaw_rad),
+           m.humanoid_true.x_m,
+           m.humanoid_true.y_m,
+           yaw_deg(m.humanoid_true.yaw_rad),
            valid ? 1.0 : 0.0,
-           valid ? m.humanoid_estimate.x_m : kNan, valid ? m.humanoid_estimate.y_m : kNan,
+           valid ? m.humanoid_estimate.x_m : kNan,
+           valid ? m.humanoid_estimate.y_m : kNan,
            valid ? yaw_deg(m.humanoid_estimate.yaw_rad) : kNan,
            rad_to_deg(m.pan_rad),
-           static_cast<double>(m.humanoid_command), static_cast<double>(m.follower_mode),
-           static_cast<double>(m.mission_phase), static_cast<double>(m.landmarks),
+           static_cast<double>(m.humanoid_command),
+           static_cast<double>(m.follower_mode),
+           static_cast<double>(m.mission_phase),
+           static_cast<double>(m.landmarks),
            std::hypot(m.robot_estimate.x_m - m.robot_true.x_m, m.robot_estimate.y_m - m.robot_true.y_m)};
     csv.row(row);
   }

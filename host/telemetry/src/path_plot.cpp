@@ -12,7 +12,7 @@ namespace coopnav::telemetry {
 namespace {
 constexpr int kMarginPx = 50;
 constexpr double kMaxExtentM = 100'000.0;  // a plot wider than 100 km is a bad input, not a mission
-constexpr int kMaxGridLines = 40;           // per axis, whatever the extent
+constexpr int kMaxGridLines = 40;          // per axis, whatever the extent
 
 // 0.5 m, or the smallest of 1, 2, 5 x 10^k m that keeps the grid within kMaxGridLines.
 double grid_step_m(double extent_m) {
@@ -61,8 +61,11 @@ void PathPlot::add_line(double rho_m, double alpha_rad, const cv::Scalar& bgr, i
   // Point of the line closest to the origin and its direction; extend past the rectangle (drawing clips).
   const double c = std::cos(alpha_rad), s = std::sin(alpha_rad);
   const double span_m = 2.0 * (std::abs(x_max_m_) + std::abs(x_min_m_) + std::abs(y_max_m_) + std::abs(y_min_m_)) + 1.0;
-  items_.push_back({{{rho_m * c - span_m * s, rho_m * s + span_m * c}, {rho_m * c + span_m * s, rho_m * s - span_m * c}},
-                    bgr, thickness_px, label});
+  items_.push_back(
+      {{{rho_m * c - span_m * s, rho_m * s + span_m * c}, {rho_m * c + span_m * s, rho_m * s - span_m * c}},
+       bgr,
+       thickness_px,
+       label});
 }
 
 void PathPlot::add_path(const std::vector<PlotPoint>& points, const cv::Scalar& bgr, int thickness_px,

@@ -72,8 +72,8 @@ TimePlot::TimePlot(std::string y_label, int width_px, int height_px)
 void TimePlot::add_series(const std::string& label, std::vector<double> t_s, std::vector<double> values,
                           const cv::Scalar& bgr, int thickness_px) {
   if (t_s.size() != values.size())
-    throw std::invalid_argument("TimePlot::add_series('" + label + "'): " + std::to_string(t_s.size()) +
-                                " times but " + std::to_string(values.size()) + " values");
+    throw std::invalid_argument("TimePlot::add_series('" + label + "'): " + std::to_string(t_s.size()) + " times but " +
+                                std::to_string(values.size()) + " values");
   series_.push_back({label, std::move(t_s), std::move(values), bgr, std::max(1, thickness_px)});
 }
 
@@ -172,8 +172,8 @@ cv::Mat TimePlot::render() const {
     const std::string label = tick_label(v, axes.v);
     int baseline = 0;
     const cv::Size size = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, kFont, 1, &baseline);
-    cv::putText(img, label, {area.x - 9 - size.width, y + size.height / 2}, cv::FONT_HERSHEY_SIMPLEX, kFont,
-                kTickInk, 1, cv::LINE_AA);
+    cv::putText(img, label, {area.x - 9 - size.width, y + size.height / 2}, cv::FONT_HERSHEY_SIMPLEX, kFont, kTickInk,
+                1, cv::LINE_AA);
   }
 
   // Series, clipped to the plot area; a NaN breaks the line.
@@ -215,8 +215,8 @@ cv::Mat TimePlot::render() const {
   {
     int baseline = 0;
     const cv::Size size = cv::getTextSize(time_label_, cv::FONT_HERSHEY_SIMPLEX, 0.5, 1, &baseline);
-    cv::putText(img, time_label_, {area.x + area.width / 2 - size.width / 2, height_px_ - 8},
-                cv::FONT_HERSHEY_SIMPLEX, 0.5, kInk, 1, cv::LINE_AA);
+    cv::putText(img, time_label_, {area.x + area.width / 2 - size.width / 2, height_px_ - 8}, cv::FONT_HERSHEY_SIMPLEX,
+                0.5, kInk, 1, cv::LINE_AA);
   }
   if (!y_label_.empty()) {
     int baseline = 0;
@@ -229,8 +229,7 @@ cv::Mat TimePlot::render() const {
     const int y0 = area.y + (area.height - h) / 2;
     rotated(cv::Rect(0, (rotated.rows - h) / 2, rotated.cols, h)).copyTo(img(cv::Rect(6, y0, rotated.cols, h)));
   }
-  if (!title_.empty())
-    cv::putText(img, title_, {area.x, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.55, kInk, 1, cv::LINE_AA);
+  if (!title_.empty()) cv::putText(img, title_, {area.x, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.55, kInk, 1, cv::LINE_AA);
   return img;
 }
 

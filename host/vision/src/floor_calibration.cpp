@@ -53,15 +53,14 @@ std::vector<FloorPointPair> parse_point_pairs(std::istream& in, const std::strin
 
 std::vector<FloorPointPair> chessboard_point_pairs(const cv::Mat& gray, const ChessboardOnFloor& board) {
   if (board.inner_cols < 2 || board.inner_rows < 2) {
-    throw std::runtime_error("chessboard: need at least 2 x 2 inner corners (got " +
-                             std::to_string(board.inner_cols) + " x " + std::to_string(board.inner_rows) + ")");
+    throw std::runtime_error("chessboard: need at least 2 x 2 inner corners (got " + std::to_string(board.inner_cols) +
+                             " x " + std::to_string(board.inner_rows) + ")");
   }
   if (!(board.square_m > 0.0)) throw std::runtime_error("chessboard: square size must be > 0 m");
   if (gray.empty() || gray.type() != CV_8UC1) throw std::runtime_error("chessboard: need an 8-bit gray image");
   const cv::Size pattern(board.inner_cols, board.inner_rows);
   std::vector<cv::Point2f> corners;
-  if (!cv::findChessboardCorners(gray, pattern, corners,
-                                 cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
+  if (!cv::findChessboardCorners(gray, pattern, corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
     throw std::runtime_error("chessboard: " + std::to_string(board.inner_cols) + " x " +
                              std::to_string(board.inner_rows) +
                              " inner corners not found in the image (check the pattern size, the "
@@ -103,15 +102,14 @@ FloorCalibration calibrate_floor_homography(const std::vector<FloorPointPair>& p
   }
   FloorCalibration out;
   switch (estimate_homography(floor, image, out.H_image_floor)) {
-    case HomographyStatus::kOk:
-      break;
+    case HomographyStatus::kOk: break;
     case HomographyStatus::kTooFewPoints:
       throw std::runtime_error("need at least 4 point pairs, got " + std::to_string(pairs.size()));
-    case HomographyStatus::kNonFinite:
-      throw std::runtime_error("a point pair has a NaN or infinite coordinate");
+    case HomographyStatus::kNonFinite: throw std::runtime_error("a point pair has a NaN or infinite coordinate");
     case HomographyStatus::kDegenerate:
-      throw std::runtime_error("the point pairs do not determine a homography (collinear or coincident "
-                               "points?): use at least 4 points, no 3 of them on one line");
+      throw std::runtime_error(
+          "the point pairs do not determine a homography (collinear or coincident "
+          "points?): use at least 4 points, no 3 of them on one line");
   }
   double sum_sq = 0.0;
   for (const FloorPointPair& p : pairs) {

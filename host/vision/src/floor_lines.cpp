@@ -10,8 +10,7 @@
 
 namespace coopnav::vision {
 
-FloorHomographyStatus floor_homography_from_pose(const CameraIntrinsics& k,
-                                                 const Eigen::Isometry3d& T_robot_camera,
+FloorHomographyStatus floor_homography_from_pose(const CameraIntrinsics& k, const Eigen::Isometry3d& T_robot_camera,
                                                  Eigen::Matrix3d& H_image_floor,
                                                  Eigen::Matrix3d& H_floor_image) noexcept {
   if (!(k.fx > 0.0) || !(k.fy > 0.0) || !std::isfinite(k.fx) || !std::isfinite(k.fy)) {
@@ -53,9 +52,8 @@ bool floor_line_through(const Eigen::Vector2d& a, const Eigen::Vector2d& b, Robo
   return true;
 }
 
-LineConversionStatus image_line_to_robot_floor(const Eigen::Matrix3d& H_floor_image, double rho_px,
-                                               double theta_rad, int width_px, int height_px,
-                                               RobotFloorLine& out) noexcept {
+LineConversionStatus image_line_to_robot_floor(const Eigen::Matrix3d& H_floor_image, double rho_px, double theta_rad,
+                                               int width_px, int height_px, RobotFloorLine& out) noexcept {
   // Step 1: two points of the image line.
   Eigen::Vector2d p0, p1;
   if (!clip_line_to_image(rho_px, theta_rad, width_px, height_px, p0, p1)) {
@@ -78,14 +76,14 @@ LineConversionStatus image_line_to_robot_floor(const Eigen::Matrix3d& H_floor_im
   return LineConversionStatus::kOk;
 }
 
-void image_lines_to_robot_floor(const Eigen::Matrix3d& H_floor_image, const HoughLines& image_lines,
-                                int width_px, int height_px, RobotFloorLines& out) noexcept {
+void image_lines_to_robot_floor(const Eigen::Matrix3d& H_floor_image, const HoughLines& image_lines, int width_px,
+                                int height_px, RobotFloorLines& out) noexcept {
   out.lines.clear();
   out.rejected = 0;
   for (const HoughLine& l : image_lines.lines) {
     RobotFloorLine dst;
-    if (image_line_to_robot_floor(H_floor_image, l.rho_px, l.theta_rad,
-                                  width_px, height_px, dst) == LineConversionStatus::kOk) {
+    if (image_line_to_robot_floor(H_floor_image, l.rho_px, l.theta_rad, width_px, height_px, dst) ==
+        LineConversionStatus::kOk) {
       dst.votes = l.votes;
       out.lines.push_back(dst);  // never full: at most one per image line
     } else {

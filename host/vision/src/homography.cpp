@@ -40,8 +40,7 @@ bool collinear(std::span<const Eigen::Vector2d> pts, const Eigen::Matrix3d& T) n
 
 }  // namespace
 
-HomographyStatus estimate_homography(std::span<const Eigen::Vector2d> src,
-                                     std::span<const Eigen::Vector2d> dst,
+HomographyStatus estimate_homography(std::span<const Eigen::Vector2d> src, std::span<const Eigen::Vector2d> dst,
                                      Eigen::Matrix3d& H_dst_src) noexcept {
   if (src.size() != dst.size() || src.size() < kMinHomographyPoints) return HomographyStatus::kTooFewPoints;
   for (std::size_t i = 0; i < src.size(); ++i) {

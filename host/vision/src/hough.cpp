@@ -14,7 +14,7 @@ namespace coopnav::vision {
 namespace {
 
 constexpr int kMaxImageSidePx = 4096;
-constexpr int kMaxRunBins = 64;  // bound of the half-maximum run walked by refine()
+constexpr int kMaxRunBins = 64;         // bound of the half-maximum run walked by refine()
 constexpr int kContrastHalfWindow = 2;  // cells averaged on each side by the contrast test
 
 void require(bool ok, const std::string& what) {
@@ -24,22 +24,18 @@ void require(bool ok, const std::string& what) {
 }  // namespace
 
 HoughDetector::HoughDetector(const HoughConfig& c) : config_(c) {
-  require(c.width_px >= 1 && c.width_px <= kMaxImageSidePx && c.height_px >= 1 &&
-              c.height_px <= kMaxImageSidePx,
+  require(c.width_px >= 1 && c.width_px <= kMaxImageSidePx && c.height_px >= 1 && c.height_px <= kMaxImageSidePx,
           "image size must be 1..4096 px (width_px=" + std::to_string(c.width_px) +
               ", height_px=" + std::to_string(c.height_px) + ")");
-  require(c.rho_resolution_px >= 0.1 && c.rho_resolution_px <= 64.0,
-          "rho_resolution_px must be in [0.1, 64]");
+  require(c.rho_resolution_px >= 0.1 && c.rho_resolution_px <= 64.0, "rho_resolution_px must be in [0.1, 64]");
   require(c.theta_bins >= 8 && c.theta_bins <= 3600, "theta_bins must be in [8, 3600]");
   require(c.vote_threshold >= 1, "vote_threshold must be >= 1");
   require(c.nms_rho_bins >= 1 && c.nms_theta_bins >= 1, "NMS half-windows must be >= 1");
   require(c.contrast_offset_rho_bins >= 0, "contrast_offset_rho_bins must be >= 0");
   require(c.min_contrast >= 0.0 && c.min_contrast <= 1.0, "min_contrast must be in [0, 1]");
-  require(c.max_set_fraction > 0.0 && c.max_set_fraction <= 1.0,
-          "max_set_fraction must be in (0, 1]");
+  require(c.max_set_fraction > 0.0 && c.max_set_fraction <= 1.0, "max_set_fraction must be in (0, 1]");
   // A cell collects at most (rho_res sqrt(2) + 1) pixels per column (or row).
-  const double worst_votes =
-      (c.rho_resolution_px * std::numbers::sqrt2 + 1.0) * std::max(c.width_px, c.height_px);
+  const double worst_votes = (c.rho_resolution_px * std::numbers::sqrt2 + 1.0) * std::max(c.width_px, c.height_px);
   require(worst_votes < 65535.0, "rho_resolution_px too coarse for 16-bit vote counters");
 
   rho_bins_ = static_cast<int>(std::lround((2.0 * (c.width_px + c.height_px) + 1.0) / c.rho_resolution_px));
@@ -88,8 +84,7 @@ int HoughDetector::cell(int n, int r) const noexcept {
     if (n < 0 || n >= nb) return 0;
   }
   if (r < 0 || r >= rho_bins_) return 0;
-  return accumulator_[static_cast<std::size_t>(n) * static_cast<std::size_t>(rho_bins_) +
-                      static_cast<std::size_t>(r)];
+  return accumulator_[static_cast<std::size_t>(n) * static_cast<std::size_t>(rho_bins_) + static_cast<std::size_t>(r)];
 }
 
 void HoughDetector::collect_set_pixels(const cv::Mat& binary) noexcept {

@@ -6,8 +6,8 @@
 
 namespace coopnav::vision {
 
-bool clip_line_to_image(double rho_px, double theta_rad, int width_px, int height_px,
-                        Eigen::Vector2d& p0, Eigen::Vector2d& p1) noexcept {
+bool clip_line_to_image(double rho_px, double theta_rad, int width_px, int height_px, Eigen::Vector2d& p0,
+                        Eigen::Vector2d& p1) noexcept {
   const Eigen::Vector2d n(std::cos(theta_rad), std::sin(theta_rad));
   const Eigen::Vector2d d(-n.y(), n.x());
   const Eigen::Vector2d foot = rho_px * n;  // Eq. 2.9: the point of the line nearest the origin

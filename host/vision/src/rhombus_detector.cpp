@@ -34,8 +34,7 @@ const char* to_string(RhombusReject r) noexcept {
   return "unknown";
 }
 
-RhombusDetector::RhombusDetector(const RhombusDetectorConfig& config)
-    : config_(config), pairs_(kMaxRhombusColumns) {
+RhombusDetector::RhombusDetector(const RhombusDetectorConfig& config) : config_(config), pairs_(kMaxRhombusColumns) {
   config_.max_attempts = std::clamp(config_.max_attempts, 1, kMaxRhombusAttemptsPerFrame);
   config_.scan.step_px = std::max(config_.scan.step_px, 1);
   config_.grid_step_px = std::max(config_.grid_step_px, 1);
@@ -57,8 +56,8 @@ bool RhombusDetector::validate(std::size_t count, const RhombusEdgeLines& e) noe
     scanned_area += (pairs_[i].lower_px.y() - pairs_[i].upper_px.y()) * config_.scan.step_px;
   }
   const double end_tol = config_.end_tolerance_px + config_.scan.step_px + 0.05 * (u_last - u_first);
-  const bool ends_ok = std::abs(v[kLeftVertex].x() - u_first) <= end_tol &&
-                       std::abs(v[kRightVertex].x() - u_last) <= end_tol;
+  const bool ends_ok =
+      std::abs(v[kLeftVertex].x() - u_first) <= end_tol && std::abs(v[kRightVertex].x() - u_last) <= end_tol;
   const bool top_ok = v[kTopVertex].x() > u_first && v[kTopVertex].x() < u_last &&
                       std::abs(v[kTopVertex].y() - v_min) <= config_.end_tolerance_px;
   const bool bottom_ok = v[kBottomVertex].x() > u_first && v[kBottomVertex].x() < u_last &&
@@ -81,8 +80,8 @@ bool RhombusDetector::validate(std::size_t count, const RhombusEdgeLines& e) noe
 bool RhombusDetector::attempt(const cv::Mat& image, const Eigen::Vector2d& seed, RhombusDetection& out) noexcept {
   ++attempts_;
   std::size_t count = 0;
-  const EdgeScanStatus s = scan_rhombus_edges(image, config_.membership, config_.scan, seed,
-                                              std::span<BoundaryPair>(pairs_), count);
+  const EdgeScanStatus s =
+      scan_rhombus_edges(image, config_.membership, config_.scan, seed, std::span<BoundaryPair>(pairs_), count);
   bool ok = false;
   RhombusEdgeLines edges;
   if (s == EdgeScanStatus::kTouchesBorder) {

@@ -9,8 +9,8 @@ namespace {
 // Sub-pixel position (row) of the boundary that lies between member row
 // `r_in` and non-member row r_in + dir (dir = -1 up, +1 down) in column u.
 // `inside_extent` bounds how far inside the level may be read (half the run).
-double subpixel_boundary_row(const cv::Mat& img, const RhombusMembership& m, int u, int r_in, int dir,
-                             int level_offset, int inside_extent) {
+double subpixel_boundary_row(const cv::Mat& img, const RhombusMembership& m, int u, int r_in, int dir, int level_offset,
+                             int inside_extent) {
   const int rows = img.rows;
   auto score = [&](int r) { return membership_score(img, u, std::clamp(r, 0, rows - 1), m); };
   const int in_offset = std::clamp(inside_extent, 0, level_offset);
@@ -58,10 +58,10 @@ EdgeScanStatus scan_direction(const cv::Mat& img, const RhombusMembership& m, co
   const double step = static_cast<double>(std::max(c.step_px, 1) * dir);
   for (;;) {
     BoundaryPair pair;
-    const ColumnResult r = scan_column(img, m, c, static_cast<int>(std::lround(p.x())),
-                                       static_cast<int>(std::lround(p.y())), pair);
+    const ColumnResult r =
+        scan_column(img, m, c, static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y())), pair);
     if (r == ColumnResult::kBorder) return EdgeScanStatus::kTouchesBorder;
-    if (r == ColumnResult::kOutside) return EdgeScanStatus::kOk;  // P_k left the marker
+    if (r == ColumnResult::kOutside) return EdgeScanStatus::kOk;                            // P_k left the marker
     if ((pair.upper_px - pair.lower_px).norm() < c.min_len_px) return EdgeScanStatus::kOk;  // step 3b
     if (count >= out.size()) return EdgeScanStatus::kCapacityExceeded;
     out[count++] = pair;

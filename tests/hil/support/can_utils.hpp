@@ -16,10 +16,10 @@ namespace coopnav::hil {
 // One line of `candump -L`: "(1700000000.123456) vcan0 123#DEADBEEF".
 struct LoggedFrame {
   std::string interface;
-  std::uint32_t id = 0;    // without flag bits
-  bool extended = false;   // 8 hex digits
-  bool remote = false;     // "#R"
-  bool error = false;      // CAN_ERR_FLAG in the 8-digit id
+  std::uint32_t id = 0;   // without flag bits
+  bool extended = false;  // 8 hex digits
+  bool remote = false;    // "#R"
+  bool error = false;     // CAN_ERR_FLAG in the 8-digit id
   std::vector<std::uint8_t> data;
 };
 

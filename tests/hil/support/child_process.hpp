@@ -15,9 +15,9 @@
 namespace coopnav::hil {
 
 struct ExitStatus {
-  bool exited = false;     // false: still running (timed out)
-  int exit_code = -1;      // when exited normally
-  int term_signal = 0;     // when killed by a signal
+  bool exited = false;  // false: still running (timed out)
+  int exit_code = -1;   // when exited normally
+  int term_signal = 0;  // when killed by a signal
   bool success() const { return exited && term_signal == 0 && exit_code == 0; }
 };
 

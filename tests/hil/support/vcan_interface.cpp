@@ -46,8 +46,7 @@ class LinkRequest {
   }
   void add_string(std::uint16_t type, const std::string& s) { add(type, s.c_str(), s.size() + 1); }
   void end_nest(std::size_t at) {
-    reinterpret_cast<rtattr*>(buf_.data() + at)->rta_len =
-        static_cast<unsigned short>(header()->nlmsg_len - at);
+    reinterpret_cast<rtattr*>(buf_.data() + at)->rta_len = static_cast<unsigned short>(header()->nlmsg_len - at);
   }
   // Sends the request and returns the kernel's answer: 0 or a negative errno.
   int execute() {
@@ -87,7 +86,8 @@ int delete_link(const std::string& name) {
 
 [[noreturn]] void fail(const std::string& what, int err) {
   std::string message = "cannot " + what + ": " + std::strerror(-err);
-  if (err == -EOPNOTSUPP) message += " (this kernel has no vcan: run HIL tests through tools/hil-run, which uses tools/vcan-vm)";
+  if (err == -EOPNOTSUPP)
+    message += " (this kernel has no vcan: run HIL tests through tools/hil-run, which uses tools/vcan-vm)";
   if (err == -EPERM) message += " (creating interfaces needs root or CAP_NET_ADMIN)";
   throw std::runtime_error(message);
 }

@@ -21,9 +21,9 @@ class VcanInterface {
   const std::string& name() const { return name_; }
   const char* c_name() const { return name_.c_str(); }
 
-  void set_up(bool up);   // ip link set <name> up|down
-  void remove();          // ip link delete (the destructor then does nothing)
-  void recreate();        // add + up again, same name
+  void set_up(bool up);  // ip link set <name> up|down
+  void remove();         // ip link delete (the destructor then does nothing)
+  void recreate();       // add + up again, same name
   bool exists() const;
 
  private:

@@ -37,15 +37,12 @@ using coopnav::test::write_text;
 
 namespace fs = std::filesystem;
 
-
-
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);
   for (std::string l; std::getline(in, l);) lines.push_back(l);
   return lines;
 }
-
 
 struct Run {
   int status = -1;
@@ -198,7 +195,8 @@ TEST(CalibrationWorkflow, ASymlinkIsFollowedAndTheModeKept) {
   LONGS_EQUAL(0600, st.st_mode & 07777);
   // No temporary file left beside it.
   int files = 0;
-  for (const auto& e : fs::directory_iterator(w.dir.path())) files += e.path().filename().string().rfind("robot.yaml", 0) == 0;
+  for (const auto& e : fs::directory_iterator(w.dir.path()))
+    files += e.path().filename().string().rfind("robot.yaml", 0) == 0;
   LONGS_EQUAL(1, files);
 }
 
@@ -258,15 +256,16 @@ TEST(CalibrationWorkflow, ImagesOpenCvCannotSearchAreNamed) {
   Workspace w;
   CHECK_TRUE(cv::imwrite(w.dir / "tiny.png", cv::Mat(1, 1, CV_8UC1, cv::Scalar(0))));
   const Run f = run_coopnav(w.dir,
-                        "calibrate-floor --config robot.yaml --image tiny.png --chessboard 7x5:0.04 "
-                        "--board-pose 0.4,0,0");
+                            "calibrate-floor --config robot.yaml --image tiny.png --chessboard 7x5:0.04 "
+                            "--board-pose 0.4,0,0");
   LONGS_EQUAL_TEXT(1, f.status, f.out.c_str());
   STRCMP_CONTAINS("tiny.png", f.out.c_str());
   CHECK_TEXT(f.out.find("OpenCV(") == std::string::npos, f.out.c_str());
   for (int i = 0; i < 3; ++i) {
     CHECK_TRUE(cv::imwrite(w.dir / ("tiny" + std::to_string(i) + ".png"), cv::Mat(1, 1, CV_8UC1, cv::Scalar(0))));
   }
-  const Run c = run_coopnav(w.dir, "calibrate --pattern chessboard:9x6:0.025 --out x.yml tiny0.png tiny1.png tiny2.png");
+  const Run c =
+      run_coopnav(w.dir, "calibrate --pattern chessboard:9x6:0.025 --out x.yml tiny0.png tiny1.png tiny2.png");
   LONGS_EQUAL_TEXT(1, c.status, c.out.c_str());
   STRCMP_CONTAINS("tiny0.png: pattern not found (OpenCV cannot search this 1x1 px image", c.out.c_str());
   CHECK_TEXT(c.out.find("OpenCV(") == std::string::npos, c.out.c_str());

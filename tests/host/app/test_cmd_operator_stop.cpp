@@ -30,8 +30,6 @@ using coopnav::test::write_text;
 
 namespace fs = std::filesystem;
 
-
-
 struct Stopped {
   int status = -1;     // exit status, -1 when killed by a signal
   std::string output;  // stdout and stderr

@@ -37,8 +37,6 @@ using coopnav::test::write_text;
 
 namespace fs = std::filesystem;
 
-
-
 // Replaces the one occurrence of `from` in `text`; fails the test if absent.
 std::string replace_once(std::string text, const std::string& from, const std::string& to) {
   const std::size_t pos = text.find(from);
@@ -63,7 +61,6 @@ struct Run {
   int status = -1;
   std::string out, err;
 };
-
 
 Run run_coopnav(const TempDir& dir, const std::string& args) {
   const std::string out = dir.path() + "/stdout.txt", err = dir.path() + "/stderr.txt";

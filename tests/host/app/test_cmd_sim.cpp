@@ -23,8 +23,6 @@ using coopnav::test::write_text;
 
 namespace fs = std::filesystem;
 
-
-
 // straight5m.yaml with `seed: 1` -> `seed: <seed>` and a 0.3 m mission.
 std::string write_scenario(const TempDir& dir, unsigned seed) {
   std::string t = read_text(std::string(COOPNAV_SCENARIO_DIR) + "/straight5m.yaml");

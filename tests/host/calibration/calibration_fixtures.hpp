@@ -24,19 +24,17 @@ inline coopnav::CameraIntrinsics withoutDistortion(coopnav::CameraIntrinsics k) 
 
 inline coopnav::sim::LineGridPattern thesisPattern() { return {}; }  // 9 x 9 lines, 2 cm
 
-inline std::vector<Eigen::Isometry3d> viewPoses(const coopnav::CameraIntrinsics& k, int count,
-                                                 unsigned seed = 7) {
+inline std::vector<Eigen::Isometry3d> viewPoses(const coopnav::CameraIntrinsics& k, int count, unsigned seed = 7) {
   coopnav::sim::ViewPoseOptions o;
   o.count = count;
   o.seed = seed;
-  return coopnav::sim::generate_view_poses(
-      k, coopnav::sim::make_line_grid_plane(thesisPattern()).bounds, o);
+  return coopnav::sim::generate_view_poses(k, coopnav::sim::make_line_grid_plane(thesisPattern()).bounds, o);
 }
 
 // Exact projections of the thesis pattern's crossings, plus Gaussian pixel noise.
-inline std::vector<coopnav::calibration::PlanarView> syntheticViews(
-    const coopnav::CameraIntrinsics& k, const std::vector<Eigen::Isometry3d>& poses,
-    double noise_px = 0.0, unsigned seed = 3) {
+inline std::vector<coopnav::calibration::PlanarView> syntheticViews(const coopnav::CameraIntrinsics& k,
+                                                                    const std::vector<Eigen::Isometry3d>& poses,
+                                                                    double noise_px = 0.0, unsigned seed = 3) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, noise_px > 0.0 ? noise_px : 1.0);
   const std::vector<Eigen::Vector2d> xy = coopnav::sim::line_grid_points(thesisPattern());

@@ -30,10 +30,8 @@ inline coopnav::sim::RenderOptions webcamLook(unsigned seed) {
   return o;
 }
 
-inline std::vector<RenderedView> renderViews(const coopnav::CameraIntrinsics& k,
-                                             const coopnav::sim::ScenePlane& plane,
-                                             const std::vector<Eigen::Vector2d>& points,
-                                             int count, unsigned seed) {
+inline std::vector<RenderedView> renderViews(const coopnav::CameraIntrinsics& k, const coopnav::sim::ScenePlane& plane,
+                                             const std::vector<Eigen::Vector2d>& points, int count, unsigned seed) {
   coopnav::sim::ViewPoseOptions o;
   o.count = count;
   o.seed = seed;
@@ -41,8 +39,7 @@ inline std::vector<RenderedView> renderViews(const coopnav::CameraIntrinsics& k,
   for (const auto& T : coopnav::sim::generate_view_poses(k, plane.bounds, o)) {
     RenderedView v;
     v.T_camera_pattern = T;
-    coopnav::sim::render_pattern_view(k, plane, T, webcamLook(seed + static_cast<unsigned>(views.size())),
-                                      v.gray);
+    coopnav::sim::render_pattern_view(k, plane, T, webcamLook(seed + static_cast<unsigned>(views.size())), v.gray);
     v.truth_px = coopnav::sim::project_pattern_points(k, T, points);
     views.push_back(std::move(v));
   }

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <unistd.h>
 
 #include "command.hpp"
 
@@ -87,23 +87,23 @@ TEST(CalibrateCommand, NamesTheImagesWhereThePatternWasNotFound) {
   const std::string blank = (viewDir() / "blank.png").string();
   cv::imwrite(blank, cv::Mat(480, 640, CV_8UC1, cv::Scalar(128)));
   const auto views = renderedViews();
-  const std::string msg = runExpectingError({"--pattern", "lines:9x9:0.02", "--out", (viewDir() / "x.yml").string(),
-                                             views[0], views[1], blank});
+  const std::string msg = runExpectingError(
+      {"--pattern", "lines:9x9:0.02", "--out", (viewDir() / "x.yml").string(), views[0], views[1], blank});
   CHECK_TEXT(msg.find("only 2 usable view") != std::string::npos, msg.c_str());
   CHECK_TEXT(msg.find("blank.png") != std::string::npos, msg.c_str());
 }
 
 TEST(CalibrateCommand, RefusesUnreadableFilesByName) {
-  const std::string msg = runExpectingError({"--pattern", "lines:9x9:0.02", "--out", "x.yml",
-                                             renderedViews()[0], "/no/such/view.png"});
+  const std::string msg =
+      runExpectingError({"--pattern", "lines:9x9:0.02", "--out", "x.yml", renderedViews()[0], "/no/such/view.png"});
   CHECK_TEXT(msg.find("/no/such/view.png") != std::string::npos, msg.c_str());
 }
 
 TEST(CalibrateCommand, RefusesNearParallelViews) {
   // The same view three times: the pattern planes are parallel.
   const auto v = renderedViews();
-  const std::string msg = runExpectingError({"--pattern", "lines:9x9:0.02", "--out", (viewDir() / "x.yml").string(),
-                                             v[0], v[0], v[0]});
+  const std::string msg =
+      runExpectingError({"--pattern", "lines:9x9:0.02", "--out", (viewDir() / "x.yml").string(), v[0], v[0], v[0]});
   CHECK_TEXT(msg.find("parallel") != std::string::npos, msg.c_str());
 }
 

@@ -28,8 +28,8 @@ OpenCvCalibration opencvCalibrate(const std::vector<PlanarView>& views, cv::Size
     object.emplace_back();
     image.emplace_back();
     for (std::size_t i = 0; i < v.pattern_xy_m.size(); ++i) {
-      object.back().emplace_back(static_cast<float>(v.pattern_xy_m[i].x()),
-                                 static_cast<float>(v.pattern_xy_m[i].y()), 0.0f);
+      object.back().emplace_back(static_cast<float>(v.pattern_xy_m[i].x()), static_cast<float>(v.pattern_xy_m[i].y()),
+                                 0.0f);
       image.back().emplace_back(static_cast<float>(v.image_px[i].x()), static_cast<float>(v.image_px[i].y()));
     }
   }
@@ -37,8 +37,9 @@ OpenCvCalibration opencvCalibrate(const std::vector<PlanarView>& views, cv::Size
   std::vector<cv::Mat> rvecs, tvecs;
   const double rms = cv::calibrateCamera(object, image, size, K, D, rvecs, tvecs, cv::CALIB_FIX_K3,
                                          cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-12));
-  return {K.at<double>(0, 0), K.at<double>(1, 1), K.at<double>(0, 2), K.at<double>(1, 2),
-          D.at<double>(0), D.at<double>(1), D.at<double>(2), D.at<double>(3), rms};
+  return {K.at<double>(0, 0), K.at<double>(1, 1), K.at<double>(0, 2),
+          K.at<double>(1, 2), D.at<double>(0),    D.at<double>(1),
+          D.at<double>(2),    D.at<double>(3),    rms};
 }
 
 void checkAgainstOpenCvAndTruth(const std::vector<PlanarView>& views, const char* what) {
@@ -47,12 +48,12 @@ void checkAgainstOpenCvAndTruth(const std::vector<PlanarView>& views, const char
   CHECK(ours.status == CalibrationStatus::kOk);
   const OpenCvCalibration cv_ = opencvCalibrate(views, {truth.width_px, truth.height_px});
   const auto& k = ours.camera;
-  std::printf("\n  %s: ours   fx %.3f fy %.3f cx %.3f cy %.3f k1 %.5f k2 %.5f rms %.5f"
-              "\n  %s: opencv fx %.3f fy %.3f cx %.3f cy %.3f k1 %.5f k2 %.5f rms %.5f"
-              "\n  %s: truth  fx %.3f fy %.3f cx %.3f cy %.3f k1 %.5f k2 %.5f",
-              what, k.fx, k.fy, k.cx, k.cy, k.k1, k.k2, ours.rms_px, what, cv_.fx, cv_.fy, cv_.cx,
-              cv_.cy, cv_.k1, cv_.k2, cv_.rms, what, truth.fx, truth.fy, truth.cx, truth.cy,
-              truth.k1, truth.k2);
+  std::printf(
+      "\n  %s: ours   fx %.3f fy %.3f cx %.3f cy %.3f k1 %.5f k2 %.5f rms %.5f"
+      "\n  %s: opencv fx %.3f fy %.3f cx %.3f cy %.3f k1 %.5f k2 %.5f rms %.5f"
+      "\n  %s: truth  fx %.3f fy %.3f cx %.3f cy %.3f k1 %.5f k2 %.5f",
+      what, k.fx, k.fy, k.cx, k.cy, k.k1, k.k2, ours.rms_px, what, cv_.fx, cv_.fy, cv_.cx, cv_.cy, cv_.k1, cv_.k2,
+      cv_.rms, what, truth.fx, truth.fy, truth.cx, truth.cy, truth.k1, truth.k2);
   // Within 0.5 % of OpenCV's fx, fy, cx, cy and 5 % of its RMS ...
   DOUBLES_EQUAL(cv_.fx, k.fx, 0.005 * cv_.fx);
   DOUBLES_EQUAL(cv_.fy, k.fy, 0.005 * cv_.fy);

@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <string>
 
-#include <opencv2/core.hpp>
 #include <unistd.h>
+#include <opencv2/core.hpp>
 
 #include "calibration_fixtures.hpp"
 #include "coopnav/calibration/camera_file.hpp"

@@ -68,8 +68,7 @@ TEST(LineGridDetector, RefusesAPatternWithMissingLines) {
   // An 8 x 9 grid is not a 9 x 9 pattern.
   coopnav::sim::LineGridPattern eight = kPattern;
   eight.cols = 8;
-  const auto views = calib_test::renderViews(calib_test::truthCamera(),
-                                             coopnav::sim::make_line_grid_plane(eight),
+  const auto views = calib_test::renderViews(calib_test::truthCamera(), coopnav::sim::make_line_grid_plane(eight),
                                              coopnav::sim::line_grid_points(eight), 1, 2);
   std::vector<Eigen::Vector2d> points;
   CHECK(detect_line_grid(views[0].gray, 9, 9, LineGridOptions{}, points) != LineGridStatus::kFound);

@@ -28,8 +28,8 @@ TEST(PatternSpec, ParsesAChessboardWithInnerCorners) {
 }
 
 TEST(PatternSpec, RejectsMalformedTextWithAMessageThatShowsTheForm) {
-  const char* bad[] = {"lines", "lines:9x9", "dots:9x9:0.02", "lines:9:0.02", "lines:9xA:0.02",
-                       "lines:2x9:0.02", "lines:9x9:-0.02", "lines:9x9:0", "lines:9x9:2cm"};
+  const char* bad[] = {"lines",          "lines:9x9",       "dots:9x9:0.02", "lines:9:0.02", "lines:9xA:0.02",
+                       "lines:2x9:0.02", "lines:9x9:-0.02", "lines:9x9:0",   "lines:9x9:2cm"};
   for (const char* text : bad) {
     PatternSpec s;
     std::string error;

@@ -11,8 +11,8 @@ namespace {
 
 // k2 is the least well determined parameter (the pattern does not reach the
 // image corners), so it gets its own tolerance.
-void checkIntrinsicsEqual(const coopnav::CameraIntrinsics& truth, const coopnav::CameraIntrinsics& k,
-                          double pixel_tol, double distortion_tol, double k2_tol) {
+void checkIntrinsicsEqual(const coopnav::CameraIntrinsics& truth, const coopnav::CameraIntrinsics& k, double pixel_tol,
+                          double distortion_tol, double k2_tol) {
   DOUBLES_EQUAL(truth.fx, k.fx, pixel_tol);
   DOUBLES_EQUAL(truth.fy, k.fy, pixel_tol);
   DOUBLES_EQUAL(truth.cx, k.cx, pixel_tol);
@@ -80,8 +80,7 @@ TEST(Calibrate, RefusesNearParallelViews) {
   // Refused either by the normal-spread gate or, when the noise makes Zhang's
   // B indefinite first, by the closed form; never calibrated.
   const CalibrationResult r = calibrate_camera(views, truth.width_px, truth.height_px);
-  CHECK(r.status == CalibrationStatus::kNearParallelViews ||
-        r.status == CalibrationStatus::kClosedFormFailed);
+  CHECK(r.status == CalibrationStatus::kNearParallelViews || r.status == CalibrationStatus::kClosedFormFailed);
   CHECK(r.view_rms_px.empty());
 }
 

@@ -67,8 +67,7 @@ TEST(Homography, RefinementLowersTheImageErrorOfTheDlt) {
     p.y() += 0.5 * (static_cast<double>(state >> 8) / 16777216.0 - 0.5);
   }
   Eigen::Matrix3d H_dlt, H_ml;
-  CHECK(coopnav::vision::estimate_homography(views[0].pattern_xy_m, views[0].image_px, H_dlt) ==
-        HomographyStatus::kOk);
+  CHECK(coopnav::vision::estimate_homography(views[0].pattern_xy_m, views[0].image_px, H_dlt) == HomographyStatus::kOk);
   CHECK(estimate_view_homography(views[0].pattern_xy_m, views[0].image_px, H_ml) == HomographyStatus::kOk);
   auto cost = [&](const Eigen::Matrix3d& H) {
     double c = 0.0;

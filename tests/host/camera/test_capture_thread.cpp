@@ -71,9 +71,9 @@ TEST_GROUP(CaptureThread){};
 TEST(CaptureThread, PublishesGoodFramesAndCountsWrongSizeAndFailedReads) {
   ScriptedSource source({{true, kRows, kCols, 10},
                          {true, kRows * 2, kCols * 2, 20},  // wrong size: dropped
-                         {false, 0, 0, 0},                 // failed read
+                         {false, 0, 0, 0},                  // failed read
                          {true, kRows, kCols, 30},
-                         {true, kRows, kCols + 1, 40}});   // wrong size: dropped
+                         {true, kRows, kCols + 1, 40}});  // wrong size: dropped
   loop::FrameExchange exchange(kRows, kCols, CV_8UC1);
   std::vector<const uchar*> buffers;
   for (int i = 0; i < 3; ++i) {
@@ -107,7 +107,7 @@ TEST(CaptureThread, PublishesGoodFramesAndCountsWrongSizeAndFailedReads) {
   LONGS_EQUAL(30, f->image.at<uchar>(kRows - 1, kCols - 1));
   CHECK(f->image.data == buffers[0] || f->image.data == buffers[1] || f->image.data == buffers[2]);
   CHECK(f->stamp_ns >= t_before && f->stamp_ns <= t_after);
-  POINTERS_EQUAL(nullptr, exchange.acquire());  // nothing newer
+  POINTERS_EQUAL(nullptr, exchange.acquire());    // nothing newer
   LONGS_EQUAL(1, exchange.frames_overwritten());  // frame 10 was overwritten by 30 unread
 }
 

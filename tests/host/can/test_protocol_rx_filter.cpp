@@ -34,9 +34,7 @@ std::uint32_t undefined_id() {
 
 }  // namespace
 
-TEST_GROUP(ProtocolRxFilter) {
-  ProtocolRxFilter filter;
-};
+TEST_GROUP(ProtocolRxFilter) { ProtocolRxFilter filter; };
 
 TEST(ProtocolRxFilter, EveryDbcMessageWithItsLengthIsAccepted) {
   CHECK(filter.is_valid());

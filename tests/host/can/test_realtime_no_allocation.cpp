@@ -14,7 +14,7 @@
 using coopnav::CanFrame;
 using coopnav::CanStatus;
 
-TEST_GROUP(NoAllocation) {};
+TEST_GROUP(NoAllocation){};
 
 TEST(NoAllocation, CounterSeesAnAllocation) {
   coopnav::test::CountAllocations counting;

@@ -26,7 +26,7 @@ CanFrame error_frame(std::uint32_t error_class, std::uint8_t controller_status =
 
 }  // namespace
 
-TEST_GROUP(SocketCanFrame) {};
+TEST_GROUP(SocketCanFrame){};
 
 TEST(SocketCanFrame, StandardDataFrameRoundTrips) {
   CanFrame f;
@@ -90,9 +90,7 @@ TEST(SocketCanFrame, OverlongKernelLengthIsClamped) {
   UNSIGNED_LONGS_EQUAL(8, from_kernel(k).dlc);
 }
 
-TEST_GROUP(ErrorFrameState) {
-  CanCounters counters;
-};
+TEST_GROUP(ErrorFrameState) { CanCounters counters; };
 
 TEST(ErrorFrameState, BusOffIsEnteredAndCountedOnce) {
   CanBusState s = apply_error_frame(error_frame(CAN_ERR_BUSOFF), CanBusState::kErrorActive, counters);

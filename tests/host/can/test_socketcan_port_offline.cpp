@@ -12,9 +12,7 @@ using coopnav::CanFrame;
 using coopnav::CanStatus;
 using coopnav::can::SocketCanPort;
 
-TEST_GROUP(SocketCanPortOffline) {
-  SocketCanPort port;
-};
+TEST_GROUP(SocketCanPortOffline) { SocketCanPort port; };
 
 TEST(SocketCanPortOffline, UnopenedPortIsDownAndCountsRefusedSends) {
   CHECK(port.bus_state() == CanBusState::kDown);

@@ -10,8 +10,7 @@ namespace coopnav::estimation::test {
 // f: R^N -> R^M given as a callable Eigen::Matrix<double, N, 1> -> Eigen::Matrix<double, M, 1>.
 // Output differences are wrapped to (-pi, pi] (harmless for lengths far below 2 pi m).
 template <int M, int N, typename F>
-Eigen::Matrix<double, M, N> numeric_jacobian(F f, const Eigen::Matrix<double, N, 1>& x0,
-                                             double step = 1e-6) {
+Eigen::Matrix<double, M, N> numeric_jacobian(F f, const Eigen::Matrix<double, N, 1>& x0, double step = 1e-6) {
   Eigen::Matrix<double, M, N> J;
   for (int c = 0; c < N; ++c) {
     Eigen::Matrix<double, N, 1> xp = x0, xm = x0;

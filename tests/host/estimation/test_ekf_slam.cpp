@@ -144,8 +144,8 @@ TEST(EkfSlam, ReobservationUpdatesTheLandmarkAndShrinksItsCovariance) {
 
 TEST(EkfSlam, AssociationPicksTheMatchingLineOfAGrid) {
   auto f = make_filter();
-  const std::array<Line2D, 6> grid{{{1.0, 0.0}, {2.0, 0.0}, {3.0, 0.0},
-                                    {1.0, kPi / 2}, {2.0, kPi / 2}, {3.0, kPi / 2}}};
+  const std::array<Line2D, 6> grid{
+      {{1.0, 0.0}, {2.0, 0.0}, {3.0, 0.0}, {1.0, kPi / 2}, {2.0, kPi / 2}, {3.0, kPi / 2}}};
   f->begin_frame();
   for (const Line2D& l : grid) CHECK(f->process_line(perfect_measurement({0, 0, 0}, l)) == LineOutcome::kNewLandmark);
   for (int i = 0; i < 6; ++i) {
@@ -255,8 +255,8 @@ TEST(EkfSlam, CovarianceStaysSymmetricPositiveDefiniteOver100000Steps) {
   std::mt19937 rng(7);
   std::normal_distribution<double> wheel_noise(0.0, 1.0);
   std::normal_distribution<double> rho_noise(0.0, 0.005), alpha_noise(0.0, deg_to_rad(0.5));
-  const std::array<Line2D, 6> grid{{{0.0, 0.0}, {1.0, 0.0}, {2.0, 0.0},
-                                    {0.0, kPi / 2}, {1.0, kPi / 2}, {2.0, kPi / 2}}};
+  const std::array<Line2D, 6> grid{
+      {{0.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}, {0.0, kPi / 2}, {1.0, kPi / 2}, {2.0, kPi / 2}}};
   Pose2D truth{0.0, 0.0, 0.0};
   int checks_failed = 0, checks = 0;
   constexpr int kSteps = 100000;
@@ -273,8 +273,7 @@ TEST(EkfSlam, CovarianceStaysSymmetricPositiveDefiniteOver100000Steps) {
     for (const Line2D& l : grid) {
       const LineMeasurement exact = perfect_measurement(truth, l);
       if (std::abs(exact.line.rho_m) > 0.3) continue;
-      f->process_line({{exact.line.rho_m + rho_noise(rng), exact.line.alpha_rad + alpha_noise(rng)},
-                       exact.covariance});
+      f->process_line({{exact.line.rho_m + rho_noise(rng), exact.line.alpha_rad + alpha_noise(rng)}, exact.covariance});
     }
     if (step % 50 == 0) {
       ++checks;

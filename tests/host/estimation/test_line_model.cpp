@@ -101,9 +101,7 @@ static void check_inverse_jacobian(const Pose2D& pose, const Line2D& z) {
   const auto f_pose = [&](const Eigen::Vector3d& s) {
     return as_vector(landmark_from_measurement({s(0), s(1), s(2)}, z));
   };
-  const auto f_z = [&](const Eigen::Vector2d& m) {
-    return as_vector(landmark_from_measurement(pose, {m(0), m(1)}));
-  };
+  const auto f_z = [&](const Eigen::Vector2d& m) { return as_vector(landmark_from_measurement(pose, {m(0), m(1)})); };
   CHECK(J.pose.isApprox(numeric_jacobian<2, 3>(f_pose, Eigen::Vector3d(pose.x_m, pose.y_m, pose.yaw_rad)), 1e-7));
   CHECK(J.measurement.isApprox(numeric_jacobian<2, 2>(f_z, as_vector(z)), 1e-7));
 }

@@ -17,7 +17,7 @@ namespace {
 const DiffDriveGeometry kGeometry{0.0312, 0.0298, 0.262};
 const Pose2D kPose{0.7, -1.3, deg_to_rad(37.0)};
 
-WheelIncrement turning_increment() { return {0.9, 0.4}; }            // Δθ ≈ 0.06 rad: arc model
+WheelIncrement turning_increment() { return {0.9, 0.4}; }                     // Δθ ≈ 0.06 rad: arc model
 WheelIncrement straight_increment() { return {0.5, 0.5 * 0.0312 / 0.0298}; }  // equal travel: Δθ = 0
 
 Eigen::Vector3d as_vector(const Pose2D& p) { return {p.x_m, p.y_m, p.yaw_rad}; }
@@ -133,8 +133,8 @@ namespace {
 
 Eigen::Matrix3d numeric_geometry_jacobian(const WheelIncrement& u, const Eigen::Vector3d& c0) {
   return numeric_jacobian<3, 3>(
-      [&](const Eigen::Vector3d& c) { return as_vector(predict_pose(kPose, corrected_geometry(kGeometry, c), u)); },
-      c0, 1e-7);
+      [&](const Eigen::Vector3d& c) { return as_vector(predict_pose(kPose, corrected_geometry(kGeometry, c), u)); }, c0,
+      1e-7);
 }
 
 }  // namespace

@@ -221,7 +221,7 @@ struct SteppedRig {
 }  // namespace
 
 TEST(IrLinkLoopback, SteppedRepeatsFollowTheLoopClockNotTheWallClock) {
-  SteppedRig rig(fast_config(0));  // repeat period 100 ms of loop time
+  SteppedRig rig(fast_config(0));                                                  // repeat period 100 ms of loop time
   CHECK_TRUE(rig.humanoid.wait_for([](const auto& r) { return r.size() == 1; }));  // start()'s stop
   rig.link.request(HumanoidCommand::kTurnLeft);
   rig.at(20);  // new command: sent at once

@@ -25,8 +25,7 @@ namespace {
 // writes `reply`, `byte_gap` apart per byte (zero: all at once).
 class ScriptedServer {
  public:
-  ScriptedServer(std::string reply, std::chrono::milliseconds byte_gap)
-      : reply_(std::move(reply)), gap_(byte_gap) {
+  ScriptedServer(std::string reply, std::chrono::milliseconds byte_gap) : reply_(std::move(reply)), gap_(byte_gap) {
     TcpResult l = tcp_listen_loopback(0, port_);
     CHECK_TRUE(l.fd.valid());
     listener_ = std::move(l.fd);

@@ -38,9 +38,9 @@ TEST(IrTransProtocol, ParsesASendRequestWithOrWithoutCarriageReturn) {
 
 TEST(IrTransProtocol, TellsAnUnknownVerbFromAMalformedLine) {
   CHECK(parse_request("Alearn robosapien,stop").kind == RequestParse::kUnknownVerb);
-  CHECK(parse_request("snd robosapien,stop").kind == RequestParse::kMalformed);   // no 'A'
-  CHECK(parse_request("Asnd robosapien").kind == RequestParse::kMalformed);       // no comma
-  CHECK(parse_request("Asnd ,stop").kind == RequestParse::kMalformed);            // empty remote
+  CHECK(parse_request("snd robosapien,stop").kind == RequestParse::kMalformed);  // no 'A'
+  CHECK(parse_request("Asnd robosapien").kind == RequestParse::kMalformed);      // no comma
+  CHECK(parse_request("Asnd ,stop").kind == RequestParse::kMalformed);           // empty remote
   CHECK(parse_request("").kind == RequestParse::kMalformed);
 }
 

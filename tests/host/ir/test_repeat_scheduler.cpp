@@ -9,9 +9,7 @@ namespace {
 constexpr std::int64_t kPeriod = 500'000'000;
 }
 
-TEST_GROUP(RepeatScheduler) {
-  RepeatScheduler s{kPeriod};
-};
+TEST_GROUP(RepeatScheduler) { RepeatScheduler s{kPeriod}; };
 
 TEST(RepeatScheduler, NothingIsDueBeforeTheFirstRequest) { CHECK_FALSE(s.due(0).has_value()); }
 

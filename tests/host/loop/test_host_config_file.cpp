@@ -106,7 +106,7 @@ mission:
 
 }  // namespace
 
-TEST_GROUP(HostConfigFile) {};
+TEST_GROUP(HostConfigFile){};
 
 TEST(HostConfigFile, ShippedSimulatorConfigParsesWithItsValues) {
   const HostConfig c = load_host_config(kSimPath);
@@ -181,8 +181,7 @@ TEST(HostConfigFile, ShippedRobotConfigParsesAndPassesTheHardwareCheck) {
   LONGS_EQUAL(1, static_cast<long>(c.navigation.obstacles.size()));
   DOUBLES_EQUAL(1.9, c.navigation.obstacles[0].x_max_m, 1e-15);
   // Keys the file leaves out keep the parameter structs' defaults.
-  DOUBLES_EQUAL(navigation::FollowerParams{}.reposition_tolerance_m, c.navigation.follower.reposition_tolerance_m,
-                0.0);
+  DOUBLES_EQUAL(navigation::FollowerParams{}.reposition_tolerance_m, c.navigation.follower.reposition_tolerance_m, 0.0);
   require_hardware_keys(c, kRobotPath);  // throws on failure
 }
 
@@ -287,9 +286,9 @@ TEST(HostConfigFile, TypesAreChecked) {
   std::string text = read_text(kSimPath);
   const std::size_t legs = text.find("  legs:");
   text.replace(legs, text.find("  marker_search_timeout_ms") - legs, "  legs: 3\n");
-  STRCMP_CONTAINS(("sim.yaml:" + std::to_string(line_of(text, legs)) + ": key 'mission.legs': expected a non-empty list")
-                      .c_str(),
-                  error_of(text, "sim.yaml").c_str());
+  STRCMP_CONTAINS(
+      ("sim.yaml:" + std::to_string(line_of(text, legs)) + ": key 'mission.legs': expected a non-empty list").c_str(),
+      error_of(text, "sim.yaml").c_str());
 }
 
 TEST(HostConfigFile, NumbersMustBeFinite) {
@@ -309,8 +308,7 @@ TEST(HostConfigFile, PeriodsAndTimeoutsMustBePositiveAndBounded) {
 }
 
 TEST(HostConfigFile, RealTimeSettingsAreRanged) {
-  expect_rejected("sched_fifo: false", "sched_fifo: true\n    priority: 0", "loop.rt.priority", "[1, 99]",
-                  "priority");
+  expect_rejected("sched_fifo: false", "sched_fifo: true\n    priority: 0", "loop.rt.priority", "[1, 99]", "priority");
   expect_rejected("sched_fifo: false", "priority: 100", "loop.rt.priority", "[1, 99], got 100");
   expect_rejected("sched_fifo: false", "cpu: -2", "loop.rt.cpu", "[-1, ");
   expect_rejected("sched_fifo: false", "prefault_stack_kib: 8192", "loop.rt.prefault_stack_kib", "[0, 4096]");
@@ -349,8 +347,8 @@ TEST(HostConfigFile, NetworkNamesAndPortsAreChecked) {
   expect_rejected("interface: inprocess", "interface: can_interface_0123", "can.interface", "1..15 characters");
   expect_rejected("interface: inprocess", "interface: can/0", "can.interface", "without '/'");
   expect_rejected("host: 127.0.0.1", "host: \"irtrans server\"", "ir.host", "host name or IP address");
-  expect_rejected("camera_floor:\n", "camera_floor:\n  device: video0\n", "camera_floor.device",
-                  "absolute device path", "  device");
+  expect_rejected("camera_floor:\n", "camera_floor:\n  device: video0\n", "camera_floor.device", "absolute device path",
+                  "  device");
 }
 
 TEST(HostConfigFile, GainsAndNoiseMustBeNonNegative) {
@@ -433,7 +431,8 @@ TEST(HostConfigFile, SyntaxErrorsAndUnreadableFilesAreConfigErrors) {
   STRCMP_CONTAINS("bad.yaml:3: not valid YAML: end of sequence flow not found",
                   error_of("loop:\n  period_ms: [20\n", "bad.yaml").c_str());
   STRCMP_CONTAINS("e.yaml: empty configuration", error_of("", "e.yaml").c_str());
-  STRCMP_CONTAINS("two.yaml:3: a second YAML document", error_of("loop:\n  period_ms: 20\n---\nloop: {}\n", "two.yaml").c_str());
+  STRCMP_CONTAINS("two.yaml:3: a second YAML document",
+                  error_of("loop:\n  period_ms: 20\n---\nloop: {}\n", "two.yaml").c_str());
   STRCMP_CONTAINS("l.yaml:1: expected a mapping of the sections", error_of("- 1\n- 2\n", "l.yaml").c_str());
   try {
     load_host_config("/nonexistent/coopnav.yaml");

@@ -48,7 +48,8 @@ TEST(HumanoidNavigator, StopsAndTurnsTowardsAReferenceOffToTheSide) {
 
 TEST(HumanoidNavigator, KeepsTurningUntilAlphaIsNearlyZeroThenWalks) {
   nav.update({0, 0, deg_to_rad(-60)}, along_x(0.5));
-  CHECK(nav.update({0, 0, deg_to_rad(-10)}, along_x(0.5)).command == HumanoidCommand::kTurnLeft);  // inside v, outside v_done
+  CHECK(nav.update({0, 0, deg_to_rad(-10)}, along_x(0.5)).command ==
+        HumanoidCommand::kTurnLeft);  // inside v, outside v_done
   CHECK(nav.update({0, 0, deg_to_rad(-3)}, along_x(0.5)).command == HumanoidCommand::kWalkForward);
 }
 

@@ -12,9 +12,7 @@ using Kind = MissionLeg::Kind;
 const MissionLeg kCurve90[] = {{Kind::kStraight, 2.0}, {Kind::kTurn, kPi / 2}, {Kind::kStraight, 1.5}};
 }  // namespace
 
-TEST_GROUP(MissionPath) {
-  MissionPath path;
-};
+TEST_GROUP(MissionPath) { MissionPath path; };
 
 TEST(MissionPath, CornersFollowTheLegsFromTheStartPose) {
   CHECK_TRUE(path.build({1.0, 1.0, 0.0}, kCurve90, 3));

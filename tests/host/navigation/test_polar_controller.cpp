@@ -23,9 +23,7 @@ void drive(Pose2D& pose, const WheelCommand& w, const PolarControllerParams& p, 
 
 }  // namespace
 
-TEST_GROUP(PolarController) {
-  PolarControllerParams params;
-};
+TEST_GROUP(PolarController) { PolarControllerParams params; };
 
 TEST(PolarController, StraightMotionTurnsBothWheelsEqually) {
   const WheelCommand w = to_wheels(0.2, 0.0, params);

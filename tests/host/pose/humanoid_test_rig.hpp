@@ -46,7 +46,7 @@ inline bool vertices_of(const pose::HumanoidPoseSetup& s, const Eigen::Isometry3
 // turned by `pan_rad`, `lateral_m` to the side, heading `relative_yaw_rad` away
 // from the robot's line of sight.
 inline coopnav::Pose2D humanoid_ahead(const coopnav::Pose2D& robot, double pan_rad, double distance_m, double lateral_m,
-                                   double relative_yaw_rad) {
+                                      double relative_yaw_rad) {
   const double bearing = robot.yaw_rad + pan_rad;
   return {robot.x_m + distance_m * std::cos(bearing) - lateral_m * std::sin(bearing),
           robot.y_m + distance_m * std::sin(bearing) + lateral_m * std::cos(bearing),

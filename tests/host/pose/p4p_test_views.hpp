@@ -15,8 +15,8 @@ namespace coopnav::test {
 // Rhombus vertices in the marker frame, perimeter order left, top, right, bottom
 // (marker x right, y up, z out of the marker's face).
 inline pose::ModelPoints rhombus_model(double width_m, double height_m) {
-  return {Eigen::Vector3d(-width_m / 2, 0, 0), Eigen::Vector3d(0, height_m / 2, 0),
-          Eigen::Vector3d(width_m / 2, 0, 0), Eigen::Vector3d(0, -height_m / 2, 0)};
+  return {Eigen::Vector3d(-width_m / 2, 0, 0), Eigen::Vector3d(0, height_m / 2, 0), Eigen::Vector3d(width_m / 2, 0, 0),
+          Eigen::Vector3d(0, -height_m / 2, 0)};
 }
 
 // Exact normalised image coordinates X/Z, Y/Z (also for Z < 0: no visibility test).
@@ -46,8 +46,7 @@ inline Eigen::Isometry3d marker_pose(const Eigen::Vector3d& p_camera_m, double y
 // A random pose in front of the camera: 0.3..5 m away, within a 90° field of
 // view, face turned up to 70° about each tilt axis, any roll.
 inline Eigen::Isometry3d random_marker_pose(std::mt19937& rng) {
-  std::uniform_real_distribution<double> depth(0.3, 5.0), lateral(-0.45, 0.45), tilt(-70.0, 70.0),
-      roll(-180.0, 180.0);
+  std::uniform_real_distribution<double> depth(0.3, 5.0), lateral(-0.45, 0.45), tilt(-70.0, 70.0), roll(-180.0, 180.0);
   const double z = depth(rng);
   return marker_pose({lateral(rng) * z, lateral(rng) * z, z}, deg_to_rad(tilt(rng)), deg_to_rad(tilt(rng)),
                      deg_to_rad(roll(rng)));

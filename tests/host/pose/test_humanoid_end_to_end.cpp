@@ -76,10 +76,11 @@ TEST(HumanoidEndToEnd, RecoversTheHumanoidsFloorPoseWithin2cmAnd2DegAt1p5m) {
 
     const double position_error_m = std::hypot(e.world_humanoid.x_m - truth.x_m, e.world_humanoid.y_m - truth.y_m);
     const double yaw_error_rad = std::abs(wrap_angle(e.world_humanoid.yaw_rad - truth.yaw_rad));
-    std::printf("\n  humanoid at 1.5 m, turned %+.0f deg: position error %.2f cm, yaw error %.2f deg"
-                " (predicted 1-sigma for 0.5 px vertex noise: %.2f cm, %.2f deg)",
-                c.relative_yaw_deg, 100.0 * position_error_m, rad_to_deg(yaw_error_rad),
-                100.0 * std::sqrt(e.covariance(0, 0) + e.covariance(1, 1)), rad_to_deg(std::sqrt(e.covariance(2, 2))));
+    std::printf(
+        "\n  humanoid at 1.5 m, turned %+.0f deg: position error %.2f cm, yaw error %.2f deg"
+        " (predicted 1-sigma for 0.5 px vertex noise: %.2f cm, %.2f deg)",
+        c.relative_yaw_deg, 100.0 * position_error_m, rad_to_deg(yaw_error_rad),
+        100.0 * std::sqrt(e.covariance(0, 0) + e.covariance(1, 1)), rad_to_deg(std::sqrt(e.covariance(2, 2))));
     CHECK(position_error_m <= 0.02);
     CHECK(yaw_error_rad <= deg_to_rad(2.0));
   }

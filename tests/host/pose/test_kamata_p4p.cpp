@@ -183,4 +183,3 @@ TEST(Orthonormalize, ReflectionIsTurnedIntoAProperRotation) {
   reflection(2, 2) = -1.0;
   DOUBLES_EQUAL(1.0, coopnav::pose::orthonormalize_rotation(reflection).determinant(), 1e-12);
 }
-

@@ -11,9 +11,7 @@ namespace {
 constexpr std::int64_t kPeriod = 20'000'000;
 }
 
-TEST_GROUP(PeriodicLoop) {
-  SimulatedClock clock;
-};
+TEST_GROUP(PeriodicLoop) { SimulatedClock clock; };
 
 TEST(PeriodicLoop, RunsOnAbsoluteDeadlinesOnePeriodApart) {
   auto loop = std::make_unique<PeriodicLoop<SimulatedClock>>(clock, kPeriod);

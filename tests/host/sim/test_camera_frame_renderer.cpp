@@ -272,8 +272,8 @@ TEST(CameraFrameRenderer, APatchReachingBehindTheCameraIsDrawnWhereItIsInFront) 
   // the wall's foot would then image on the diagonal of the sub-sample grid,
   // every sample there an exact tie between wall and floor.)
   const CameraIntrinsics k = camera(48, 36, 1.2);
-  const std::vector<sim::FlatPatch> wall = {uniform(upright(0.5, 0.31, 0.0), sim::PlaneBounds::rectangle(-1.5, 1.5, 0.0, 0.57),
-                                                    cv::Vec3f(0.1f, 0.9f, 0.1f))};
+  const std::vector<sim::FlatPatch> wall = {
+      uniform(upright(0.5, 0.31, 0.0), sim::PlaneBounds::rectangle(-1.5, 1.5, 0.0, 0.57), cv::Vec3f(0.1f, 0.9f, 0.1f))};
   const Eigen::Isometry3d T = camera_pose(0.0, 0.0, 0.3, 0.0, 0.0);
   sim::CameraFrameRenderer fast(k, options(2, false), lines(), appearance());
   cv::Mat mine, reference;
@@ -306,9 +306,9 @@ TEST(CameraFrameRenderer, FloorCameraTestsOnlyTheLinesNearItsView) {
 
 TEST(CameraFrameRenderer, APatchCostsOnlyTheSamplesItCanCover) {
   sim::CameraFrameRenderer fast(camera(80, 60, 1.0), options(2, false), lines(), appearance());
-  const std::vector<sim::FlatPatch> p = {
-      uniform(upright(3.0, 0.0, coopnav::kPi / 2.0), sim::PlaneBounds::rectangle(-0.2, 0.2, 0.1, 0.5),
-              cv::Vec3f(0, 0, 1))};  // red
+  const std::vector<sim::FlatPatch> p = {uniform(upright(3.0, 0.0, coopnav::kPi / 2.0),
+                                                 sim::PlaneBounds::rectangle(-0.2, 0.2, 0.1, 0.5),
+                                                 cv::Vec3f(0, 0, 1))};  // red
   cv::Mat img;
   fast.render(camera_pose(0.0, 0.0, 0.3, 0.0, 0.0), p, 0.0, 1, img);
   // Facing the camera 3 m ahead, 0.4 m square: ~10 x 10 px (fx = 73 px), i.e.
@@ -360,11 +360,11 @@ TEST(CameraFrameRenderer, OutputBufferIsReusedAndTypesAreRight) {
 TEST(CameraFrameRenderer, BadPatchesThrow) {
   sim::CameraFrameRenderer fast(camera(40, 30, 1.0), options(2, false), lines(), appearance());
   cv::Mat out;
-  const std::vector<sim::FlatPatch> unbounded = {uniform(Eigen::Isometry3d::Identity(), sim::PlaneBounds::unbounded(),
-                                                         cv::Vec3f(1, 1, 1))};
+  const std::vector<sim::FlatPatch> unbounded = {
+      uniform(Eigen::Isometry3d::Identity(), sim::PlaneBounds::unbounded(), cv::Vec3f(1, 1, 1))};
   CHECK_THROWS(std::invalid_argument, fast.render(camera_pose(0, 0, 0.3, 0, 0.5), unbounded, 0.0, 1, out));
-  std::vector<sim::FlatPatch> rhombus = {uniform(upright(1, 0, 0), sim::PlaneBounds::rectangle(-0.1, 0.1, 0, 0.2),
-                                                 cv::Vec3f(1, 1, 1))};
+  std::vector<sim::FlatPatch> rhombus = {
+      uniform(upright(1, 0, 0), sim::PlaneBounds::rectangle(-0.1, 0.1, 0, 0.2), cv::Vec3f(1, 1, 1))};
   rhombus[0].shade = sim::FlatPatch::Shade::kRhombus;  // half diagonals left at 0
   CHECK_THROWS(std::invalid_argument, fast.render(camera_pose(0, 0, 0.3, 0, 0.5), rhombus, 0.0, 1, out));
 }

@@ -40,8 +40,8 @@ coopnav::Pose2D run_to_end(DiffDriveTruth& t) {
 TEST_GROUP(DiffDriveTruth){};
 
 TEST(DiffDriveTruth, PathIsCutIntoEqualIterationsNoLargerThanTheStep) {
-  const auto plan = plan_iterations(robot_with({{PathSegment::Kind::kForward, 0.1, 0.0, 0.0},
-                                                {PathSegment::Kind::kRotate, 0.0, deg_to_rad(90.0), 0.0}}));
+  const auto plan = plan_iterations(robot_with(
+      {{PathSegment::Kind::kForward, 0.1, 0.0, 0.0}, {PathSegment::Kind::kRotate, 0.0, deg_to_rad(90.0), 0.0}}));
   LONGS_EQUAL(4 + 15, plan.size());
   DOUBLES_EQUAL(0.025, plan[0].linear_m, 1e-12);
   DOUBLES_EQUAL(deg_to_rad(6.0), plan[4].angular_rad, 1e-12);
@@ -49,9 +49,9 @@ TEST(DiffDriveTruth, PathIsCutIntoEqualIterationsNoLargerThanTheStep) {
 }
 
 TEST(DiffDriveTruth, WithoutErrorsTheRobotFollowsThePathExactly) {
-  DiffDriveTruth t(robot_with({{PathSegment::Kind::kForward, 1.0, 0.0, 0.0},
-                               {PathSegment::Kind::kArc, 0.0, kPi / 2, 0.5}}),
-                   perfect_odometry(), 1);
+  DiffDriveTruth t(
+      robot_with({{PathSegment::Kind::kForward, 1.0, 0.0, 0.0}, {PathSegment::Kind::kArc, 0.0, kPi / 2, 0.5}}),
+      perfect_odometry(), 1);
   const coopnav::Pose2D end = run_to_end(t);
   DOUBLES_EQUAL(2.5, end.x_m, 1e-9);
   DOUBLES_EQUAL(2.5, end.y_m, 1e-9);

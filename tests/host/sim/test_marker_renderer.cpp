@@ -110,7 +110,7 @@ TEST(MarkerRenderer, DistractorShapesAreMarkerColouredWhereTheirShapeSays) {
   CHECK(rectangle.shade(0.98 * a, 0.98 * b) == kLook.marker_bgr);
   CHECK(rectangle.shade(1.02 * a, 0.0) == kLook.card_bgr);
   const ScenePlane triangle = make_blob_plane(T_world_plane, BlobShape::kTriangle, 2 * a, 2 * b, kLook);
-  CHECK(triangle.shade(0.0, 0.95 * b) == kLook.marker_bgr);    // near the apex
+  CHECK(triangle.shade(0.0, 0.95 * b) == kLook.marker_bgr);       // near the apex
   CHECK(triangle.shade(0.9 * a, -0.95 * b) == kLook.marker_bgr);  // near a base corner
   CHECK(triangle.shade(0.9 * a, 0.9 * b) == kLook.card_bgr);
 }

@@ -16,17 +16,15 @@ namespace {
 unsigned g_first_seed = 1, g_last_seed = 10;
 }  // namespace
 
-TEST_GROUP(MissionGoals) {
-  void setup() override {
-    if (const char* e = std::getenv("COOPNAV_SEEDS")) {
-      char* end = nullptr;
-      g_first_seed = static_cast<unsigned>(std::strtoul(e, &end, 10));
-      g_last_seed = (end != nullptr && *end == '-') ? static_cast<unsigned>(std::strtoul(end + 1, nullptr, 10))
-                                                    : g_first_seed;
-    }
-    CHECK(g_first_seed >= 1 && g_first_seed <= g_last_seed);
-  }
-};
+TEST_GROUP(MissionGoals){void setup() override{if (const char* e = std::getenv("COOPNAV_SEEDS")){char* end = nullptr;
+g_first_seed = static_cast<unsigned>(std::strtoul(e, &end, 10));
+g_last_seed =
+    (end != nullptr && *end == '-') ? static_cast<unsigned>(std::strtoul(end + 1, nullptr, 10)) : g_first_seed;
+}
+CHECK(g_first_seed >= 1 && g_first_seed <= g_last_seed);
+}
+}
+;
 
 // Thesis Figs. 4.15–4.18: ~0.24 m of lateral drift over 5 m. Ours, with a
 // humanoid whose open-loop drift is >= 0.5 m over 5 m (test_scenario_mission
@@ -40,12 +38,12 @@ TEST(MissionGoals, Straight5mStaysWithinTenCentimetresForEverySeed) {
     o.scenario_name = "straight5m";
     o.record_every_cycles = 10;
     const telemetry::MissionSummary s = run_mission(ws, base, o).summary;
-    std::printf("\nstraight5m seed %u: completed %d, lateral %.3f m, final %.3f m, heading %.2f deg, marker lost max "
-                "%.2f s, IR %llu, overruns %llu, exec p99 %.0f us",
-                seed, s.mission_completed ? 1 : 0, s.humanoid_max_lateral_deviation_m,
-                s.humanoid_final_position_error_m, s.humanoid_final_heading_error_deg, s.marker_lost_max_s,
-                static_cast<unsigned long long>(s.ir_commands_sent), static_cast<unsigned long long>(s.loop.overruns),
-                s.loop.exec_p99_us);
+    std::printf(
+        "\nstraight5m seed %u: completed %d, lateral %.3f m, final %.3f m, heading %.2f deg, marker lost max "
+        "%.2f s, IR %llu, overruns %llu, exec p99 %.0f us",
+        seed, s.mission_completed ? 1 : 0, s.humanoid_max_lateral_deviation_m, s.humanoid_final_position_error_m,
+        s.humanoid_final_heading_error_deg, s.marker_lost_max_s, static_cast<unsigned long long>(s.ir_commands_sent),
+        static_cast<unsigned long long>(s.loop.overruns), s.loop.exec_p99_us);
     CHECK_TRUE(s.mission_completed);
     CHECK(s.humanoid_max_lateral_deviation_m <= 0.10);
     CHECK(s.humanoid_final_position_error_m <= 0.10);
@@ -70,4 +68,3 @@ TEST(MissionGoals, Curve90CompletesWithinFiveDegreesAndKeepsTheMarker) {
   CHECK(s.marker_lost_max_s <= 2.0);  // outside P_D repositioning
   LONGS_EQUAL(0, s.loop.overruns);
 }
-

@@ -19,7 +19,7 @@
 using namespace coopnav;
 using namespace coopnav::sim;
 
-TEST_GROUP(MissionRuns) {};
+TEST_GROUP(MissionRuns){};
 
 // Same scenario and seed: bit-identical records (truth, estimates, commands).
 TEST(MissionRuns, LockStepIsDeterministic) {
@@ -128,7 +128,8 @@ TEST(MissionRuns, IrServerLostBrieflyTheMissionResumes) {
   // Disconnected cycles are in the record: the IR link was seen down and up again.
   bool saw_down = false;
   for (const telemetry::MissionSample& s : r.samples) {
-    if (s.t_s > 6.2 && s.t_s < 8.8 && s.humanoid_command == static_cast<int>(ir::HumanoidCommand::kStop)) saw_down = true;
+    if (s.t_s > 6.2 && s.t_s < 8.8 && s.humanoid_command == static_cast<int>(ir::HumanoidCommand::kStop))
+      saw_down = true;
   }
   CHECK_TRUE(saw_down);
   CHECK(moved_while_away_m < 1.0);
@@ -182,7 +183,8 @@ TEST(MissionRuns, MarkerNeverFoundAbortsWithoutMoving) {
   CHECK_FALSE(r.summary.mission_completed);
   STRCMP_EQUAL(loop::to_string(loop::AbortReason::kMarkerNeverFound), r.summary.abort_reason.c_str());
   double moved = 0.0;
-  for (const telemetry::MissionSample& s : r.samples) moved = std::max(moved, std::hypot(s.robot_true.x_m, s.robot_true.y_m));
+  for (const telemetry::MissionSample& s : r.samples)
+    moved = std::max(moved, std::hypot(s.robot_true.x_m, s.robot_true.y_m));
   CHECK(moved < 0.01);
   CHECK(r.summary.duration_s > 3.0 && r.summary.duration_s < 4.0);
 }

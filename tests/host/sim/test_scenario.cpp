@@ -57,7 +57,9 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
-bool contains(const std::string& haystack, const std::string& needle) { return haystack.find(needle) != std::string::npos; }
+bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
 
 }  // namespace
 
@@ -86,11 +88,11 @@ TEST(Scenario, ParsesEveryKeyOfTheIssue) {
 }
 
 TEST(Scenario, GridExpandsIntoLines) {
-  const Scenario s = parse_scenario(
-      with("  lines:\n    - {rho_m: 1.0, alpha_deg: 0}\n    - {rho_m: 2.0, alpha_deg: 90}\n",
-           "  grid: {spacing_x_m: 1.08, spacing_y_m: 0.98, count_x: 3, count_y: 2, origin_x_m: 1.08,"
-           " origin_y_m: 0.98, rotation_deg: 0}\n"),
-      "grid.yaml");
+  const Scenario s =
+      parse_scenario(with("  lines:\n    - {rho_m: 1.0, alpha_deg: 0}\n    - {rho_m: 2.0, alpha_deg: 90}\n",
+                          "  grid: {spacing_x_m: 1.08, spacing_y_m: 0.98, count_x: 3, count_y: 2, origin_x_m: 1.08,"
+                          " origin_y_m: 0.98, rotation_deg: 0}\n"),
+                     "grid.yaml");
   LONGS_EQUAL(5, s.floor.lines.size());
   DOUBLES_EQUAL(1.08, s.floor.lines[0].rho_m, 1e-9);
   DOUBLES_EQUAL(3.24, s.floor.lines[2].rho_m, 1e-9);
@@ -138,8 +140,9 @@ TEST(Scenario, OutOfRangeValueIsRejected) {
 }
 
 TEST(Scenario, LinesAndGridTogetherAreRejected) {
-  const std::string e = error_of(with("floor:\n", "floor:\n  grid: {spacing_x_m: 1, spacing_y_m: 1, count_x: 1, count_y: 1,"
-                                                   " origin_x_m: 0, origin_y_m: 0, rotation_deg: 0}\n"));
+  const std::string e = error_of(with("floor:\n",
+                                      "floor:\n  grid: {spacing_x_m: 1, spacing_y_m: 1, count_x: 1, count_y: 1,"
+                                      " origin_x_m: 0, origin_y_m: 0, rotation_deg: 0}\n"));
   CHECK_TEXT(contains(e, "exactly one"), e.c_str());
 }
 

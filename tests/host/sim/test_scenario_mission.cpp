@@ -110,9 +110,12 @@ void check_floor_covers(const WorldScenario& w, double margin_m, double spacing_
   }
   std::vector<double> xs, ys;  // x = const and y = const lines
   for (const FloorLine& l : w.scenario.floor.lines) {
-    if (std::abs(std::sin(l.alpha_rad)) < 1e-9) xs.push_back(l.rho_m * std::cos(l.alpha_rad));
-    else if (std::abs(std::cos(l.alpha_rad)) < 1e-9) ys.push_back(l.rho_m * std::sin(l.alpha_rad));
-    else FAIL("the bundled floors are axis-aligned grids");
+    if (std::abs(std::sin(l.alpha_rad)) < 1e-9)
+      xs.push_back(l.rho_m * std::cos(l.alpha_rad));
+    else if (std::abs(std::cos(l.alpha_rad)) < 1e-9)
+      ys.push_back(l.rho_m * std::sin(l.alpha_rad));
+    else
+      FAIL("the bundled floors are axis-aligned grids");
   }
   std::sort(xs.begin(), xs.end());
   std::sort(ys.begin(), ys.end());
@@ -236,7 +239,8 @@ TEST(MissionScenario, TurnMustBeAtMostHalfARevolution) {
 TEST(MissionScenario, AtMostMaxLegs) {
   const auto legs = [](std::size_t n) {
     std::string list = "mission: [";
-    for (std::size_t i = 0; i < n; ++i) list += (i ? ", " : "") + std::string(i % 2 ? "{turn_deg: 10}" : "{straight_m: 0.1}");
+    for (std::size_t i = 0; i < n; ++i)
+      list += (i ? ", " : "") + std::string(i % 2 ? "{turn_deg: 10}" : "{straight_m: 0.1}");
     return with("mission:\n  - straight_m: 1.5\n  - turn_deg: -45\n  - {straight_m: 0.5}\n", list + "]\n");
   };
   LONGS_EQUAL(navigation::kMaxLegs, parse_world_scenario(legs(navigation::kMaxLegs), "m.yaml").world.mission.size());
@@ -263,8 +267,8 @@ TEST(MissionScenario, AMissionNeedsHumanoidStart) {
   check_rejected(with("humanoid:\n  start: {x_m: 1.2, y_m: 0.0, yaw_deg: 0}\n", ""), "humanoid.start", "missing",
                  "  - straight_m: 1.5");
   // A humanoid section without start: named at the section.
-  check_rejected(with("  start: {x_m: 1.2, y_m: 0.0, yaw_deg: 0}", "  walk_speed_m_s: 0.1"), "humanoid.start", "missing",
-                 "walk_speed_m_s: 0.1");
+  check_rejected(with("  start: {x_m: 1.2, y_m: 0.0, yaw_deg: 0}", "  walk_speed_m_s: 0.1"), "humanoid.start",
+                 "missing", "walk_speed_m_s: 0.1");
 }
 
 TEST(MissionScenario, BundledStraight5m) {

@@ -68,9 +68,7 @@ TEST(SceneRenderer, EdgeInsidePixelGivesPartialCoverageOfSubSamples) {
   const double edge_x_m = floor_x_at_column(k, 10.25);
   Scene scene;
   ScenePlane p;
-  p.shade = [edge_x_m](double x, double) {
-    return x < edge_x_m ? cv::Vec3f(1, 1, 1) : cv::Vec3f(0, 0, 0);
-  };
+  p.shade = [edge_x_m](double x, double) { return x < edge_x_m ? cv::Vec3f(1, 1, 1) : cv::Vec3f(0, 0, 0); };
   scene.planes.push_back(p);
   RenderOptions o;
   o.supersample = 4;
@@ -117,8 +115,7 @@ TEST(SceneRenderer, LensDistortionMovesImageOfAPointToWhereProjectPutsIt) {
   Scene scene;
   ScenePlane p;
   p.shade = [&](double x, double y) {
-    return (std::abs(x - x0) < half && std::abs(y - y0) < half) ? cv::Vec3f(1, 1, 1)
-                                                                   : cv::Vec3f(0, 0, 0);
+    return (std::abs(x - x0) < half && std::abs(y - y0) < half) ? cv::Vec3f(1, 1, 1) : cv::Vec3f(0, 0, 0);
   };
   scene.planes.push_back(p);
   RenderOptions o;
@@ -175,9 +172,7 @@ TEST(SceneRenderer, BlurSpreadsASharpEdge) {
   const double edge_x_m = floor_x_at_column(k, 19.5);  // between columns 19 and 20
   Scene scene;
   ScenePlane p;
-  p.shade = [edge_x_m](double x, double) {
-    return x < edge_x_m ? cv::Vec3f(1, 1, 1) : cv::Vec3f(0, 0, 0);
-  };
+  p.shade = [edge_x_m](double x, double) { return x < edge_x_m ? cv::Vec3f(1, 1, 1) : cv::Vec3f(0, 0, 0); };
   scene.planes.push_back(p);
   RenderOptions o = no_aa();
   o.gray_output = true;
@@ -200,10 +195,8 @@ TEST(SceneRenderer, BadArgumentsThrow) {
   scene.planes.clear();
   RenderOptions o;
   o.supersample = 0;
-  CHECK_THROWS(std::invalid_argument,
-               render(small_camera(), T_world_camera_looking_down(), scene, o, img));
+  CHECK_THROWS(std::invalid_argument, render(small_camera(), T_world_camera_looking_down(), scene, o, img));
   CameraIntrinsics k = small_camera();
   k.width_px = 0;
-  CHECK_THROWS(std::invalid_argument,
-               render(k, T_world_camera_looking_down(), scene, RenderOptions{}, img));
+  CHECK_THROWS(std::invalid_argument, render(k, T_world_camera_looking_down(), scene, RenderOptions{}, img));
 }

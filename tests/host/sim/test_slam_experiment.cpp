@@ -43,8 +43,8 @@ TEST(SlamExperiment, TextureCameraMatchesTheSceneRenderer) {
   FloorCamera reference(s, FloorImageMode::kRayCast);
   FloorCamera fast(s, FloorImageMode::kFloorTexture, {0.0, 4.0, 0.0, 4.0}, 0.0015);
   cv::Mat a, b, diff;
-  for (const coopnav::Pose2D& p : {coopnav::Pose2D{3.2, 3.0, deg_to_rad(-110.0)},
-                                      coopnav::Pose2D{2.0, 2.2, deg_to_rad(-135.0)}}) {
+  for (const coopnav::Pose2D& p :
+       {coopnav::Pose2D{3.2, 3.0, deg_to_rad(-110.0)}, coopnav::Pose2D{2.0, 2.2, deg_to_rad(-135.0)}}) {
     reference.render(p, 1, a);
     fast.render(p, 1, b);
     cv::absdiff(a, b, diff);
@@ -79,8 +79,8 @@ TEST(SlamExperiment, EverySeedMeetsTheMapGoalsAt160x120) {
   int failures = 0;
   for (const ExperimentResult& r : twenty_runs()) {
     const bool ok = r.max_rho_error_m <= 0.02 && rad_to_deg(r.max_alpha_error_rad) <= 1.0;
-    std::printf("\n  seed %2u: max rho error %.4f m, max alpha error %.3f deg, found %zu lines, spurious %d %s",
-                r.seed, r.max_rho_error_m, rad_to_deg(r.max_alpha_error_rad),
+    std::printf("\n  seed %2u: max rho error %.4f m, max alpha error %.3f deg, found %zu lines, spurious %d %s", r.seed,
+                r.max_rho_error_m, rad_to_deg(r.max_alpha_error_rad),
                 static_cast<std::size_t>(std::count_if(r.landmarks.begin(), r.landmarks.end(),
                                                        [](const LandmarkResult& l) { return l.found; })),
                 r.spurious_landmarks, ok ? "" : "<-- FAILS the goal");

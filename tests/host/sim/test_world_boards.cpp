@@ -77,7 +77,7 @@ void listen(sim::SimWorld& world, double seconds, HostInbox& inbox) {
 
 }  // namespace
 
-TEST_GROUP(WorldBoards) {};
+TEST_GROUP(WorldBoards){};
 
 TEST(WorldBoards, EqualWheelCommandsOverCanDriveTheRobotStraightByTheWheelTravel) {
   sim::SimWorld world(sim::test::world_scenario(), 11, no_ir());

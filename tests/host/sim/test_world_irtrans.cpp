@@ -33,7 +33,7 @@ std::string raw_request(std::uint16_t port, sim::SimWorld& world, const std::str
 
 }  // namespace
 
-TEST_GROUP(WorldIrTrans) {};
+TEST_GROUP(WorldIrTrans){};
 
 TEST(WorldIrTrans, CommandsFromTheRealIrClientMoveTheHumanoid) {
   sim::SimWorld world(sim::test::world_scenario(), 21);

@@ -35,7 +35,9 @@ void point_head(sim::SimWorld& world, float pan_rad, float tilt_rad, double seco
 }
 
 // Marker-red coverage of a BGR pixel: R above max(G, B), 0 on the card, ~179 inside.
-int redness(const cv::Vec3b& p) { return static_cast<int>(p[2]) - std::max(static_cast<int>(p[0]), static_cast<int>(p[1])); }
+int redness(const cv::Vec3b& p) {
+  return static_cast<int>(p[2]) - std::max(static_cast<int>(p[0]), static_cast<int>(p[1]));
+}
 
 // The pixel nearest to uv; false (test failure) when it is outside the image.
 bool pixel_at(const cv::Mat& bgr, const Eigen::Vector2d& uv, cv::Vec3b& out) {
@@ -47,7 +49,7 @@ bool pixel_at(const cv::Mat& bgr, const Eigen::Vector2d& uv, cv::Vec3b& out) {
 
 }  // namespace
 
-TEST_GROUP(WorldRender) {};
+TEST_GROUP(WorldRender){};
 
 TEST(WorldRender, MarkerVerticesAppearWhereTheCameraModelProjectsThem) {
   sim::SimWorld world(sim::test::world_scenario(), 9, no_ir());
@@ -272,9 +274,7 @@ struct Outputs {
   std::uint64_t frames_received = 0;
 };
 
-std::uint32_t crc(const cv::Mat& m) {
-  return coopnav::crc32(m.data, m.total() * m.elemSize());
-}
+std::uint32_t crc(const cv::Mat& m) { return coopnav::crc32(m.data, m.total() * m.elemSize()); }
 
 // A scripted host: wheels, head and humanoid commands, frames read back, images rendered.
 Outputs run_scripted(std::uint32_t seed) {
@@ -291,7 +291,8 @@ Outputs run_scripted(std::uint32_t seed) {
     CHECK(sim::test::send_pantilt(world.host_bus_node(), 0.01F * static_cast<float>(cycle), 0.05F));
     ++counter;
     if (cycle == 5 || cycle == 40) {
-      CHECK(link.request(cycle == 5 ? coopnav::ir::HumanoidCommand::kWalkForward : coopnav::ir::HumanoidCommand::kTurnLeft));
+      CHECK(link.request(cycle == 5 ? coopnav::ir::HumanoidCommand::kWalkForward
+                                    : coopnav::ir::HumanoidCommand::kTurnLeft));
       ++ir_sent;
       CHECK(world.wait_ir_commands(ir_sent, 5000));
     }
@@ -299,7 +300,8 @@ Outputs run_scripted(std::uint32_t seed) {
     coopnav::CanFrame frame;
     while (world.host_bus_node().receive(frame, 0) == coopnav::CanStatus::kOk) {
       out.frames_received += 1;
-      out.can_crc = coopnav::crc32(frame.data, frame.dlc, out.can_crc) ^ static_cast<std::uint32_t>(frame.timestamp_ns) ^ frame.id;
+      out.can_crc = coopnav::crc32(frame.data, frame.dlc, out.can_crc) ^
+                    static_cast<std::uint32_t>(frame.timestamp_ns) ^ frame.id;
     }
     if (cycle % 20 == 19) {
       world.render_floor(floor);

@@ -27,7 +27,7 @@ double yaw_variance(const coopnav::sim::OdometrySpec& odo, double step_m, double
 
 }  // namespace
 
-TEST_GROUP(WorldRobot) {};
+TEST_GROUP(WorldRobot){};
 
 TEST(WorldRobot, SlipIsARandomWalkPerMetreWhateverTheTick) {
   sim::OdometrySpec odo;

@@ -24,7 +24,7 @@ std::string error_of(const std::string& yaml) {
 
 }  // namespace
 
-TEST_GROUP(WorldSpec) {};
+TEST_GROUP(WorldSpec){};
 
 TEST(WorldSpec, OneFileHoldsTheSlamAndTheWorldSections) {
   const sim::WorldScenario w = sim::test::world_scenario(0.02);

@@ -5,9 +5,9 @@
 #include <string>
 #include <thread>
 
+#include "coopnav/ir/ir_link.hpp"
 #include "coopnav/protocol.hpp"
 #include "coopnav/shared/can_port.hpp"
-#include "coopnav/ir/ir_link.hpp"
 #include "coopnav/sim/world.hpp"
 #include "coopnav/sim/world_spec.hpp"
 

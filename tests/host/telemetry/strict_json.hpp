@@ -16,8 +16,8 @@ struct JsonValue {
   bool boolean = false;
   double number = 0.0;
   std::string text;
-  std::vector<JsonValue> items;          // array elements, or object values
-  std::vector<std::string> keys;         // object keys (same order as items)
+  std::vector<JsonValue> items;   // array elements, or object values
+  std::vector<std::string> keys;  // object keys (same order as items)
 
   // Object member by key; throws std::runtime_error when absent or not an object.
   const JsonValue& at(std::string_view key) const;

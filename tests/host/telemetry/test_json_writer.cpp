@@ -12,7 +12,19 @@ TEST_GROUP(JsonWriter){};
 
 TEST(JsonWriter, WritesNestedObjectsAndArrays) {
   JsonWriter j;
-  j.begin_object().key("a").value(1).key("b").begin_array().value(true).value("x").null().end_array().key("c").begin_object().end_object().end_object();
+  j.begin_object()
+      .key("a")
+      .value(1)
+      .key("b")
+      .begin_array()
+      .value(true)
+      .value("x")
+      .null()
+      .end_array()
+      .key("c")
+      .begin_object()
+      .end_object()
+      .end_object();
   STRCMP_EQUAL(R"({"a":1,"b":[true,"x",null],"c":{}})", j.str().c_str());
 }
 
@@ -31,9 +43,9 @@ TEST(JsonWriter, EscapesStrings) {
 TEST(JsonWriter, RejectsMisuse) {
   JsonWriter a;
   a.begin_object();
-  CHECK_THROWS(std::logic_error, a.value(1));   // value without key
+  CHECK_THROWS(std::logic_error, a.value(1));  // value without key
   CHECK_THROWS(std::logic_error, a.end_array());
-  CHECK_THROWS(std::logic_error, a.str());      // unclosed
+  CHECK_THROWS(std::logic_error, a.str());  // unclosed
   JsonWriter b;
   b.begin_array();
   CHECK_THROWS(std::logic_error, b.key("k"));

@@ -26,10 +26,10 @@ using namespace coopnav::telemetry;
 
 namespace {
 
-constexpr int kSamples = 501;          // 50 s at 10 Hz
-constexpr int kInvalidFirst = 100;     // humanoid marker lost for samples 100..149
+constexpr int kSamples = 501;       // 50 s at 10 Hz
+constexpr int kInvalidFirst = 100;  // humanoid marker lost for samples 100..149
 constexpr int kInvalidLast = 149;
-constexpr double kOffsetX_m = 20.0;    // far from the origin: the top view must follow the data
+constexpr double kOffsetX_m = 20.0;  // far from the origin: the top view must follow the data
 constexpr double kOffsetY_m = 10.0;
 
 // A straight 5 m mission along +y, the robot 1 m behind the humanoid, floor lines every metre.
@@ -156,7 +156,7 @@ TEST_GROUP(MissionReport) {
 TEST(MissionReport, WritesEveryNamedFileIntoANewNestedFolder) {
   const fs::path out = dir / "nested" / "run1";
   write_mission_report(synthetic_record(), out.string());
-  const std::vector<std::string> expected = {"summary.json", "trajectory.csv", "top_view.png",
+  const std::vector<std::string> expected = {"summary.json",       "trajectory.csv",        "top_view.png",
                                              "robot_xy_theta.png", "humanoid_xy_theta.png", "slam_map.png"};
   const std::vector<std::string> names = mission_report_files();
   LONGS_EQUAL(expected.size(), names.size());
@@ -227,10 +227,13 @@ TEST(MissionReport, TrajectoryCsvHasTheHeaderAndOneParsableRowPerSample) {
   LONGS_EQUAL(kSamples + 1, lines.size());
   const std::vector<std::string> header = split(lines[0], ",");
   LONGS_EQUAL(kTrajectoryColumns.size(), header.size());
-  for (std::size_t c = 0; c < header.size(); ++c) STRCMP_EQUAL(std::string(kTrajectoryColumns[c]).c_str(), header[c].c_str());
+  for (std::size_t c = 0; c < header.size(); ++c)
+    STRCMP_EQUAL(std::string(kTrajectoryColumns[c]).c_str(), header[c].c_str());
   STRCMP_EQUAL("t_s", header[0].c_str());
 
-  const auto field = [&](int row, int column) { return split(lines[static_cast<std::size_t>(row) + 1], ",")[static_cast<std::size_t>(column)]; };
+  const auto field = [&](int row, int column) {
+    return split(lines[static_cast<std::size_t>(row) + 1], ",")[static_cast<std::size_t>(column)];
+  };
   const auto value = [&](int row, int column) { return std::strtod(field(row, column).c_str(), nullptr); };
   for (const int i : {0, 37, kInvalidFirst, kSamples - 1}) {
     const MissionSample& m = record.samples[static_cast<std::size_t>(i)];

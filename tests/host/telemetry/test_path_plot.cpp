@@ -23,7 +23,7 @@ TEST(PathPlot, MapsMetresToPixelsWithYUp) {
 
 TEST(PathPlot, DrawsLinesAndPathsWhereTheyAre) {
   PathPlot p(0.0, 4.0, 0.0, 4.0, 500);
-  p.add_line(1.0, 0.0, cv::Scalar(255, 0, 0), 3, "x = 1");        // vertical line x = 1
+  p.add_line(1.0, 0.0, cv::Scalar(255, 0, 0), 3, "x = 1");  // vertical line x = 1
   p.add_path({{2.0, 0.5}, {2.0, 3.5}}, cv::Scalar(0, 0, 255), 3, "path");
   const cv::Mat img = p.render();
   const cv::Vec3b on_line = img.at<cv::Vec3b>(p.to_pixel(1.0, 2.0));

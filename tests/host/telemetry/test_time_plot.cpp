@@ -38,8 +38,11 @@ bool near_colour(const cv::Vec3b& px, const cv::Scalar& bgr, int tolerance = 40)
 int count_colour(const cv::Mat& img, const cv::Rect& region, const cv::Scalar& bgr) {
   int n = 0;
   for (int y = region.y; y < region.y + region.height; ++y)
-    for (int x = region.x; x < region.x + region.width; ++x) n += img.at<cv::Vec3b>(y, x) == cv::Vec3b(
-        static_cast<uchar>(bgr[0]), static_cast<uchar>(bgr[1]), static_cast<uchar>(bgr[2])) ? 1 : 0;
+    for (int x = region.x; x < region.x + region.width; ++x)
+      n += img.at<cv::Vec3b>(y, x) ==
+                   cv::Vec3b(static_cast<uchar>(bgr[0]), static_cast<uchar>(bgr[1]), static_cast<uchar>(bgr[2]))
+               ? 1
+               : 0;
   return n;
 }
 

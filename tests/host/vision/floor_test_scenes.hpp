@@ -72,16 +72,16 @@ inline coopnav::sim::FloorAppearance thesis_floor_appearance() {
 // Gray image of the floor seen from robot pose (x, y, yaw).
 inline cv::Mat render_floor_gray(const coopnav::CameraIntrinsics& k, const Eigen::Isometry3d& T_world_robot,
                                  const std::vector<coopnav::sim::FloorLine>& lines,
-                                 const coopnav::sim::FloorAppearance& appearance,
-                                 double noise_sigma_gray_levels = 2.0, unsigned seed = 1) {
+                                 const coopnav::sim::FloorAppearance& appearance, double noise_sigma_gray_levels = 2.0,
+                                 unsigned seed = 1) {
   coopnav::sim::RenderOptions o;
   o.supersample = 3;
   o.gray_output = true;
   o.noise_sigma_gray_levels = noise_sigma_gray_levels;
   o.noise_seed = seed;
   cv::Mat gray;
-  coopnav::sim::render(k, T_world_robot * T_robot_floor_camera(), coopnav::sim::make_floor_scene(lines, appearance),
-                       o, gray);
+  coopnav::sim::render(k, T_world_robot * T_robot_floor_camera(), coopnav::sim::make_floor_scene(lines, appearance), o,
+                       gray);
   return gray;
 }
 

@@ -56,8 +56,8 @@ Eigen::Matrix3d opencv_homography(const std::vector<Eigen::Vector2d>& src, const
 // for comparing with it are therefore made exactly representable in float
 // (rounding the mapped points moves them by < 1e-4 px, far below any noise).
 std::vector<Eigen::Vector2d> float_exact(std::vector<Eigen::Vector2d> pts) {
-  for (auto& p : pts) p = Eigen::Vector2d(static_cast<double>(static_cast<float>(p.x())),
-                                          static_cast<double>(static_cast<float>(p.y())));
+  for (auto& p : pts)
+    p = Eigen::Vector2d(static_cast<double>(static_cast<float>(p.x())), static_cast<double>(static_cast<float>(p.y())));
   return pts;
 }
 

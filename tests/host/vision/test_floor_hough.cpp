@@ -8,10 +8,10 @@
 #include <CppUTest/TestHarness.h>
 #include <opencv2/imgproc.hpp>
 
+#include "allocation_counter.hpp"
 #include "coopnav/vision/hough.hpp"
 #include "coopnav/vision/image_line.hpp"
 #include "coopnav/vision/threshold.hpp"
-#include "allocation_counter.hpp"
 #include "floor_test_scenes.hpp"
 
 namespace {
@@ -32,10 +32,9 @@ HoughConfig config_for(int w, int h, int vote_threshold) {
 
 // Floor image -> binary (dark joints set), as the floor pipeline does.
 cv::Mat floor_binary(int w, int h, double x_m, double y_m, double yaw_deg, unsigned seed = 1) {
-  const cv::Mat gray = floor_test::render_floor_gray(floor_test::floor_camera(w, h),
-                                                     floor_test::T_world_robot(x_m, y_m, yaw_deg),
-                                                     floor_test::thesis_floor_lines(),
-                                                     floor_test::thesis_floor_appearance(), 2.0, seed);
+  const cv::Mat gray =
+      floor_test::render_floor_gray(floor_test::floor_camera(w, h), floor_test::T_world_robot(x_m, y_m, yaw_deg),
+                                    floor_test::thesis_floor_lines(), floor_test::thesis_floor_appearance(), 2.0, seed);
   cv::Mat binary(gray.size(), CV_8UC1);
   coopnav::vision::ThresholdConfig t;
   t.threshold = 120;
@@ -119,9 +118,12 @@ void check_agrees_with_opencv(int w, int h, double x_m, double y_m, double yaw_d
   for (const Bin& l : ours) CHECK_TEXT(has_line_within_one_bin(theirs, l, c), "our line not in OpenCV's");
   for (const Bin& l : strong_distinct(theirs, c)) {
     if (!has_line_within_one_bin(ours, l, c)) {
-      std::printf("\nmismatch at pose %.1f %.1f %.0f %dx%d missing cv %.1f %.1f %d\n", x_m, y_m, yaw_deg, w, h, l.rho_px, coopnav::rad_to_deg(l.theta_rad), l.votes);
-      for (const Bin& b : ours) std::printf("  ours %.1f %.1f %d\n", b.rho_px, coopnav::rad_to_deg(b.theta_rad), b.votes);
-      for (const Bin& b : theirs) std::printf("  cv %.1f %.1f %d\n", b.rho_px, coopnav::rad_to_deg(b.theta_rad), b.votes);
+      std::printf("\nmismatch at pose %.1f %.1f %.0f %dx%d missing cv %.1f %.1f %d\n", x_m, y_m, yaw_deg, w, h,
+                  l.rho_px, coopnav::rad_to_deg(l.theta_rad), l.votes);
+      for (const Bin& b : ours)
+        std::printf("  ours %.1f %.1f %d\n", b.rho_px, coopnav::rad_to_deg(b.theta_rad), b.votes);
+      for (const Bin& b : theirs)
+        std::printf("  cv %.1f %.1f %d\n", b.rho_px, coopnav::rad_to_deg(b.theta_rad), b.votes);
     }
     CHECK_TEXT(has_line_within_one_bin(ours, l, c), "strong OpenCV line missing from ours");
     ++compared;
@@ -189,8 +191,8 @@ TEST(FloorHough, NoiseFramesYieldNoLines) {
 
 TEST(FloorHough, SameLinesAsOpenCvOnRenderedFloorImages) {
   std::size_t compared = 0;
-  const double poses[][3] = {{1.5, 0.7, 30.0},  {2.0, 1.7, 80.0},  {3.0, 2.6, -110.0},
-                             {1.0, 1.2, 10.0},  {2.5, 2.1, 200.0}, {3.1, 2.8, -95.0}};
+  const double poses[][3] = {{1.5, 0.7, 30.0}, {2.0, 1.7, 80.0},  {3.0, 2.6, -110.0},
+                             {1.0, 1.2, 10.0}, {2.5, 2.1, 200.0}, {3.1, 2.8, -95.0}};
   for (const auto& p : poses) check_agrees_with_opencv(160, 120, p[0], p[1], p[2], compared);
   check_agrees_with_opencv(320, 240, 2.0, 1.7, 80.0, compared);
   CHECK(compared >= 8);  // the comparison really covered lines

@@ -8,11 +8,11 @@
 #include <CppUTest/TestHarness.h>
 #include <opencv2/imgproc.hpp>
 
+#include "allocation_counter.hpp"
 #include "coopnav/vision/floor_lines.hpp"
 #include "coopnav/vision/homography.hpp"
 #include "coopnav/vision/hough.hpp"
 #include "coopnav/vision/threshold.hpp"
-#include "allocation_counter.hpp"
 #include "floor_test_scenes.hpp"
 
 namespace {
@@ -112,9 +112,8 @@ TEST(FloorLines, AnalyticHomographyAgreesWithDltOnRenderedPoints) {
   for (const auto& p : floor) {
     Eigen::Vector2d uv;
     CHECK(apply_homography(m.H_image_floor, p, uv));
-    const auto nearest = std::min_element(blobs.begin(), blobs.end(), [&](const auto& a, const auto& b) {
-      return (a - uv).norm() < (b - uv).norm();
-    });
+    const auto nearest = std::min_element(
+        blobs.begin(), blobs.end(), [&](const auto& a, const auto& b) { return (a - uv).norm() < (b - uv).norm(); });
     image.push_back(*nearest);
   }
   Eigen::Matrix3d H_dlt;
@@ -180,7 +179,8 @@ TEST(FloorLines, RenderedFloorLinesComeOutInTheRobotFrameWhereTheGeometryPutsThe
       double best = 1e9, best_rho = 0, best_alpha = 0;
       for (const auto& wl : world_lines) {
         const RobotFloorLine t = world_line_in_robot(wl, p[0], p[1], deg_to_rad(p[2]));
-        const double d = std::abs(t.rho_m - lines.lines[i].rho_m) + 0.3 * angle_difference(t.alpha_rad, lines.lines[i].alpha_rad);
+        const double d =
+            std::abs(t.rho_m - lines.lines[i].rho_m) + 0.3 * angle_difference(t.alpha_rad, lines.lines[i].alpha_rad);
         if (d < best) {
           best = d;
           best_rho = std::abs(t.rho_m - lines.lines[i].rho_m);
@@ -232,9 +232,9 @@ TEST(FloorLines, BadCameraGivesAnErrorNotAHomography) {
 TEST(FloorLines, FrameFrontEndThresholdHoughConversionDoesNotAllocate) {
   const coopnav::CameraIntrinsics k = floor_test::floor_camera(kW, kH);
   const FloorMaps m = analytic_maps(k, floor_test::T_robot_floor_camera());
-  const cv::Mat gray = floor_test::render_floor_gray(k, floor_test::T_world_robot(2.0, 1.7, 80.0),
-                                                     floor_test::thesis_floor_lines(),
-                                                     floor_test::thesis_floor_appearance());
+  const cv::Mat gray =
+      floor_test::render_floor_gray(k, floor_test::T_world_robot(2.0, 1.7, 80.0), floor_test::thesis_floor_lines(),
+                                    floor_test::thesis_floor_appearance());
   coopnav::vision::HoughConfig hc;
   hc.width_px = kW;
   hc.height_px = kH;

@@ -9,8 +9,8 @@
 #include "coopnav/vision/rhombus_detector.hpp"
 #include "rhombus_test_scenes.hpp"
 
-using coopnav::deg_to_rad;
 using coopnav::CameraIntrinsics;
+using coopnav::deg_to_rad;
 using namespace coopnav::vision;
 using namespace coopnav::test;
 namespace sim = coopnav::sim;
@@ -44,9 +44,9 @@ Rendered render_view(const CameraIntrinsics& k, const View& v, const sim::Render
   // Camera `distance_m` behind the marker, `lateral_m` to the side, turned
   // towards it, raised so that pitching down by camera_pitch_deg keeps it centred.
   const double pitch_rad = deg_to_rad(v.camera_pitch_deg);
-  const Eigen::Isometry3d T_world_camera =
-      camera_behind_marker(v.distance_m, v.lateral_m, T_world_marker.translation().z() + v.distance_m * std::tan(pitch_rad),
-                           std::atan2(v.lateral_m, v.distance_m), pitch_rad);
+  const Eigen::Isometry3d T_world_camera = camera_behind_marker(
+      v.distance_m, v.lateral_m, T_world_marker.translation().z() + v.distance_m * std::tan(pitch_rad),
+      std::atan2(v.lateral_m, v.distance_m), pitch_rad);
   Rendered r;
   sim::render(k, T_world_camera, humanoid_scene(T_world_humanoid, body, look), o, r.image);
   CHECK(sim::true_vertices_px(k, T_world_camera, T_world_marker, look.geometry, r.truth_px));
@@ -147,7 +147,8 @@ TEST(RhombusDetectorRejects, FrameWithoutMarkerGivesNotFound) {
   scene.background_bgr = cv::Vec3f(0.75f, 0.72f, 0.70f);
   scene.planes.push_back(sim::make_plain_floor(cv::Vec3f(0.55f, 0.55f, 0.55f)));
   RhombusDetector detector;
-  CHECK(RhombusStatus::kNotFound == detect_once(render_scene(scene, camera_behind_marker(1.2, 0.0, kMarkerHeight_m)), detector));
+  CHECK(RhombusStatus::kNotFound ==
+        detect_once(render_scene(scene, camera_behind_marker(1.2, 0.0, kMarkerHeight_m)), detector));
   CHECK(RhombusReject::kNoMemberPixel == detector.last_reject());
 }
 
@@ -162,22 +163,25 @@ TEST(RhombusDetectorRejects, MarkerCutByTheImageBorderGivesNotFound) {
 
 TEST(RhombusDetectorRejects, SimilarColouredEllipseGivesNotFound) {
   RhombusDetector detector;
-  CHECK(RhombusStatus::kNotFound ==
-        detect_once(render_scene(blob_scene(sim::BlobShape::kEllipse, 0.20, 0.16), camera_behind_marker(1.2, 0.0, kMarkerHeight_m)), detector));
+  CHECK(RhombusStatus::kNotFound == detect_once(render_scene(blob_scene(sim::BlobShape::kEllipse, 0.20, 0.16),
+                                                             camera_behind_marker(1.2, 0.0, kMarkerHeight_m)),
+                                                detector));
   CHECK(RhombusReject::kEdgesNotStraight == detector.last_reject());
 }
 
 TEST(RhombusDetectorRejects, SimilarColouredRectangleGivesNotFound) {
   RhombusDetector detector;
-  CHECK(RhombusStatus::kNotFound ==
-        detect_once(render_scene(blob_scene(sim::BlobShape::kRectangle, 0.20, 0.16), camera_behind_marker(1.2, 0.0, kMarkerHeight_m)), detector));
+  CHECK(RhombusStatus::kNotFound == detect_once(render_scene(blob_scene(sim::BlobShape::kRectangle, 0.20, 0.16),
+                                                             camera_behind_marker(1.2, 0.0, kMarkerHeight_m)),
+                                                detector));
   CHECK(RhombusReject::kNoMemberPixel != detector.last_reject());  // the blob was seen and examined
 }
 
 TEST(RhombusDetectorRejects, SimilarColouredTriangleGivesNotFound) {
   RhombusDetector detector;
-  CHECK(RhombusStatus::kNotFound ==
-        detect_once(render_scene(blob_scene(sim::BlobShape::kTriangle, 0.20, 0.16), camera_behind_marker(1.2, 0.0, kMarkerHeight_m)), detector));
+  CHECK(RhombusStatus::kNotFound == detect_once(render_scene(blob_scene(sim::BlobShape::kTriangle, 0.20, 0.16),
+                                                             camera_behind_marker(1.2, 0.0, kMarkerHeight_m)),
+                                                detector));
   CHECK(RhombusReject::kNoMemberPixel != detector.last_reject());  // the blob was seen and examined
 }
 
@@ -246,8 +250,8 @@ TEST(RhombusDetectorTracking, DetectDoesNotAllocate) {
   RhombusDetector detector;
   RhombusDetection d;
   CountAllocations allocations;
-  const RhombusStatus found = detector.detect(img, d);       // acquisition by grid
-  const RhombusStatus tracked = detector.detect(img, d);     // tracking
+  const RhombusStatus found = detector.detect(img, d);    // acquisition by grid
+  const RhombusStatus tracked = detector.detect(img, d);  // tracking
   const std::size_t count = allocations.stop().allocations;
   CHECK(RhombusStatus::kFound == found);
   CHECK(RhombusStatus::kFound == tracked);

@@ -26,8 +26,8 @@ double to_double(std::string_view option, const char* text) {
 std::uint32_t to_uint(std::string_view option, const char* text, std::uint32_t max) {
   const double value = to_double(option, text);
   if (value < 0 || value > max || value != std::floor(value)) {
-    throw std::runtime_error(std::string(option) + ": '" + text + "' must be an integer in [0, " +
-                             std::to_string(max) + "]");
+    throw std::runtime_error(std::string(option) + ": '" + text + "' must be an integer in [0, " + std::to_string(max) +
+                             "]");
   }
   return static_cast<std::uint32_t>(value);
 }
@@ -99,9 +99,12 @@ BoardOptions parse_board_options(int argc, char** argv, bool& help) {
     const char* value = argv[++i];
     if (arg == "--type") {
       const std::string_view type = value;
-      if (type == "wheel") options.type = BoardType::kWheel;
-      else if (type == "pantilt") options.type = BoardType::kPanTilt;
-      else throw std::runtime_error("--type: '" + std::string(type) + "' is not wheel or pantilt");
+      if (type == "wheel")
+        options.type = BoardType::kWheel;
+      else if (type == "pantilt")
+        options.type = BoardType::kPanTilt;
+      else
+        throw std::runtime_error("--type: '" + std::string(type) + "' is not wheel or pantilt");
       have_type = true;
     } else if (arg == "--node") {
       node = to_uint(arg, value, 255);
@@ -161,19 +164,26 @@ BoardOptions parse_board_options(int argc, char** argv, bool& help) {
   if (options.type == BoardType::kWheel) {
     options.wheel.node_id = have_node ? static_cast<std::uint8_t>(node) : kNodeWheelLeft;
     if (have_timeout) options.wheel.command_timeout_ms = static_cast<std::uint16_t>(timeout_ms);
-    if (on_timeout == "brake") options.wheel.timeout_action = TimeoutAction::kBrake;
-    else if (on_timeout.empty() || on_timeout == "ramp") options.wheel.timeout_action = TimeoutAction::kRampToZero;
-    else throw std::runtime_error("--on-timeout for a wheel is ramp or brake, not '" + on_timeout + "'");
+    if (on_timeout == "brake")
+      options.wheel.timeout_action = TimeoutAction::kBrake;
+    else if (on_timeout.empty() || on_timeout == "ramp")
+      options.wheel.timeout_action = TimeoutAction::kRampToZero;
+    else
+      throw std::runtime_error("--on-timeout for a wheel is ramp or brake, not '" + on_timeout + "'");
     if (validate(options.wheel) != WheelConfigStatus::kOk) {
-      throw std::runtime_error("invalid wheel configuration (node must be 1 or 2, gains >= 0, duty limit in (0, 1], "
-                               "acceleration > 0, timeout > 0)");
+      throw std::runtime_error(
+          "invalid wheel configuration (node must be 1 or 2, gains >= 0, duty limit in (0, 1], "
+          "acceleration > 0, timeout > 0)");
     }
   } else {
     options.pantilt.node_id = have_node ? static_cast<std::uint8_t>(node) : kNodePanTilt;
     if (have_timeout) options.pantilt.command_timeout_ms = static_cast<std::uint16_t>(timeout_ms);
-    if (on_timeout == "park") options.pantilt.timeout_action = PanTiltTimeoutAction::kPark;
-    else if (on_timeout.empty() || on_timeout == "hold") options.pantilt.timeout_action = PanTiltTimeoutAction::kHold;
-    else throw std::runtime_error("--on-timeout for the pan-tilt is hold or park, not '" + on_timeout + "'");
+    if (on_timeout == "park")
+      options.pantilt.timeout_action = PanTiltTimeoutAction::kPark;
+    else if (on_timeout.empty() || on_timeout == "hold")
+      options.pantilt.timeout_action = PanTiltTimeoutAction::kHold;
+    else
+      throw std::runtime_error("--on-timeout for the pan-tilt is hold or park, not '" + on_timeout + "'");
     if (slew >= 0) {
       for (ServoCalibration& servo : options.pantilt.servo) servo.max_slew_rad_s = static_cast<float>(slew);
     }

@@ -52,14 +52,17 @@ int run_on(CanPort& port, const BoardOptions& options) {
 int run_socketcan(const BoardOptions& options) {
   auto port = std::make_unique<can::SocketCanPort>();
   const CanStatus status = port->open(options.can.c_str());
-  if (status == CanStatus::kInvalidArgument) throw std::runtime_error("--can: '" + options.can + "' is not a valid interface name");
+  if (status == CanStatus::kInvalidArgument)
+    throw std::runtime_error("--can: '" + options.can + "' is not a valid interface name");
   if (status == CanStatus::kIoError) {
     throw std::runtime_error("cannot open a CAN_RAW socket (errno " + std::to_string(port->last_errno()) +
                              "): this kernel has no SocketCAN; use --can inproc or the VM of tools/hil-run");
   }
   if (status == CanStatus::kInterfaceDown) {
-    throw std::runtime_error("CAN interface '" + options.can + "' is absent or down; for a virtual bus: "
-                             "ip link add dev " + options.can + " type vcan && ip link set up " + options.can);
+    throw std::runtime_error("CAN interface '" + options.can +
+                             "' is absent or down; for a virtual bus: "
+                             "ip link add dev " +
+                             options.can + " type vcan && ip link set up " + options.can);
   }
   return run_on(*port, options);
 }

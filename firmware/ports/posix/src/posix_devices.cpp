@@ -1,10 +1,10 @@
 // POSIX tick and watchdog; see posix_devices.hpp.
 #include "coopnav/firmware/posix/posix_devices.hpp"
 
+#include <unistd.h>
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
-#include <unistd.h>
 
 namespace coopnav::firmware::posix {
 namespace {

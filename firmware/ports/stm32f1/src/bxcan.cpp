@@ -66,9 +66,9 @@ CanStatus Bxcan::set_filters(const CanFilter* filters, std::size_t count) noexce
   Can& can = CAN1();
   can.FMR |= CAN_FMR_FINIT;
   can.FA1R = 0;
-  can.FM1R = 0;                      // mask mode
+  can.FM1R = 0;                          // mask mode
   can.FS1R = (1u << kFilterBanks) - 1u;  // 32-bit scale
-  can.FFA1R = 0;                     // all to FIFO 0
+  can.FFA1R = 0;                         // all to FIFO 0
   if (count == 0) {
     can.sFilterRegister[0].FR1 = 0;  // accept every classic data frame
     can.sFilterRegister[0].FR2 = kMatchDataFrame;
@@ -90,9 +90,12 @@ CanStatus Bxcan::send(const CanFrame& frame, std::uint64_t /*timeout_ns*/) noexc
   if ((can.ESR & CAN_ESR_BOFF) != 0) return CanStatus::kBusOff;
   const std::uint32_t tsr = can.TSR;
   int box = -1;
-  if ((tsr & CAN_TSR_TME0) != 0) box = 0;
-  else if ((tsr & CAN_TSR_TME1) != 0) box = 1;
-  else if ((tsr & CAN_TSR_TME2) != 0) box = 2;
+  if ((tsr & CAN_TSR_TME0) != 0)
+    box = 0;
+  else if ((tsr & CAN_TSR_TME1) != 0)
+    box = 1;
+  else if ((tsr & CAN_TSR_TME2) != 0)
+    box = 2;
   if (box < 0) {
     ++tx_dropped_;
     return CanStatus::kQueueFull;
@@ -136,7 +139,7 @@ void Bxcan::on_rx_fifo0() noexcept {
       frame.data[i] = static_cast<std::uint8_t>(low >> (8 * i));
       frame.data[4 + i] = static_cast<std::uint8_t>(high >> (8 * i));
     }
-    can.RF0R = CAN_RF0R_RFOM0;  // release the FIFO output mailbox
+    can.RF0R = CAN_RF0R_RFOM0;                          // release the FIFO output mailbox
     if (g_rx.push(frame)) rx_frames_ = rx_frames_ + 1;  // a full ring counts its own drops
   }
   if ((can.RF0R & CAN_RF0R_FOVR0) != 0) {

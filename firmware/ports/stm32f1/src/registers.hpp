@@ -34,8 +34,8 @@ inline constexpr std::uint32_t RCC_CFGR_SW_MASK = 3u << 0;
 inline constexpr std::uint32_t RCC_CFGR_SWS_PLL = 2u << 2;
 inline constexpr std::uint32_t RCC_CFGR_SWS_MASK = 3u << 2;
 inline constexpr std::uint32_t RCC_CFGR_PPRE1_DIV2 = 4u << 8;
-inline constexpr std::uint32_t RCC_CFGR_PLLSRC = 1u << 16;      // HSE (PREDIV1) as PLL input
-inline constexpr std::uint32_t RCC_CFGR_PLLMULL9 = 7u << 18;    // x9
+inline constexpr std::uint32_t RCC_CFGR_PLLSRC = 1u << 16;    // HSE (PREDIV1) as PLL input
+inline constexpr std::uint32_t RCC_CFGR_PLLMULL9 = 7u << 18;  // x9
 inline constexpr std::uint32_t RCC_APB2ENR_AFIOEN = 1u << 0;
 inline constexpr std::uint32_t RCC_APB2ENR_IOPAEN = 1u << 2;
 inline constexpr std::uint32_t RCC_APB2ENR_IOPBEN = 1u << 3;
@@ -48,15 +48,15 @@ inline constexpr std::uint32_t RCC_CSR_IWDGRSTF = 1u << 29;
 
 // ---- FLASH interface (RM0008 §3.3.3, PM0075), 0x4002 2000 -----------------
 struct Flash {
-  reg32 ACR;      // 0x00
-  reg32 KEYR;     // 0x04
-  reg32 OPTKEYR;  // 0x08
-  reg32 SR;       // 0x0C
-  reg32 CR;       // 0x10
-  reg32 AR;       // 0x14
-  reg32 RESERVED; // 0x18
-  reg32 OBR;      // 0x1C
-  reg32 WRPR;     // 0x20
+  reg32 ACR;       // 0x00
+  reg32 KEYR;      // 0x04
+  reg32 OPTKEYR;   // 0x08
+  reg32 SR;        // 0x0C
+  reg32 CR;        // 0x10
+  reg32 AR;        // 0x14
+  reg32 RESERVED;  // 0x18
+  reg32 OBR;       // 0x1C
+  reg32 WRPR;      // 0x20
 };
 inline constexpr std::uint32_t FLASH_ACR_LATENCY_2 = 2u << 0;  // 48 < SYSCLK <= 72 MHz
 inline constexpr std::uint32_t FLASH_ACR_PRFTBE = 1u << 4;
@@ -83,7 +83,7 @@ struct Gpio {
 };
 // CNF:MODE nibbles (RM0008 Table 20).
 inline constexpr std::uint32_t GPIO_INPUT_FLOATING = 0x4u;
-inline constexpr std::uint32_t GPIO_INPUT_PULL = 0x8u;        // pull-up/down by ODR
+inline constexpr std::uint32_t GPIO_INPUT_PULL = 0x8u;  // pull-up/down by ODR
 inline constexpr std::uint32_t GPIO_AF_PUSH_PULL_50MHZ = 0xBu;
 
 // ---- TIMx general purpose (RM0008 §15.4), TIM2 0x4000 0000, TIM3 0x4000 0400
@@ -113,7 +113,7 @@ inline constexpr std::uint32_t TIM_EGR_UG = 1u << 0;
 inline constexpr std::uint32_t TIM_CCMR1_CC1S_TI1 = 1u << 0;
 inline constexpr std::uint32_t TIM_CCMR1_OC1PE = 1u << 3;
 inline constexpr std::uint32_t TIM_CCMR1_OC1M_PWM1 = 6u << 4;
-inline constexpr std::uint32_t TIM_CCMR1_IC1F_N8 = 3u << 4;      // fCK_INT, N = 8
+inline constexpr std::uint32_t TIM_CCMR1_IC1F_N8 = 3u << 4;  // fCK_INT, N = 8
 inline constexpr std::uint32_t TIM_CCMR1_CC2S_TI2 = 1u << 8;
 inline constexpr std::uint32_t TIM_CCMR1_OC2PE = 1u << 11;
 inline constexpr std::uint32_t TIM_CCMR1_OC2M_PWM1 = 6u << 12;
@@ -153,27 +153,27 @@ struct CanFilterBank {
   reg32 FR2;
 };
 struct Can {
-  reg32 MCR;                      // 0x000
-  reg32 MSR;                      // 0x004
-  reg32 TSR;                      // 0x008
-  reg32 RF0R;                     // 0x00C
-  reg32 RF1R;                     // 0x010
-  reg32 IER;                      // 0x014
-  reg32 ESR;                      // 0x018
-  reg32 BTR;                      // 0x01C
-  reg32 RESERVED0[88];            // 0x020-0x17F
-  CanTxMailbox sTxMailBox[3];     // 0x180
-  CanRxFifo sFIFOMailBox[2];      // 0x1B0
-  reg32 RESERVED1[12];            // 0x1D0-0x1FF
-  reg32 FMR;                      // 0x200
-  reg32 FM1R;                     // 0x204
-  reg32 RESERVED2;                // 0x208
-  reg32 FS1R;                     // 0x20C
-  reg32 RESERVED3;                // 0x210
-  reg32 FFA1R;                    // 0x214
-  reg32 RESERVED4;                // 0x218
-  reg32 FA1R;                     // 0x21C
-  reg32 RESERVED5[8];             // 0x220-0x23F
+  reg32 MCR;                          // 0x000
+  reg32 MSR;                          // 0x004
+  reg32 TSR;                          // 0x008
+  reg32 RF0R;                         // 0x00C
+  reg32 RF1R;                         // 0x010
+  reg32 IER;                          // 0x014
+  reg32 ESR;                          // 0x018
+  reg32 BTR;                          // 0x01C
+  reg32 RESERVED0[88];                // 0x020-0x17F
+  CanTxMailbox sTxMailBox[3];         // 0x180
+  CanRxFifo sFIFOMailBox[2];          // 0x1B0
+  reg32 RESERVED1[12];                // 0x1D0-0x1FF
+  reg32 FMR;                          // 0x200
+  reg32 FM1R;                         // 0x204
+  reg32 RESERVED2;                    // 0x208
+  reg32 FS1R;                         // 0x20C
+  reg32 RESERVED3;                    // 0x210
+  reg32 FFA1R;                        // 0x214
+  reg32 RESERVED4;                    // 0x218
+  reg32 FA1R;                         // 0x21C
+  reg32 RESERVED5[8];                 // 0x220-0x23F
   CanFilterBank sFilterRegister[14];  // 0x240
 };
 inline constexpr std::uint32_t CAN_MCR_INRQ = 1u << 0;
@@ -213,7 +213,7 @@ inline constexpr unsigned CAN_BTR_SJW_SHIFT = 24;
 
 // ---- Cortex-M3 core --------------------------------------------------------
 struct SysTickRegs {
-  reg32 CTRL;   // 0xE000 E010
+  reg32 CTRL;  // 0xE000 E010
   reg32 LOAD;
   reg32 VAL;
   reg32 CALIB;

@@ -10,10 +10,10 @@
 namespace coopnav::stm32f1 {
 namespace {
 
-constexpr unsigned kPinEncoderA = 0;  // PA0 TIM2_CH1
-constexpr unsigned kPinEncoderB = 1;  // PA1 TIM2_CH2
-constexpr unsigned kPinPwm1 = 6;      // PA6 TIM3_CH1
-constexpr unsigned kPinPwm2 = 7;      // PA7 TIM3_CH2
+constexpr unsigned kPinEncoderA = 0;     // PA0 TIM2_CH1
+constexpr unsigned kPinEncoderB = 1;     // PA1 TIM2_CH2
+constexpr unsigned kPinPwm1 = 6;         // PA6 TIM3_CH1
+constexpr unsigned kPinPwm2 = 7;         // PA7 TIM3_CH2
 constexpr unsigned kPinBridgeFault = 0;  // PB0, active low
 
 constexpr std::uint32_t kMotorArr = kApb1TimerHz / Tim3HBridge::kPwmHz - 1;  // 3599

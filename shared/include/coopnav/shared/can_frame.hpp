@@ -22,8 +22,8 @@ struct CanFrame {
   // 11-bit (or 29-bit with kFlagExtended) identifier, no flag bits. For an
   // error frame: the error class bits (SocketCAN CAN_ERR_* of can_id).
   std::uint32_t id = 0;
-  std::uint8_t dlc = 0;           // 0..8
-  std::uint8_t flags = 0;         // kFlag* bits
+  std::uint8_t dlc = 0;    // 0..8
+  std::uint8_t flags = 0;  // kFlag* bits
   std::uint8_t data[kMaxDlc] = {};
   // Receive time, CLOCK_MONOTONIC ns on the host (SocketCAN: the kernel's
   // reception stamp; in-process bus: delivery time, or its manual simulation

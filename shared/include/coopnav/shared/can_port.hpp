@@ -37,13 +37,13 @@ enum class CanBusState : std::uint8_t {
 struct CanCounters {
   std::uint64_t tx_frames = 0;
   std::uint64_t rx_frames = 0;
-  std::uint64_t tx_dropped = 0;      // queue full / ENOBUFS after bounded retry
-  std::uint64_t rx_dropped = 0;      // kernel (SO_RXQ_OVFL) or port queue overflow
-  std::uint64_t error_frames = 0;    // error frames received
+  std::uint64_t tx_dropped = 0;    // queue full / ENOBUFS after bounded retry
+  std::uint64_t rx_dropped = 0;    // kernel (SO_RXQ_OVFL) or port queue overflow
+  std::uint64_t error_frames = 0;  // error frames received
   std::uint64_t bus_off_events = 0;
   std::uint64_t error_passive_events = 0;
-  std::uint64_t restarts = 0;        // controller restarted after bus-off
-  std::uint64_t reopens = 0;         // interface reopened after it went down
+  std::uint64_t restarts = 0;  // controller restarted after bus-off
+  std::uint64_t reopens = 0;   // interface reopened after it went down
 };
 
 // One acceptance filter: a data or remote frame passes when

@@ -24,8 +24,8 @@
 namespace coopnav {
 
 struct PiConfig {
-  float kp = 0.0F;          // output per unit of error
-  float ki_per_s = 0.0F;    // output per unit of error and second
+  float kp = 0.0F;        // output per unit of error
+  float ki_per_s = 0.0F;  // output per unit of error and second
   float output_min = -1.0F;
   float output_max = 1.0F;
   float period_s = 0.001F;  // controller period T

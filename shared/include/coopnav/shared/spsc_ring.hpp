@@ -53,8 +53,7 @@ class SpscRing {
 
   // Either side; a snapshot that may be stale by the time it is read.
   std::size_t size() const noexcept {
-    return static_cast<std::uint32_t>(head_.load(std::memory_order_acquire) -
-                                      tail_.load(std::memory_order_acquire));
+    return static_cast<std::uint32_t>(head_.load(std::memory_order_acquire) - tail_.load(std::memory_order_acquire));
   }
   bool empty() const noexcept { return size() == 0; }
   // Pushes refused because the ring was full (written by the producer only).

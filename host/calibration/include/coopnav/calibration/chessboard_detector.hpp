@@ -18,7 +18,6 @@ inline constexpr int kMaxCornerSubPixHalfWindowPx = 11;
 // rows run left to right in the image, as in detect_line_grid()),
 // refined to sub-pixel precision with a search window of at most
 // kMaxCornerSubPixHalfWindowPx, and at most 40 % of the smallest corner spacing.
-bool detect_chessboard(const cv::Mat& image, int cols, int rows,
-                       std::vector<Eigen::Vector2d>& corners_px);
+bool detect_chessboard(const cv::Mat& image, int cols, int rows, std::vector<Eigen::Vector2d>& corners_px);
 
 }  // namespace coopnav::calibration

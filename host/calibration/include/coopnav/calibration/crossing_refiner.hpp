@@ -27,9 +27,9 @@ struct CrossingEstimate {
 
 enum class CrossingStatus {
   kOk,
-  kOutsideImage,    // the disc leaves the image
-  kTooLittleSignal, // a line has (almost) no weight in the disc
-  kDiverged         // the estimate moved more than the disc radius
+  kOutsideImage,     // the disc leaves the image
+  kTooLittleSignal,  // a line has (almost) no weight in the disc
+  kDiverged          // the estimate moved more than the disc radius
 };
 
 struct CrossingOptions {
@@ -39,7 +39,7 @@ struct CrossingOptions {
 };
 
 // `strength`: CV_32FC1 line strength. Refines `estimate` in place.
-CrossingStatus refine_crossing(const cv::Mat& strength, double radius_px,
-                               const CrossingOptions& options, CrossingEstimate& estimate) noexcept;
+CrossingStatus refine_crossing(const cv::Mat& strength, double radius_px, const CrossingOptions& options,
+                               CrossingEstimate& estimate) noexcept;
 
 }  // namespace coopnav::calibration

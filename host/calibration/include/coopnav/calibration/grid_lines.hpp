@@ -28,17 +28,17 @@ struct ImageLine {
 struct GridLineOptions {
   double rho_step_px = 1.0;
   double theta_step_deg = 0.5;
-  double min_votes_fraction = 0.5;    // of the strongest line's votes (a 2:1 length range)
-  double duplicate_angle_deg = 8.0;   // lines closer in angle and ...
-  double duplicate_distance_px = 4.0; // ... in offset at the pattern centre are one line
-  double merge_gap_fraction = 0.4;    // in a family, gaps below this times the median gap merge
+  double min_votes_fraction = 0.5;     // of the strongest line's votes (a 2:1 length range)
+  double duplicate_angle_deg = 8.0;    // lines closer in angle and ...
+  double duplicate_distance_px = 4.0;  // ... in offset at the pattern centre are one line
+  double merge_gap_fraction = 0.4;     // in a family, gaps below this times the median gap merge
 };
 
 enum class GridLinesStatus {
   kOk,
-  kNoLines,           // the binary image has (almost) no line pixels
-  kTooFewLines,       // a family has fewer lines than the pattern
-  kFamiliesUnclear    // the lines do not form two distinct directions
+  kNoLines,         // the binary image has (almost) no line pixels
+  kTooFewLines,     // a family has fewer lines than the pattern
+  kFamiliesUnclear  // the lines do not form two distinct directions
 };
 
 struct GridLines {
@@ -48,8 +48,8 @@ struct GridLines {
 
 // `binary`: CV_8UC1, line pixels non-zero. Finds `cols` column lines and `rows`
 // row lines (which family is which: columns are the more vertical family).
-GridLinesStatus find_grid_lines(const cv::Mat& binary, int cols, int rows,
-                                const GridLineOptions& options, GridLines& out);
+GridLinesStatus find_grid_lines(const cv::Mat& binary, int cols, int rows, const GridLineOptions& options,
+                                GridLines& out);
 
 // Intersection of two lines; false when they are (nearly) parallel.
 bool intersect(const ImageLine& a, const ImageLine& b, Eigen::Vector2d& p) noexcept;

@@ -24,8 +24,8 @@
 namespace coopnav::calibration {
 
 struct LineGridOptions {
-  int max_line_width_px = 8;            // black-hat structuring element: a disc 2w + 1 wide
-  double window_fraction = 0.35;        // refinement disc radius / nearest-neighbour distance
+  int max_line_width_px = 8;      // black-hat structuring element: a disc 2w + 1 wide
+  double window_fraction = 0.35;  // refinement disc radius / nearest-neighbour distance
   double max_window_radius_px = 25.0;
   double min_window_radius_px = 3.0;
   GridLineOptions lines;
@@ -33,16 +33,15 @@ struct LineGridOptions {
 
 enum class LineGridStatus {
   kFound,
-  kBadImage,           // empty, or not 8-bit gray / BGR
-  kLinesNotFound,      // not cols + rows lines in two directions
-  kCrossingOutside,    // an intersection (or its refinement disc) leaves the image
-  kRefinementFailed    // an intersection could not be refined
+  kBadImage,         // empty, or not 8-bit gray / BGR
+  kLinesNotFound,    // not cols + rows lines in two directions
+  kCrossingOutside,  // an intersection (or its refinement disc) leaves the image
+  kRefinementFailed  // an intersection could not be refined
 };
 
 const char* describe(LineGridStatus status) noexcept;
 
-LineGridStatus detect_line_grid(const cv::Mat& image, int cols, int rows,
-                                const LineGridOptions& options,
+LineGridStatus detect_line_grid(const cv::Mat& image, int cols, int rows, const LineGridOptions& options,
                                 std::vector<Eigen::Vector2d>& points_px);
 
 }  // namespace coopnav::calibration

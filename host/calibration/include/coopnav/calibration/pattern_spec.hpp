@@ -20,16 +20,16 @@
 
 namespace coopnav::calibration {
 
-inline constexpr int kMinPatternLines = 3;   // per direction, and inner corners per direction
+inline constexpr int kMinPatternLines = 3;  // per direction, and inner corners per direction
 inline constexpr int kMaxPatternLines = 64;
 
 enum class PatternKind { kLineGrid, kChessboard };
 
 struct PatternSpec {
   PatternKind kind = PatternKind::kLineGrid;
-  int cols = 9;            // vertical lines / inner corners along a row
-  int rows = 9;            // horizontal lines / inner corners along a column
-  double spacing_m = 0.02; // line spacing / square size
+  int cols = 9;             // vertical lines / inner corners along a row
+  int rows = 9;             // horizontal lines / inner corners along a column
+  double spacing_m = 0.02;  // line spacing / square size
 };
 
 // Parses `text`; on failure returns false and sets `error` to a message that

@@ -28,12 +28,11 @@ using PoseJacobian = Eigen::Matrix<double, 2, kPoseParams>;
 // when the point is not in front of the camera (outputs untouched). The
 // Jacobians of (u, v) are written when the pointers are not null.
 bool project_pattern_point(const CameraIntrinsics& k, const Eigen::Isometry3d& T_camera_pattern,
-                           const Eigen::Vector2d& pattern_xy_m, Eigen::Vector2d& uv_px,
-                           IntrinsicJacobian* J_intrinsics, PoseJacobian* J_pose) noexcept;
+                           const Eigen::Vector2d& pattern_xy_m, Eigen::Vector2d& uv_px, IntrinsicJacobian* J_intrinsics,
+                           PoseJacobian* J_pose) noexcept;
 
 // Applies an intrinsic increment in the parameter order above.
-void apply_intrinsic_increment(CameraIntrinsics& k,
-                               const Eigen::Matrix<double, kIntrinsicParams, 1>& delta) noexcept;
+void apply_intrinsic_increment(CameraIntrinsics& k, const Eigen::Matrix<double, kIntrinsicParams, 1>& delta) noexcept;
 
 // Applies a pose increment (left rotation increment, translation increment).
 void apply_pose_increment(Eigen::Isometry3d& T_camera_pattern,

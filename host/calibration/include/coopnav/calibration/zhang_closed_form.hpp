@@ -16,9 +16,9 @@ inline constexpr int kMinClosedFormViews = 2;
 
 enum class ClosedFormStatus {
   kOk,
-  kTooFewViews,        // fewer than kMinClosedFormViews homographies
-  kDegenerateViews,    // V b = 0 has no unique solution: the views are (nearly) parallel
-  kNotPositiveDefinite // B = A^-T A^-1 from the SVD is not positive definite (noise or degeneracy)
+  kTooFewViews,         // fewer than kMinClosedFormViews homographies
+  kDegenerateViews,     // V b = 0 has no unique solution: the views are (nearly) parallel
+  kNotPositiveDefinite  // B = A^-T A^-1 from the SVD is not positive definite (noise or degeneracy)
 };
 
 struct ClosedFormIntrinsics {
@@ -34,14 +34,13 @@ struct ClosedFormIntrinsics {
 // two views the row [0 1 0 0 0 0] b = 0 (gamma = 0) is added to V. The image
 // size conditions the pixel coordinates (centre and scale) before the SVD;
 // the result is in pixels.
-ClosedFormStatus zhang_intrinsics(const std::vector<Eigen::Matrix3d>& H_image_pattern,
-                                  int width_px, int height_px, ClosedFormIntrinsics& out);
+ClosedFormStatus zhang_intrinsics(const std::vector<Eigen::Matrix3d>& H_image_pattern, int width_px, int height_px,
+                                  ClosedFormIntrinsics& out);
 
 // Extrinsics of one view from its homography and A (Zhang 2000, §3.1):
 // r1 = s A^-1 h1, r2 = s A^-1 h2, t = s A^-1 h3, r3 = r1 x r2, then the
 // nearest rotation (SVD). The sign of s puts the pattern in front (t_z > 0).
 // Constant time, no allocation.
-Eigen::Isometry3d zhang_extrinsics(const Eigen::Matrix3d& A,
-                                   const Eigen::Matrix3d& H_image_pattern) noexcept;
+Eigen::Isometry3d zhang_extrinsics(const Eigen::Matrix3d& A, const Eigen::Matrix3d& H_image_pattern) noexcept;
 
 }  // namespace coopnav::calibration

@@ -129,7 +129,7 @@ class InProcessBus {
   };
   CanStatus send_from(InProcessNode& sender, const CanFrame& frame) noexcept;
   void distribute(const CanFrame& frame, std::size_t sender) noexcept;  // mutex held
-  std::uint64_t now_ns() const noexcept;                               // mutex held
+  std::uint64_t now_ns() const noexcept;                                // mutex held
 
   mutable std::mutex mutex_;
   std::condition_variable arrived_;

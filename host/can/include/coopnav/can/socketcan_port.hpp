@@ -42,9 +42,9 @@
 namespace coopnav::can {
 
 struct SocketCanConfig {
-  bool receive_own_frames = false;            // CAN_RAW_RECV_OWN_MSGS
-  bool loopback = true;                       // CAN_RAW_LOOPBACK
-  std::uint32_t error_mask = 0x1FFFFFFFu;     // CAN_RAW_ERR_FILTER (CAN_ERR_MASK: all classes)
+  bool receive_own_frames = false;                 // CAN_RAW_RECV_OWN_MSGS
+  bool loopback = true;                            // CAN_RAW_LOOPBACK
+  std::uint32_t error_mask = 0x1FFFFFFFu;          // CAN_RAW_ERR_FILTER (CAN_ERR_MASK: all classes)
   std::uint64_t reopen_interval_ns = 100'000'000;  // between reopen attempts while down
   // Socket receive buffer (SO_RCVBUFFORCE when privileged, else SO_RCVBUF,
   // capped by net.core.rmem_max; the kernel doubles the value); 0 = default.
@@ -95,8 +95,8 @@ class SocketCanPort final : public CanPort {
   CanFilter filters_[kMaxFilters] = {};
   std::size_t filter_count_ = 0;
   int fd_ = -1;
-  bool configured_ = false;     // open() succeeded in recording a name
-  bool ever_opened_ = false;    // a later successful open counts as a reopen
+  bool configured_ = false;   // open() succeeded in recording a name
+  bool ever_opened_ = false;  // a later successful open counts as a reopen
   std::uint64_t next_reopen_ns_ = 0;
   std::uint32_t last_kernel_drops_ = 0;
   int last_errno_ = 0;

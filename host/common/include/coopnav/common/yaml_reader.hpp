@@ -36,7 +36,8 @@ class YamlReader {
   }
 
   // Every key of `map` must be one of `allowed`.
-  void check_keys(const YAML::Node& map, const std::string& key, std::initializer_list<std::string_view> allowed) const {
+  void check_keys(const YAML::Node& map, const std::string& key,
+                  std::initializer_list<std::string_view> allowed) const {
     expect_map(map, key);
     for (const auto& kv : map) {
       const std::string name = kv.first.Scalar();
@@ -97,7 +98,8 @@ class YamlReader {
   std::string text(const YAML::Node& map, const std::string& key, const char* name) const {
     return to_text(require(map, key, name), join(key, name));
   }
-  std::string text_or(const YAML::Node& map, const std::string& key, const char* name, const std::string& fallback) const {
+  std::string text_or(const YAML::Node& map, const std::string& key, const char* name,
+                      const std::string& fallback) const {
     const YAML::Node n = map[name];
     return n ? to_text(n, join(key, name)) : fallback;
   }
@@ -112,8 +114,9 @@ class YamlReader {
     }
     if (!std::isfinite(v)) fail(n, key, "expected a finite number, got '" + shorten(n.Scalar()) + "'");
     if (is_length_key(key) && std::abs(v) > kMaxLengthM) {
-      fail(n, key, "a length beyond +-" + fmt(kMaxLengthM) + " m, got " + shorten(n.Scalar()) +
-                       " (a floor, a path or a robot is metres to tens of metres)");
+      fail(n, key,
+           "a length beyond +-" + fmt(kMaxLengthM) + " m, got " + shorten(n.Scalar()) +
+               " (a floor, a path or a robot is metres to tens of metres)");
     }
     return v;
   }

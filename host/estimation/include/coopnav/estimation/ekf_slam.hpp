@@ -36,8 +36,8 @@
 namespace coopnav::estimation {
 
 inline constexpr int kMaxLandmarks = 48;
-inline constexpr int kRobotStateDim = 3;        // x, y, θ
-inline constexpr int kOdometryParamDim = 3;     // c_R, c_L, c_b
+inline constexpr int kRobotStateDim = 3;     // x, y, θ
+inline constexpr int kOdometryParamDim = 3;  // c_R, c_L, c_b
 inline constexpr int kOdometryParamOffset = kRobotStateDim;
 inline constexpr int kFirstLandmarkOffset = kRobotStateDim + kOdometryParamDim;
 inline constexpr int kLandmarkDim = 2;
@@ -47,9 +47,9 @@ inline constexpr int kMaxStateDim = kFirstLandmarkOffset + kLandmarkDim * kMaxLa
 inline constexpr double kChi2Gate2Dof99 = 9.2103;
 
 struct EkfSlamConfig {
-  DiffDriveGeometry geometry;     // nominal geometry (what the filter believes)
-  OdometryNoise odometry_noise;   // M_R, M_L of Eq. 3.17
-  Pose2D initial_pose;            // the filter's frame: (0, 0, 0) in the thesis experiment
+  DiffDriveGeometry geometry;    // nominal geometry (what the filter believes)
+  OdometryNoise odometry_noise;  // M_R, M_L of Eq. 3.17
+  Pose2D initial_pose;           // the filter's frame: (0, 0, 0) in the thesis experiment
   Eigen::Matrix3d initial_pose_covariance = Eigen::Matrix3d::Zero();
   // Prior σ of the odometry calibration c = (c_R, c_L, c_b) (relative errors,
   // mean 0). Must be > 0 (Σ positive definite).
@@ -63,19 +63,19 @@ struct EkfSlamConfig {
 };
 
 struct LineMeasurement {
-  Line2D line;                                          // (ρM, αM) in the robot frame (Eq. 3.21)
+  Line2D line;                                           // (ρM, αM) in the robot frame (Eq. 3.21)
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();  // Q_t
 };
 
 enum class PredictStatus { kOk, kRejectedNonFinite };
 
 enum class LineOutcome {
-  kUpdated,             // associated with a landmark and fused (Eq. 3.3, Joseph form)
-  kNewLandmark,         // appended to the state
-  kRejectedStateFull,   // a new line but the state holds max_landmarks
-  kRejectedAmbiguous,   // near a landmark in F (§3.3.3) but outside the Mahalanobis gate
-  kRejectedDuplicate,   // a second line of this frame matched an already updated landmark
-  kRejectedInvalid,     // non-finite values or a covariance that is not positive definite
+  kUpdated,            // associated with a landmark and fused (Eq. 3.3, Joseph form)
+  kNewLandmark,        // appended to the state
+  kRejectedStateFull,  // a new line but the state holds max_landmarks
+  kRejectedAmbiguous,  // near a landmark in F (§3.3.3) but outside the Mahalanobis gate
+  kRejectedDuplicate,  // a second line of this frame matched an already updated landmark
+  kRejectedInvalid,    // non-finite values or a covariance that is not positive definite
 };
 
 struct EkfSlamCounters {
@@ -90,9 +90,9 @@ struct EkfSlamCounters {
 };
 
 struct Association {
-  int landmark = -1;               // index, or -1 when none passed the gate
-  double mahalanobis_sq = 0.0;     // of the chosen landmark
-  bool any_candidate = false;      // some landmark was inside the §3.3.3 window or the gate
+  int landmark = -1;            // index, or -1 when none passed the gate
+  double mahalanobis_sq = 0.0;  // of the chosen landmark
+  bool any_candidate = false;   // some landmark was inside the §3.3.3 window or the gate
 };
 
 class EkfSlam {
@@ -126,9 +126,7 @@ class EkfSlam {
   int state_dim() const noexcept { return kFirstLandmarkOffset + kLandmarkDim * landmark_count_; }
   // Active blocks of the mean and covariance.
   Eigen::VectorBlock<const StateVector> mean() const noexcept { return mu_.head(state_dim()); }
-  Eigen::Block<const StateMatrix> covariance() const noexcept {
-    return sigma_.topLeftCorner(state_dim(), state_dim());
-  }
+  Eigen::Block<const StateMatrix> covariance() const noexcept { return sigma_.topLeftCorner(state_dim(), state_dim()); }
   const EkfSlamCounters& counters() const noexcept { return counters_; }
   const EkfSlamConfig& config() const noexcept { return config_; }
 
@@ -146,9 +144,9 @@ class EkfSlam {
   StateVector mu_;
   StateMatrix sigma_;
   // Workspace, sized once.
-  Eigen::Matrix<double, kMaxStateDim, 2> ph_;                 // Σ Hᵀ
-  Eigen::Matrix<double, kMaxStateDim, 2> gain_;               // K
-  Eigen::Matrix<double, 3, kMaxStateDim> rows_;               // scratch rows
+  Eigen::Matrix<double, kMaxStateDim, 2> ph_;    // Σ Hᵀ
+  Eigen::Matrix<double, kMaxStateDim, 2> gain_;  // K
+  Eigen::Matrix<double, 3, kMaxStateDim> rows_;  // scratch rows
   std::array<bool, kMaxLandmarks> updated_this_frame_{};
 };
 

@@ -27,9 +27,9 @@
 #include <string>
 #include <thread>
 
-#include "coopnav/ir/tcp.hpp"
 #include "coopnav/ir/ir_codes.hpp"
 #include "coopnav/ir/repeat_scheduler.hpp"
+#include "coopnav/ir/tcp.hpp"
 #include "coopnav/shared/spsc_ring.hpp"
 
 namespace coopnav::ir {
@@ -37,23 +37,23 @@ namespace coopnav::ir {
 struct IrLinkConfig {
   std::string host = "127.0.0.1";
   std::uint16_t port = 21000;
-  std::int64_t repeat_period_ns = 1'000'000'000;   // re-send an unchanged command this often
+  std::int64_t repeat_period_ns = 1'000'000'000;  // re-send an unchanged command this often
   int connect_timeout_ms = 1000;
   int reply_timeout_ms = 1000;
-  std::int64_t backoff_initial_ns = 100'000'000;   // first retry after a lost connection
+  std::int64_t backoff_initial_ns = 100'000'000;  // first retry after a lost connection
   std::int64_t backoff_max_ns = 2'000'000'000;
-  std::int64_t poll_period_ns = 5'000'000;         // how often the thread looks at the ring (threaded)
-  bool stepped = false;                            // lock-step: time comes from service_at()
+  std::int64_t poll_period_ns = 5'000'000;  // how often the thread looks at the ring (threaded)
+  bool stepped = false;                     // lock-step: time comes from service_at()
 };
 
 // Snapshot of the link, readable from any thread.
 struct IrLinkStatus {
   bool connected = false;
-  std::uint64_t commands_sent = 0;      // acknowledged "RESULT OK" by the server
-  std::uint64_t commands_refused = 0;   // "RESULT ERROR" from the server
-  std::uint64_t send_failures = 0;      // write/reply failures (connection dropped)
-  std::uint64_t reconnects = 0;         // successful connects after the first
-  std::uint32_t requests_dropped = 0;   // ring full (the loop outran the thread)
+  std::uint64_t commands_sent = 0;     // acknowledged "RESULT OK" by the server
+  std::uint64_t commands_refused = 0;  // "RESULT ERROR" from the server
+  std::uint64_t send_failures = 0;     // write/reply failures (connection dropped)
+  std::uint64_t reconnects = 0;        // successful connects after the first
+  std::uint32_t requests_dropped = 0;  // ring full (the loop outran the thread)
   int last_errno = 0;
 };
 
@@ -87,7 +87,9 @@ class IrLink {
   // the IR thread. Returns at once; service_done() turns true when the pass
   // has finished. Call again only after that. Real-time safe (atomics).
   void service_at(std::int64_t now_ns) noexcept;
-  bool service_done() const noexcept { return service_done_seq_.load(std::memory_order_acquire) == service_seq_.load(std::memory_order_relaxed); }
+  bool service_done() const noexcept {
+    return service_done_seq_.load(std::memory_order_acquire) == service_seq_.load(std::memory_order_relaxed);
+  }
 
   // Real-time safe: hands the latest command to the IR thread (latest wins).
   // Returns false when the ring was full (counted in requests_dropped).

@@ -30,7 +30,7 @@ enum class RequestParse { kSend, kUnknownVerb, kMalformed };
 
 struct ParsedRequest {
   RequestParse kind = RequestParse::kMalformed;
-  std::string_view remote;   // views into the parsed line
+  std::string_view remote;  // views into the parsed line
   std::string_view command;
 };
 

@@ -33,17 +33,17 @@ inline constexpr std::uint8_t kPanTiltNode = 3;
 inline constexpr int kMaxFramesPerDrain = 256;
 
 struct BoardHealth {
-  bool heard = false;                   // any heartbeat yet
-  std::int64_t last_heartbeat_ns = 0;   // cycle time of the last heartbeat
+  bool heard = false;                  // any heartbeat yet
+  std::int64_t last_heartbeat_ns = 0;  // cycle time of the last heartbeat
   proto::BoardState state = proto::BoardState::kBoot;
   std::uint8_t error_flags = 0;
 };
 
 struct WheelTrack {
   bool have_count = false;
-  std::int32_t last_count = 0;          // raw 24-bit value
-  std::int64_t total_counts = 0;        // extended
-  std::int64_t taken_counts = 0;        // handed to the EKF so far
+  std::int32_t last_count = 0;    // raw 24-bit value
+  std::int64_t total_counts = 0;  // extended
+  std::int64_t taken_counts = 0;  // handed to the EKF so far
   std::uint8_t last_sequence = 0;
   std::uint64_t sequence_gaps = 0;
   double measured_velocity_rad_s = 0.0;
@@ -51,10 +51,10 @@ struct WheelTrack {
 
 struct BoardLinkCounters {
   std::uint64_t frames_received = 0;
-  std::uint64_t frames_rejected = 0;    // unknown id, wrong DLC, error frames (ProtocolRxFilter)
+  std::uint64_t frames_rejected = 0;  // unknown id, wrong DLC, error frames (ProtocolRxFilter)
   std::uint64_t odometry_frames = 0;
   std::uint64_t send_failures = 0;
-  std::uint64_t drain_limit_hits = 0;   // more than kMaxFramesPerDrain frames waiting
+  std::uint64_t drain_limit_hits = 0;  // more than kMaxFramesPerDrain frames waiting
 };
 
 class BoardLink {
@@ -83,7 +83,7 @@ class BoardLink {
   const BoardHealth& health(std::uint8_t node) const noexcept { return health_[index(node)]; }
   const WheelTrack& wheel(std::uint8_t node) const noexcept { return wheels_[node == kWheelRightNode ? 1 : 0]; }
   bool have_pantilt() const noexcept { return have_pantilt_; }
-  double pan_rad() const noexcept { return pan_rad_; }    // the head's current angles (PANTILT_STATUS)
+  double pan_rad() const noexcept { return pan_rad_; }  // the head's current angles (PANTILT_STATUS)
   double tilt_rad() const noexcept { return tilt_rad_; }
   const BoardLinkCounters& counters() const noexcept { return counters_; }
 

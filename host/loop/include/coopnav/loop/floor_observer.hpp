@@ -33,19 +33,19 @@ inline constexpr double kLineRefineBandPx = 5.0;  // half-width of the refinemen
 struct FloorObserverConfig {
   int width_px = 160;
   int height_px = 120;
-  int threshold = 100;          // gray level; darker pixels are joints
-  int hough_votes = 40;         // Hough peak threshold
+  int threshold = 100;                                          // gray level; darker pixels are joints
+  int hough_votes = 40;                                         // Hough peak threshold
   Eigen::Matrix3d H_floor_image = Eigen::Matrix3d::Identity();  // image px -> robot floor (m)
   vision::FloorLineNoise noise{};
 };
 
 struct FloorObservation {
-  int lines_detected = 0;       // Hough lines in the frame
-  int lines_used = 0;           // handed to the filter
-  int conversions_rejected = 0; // lines that did not map to the floor
+  int lines_detected = 0;                            // Hough lines in the frame
+  int lines_used = 0;                                // handed to the filter
+  int conversions_rejected = 0;                      // lines that did not map to the floor
   int updates = 0, new_landmarks = 0, rejected = 0;  // the filter's outcomes
   std::size_t hough_dropped = 0;
-  bool frame_ok = false;        // false: wrong size/type, nothing done
+  bool frame_ok = false;  // false: wrong size/type, nothing done
 };
 
 // A Hough threshold for a camera: a joint crossing a third of the image's smaller side.

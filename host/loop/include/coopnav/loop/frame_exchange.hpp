@@ -64,9 +64,9 @@ class FrameExchange {
   static constexpr std::uint32_t kFresh = 4;
   static constexpr std::uint32_t kIndexMask = 3;
   std::array<CameraFrame, 3> frames_;
-  std::uint32_t back_ = 0;                  // producer's
-  std::atomic<std::uint32_t> middle_{1};    // shared: index | kFresh
-  std::uint32_t front_ = 2;                 // consumer's
+  std::uint32_t back_ = 0;                // producer's
+  std::atomic<std::uint32_t> middle_{1};  // shared: index | kFresh
+  std::uint32_t front_ = 2;               // consumer's
   std::uint64_t published_ = 0;
   std::atomic<std::uint64_t> overwritten_{0};
 };

@@ -43,7 +43,7 @@ struct RobotSection {
   double baseline_m = 0.30;
   int ticks_per_rev = 2000;       // encoder counts per wheel revolution (after the gearbox)
   double max_wheel_rad_s = 10.0;  // the wheel boards' velocity limit
-  coopnav::Pose2D start{};     // the known start pose (the thesis assumes it known)
+  coopnav::Pose2D start{};        // the known start pose (the thesis assumes it known)
   double start_sigma_xy_m = 0.005;
   double start_sigma_yaw_rad = 0.0087;
 };
@@ -53,14 +53,14 @@ struct RobotSection {
 //   from the mount when absent), threshold, hough_votes, frame_period_ms,
 //   sigma_image_px, sigma_rho_m, sigma_alpha_deg}
 struct FloorCameraSection {
-  std::string device;             // V4L2 device ("/dev/video0") for `coopnav run`; unused in sim
+  std::string device;  // V4L2 device ("/dev/video0") for `coopnav run`; unused in sim
   CameraIntrinsics intrinsics{};
   Eigen::Isometry3d T_robot_camera = Eigen::Isometry3d::Identity();
-  bool has_homography = false;    // true: H_floor_image given in the file; false: the parser computed it
-                                  // from the intrinsics and the mount (vision::floor_homography_from_pose)
+  bool has_homography = false;  // true: H_floor_image given in the file; false: the parser computed it
+                                // from the intrinsics and the mount (vision::floor_homography_from_pose)
   Eigen::Matrix3d H_floor_image = Eigen::Matrix3d::Identity();  // image px -> robot floor (m), h33 = 1
-  int threshold = 100;            // gray level: darker is a joint
-  int hough_votes = 40;           // Hough peak threshold
+  int threshold = 100;                                          // gray level: darker is a joint
+  int hough_votes = 40;                                         // Hough peak threshold
   std::int64_t frame_period_ns = 100'000'000;
   double sigma_image_px = 0.7;
   double sigma_rho_m = 0.003;
@@ -125,7 +125,7 @@ struct MissionSection {
   coopnav::Pose2D humanoid_start{1.2, 0.0, 0.0};
   std::vector<navigation::MissionLeg> legs;
   std::int64_t marker_search_timeout_ns = 5'000'000'000;  // never found: abort
-  std::int64_t timeout_ns = 600'000'000'000;               // whole mission
+  std::int64_t timeout_ns = 600'000'000'000;              // whole mission
 };
 
 struct HostConfig {

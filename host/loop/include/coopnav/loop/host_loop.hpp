@@ -71,12 +71,12 @@ enum class MissionOutcome : std::uint8_t { kRunning, kCompleted, kAborted };
 
 enum class AbortReason : std::uint8_t {
   kNone,
-  kWheelBoardSilent,   // no heartbeat from a wheel board for can.heartbeat_timeout
-  kMarkerNeverFound,   // no marker within mission.marker_search_timeout of the start
-  kIrServerLost,       // IRTrans unreachable for ir.server_lost_abort
-  kMissionTimeout,     // mission.timeout passed
-  kBadMission,         // the mission path could not be built (checked at construction)
-  kOperatorStop,       // request_stop() (coopnav run: SIGINT/SIGTERM)
+  kWheelBoardSilent,  // no heartbeat from a wheel board for can.heartbeat_timeout
+  kMarkerNeverFound,  // no marker within mission.marker_search_timeout of the start
+  kIrServerLost,      // IRTrans unreachable for ir.server_lost_abort
+  kMissionTimeout,    // mission.timeout passed
+  kBadMission,        // the mission path could not be built (checked at construction)
+  kOperatorStop,      // request_stop() (coopnav run: SIGINT/SIGTERM)
 };
 const char* to_string(AbortReason reason) noexcept;
 
@@ -91,10 +91,10 @@ pose::HumanoidPoseSetup humanoid_pose_setup(const HostConfig& config);
 struct CycleSnapshot {
   std::int64_t t_ns = 0;
   std::uint64_t cycle = 0;
-  coopnav::Pose2D robot;            // EKF estimate
-  coopnav::Pose2D humanoid;         // last marker pose
-  bool humanoid_valid = false;         // a marker pose arrived this cycle
-  bool marker_seen_recently = false;   // within ir.tracking_lost_stop
+  coopnav::Pose2D robot;                 // EKF estimate
+  coopnav::Pose2D humanoid;              // last marker pose
+  bool humanoid_valid = false;           // a marker pose arrived this cycle
+  bool marker_seen_recently = false;     // within ir.tracking_lost_stop
   double pan_rad = 0.0, tilt_rad = 0.0;  // as the board reports them
   ir::HumanoidCommand command = ir::HumanoidCommand::kStop;
   navigation::FollowerMode follower = navigation::FollowerMode::kFollowing;
@@ -103,7 +103,7 @@ struct CycleSnapshot {
   AbortReason abort = AbortReason::kNone;
   bool ir_connected = false;
   int landmarks = 0;
-  int floor_lines = 0;                 // lines used from this cycle's floor frame (0 if none)
+  int floor_lines = 0;  // lines used from this cycle's floor frame (0 if none)
   double left_cmd_rad_s = 0.0, right_cmd_rad_s = 0.0;
 };
 

@@ -38,23 +38,23 @@ struct Box {
 };
 
 struct FollowerParams {
-  double distance_m = 1.2;              // d
-  double critical_angle_rad = 0.87;     // θc: 50°
-  double robot_radius_m = 0.25;         // footprint for collision checks
-  double pan_limit_rad = 1.4;           // the pan axis' range
-  double reposition_tolerance_m = 0.05; // P_D reached
-  double centred_tolerance_rad = 0.05;  // marker centred (bearing error)
-  int candidate_steps = 36;             // poses tried on the circle around the humanoid (each side)
+  double distance_m = 1.2;               // d
+  double critical_angle_rad = 0.87;      // θc: 50°
+  double robot_radius_m = 0.25;          // footprint for collision checks
+  double pan_limit_rad = 1.4;            // the pan axis' range
+  double reposition_tolerance_m = 0.05;  // P_D reached
+  double centred_tolerance_rad = 0.05;   // marker centred (bearing error)
+  int candidate_steps = 36;              // poses tried on the circle around the humanoid (each side)
 };
 
 enum class FollowerMode : std::uint8_t { kFollowing, kRepositioning, kCentering };
 
 struct FollowerOutput {
   FollowerMode mode = FollowerMode::kFollowing;
-  PolarTarget robot_target;        // where the wheeled robot should go
-  double pan_rad = 0.0;            // pan angle that centres the humanoid
-  double viewing_angle_rad = 0.0;  // θ
-  bool stop_humanoid = false;      // the humanoid must stand while the robot repositions
+  PolarTarget robot_target;             // where the wheeled robot should go
+  double pan_rad = 0.0;                 // pan angle that centres the humanoid
+  double viewing_angle_rad = 0.0;       // θ
+  bool stop_humanoid = false;           // the humanoid must stand while the robot repositions
   bool marker_visible_expected = true;  // false when an obstacle forced a pose without line of sight
 };
 

@@ -30,10 +30,10 @@
 namespace coopnav::navigation {
 
 struct HumanoidNavigatorParams {
-  double turn_start_rad = 0.35;   // v: 20°
-  double turn_done_rad = 0.052;   // v_done: 3° (below the sequencer's heading_done, 4°)
-  double walk_start_m = 0.10;     // l
-  double walk_done_m = 0.04;      // l_done
+  double turn_start_rad = 0.35;     // v: 20°
+  double turn_done_rad = 0.052;     // v_done: 3° (below the sequencer's heading_done, 4°)
+  double walk_start_m = 0.10;       // l
+  double walk_done_m = 0.04;        // l_done
   double grid_half_width_m = 0.10;  // half the side of cell 5 of Fig. 4.6
 };
 
@@ -52,7 +52,7 @@ enum class HumanoidMode : std::uint8_t { kStopped, kTurningLeft, kTurningRight, 
 struct NavigatorDecision {
   ir::HumanoidCommand command = ir::HumanoidCommand::kStop;
   HumanoidMode mode = HumanoidMode::kStopped;
-  int grid_cell = 5;      // 1..9, Fig. 4.6
+  int grid_cell = 5;  // 1..9, Fig. 4.6
   double e_m = 0.0;
   double alpha_rad = 0.0;
 };

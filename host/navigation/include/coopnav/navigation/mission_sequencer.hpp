@@ -30,8 +30,8 @@ struct SequencerParams {
   double reference_speed_m_s = 0.05;
   double reference_lead_max_m = 0.25;
   double leg_done_m = 0.06;
-  double curve_step_rad = kPi / 6;   // 30° per step of the curve manoeuvre
-  double heading_done_rad = 0.07;    // 4°
+  double curve_step_rad = kPi / 6;  // 30° per step of the curve manoeuvre
+  double heading_done_rad = 0.07;   // 4°
 };
 
 enum class MissionPhase : std::uint8_t { kStraight, kCurveTurn, kCurveReposition, kFinalAlign, kDone };

@@ -20,19 +20,19 @@
 namespace coopnav::navigation {
 
 struct PolarControllerParams {
-  double kp_distance_1_s = 0.8;      // v = kp s + ki ∫s   (m/s per m)
+  double kp_distance_1_s = 0.8;  // v = kp s + ki ∫s   (m/s per m)
   double ki_distance_1_s2 = 0.05;
-  double kp_heading_1_s = 2.0;       // ω = kp θ + ki ∫θ   (rad/s per rad)
+  double kp_heading_1_s = 2.0;  // ω = kp θ + ki ∫θ   (rad/s per rad)
   double ki_heading_1_s2 = 0.1;
   double max_speed_m_s = 0.3;
   // |ω| limit: the floor camera's view turns by at most this times the frame
   // period between two frames (0.6 rad/s: 3.4° per 100 ms frame), so SLAM's
   // association is not asked to follow a 14° jump (what 10 rad/s wheels give).
   double max_turn_rate_rad_s = 0.6;
-  double max_wheel_rad_s = 10.0;     // the wheel boards' velocity limit
+  double max_wheel_rad_s = 10.0;  // the wheel boards' velocity limit
   double wheel_radius_m = 0.05;
   double wheel_base_m = 0.30;
-  double arrive_radius_m = 0.03;     // closer than this: align the heading, do not drive
+  double arrive_radius_m = 0.03;         // closer than this: align the heading, do not drive
   double drive_heading_limit_rad = 1.2;  // |θ| above this: turn on the spot first
   // A target behind the robot and nearer than this is reached backwards
   // (θ measured from the robot's rear): a follower that is a few centimetres
@@ -59,7 +59,8 @@ class PolarController {
   WheelCommand update(const coopnav::Pose2D& T_world_robot, const PolarTarget& target, double dt_s) noexcept;
   // Zeroes the integrators (a new reference).
   void reset() noexcept { int_distance_ = int_heading_ = 0.0; }
-  bool arrived(const coopnav::Pose2D& T_world_robot, const PolarTarget& target, double yaw_tolerance_rad) const noexcept;
+  bool arrived(const coopnav::Pose2D& T_world_robot, const PolarTarget& target,
+               double yaw_tolerance_rad) const noexcept;
 
   const PolarControllerParams& params() const noexcept { return p_; }
 

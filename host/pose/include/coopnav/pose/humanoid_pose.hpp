@@ -55,13 +55,13 @@ struct HumanoidPoseSetup {
   Eigen::Isometry3d T_pantilt_camera = T_pantilt_camera_forward(Eigen::Vector3d(0.03, 0.0, 0.02));
   MarkerMount marker_mount{};
   RhombusGeometry marker{};
-  double vertex_sigma_px = 0.5;  // vertex position noise, for the covariance
+  double vertex_sigma_px = 0.5;                      // vertex position noise, for the covariance
   int refine_iterations = kDefaultRefineIterations;  // Gauss–Newton (LM) after Kamata (0: Kamata alone)
 };
 
 struct HumanoidPoseEstimate {
-  Pose2D world_humanoid;                                       // (x, y, θ) in the world
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();        // of (x_m, y_m, yaw_rad)
+  Pose2D world_humanoid;                                 // (x, y, θ) in the world
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // of (x_m, y_m, yaw_rad)
   Eigen::Isometry3d T_camera_marker = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d T_world_humanoid = Eigen::Isometry3d::Identity();
 };
@@ -75,17 +75,16 @@ enum class HumanoidPoseStatus : std::uint8_t {
 // The pose alone (no covariance; out.covariance is left as it was): one P4P
 // solve. On failure `out` is left untouched.
 HumanoidPoseStatus solve_humanoid_pose(const HumanoidPoseSetup& setup,
-                                       const std::array<Eigen::Vector2d, 4>& vertices_px,
-                                       const Pose2D& world_robot, double pan_rad, double tilt_rad,
-                                       HumanoidPoseEstimate& out, P4PStatus* p4p_status = nullptr) noexcept;
+                                       const std::array<Eigen::Vector2d, 4>& vertices_px, const Pose2D& world_robot,
+                                       double pan_rad, double tilt_rad, HumanoidPoseEstimate& out,
+                                       P4PStatus* p4p_status = nullptr) noexcept;
 
 // The pose and its covariance. vertices_px: left, top, right, bottom
 // (RhombusDetection order), distorted pixel coordinates. On failure `out` is
 // left untouched.
 HumanoidPoseStatus estimate_humanoid_pose(const HumanoidPoseSetup& setup,
-                                          const std::array<Eigen::Vector2d, 4>& vertices_px,
-                                          const Pose2D& world_robot, double pan_rad, double tilt_rad,
-                                          const Eigen::Matrix3d& robot_covariance, HumanoidPoseEstimate& out,
-                                          P4PStatus* p4p_status = nullptr) noexcept;
+                                          const std::array<Eigen::Vector2d, 4>& vertices_px, const Pose2D& world_robot,
+                                          double pan_rad, double tilt_rad, const Eigen::Matrix3d& robot_covariance,
+                                          HumanoidPoseEstimate& out, P4PStatus* p4p_status = nullptr) noexcept;
 
 }  // namespace coopnav::pose

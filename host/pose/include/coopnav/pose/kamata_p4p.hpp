@@ -33,13 +33,13 @@ using ImagePoints = std::array<Eigen::Vector2d, kP4PPointCount>;  // normalised 
 // Every outcome of solve_kamata_p4p(). Only kOk comes with a pose.
 enum class P4PStatus : std::uint8_t {
   kOk = 0,
-  kNonFiniteInput,     // a coordinate is NaN or infinite
-  kModelCollinear,     // three of the four model points are (nearly) collinear or coincide
-  kModelNotPlanar,     // the fourth model point is off the plane of the first three
-  kMarkerEdgeOn,       // all image rays lie in one plane through the camera centre
-  kDegenerateB9,       // b9 ≈ 0 (Eq. 2.64), e.g. P0 and P1 have the same image
-  kFieldOfViewTooWide, // an image ray is >= 90° from P0's ray: the ideal camera {B} cannot see it
-  kPointBehindCamera,  // the solution puts a model point at depth <= 0
+  kNonFiniteInput,      // a coordinate is NaN or infinite
+  kModelCollinear,      // three of the four model points are (nearly) collinear or coincide
+  kModelNotPlanar,      // the fourth model point is off the plane of the first three
+  kMarkerEdgeOn,        // all image rays lie in one plane through the camera centre
+  kDegenerateB9,        // b9 ≈ 0 (Eq. 2.64), e.g. P0 and P1 have the same image
+  kFieldOfViewTooWide,  // an image ray is >= 90° from P0's ray: the ideal camera {B} cannot see it
+  kPointBehindCamera,   // the solution puts a model point at depth <= 0
 };
 
 const char* to_string(P4PStatus s) noexcept;
@@ -64,8 +64,7 @@ struct P4PTolerances {
 // Kamata's P4P: T_camera_marker = CTB · BTA · ATR (Eq. 2.34), rotation
 // re-orthonormalised by SVD (Eq. 4.1–4.2). On any status but kOk,
 // T_camera_marker is left untouched.
-P4PStatus solve_kamata_p4p(const ModelPoints& p_marker_m, const ImagePoints& xn,
-                           Eigen::Isometry3d& T_camera_marker,
+P4PStatus solve_kamata_p4p(const ModelPoints& p_marker_m, const ImagePoints& xn, Eigen::Isometry3d& T_camera_marker,
                            const P4PTolerances& tol = P4PTolerances{}) noexcept;
 
 // The nearest rotation (Frobenius norm) to a 3x3 matrix: R = U D V^T (Eq. 4.1)

@@ -28,7 +28,6 @@ double reprojection_rms(const ModelPoints& p_marker_m, const ImagePoints& xn,
 // camera or raise the error is not taken (the damping grows instead). Returns
 // the final reprojection RMS (normalised units); it never exceeds the initial one.
 double refine_pose_gauss_newton(const ModelPoints& p_marker_m, const ImagePoints& xn,
-                                Eigen::Isometry3d& T_camera_marker,
-                                int iterations = kDefaultRefineIterations) noexcept;
+                                Eigen::Isometry3d& T_camera_marker, int iterations = kDefaultRefineIterations) noexcept;
 
 }  // namespace coopnav::pose

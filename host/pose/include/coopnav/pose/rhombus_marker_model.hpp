@@ -37,9 +37,7 @@ struct MarkerMount {
 // z_humanoid (up), marker z = -x_humanoid (out of the back).
 inline Eigen::Isometry3d T_humanoid_marker(const MarkerMount& m) noexcept {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() << 0, 0, -1,
-                -1, 0, 0,
-                0, 1, 0;
+  T.linear() << 0, 0, -1, -1, 0, 0, 0, 1, 0;
   T.translation() = Eigen::Vector3d(-m.back_offset_m, 0.0, m.centre_height_m);
   return T;
 }

@@ -20,9 +20,9 @@ namespace coopnav::rt {
 
 class LatencyHistogram {
  public:
-  static constexpr std::int64_t kFineWidthNs = 1'000;        // 1 µs
-  static constexpr std::int64_t kFineLimitNs = 1'000'000;    // 1 ms
-  static constexpr std::int64_t kCoarseWidthNs = 10'000;     // 10 µs
+  static constexpr std::int64_t kFineWidthNs = 1'000;          // 1 µs
+  static constexpr std::int64_t kFineLimitNs = 1'000'000;      // 1 ms
+  static constexpr std::int64_t kCoarseWidthNs = 10'000;       // 10 µs
   static constexpr std::int64_t kCoarseLimitNs = 100'000'000;  // 100 ms
   static constexpr std::size_t kFineBuckets = kFineLimitNs / kFineWidthNs;
   static constexpr std::size_t kCoarseBuckets = (kCoarseLimitNs - kFineLimitNs) / kCoarseWidthNs;

@@ -46,11 +46,11 @@ struct SimulatedClock {
 };
 
 struct LoopStats {
-  std::uint64_t cycles = 0;          // cycles run
-  std::uint64_t overruns = 0;        // cycles that ended after the next deadline
-  std::uint64_t missed_cycles = 0;   // deadlines skipped because of overruns
-  LatencyHistogram wakeup_latency;   // start - deadline
-  LatencyHistogram execution;        // end - start
+  std::uint64_t cycles = 0;         // cycles run
+  std::uint64_t overruns = 0;       // cycles that ended after the next deadline
+  std::uint64_t missed_cycles = 0;  // deadlines skipped because of overruns
+  LatencyHistogram wakeup_latency;  // start - deadline
+  LatencyHistogram execution;       // end - start
 };
 
 // Why a cycle function asks the loop to stop (or not).

@@ -14,10 +14,10 @@ namespace coopnav::rt {
 
 struct RtSetupRequest {
   bool sched_fifo = false;
-  int fifo_priority = 80;          // 1..99
-  int cpu = -1;                    // pin to this CPU; -1 = do not pin
-  bool lock_memory = false;        // mlockall(MCL_CURRENT | MCL_FUTURE)
-  bool tune_malloc = false;        // mallopt(M_TRIM_THRESHOLD, -1), mallopt(M_MMAP_MAX, 0)
+  int fifo_priority = 80;                // 1..99
+  int cpu = -1;                          // pin to this CPU; -1 = do not pin
+  bool lock_memory = false;              // mlockall(MCL_CURRENT | MCL_FUTURE)
+  bool tune_malloc = false;              // mallopt(M_TRIM_THRESHOLD, -1), mallopt(M_MMAP_MAX, 0)
   std::size_t prefault_stack_bytes = 0;  // touch this much stack now
   std::size_t prefault_heap_bytes = 0;   // allocate, touch and free this much heap now
 };

@@ -70,8 +70,8 @@
 namespace coopnav::sim {
 
 struct CameraFrameOptions {
-  int supersample = 2;              // N: N x N sub-samples per pixel
-  bool gray_output = false;         // CV_8UC1 (OpenCV's BGR->gray weights) instead of CV_8UC3
+  int supersample = 2;                         // N: N x N sub-samples per pixel
+  bool gray_output = false;                    // CV_8UC1 (OpenCV's BGR->gray weights) instead of CV_8UC3
   cv::Vec3f background_bgr{0.0f, 0.0f, 0.0f};  // where a ray hits nothing
 };
 
@@ -79,8 +79,8 @@ class CameraFrameRenderer {
  public:
   // The floor (its lines and look) is fixed for the renderer's lifetime.
   // Throws std::invalid_argument on a non-positive image size or supersample.
-  CameraFrameRenderer(const CameraIntrinsics& k, const CameraFrameOptions& options,
-                      const std::vector<FloorLine>& lines, const FloorAppearance& appearance);
+  CameraFrameRenderer(const CameraIntrinsics& k, const CameraFrameOptions& options, const std::vector<FloorLine>& lines,
+                      const FloorAppearance& appearance);
 
   // The frame seen from T_world_camera (camera frame: z forward, x right,
   // y down) with `patches` standing on or above the floor. Gaussian pixel
@@ -116,13 +116,13 @@ class CameraFrameRenderer {
   std::size_t line_samples_ = 0;
   std::size_t patch_samples_ = 0;
   // Work buffers, sample resolution.
-  cv::Mat colour_;  // CV_32FC3 or CV_32FC1 (gray), [0, 1]
-  cv::Mat w_;       // CV_32FC1: W of the floor homography, > 0 where the ray meets the floor
-  cv::Mat x_, y_;   // CV_32FC1: floor point (line culling), then a patch's plane coordinates
+  cv::Mat colour_;         // CV_32FC3 or CV_32FC1 (gray), [0, 1]
+  cv::Mat w_;              // CV_32FC1: W of the floor homography, > 0 where the ray meets the floor
+  cv::Mat x_, y_;          // CV_32FC1: floor point (line culling), then a patch's plane coordinates
   cv::Mat lo_, hi_, num_;  // CV_32FC1: joint test bounds and a line's numerator, then a patch's t and n.r
-  cv::Mat depth_;   // CV_32FC1: nearest hit so far (ray parameter t = depth in the camera)
+  cv::Mat depth_;          // CV_32FC1: nearest hit so far (ray parameter t = depth in the camera)
   cv::Mat floor_, joint_, hit_, not_floor_;  // CV_8UC1 masks (joint_, hit_ reused by the patches)
-  cv::Mat floor_rows_;  // CV_8UC1 column: a sample row sees some floor
+  cv::Mat floor_rows_;                       // CV_8UC1 column: a sample row sees some floor
   // Pixel resolution.
   cv::Mat small_, noise_;  // CV_32FC3 or CV_32FC1
 };

@@ -41,8 +41,7 @@ struct CornerRays {
 CornerRays corner_rays(const CameraIntrinsics& k);
 
 // Ray (x/z, y/z) of sub-sample (sx, sy) of the N x N grid of pixel (u, v).
-inline void sub_sample_ray(const CornerRays& c, int u, int v, int sx, int sy, int n, double& rx,
-                           double& ry) noexcept {
+inline void sub_sample_ray(const CornerRays& c, int u, int v, int sx, int sy, int n, double& rx, double& ry) noexcept {
   const std::size_t i00 =
       static_cast<std::size_t>(v) * static_cast<std::size_t>(c.stride) + static_cast<std::size_t>(u);
   const std::size_t i10 = i00 + 1, i01 = i00 + static_cast<std::size_t>(c.stride), i11 = i01 + 1;
@@ -83,8 +82,8 @@ class CameraRayCache {
   CameraIntrinsics k_;
   int n_;
   cv::Mat rays64_, rays32_;
-  std::vector<double> col_x_min_, col_x_max_;  // per sample column: range of x/z over its rows
-  std::vector<double> row_y_min_, row_y_max_;  // per sample row: range of y/z over its columns
+  std::vector<double> col_x_min_, col_x_max_;             // per sample column: range of x/z over its rows
+  std::vector<double> row_y_min_, row_y_max_;             // per sample row: range of y/z over its columns
   double x_min_ = 0, x_max_ = 0, y_min_ = 0, y_max_ = 0;  // over all samples
 };
 

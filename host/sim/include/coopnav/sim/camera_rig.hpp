@@ -26,5 +26,4 @@ CameraIntrinsics marker_camera_intrinsics(const CameraMarkerSpec& spec) noexcept
 // Pose of the marker camera in the robot frame for the head at (pan, tilt).
 Eigen::Isometry3d T_robot_marker_camera(const PanTiltMount& mount, double pan_rad, double tilt_rad) noexcept;
 
-
 }  // namespace coopnav::sim

@@ -29,9 +29,9 @@ std::vector<estimation::RobotDisplacement> plan_iterations(const RobotSpec& robo
 estimation::DiffDriveGeometry nominal_geometry(const OdometrySpec& odometry) noexcept;
 
 struct TruthStep {
-  coopnav::Pose2D T_world_robot;       // true pose after the iteration
-  estimation::WheelIncrement odometry;     // encoder increments (quantised)
-  estimation::WheelIncrement wheel_true;   // the wheels' true rotation
+  coopnav::Pose2D T_world_robot;          // true pose after the iteration
+  estimation::WheelIncrement odometry;    // encoder increments (quantised)
+  estimation::WheelIncrement wheel_true;  // the wheels' true rotation
 };
 
 class DiffDriveTruth {
@@ -53,7 +53,7 @@ class DiffDriveTruth {
   std::mt19937 rng_;
   std::normal_distribution<double> slip_{0.0, 1.0};
   double wheel_angle_right_rad_ = 0.0, wheel_angle_left_rad_ = 0.0;  // cumulative, true
-  long long ticks_right_ = 0, ticks_left_ = 0;                        // cumulative, encoder
+  long long ticks_right_ = 0, ticks_left_ = 0;                       // cumulative, encoder
   int next_ = 0;
 };
 

@@ -70,10 +70,10 @@ class FloorCamera {
   // kFloorTexture
   FloorArea area_;
   double texel_m_;
-  cv::Mat texture_;   // CV_32FC1, gray 0..255, row = y, column = x
-  cv::Mat big_;       // CV_32FC1, supersampled frame
-  cv::Mat small_;     // CV_32FC1, frame
-  cv::Mat noise_;     // CV_32FC1
+  cv::Mat texture_;  // CV_32FC1, gray 0..255, row = y, column = x
+  cv::Mat big_;      // CV_32FC1, supersampled frame
+  cv::Mat small_;    // CV_32FC1, frame
+  cv::Mat noise_;    // CV_32FC1
 };
 
 }  // namespace coopnav::sim

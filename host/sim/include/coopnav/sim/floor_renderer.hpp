@@ -20,7 +20,7 @@ struct FloorLine {
 };
 
 struct FloorAppearance {
-  double line_width_m = 0.01;              // full width of a joint, centred on the line
+  double line_width_m = 0.01;               // full width of a joint, centred on the line
   cv::Vec3f tile_bgr{0.85f, 0.85f, 0.85f};  // tile colour, BGR in [0, 1]
   cv::Vec3f line_bgr{0.15f, 0.15f, 0.15f};  // joint colour, BGR in [0, 1]
 };

@@ -52,8 +52,8 @@ class LockStepClock {
  private:
   static constexpr int kLoop = 0, kWorld = 1, kFinished = 2;
   std::atomic<int> turn_{kLoop};
-  std::int64_t t_ns_ = 0;        // loop thread
-  std::int64_t deadline_ns_ = 0; // written by the loop before handing over
+  std::int64_t t_ns_ = 0;         // loop thread
+  std::int64_t deadline_ns_ = 0;  // written by the loop before handing over
 };
 
 }  // namespace coopnav::sim

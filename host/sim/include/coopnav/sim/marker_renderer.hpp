@@ -23,8 +23,8 @@ namespace coopnav::sim {
 
 struct RhombusMarkerLook {
   pose::RhombusGeometry geometry{};
-  double card_margin_m = 0.03;                  // light card around the rhombus's bounding box
-  cv::Vec3f marker_bgr{0.10f, 0.10f, 0.80f};    // saturated red
+  double card_margin_m = 0.03;                // light card around the rhombus's bounding box
+  cv::Vec3f marker_bgr{0.10f, 0.10f, 0.80f};  // saturated red
   cv::Vec3f card_bgr{0.92f, 0.92f, 0.92f};
 };
 
@@ -56,8 +56,8 @@ ScenePlane make_plain_floor(cv::Vec3f bgr);
 
 // Distractors: marker-coloured shapes that are not a rhombus, on a card.
 enum class BlobShape { kEllipse, kRectangle, kTriangle };
-ScenePlane make_blob_plane(const Eigen::Isometry3d& T_world_plane, BlobShape shape, double width_m,
-                           double height_m, const RhombusMarkerLook& look);
+ScenePlane make_blob_plane(const Eigen::Isometry3d& T_world_plane, BlobShape shape, double width_m, double height_m,
+                           const RhombusMarkerLook& look);
 
 // True image positions of the four vertices (left, top, right, bottom); false
 // when a vertex is not in front of the camera.

@@ -40,9 +40,9 @@
 #include <string>
 
 #include "coopnav/loop/host_config.hpp"
-#include "coopnav/telemetry/mission_record.hpp"
 #include "coopnav/sim/world.hpp"
 #include "coopnav/sim/world_spec.hpp"
+#include "coopnav/telemetry/mission_record.hpp"
 
 namespace coopnav::sim {
 
@@ -54,10 +54,10 @@ struct MissionProgress {
 };
 
 struct MissionRunOptions {
-  std::string scenario_name;       // for the summary
+  std::string scenario_name;  // for the summary
   std::uint32_t seed = 1;
   bool realtime = false;
-  std::string can_interface;       // "" = in-process bus
+  std::string can_interface;  // "" = in-process bus
   // IR server address the host uses; 0 = the world's own server. A closed port
   // makes the start-up fail (the "IR server unreachable" behaviour).
   std::uint16_t ir_port_override = 0;

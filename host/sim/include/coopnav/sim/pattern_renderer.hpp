@@ -27,12 +27,12 @@
 namespace coopnav::sim {
 
 struct LineGridPattern {
-  int cols = 9;                 // vertical lines
-  int rows = 9;                 // horizontal lines
-  double spacing_m = 0.02;      // §4.3: 2 cm
+  int cols = 9;             // vertical lines
+  int rows = 9;             // horizontal lines
+  double spacing_m = 0.02;  // §4.3: 2 cm
   double line_width_m = 0.0015;
-  double overhang_m = 0.01;     // lines continue this far past the outer crossings
-  double margin_m = 0.02;       // plain board around the lines' ends
+  double overhang_m = 0.01;  // lines continue this far past the outer crossings
+  double margin_m = 0.02;    // plain board around the lines' ends
   cv::Vec3f board_bgr{0.92f, 0.92f, 0.92f};
   cv::Vec3f ink_bgr{0.08f, 0.08f, 0.08f};
 };
@@ -41,7 +41,7 @@ struct ChessboardPattern {
   int inner_cols = 9;
   int inner_rows = 6;
   double square_m = 0.025;
-  double margin_m = 0.025;      // white border around the outer squares
+  double margin_m = 0.025;  // white border around the outer squares
   cv::Vec3f light_bgr{0.92f, 0.92f, 0.92f};
   cv::Vec3f dark_bgr{0.08f, 0.08f, 0.08f};
 };
@@ -61,13 +61,13 @@ PlaneBounds board_bounds(const ScenePlane& pattern_plane) noexcept;
 
 struct ViewPoseOptions {
   int count = 6;
-  double min_tilt_deg = 15.0;    // angle between the pattern normal and the optical axis
+  double min_tilt_deg = 15.0;  // angle between the pattern normal and the optical axis
   double max_tilt_deg = 40.0;
-  double max_roll_deg = 12.0;    // in-plane rotation (keep well below 45 for a consistent order)
-  double fill_fraction = 0.6;    // fronto-parallel board width / image width, before tilt
+  double max_roll_deg = 12.0;        // in-plane rotation (keep well below 45 for a consistent order)
+  double fill_fraction = 0.6;        // fronto-parallel board width / image width, before tilt
   double max_offset_fraction = 0.1;  // pattern centre offset from the image centre, of the image size
-  double border_px = 6.0;        // the whole board stays this far inside the image
-  std::uint32_t seed = 1;        // std::mt19937: same seed, same poses
+  double border_px = 6.0;            // the whole board stays this far inside the image
+  std::uint32_t seed = 1;            // std::mt19937: same seed, same poses
 };
 
 // Poses T_camera_pattern of the pattern plane (board rectangle `board`) for
@@ -79,8 +79,7 @@ std::vector<Eigen::Isometry3d> generate_view_poses(const CameraIntrinsics& k, co
 // Renders the pattern plane seen from T_camera_pattern (the plane's frame is
 // the world; background mid-gray) into `out` (see render()).
 void render_pattern_view(const CameraIntrinsics& k, const ScenePlane& pattern_plane,
-                         const Eigen::Isometry3d& T_camera_pattern, const RenderOptions& options,
-                         cv::Mat& out);
+                         const Eigen::Isometry3d& T_camera_pattern, const RenderOptions& options, cv::Mat& out);
 
 // True image positions of plane points (x, y, 0) seen from T_camera_pattern.
 // Throws std::invalid_argument if a point is behind the camera.

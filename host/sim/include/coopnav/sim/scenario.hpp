@@ -67,41 +67,41 @@ struct FloorSpec {
 };
 
 struct RobotSpec {
-  coopnav::Pose2D start;       // T_world_robot at the start (unknown to the filter)
+  coopnav::Pose2D start;          // T_world_robot at the start (unknown to the filter)
   std::vector<PathSegment> path;  // empty only in a file with a `mission` (RobotPathRule::kOptional)
   double step_m = 0.03;           // an iteration moves at most this far ...
   double step_rad = 0.1047;       // ... or turns at most this much (6°)
 };
 
-struct CameraMount {               // floor camera on the robot (robot frame: x forward, y left, z up)
+struct CameraMount {  // floor camera on the robot (robot frame: x forward, y left, z up)
   double x_m = 0.0, y_m = 0.0, z_m = 0.3;
-  double pitch_rad = 1.5708;       // downward tilt of the optical axis from the horizontal
+  double pitch_rad = 1.5708;  // downward tilt of the optical axis from the horizontal
 };
 
 struct CameraFloorSpec {
   int width_px = 160;
   int height_px = 120;
-  double hfov_rad = 1.0;           // horizontal field of view (pinhole, no distortion)
+  double hfov_rad = 1.0;  // horizontal field of view (pinhole, no distortion)
   CameraMount mount;
-  double noise_sigma_gray = 0.0;   // pixel noise, 0..255 scale
+  double noise_sigma_gray = 0.0;  // pixel noise, 0..255 scale
   int supersample = 2;
-  int threshold = 128;             // off-line binarisation threshold (thesis §3.4.1)
+  int threshold = 128;  // off-line binarisation threshold (thesis §3.4.1)
 };
 
 struct OdometrySpec {
-  double wheel_radius_m = 0.03;    // nominal (what the filter and odometry assume)
+  double wheel_radius_m = 0.03;  // nominal (what the filter and odometry assume)
   double baseline_m = 0.25;
-  int ticks_per_rev = 2048;        // encoder quantisation
+  int ticks_per_rev = 2048;               // encoder quantisation
   double wheel_radius_right_error = 0.0;  // true = nominal * (1 + error)
   double wheel_radius_left_error = 0.0;
   double baseline_error = 0.0;
-  double slip_sigma = 0.0;         // relative per-iteration wheel slip, standard deviation
-  double noise_gain = 0.0;         // M_R = M_L of Eq. 3.17 for the filter (0: derived, see slam_experiment)
+  double slip_sigma = 0.0;  // relative per-iteration wheel slip, standard deviation
+  double noise_gain = 0.0;  // M_R = M_L of Eq. 3.17 for the filter (0: derived, see slam_experiment)
 };
 
 struct FilterSpec {
-  double sigma_image_px = 0.5;     // line end points' uncertainty across the image line
-  double sigma_rho_m = 0.002;      // added floor terms of Q
+  double sigma_image_px = 0.5;  // line end points' uncertainty across the image line
+  double sigma_rho_m = 0.002;   // added floor terms of Q
   double sigma_alpha_rad = 0.0035;
   double initial_sigma_xy_m = 1e-4;
   double initial_sigma_yaw_rad = 1e-4;
@@ -124,8 +124,8 @@ struct Scenario {
 // Every top-level section a scenario file may hold: the SLAM sections parsed
 // here and the world sections parsed by world_spec.cpp.
 inline constexpr std::string_view kScenarioSections[] = {
-    "seed", "floor", "robot", "camera_floor", "odometry", "filter",  // this file
-    "humanoid", "obstacles", "camera_marker", "mission"};           // world_spec.hpp
+    "seed",     "floor",     "robot",         "camera_floor", "odometry", "filter",  // this file
+    "humanoid", "obstacles", "camera_marker", "mission"};                            // world_spec.hpp
 
 // Whether `robot.path` must be given: the SLAM experiment drives the robot
 // along it (kRequired); in a mission the host drives the robot (kOptional).

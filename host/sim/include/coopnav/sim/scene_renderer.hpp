@@ -45,8 +45,7 @@ struct PlaneBounds {
   double y_max_m = std::numeric_limits<double>::infinity();
 
   static PlaneBounds unbounded() noexcept { return {}; }
-  static PlaneBounds rectangle(double x_min_m, double x_max_m, double y_min_m,
-                               double y_max_m) noexcept {
+  static PlaneBounds rectangle(double x_min_m, double x_max_m, double y_min_m, double y_max_m) noexcept {
     return {x_min_m, x_max_m, y_min_m, y_max_m};
   }
   bool contains(double x_m, double y_m) const noexcept {
@@ -74,7 +73,7 @@ struct RenderOptions {
   // i.e. the relative brightness change across the full image width / height.
   double lighting_gradient_u = 0.0;
   double lighting_gradient_v = 0.0;
-  double blur_sigma_px = 0.0;           // Gaussian blur (0 = none)
+  double blur_sigma_px = 0.0;            // Gaussian blur (0 = none)
   double noise_sigma_gray_levels = 0.0;  // Gaussian pixel noise on the 0..255 scale (0 = none)
   std::uint32_t noise_seed = 1;          // std::mt19937 seed: same seed, same image
   bool gray_output = false;              // CV_8UC1 (OpenCV's BGR->gray weights) instead of CV_8UC3
@@ -87,13 +86,13 @@ struct RenderOptions {
 // Pixel (u, v) has its centre at integer coordinates (OpenCV convention).
 // Throws std::invalid_argument when the image size or supersample is not
 // positive or a plane has no shade function.
-void render(const CameraIntrinsics& k, const Eigen::Isometry3d& T_world_camera,
-            const Scene& scene, const RenderOptions& options, cv::Mat& out);
+void render(const CameraIntrinsics& k, const Eigen::Isometry3d& T_world_camera, const Scene& scene,
+            const RenderOptions& options, cv::Mat& out);
 
 // Nearest intersection of the ray origin_world + t * direction_world (t > 0)
 // with the scene's planes. On a hit returns true and the shaded colour.
 // O(planes), no allocation (apart from what the shade functions do).
-bool trace_ray(const Scene& scene, const Eigen::Vector3d& origin_world,
-               const Eigen::Vector3d& direction_world, cv::Vec3f& colour_bgr);
+bool trace_ray(const Scene& scene, const Eigen::Vector3d& origin_world, const Eigen::Vector3d& direction_world,
+               cv::Vec3f& colour_bgr);
 
 }  // namespace coopnav::sim

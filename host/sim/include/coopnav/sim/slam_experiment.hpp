@@ -30,21 +30,21 @@ namespace coopnav::sim {
 
 struct StepRecord {
   int iteration = 0;
-  coopnav::Pose2D truth_world;     // T_world_robot
-  coopnav::Pose2D truth_filter;    // the same pose in the filter's frame (true start = origin)
-  coopnav::Pose2D estimate;        // EKF, filter frame
-  coopnav::Pose2D odometry_only;   // dead reckoning of the same encoder data, filter frame
+  coopnav::Pose2D truth_world;    // T_world_robot
+  coopnav::Pose2D truth_filter;   // the same pose in the filter's frame (true start = origin)
+  coopnav::Pose2D estimate;       // EKF, filter frame
+  coopnav::Pose2D odometry_only;  // dead reckoning of the same encoder data, filter frame
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  double nees = 0.0;                  // robot-pose NEES (3 dof)
+  double nees = 0.0;  // robot-pose NEES (3 dof)
   int lines_detected = 0;
   int landmarks = 0;
 };
 
 struct LandmarkResult {
   estimation::Line2D truth_world;
-  bool found = false;                 // some landmark was matched to this line
-  estimation::Line2D estimate_filter; // in the filter's frame ("Calculado")
-  estimation::Line2D estimate_world;  // corrected with the true start pose ("Corrigido")
+  bool found = false;                  // some landmark was matched to this line
+  estimation::Line2D estimate_filter;  // in the filter's frame ("Calculado")
+  estimation::Line2D estimate_world;   // corrected with the true start pose ("Corrigido")
   double rho_error_m = 0.0;
   double alpha_error_rad = 0.0;
 };

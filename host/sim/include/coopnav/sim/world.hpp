@@ -104,8 +104,8 @@ struct SimWorldOptions {
   // by the world: 1 / 2, the scenario's odometry.ticks_per_rev).
   SimWheelParams wheel{};
   SimPanTiltParams pantilt{};
-  bool irtrans = true;               // run the IRTrans server
-  std::uint16_t irtrans_port = 0;    // 0: any free port
+  bool irtrans = true;             // run the IRTrans server
+  std::uint16_t irtrans_port = 0;  // 0: any free port
   HumanoidLook humanoid_look{};
   RhombusMarkerLook marker_look{};
 };

@@ -72,8 +72,8 @@ struct CameraMarkerSpec {
 };
 
 struct WorldSpec {
-  HumanoidSpec humanoid{};      // defaults when the file has no `humanoid`
-  bool has_humanoid = false;    // the file has a `humanoid` section (always true with a mission)
+  HumanoidSpec humanoid{};    // defaults when the file has no `humanoid`
+  bool has_humanoid = false;  // the file has a `humanoid` section (always true with a mission)
   std::vector<BoxObstacle> obstacles;
   CameraMarkerSpec camera_marker{};
   // The mission legs in file order (kStraight: metres, kTurn: radians CCW);

@@ -18,15 +18,15 @@ namespace coopnav::telemetry {
 
 struct MissionSample {
   double t_s = 0.0;
-  coopnav::Pose2D robot_true;       // T_world_robot, ground truth
-  coopnav::Pose2D robot_estimate;   // EKF-SLAM
-  coopnav::Pose2D humanoid_true;    // T_world_humanoid, ground truth
-  coopnav::Pose2D humanoid_estimate;  // from the marker (last valid; see humanoid_estimate_valid)
+  coopnav::Pose2D robot_true;            // T_world_robot, ground truth
+  coopnav::Pose2D robot_estimate;        // EKF-SLAM
+  coopnav::Pose2D humanoid_true;         // T_world_humanoid, ground truth
+  coopnav::Pose2D humanoid_estimate;     // from the marker (last valid; see humanoid_estimate_valid)
   bool humanoid_estimate_valid = false;  // a marker pose was available this cycle
-  double pan_rad = 0.0;                // pan-tilt head, as the board reports it
-  int humanoid_command = 0;            // ir::HumanoidCommand as an integer (see ir_codes.hpp)
-  int follower_mode = 0;               // navigation::FollowerMode as an integer
-  int mission_phase = 0;               // navigation::MissionPhase as an integer
+  double pan_rad = 0.0;                  // pan-tilt head, as the board reports it
+  int humanoid_command = 0;              // ir::HumanoidCommand as an integer (see ir_codes.hpp)
+  int follower_mode = 0;                 // navigation::FollowerMode as an integer
+  int mission_phase = 0;                 // navigation::MissionPhase as an integer
   int landmarks = 0;
 };
 
@@ -51,28 +51,29 @@ struct LineComparison {
 };
 
 struct MissionSummary {
-  std::string scenario;       // name or path
+  std::string scenario;  // name or path
   std::uint32_t seed = 0;
   bool mission_completed = false;
-  std::string abort_reason;   // empty when completed
+  std::string abort_reason;                       // empty when completed
   double humanoid_max_lateral_deviation_m = 0.0;  // from the ideal path
   double humanoid_final_position_error_m = 0.0;   // to the path's end point
   double humanoid_final_heading_error_deg = 0.0;  // to the path's final heading
-  double humanoid_open_loop_drift_hint_m = 0.0;   // (optional) the scenario's open-loop drift over its length, 0 if unknown
-  double marker_lost_max_s = 0.0;     // longest gap without a marker pose, outside P_D repositioning
+  double humanoid_open_loop_drift_hint_m =
+      0.0;                         // (optional) the scenario's open-loop drift over its length, 0 if unknown
+  double marker_lost_max_s = 0.0;  // longest gap without a marker pose, outside P_D repositioning
   double marker_lost_total_s = 0.0;
   std::uint64_t ir_commands_sent = 0;
-  double max_rho_error_m = 0.0;       // SLAM map vs the true lines (found lines)
+  double max_rho_error_m = 0.0;  // SLAM map vs the true lines (found lines)
   double max_alpha_error_deg = 0.0;
   int landmarks = 0;
-  double duration_s = 0.0;            // simulated time of the run
+  double duration_s = 0.0;  // simulated time of the run
   LoopTiming loop;
 };
 
 struct MissionRecord {
   std::vector<MissionSample> samples;
-  std::vector<coopnav::Pose2D> ideal_path;   // corner points of the ideal path (legs' starts and the end)
-  std::vector<LineComparison> lines;            // true floor lines and the matched SLAM landmarks
+  std::vector<coopnav::Pose2D> ideal_path;  // corner points of the ideal path (legs' starts and the end)
+  std::vector<LineComparison> lines;        // true floor lines and the matched SLAM landmarks
   MissionSummary summary;
 };
 

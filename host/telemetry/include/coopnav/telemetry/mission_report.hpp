@@ -53,15 +53,25 @@ inline const cv::Scalar kLandmark{0, 0, 230};
 
 inline constexpr std::array<std::string_view, 20> kTrajectoryColumns = {
     "t_s",
-    "robot_true_x_m",       "robot_true_y_m",       "robot_true_yaw_deg",
-    "robot_est_x_m",        "robot_est_y_m",        "robot_est_yaw_deg",
-    "humanoid_true_x_m",    "humanoid_true_y_m",    "humanoid_true_yaw_deg",
+    "robot_true_x_m",
+    "robot_true_y_m",
+    "robot_true_yaw_deg",
+    "robot_est_x_m",
+    "robot_est_y_m",
+    "robot_est_yaw_deg",
+    "humanoid_true_x_m",
+    "humanoid_true_y_m",
+    "humanoid_true_yaw_deg",
     "humanoid_est_valid",
-    "humanoid_est_x_m",     "humanoid_est_y_m",     "humanoid_est_yaw_deg",
+    "humanoid_est_x_m",
+    "humanoid_est_y_m",
+    "humanoid_est_yaw_deg",
     "pan_deg",
-    "humanoid_command",     "follower_mode",        "mission_phase",
+    "humanoid_command",
+    "follower_mode",
+    "mission_phase",
     "landmarks",
-    "robot_est_error_m"};   // |robot estimate − robot true| (position), for a quick look
+    "robot_est_error_m"};  // |robot estimate − robot true| (position), for a quick look
 
 // Creates out_dir (and its parents) and writes the files above into it, replacing earlier ones.
 // Throws std::runtime_error naming the path when the folder cannot be created or a file cannot be written.

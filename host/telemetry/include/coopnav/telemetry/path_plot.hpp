@@ -29,7 +29,8 @@ class PathPlot {
 
   // Line ρ = x cos α + y sin α, clipped to the rectangle.
   void add_line(double rho_m, double alpha_rad, const cv::Scalar& bgr, int thickness_px, const std::string& label);
-  void add_path(const std::vector<PlotPoint>& points, const cv::Scalar& bgr, int thickness_px, const std::string& label);
+  void add_path(const std::vector<PlotPoint>& points, const cv::Scalar& bgr, int thickness_px,
+                const std::string& label);
   void set_title(const std::string& title) { title_ = title; }
 
   // Renders grid, items and legend. Throws std::runtime_error when the file cannot be written.

@@ -41,8 +41,8 @@ class TimePlot {
 
   // t_s and values must have the same size (std::invalid_argument otherwise). An empty label keeps the
   // series out of the legend.
-  void add_series(const std::string& label, std::vector<double> t_s, std::vector<double> values,
-                  const cv::Scalar& bgr, int thickness_px = 2);
+  void add_series(const std::string& label, std::vector<double> t_s, std::vector<double> values, const cv::Scalar& bgr,
+                  int thickness_px = 2);
   // Fixes the time axis (for panels stacked over one time axis); requires t_max_s > t_min_s.
   void set_time_range(double t_min_s, double t_max_s);
   void set_title(const std::string& title) { title_ = title; }

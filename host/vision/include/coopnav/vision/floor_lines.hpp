@@ -34,9 +34,9 @@ struct RobotFloorLines {
 
 enum class LineConversionStatus {
   kOk,
-  kOutsideImage,  // the (rho, theta) line does not cross the image
-  kBeyondHorizon, // an end point maps to infinity or behind the camera (homography sign flip)
-  kDegenerate,    // the two floor points coincide
+  kOutsideImage,   // the (rho, theta) line does not cross the image
+  kBeyondHorizon,  // an end point maps to infinity or behind the camera (homography sign flip)
+  kDegenerate,     // the two floor points coincide
 };
 
 enum class FloorHomographyStatus {
@@ -52,8 +52,7 @@ enum class FloorHomographyStatus {
 // not part of a homography: A maps to undistorted pixels (exact when the
 // camera has none). H_image_floor receives A; H_floor_image its inverse
 // scaled to h33 = 1 (the image -> floor map the line conversion uses).
-FloorHomographyStatus floor_homography_from_pose(const CameraIntrinsics& k,
-                                                 const Eigen::Isometry3d& T_robot_camera,
+FloorHomographyStatus floor_homography_from_pose(const CameraIntrinsics& k, const Eigen::Isometry3d& T_robot_camera,
                                                  Eigen::Matrix3d& H_image_floor,
                                                  Eigen::Matrix3d& H_floor_image) noexcept;
 
@@ -61,14 +60,13 @@ FloorHomographyStatus floor_homography_from_pose(const CameraIntrinsics& k,
 // inside the width_px x height_px image), (2) both to the floor of M by
 // H_floor_image, (3) (rho_m, alpha) of the line through them. On kOk writes
 // out.rho_m and out.alpha_rad (votes untouched); otherwise leaves out untouched.
-LineConversionStatus image_line_to_robot_floor(const Eigen::Matrix3d& H_floor_image, double rho_px,
-                                               double theta_rad, int width_px, int height_px,
-                                               RobotFloorLine& out) noexcept;
+LineConversionStatus image_line_to_robot_floor(const Eigen::Matrix3d& H_floor_image, double rho_px, double theta_rad,
+                                               int width_px, int height_px, RobotFloorLine& out) noexcept;
 
 // All lines of a frame (uses each line's refined rho_px / theta_rad); lines
 // that fail are counted in out.rejected.
-void image_lines_to_robot_floor(const Eigen::Matrix3d& H_floor_image, const HoughLines& image_lines,
-                                int width_px, int height_px, RobotFloorLines& out) noexcept;
+void image_lines_to_robot_floor(const Eigen::Matrix3d& H_floor_image, const HoughLines& image_lines, int width_px,
+                                int height_px, RobotFloorLines& out) noexcept;
 
 // The floor line through two floor points, in the canonical form above.
 // Returns false when the points (nearly) coincide.

@@ -31,8 +31,7 @@ enum class HomographyStatus {
 // the algebraic (normalised DLT) sense when n > 4. H_dst_src is written only
 // on kOk. The result agrees with cv::findHomography(src, dst, 0) (which adds a
 // Levenberg-Marquardt refinement; identical on noise-free points).
-HomographyStatus estimate_homography(std::span<const Eigen::Vector2d> src,
-                                     std::span<const Eigen::Vector2d> dst,
+HomographyStatus estimate_homography(std::span<const Eigen::Vector2d> src, std::span<const Eigen::Vector2d> dst,
                                      Eigen::Matrix3d& H_dst_src) noexcept;
 
 // dst = H * [p; 1] divided by its third coordinate (the scale s of Eq. 3.28).

@@ -58,8 +58,8 @@ struct HoughConfig {
 struct HoughLine {
   double rho_px = 0;     // refined to sub-bin precision (see detect())
   double theta_rad = 0;  // refined, in [-theta_res / 2, pi)
-  int votes = 0;        // votes of the peak cell (the thesis's confidence)
-  int rho_bin = 0;      // accumulator cell of the peak
+  int votes = 0;         // votes of the peak cell (the thesis's confidence)
+  int rho_bin = 0;       // accumulator cell of the peak
   int theta_bin = 0;
   // The peak cell's own (unrefined) parameters, as cv::HoughLines reports them.
   double bin_rho_px = 0;
@@ -73,9 +73,9 @@ struct HoughLines {
 };
 
 enum class HoughStatus {
-  kOk,                 // lines filled (maybe none)
-  kWrongImage,         // not CV_8UC1 or not width_px x height_px: count = 0
-  kTooManySetPixels,   // set fraction > max_set_fraction: count = 0
+  kOk,                // lines filled (maybe none)
+  kWrongImage,        // not CV_8UC1 or not width_px x height_px: count = 0
+  kTooManySetPixels,  // set fraction > max_set_fraction: count = 0
 };
 
 class HoughDetector {

@@ -11,7 +11,7 @@ namespace coopnav::vision {
 // its two end points, p0 before p1 along the direction (-sin(theta), cos(theta)).
 // Returns false (outputs untouched) when the line misses the image or touches
 // it in a single point.
-bool clip_line_to_image(double rho_px, double theta_rad, int width_px, int height_px,
-                        Eigen::Vector2d& p0, Eigen::Vector2d& p1) noexcept;
+bool clip_line_to_image(double rho_px, double theta_rad, int width_px, int height_px, Eigen::Vector2d& p0,
+                        Eigen::Vector2d& p1) noexcept;
 
 }  // namespace coopnav::vision

@@ -27,10 +27,10 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "coopnav/shared/fixed_vector.hpp"
 #include "coopnav/vision/rhombus_edge_lines.hpp"
 #include "coopnav/vision/rhombus_edge_scan.hpp"
 #include "coopnav/vision/rhombus_membership.hpp"
-#include "coopnav/shared/fixed_vector.hpp"
 
 namespace coopnav::vision {
 
@@ -40,12 +40,12 @@ struct RhombusDetectorConfig {
   RhombusMembership membership = RhombusMembership::red_on_neutral();
   EdgeScanConfig scan{};
   EdgeLineConfig lines{};
-  double max_line_rms_px = 0.6;       // an edge whose points scatter more is not straight
-  double max_area_mismatch = 0.08;    // |quad area / scanned area - 1|
-  double end_tolerance_px = 3.0;      // side vertex to the end of the scanned columns (+ Δx, + 5 % width)
-  int reacquire_rings = 6;            // rings around the previous P0 ...
-  int reacquire_ring_step_px = 6;     // ... this far apart, 8 probes per ring
-  int grid_step_px = 8;               // then a grid over the whole image
+  double max_line_rms_px = 0.6;                    // an edge whose points scatter more is not straight
+  double max_area_mismatch = 0.08;                 // |quad area / scanned area - 1|
+  double end_tolerance_px = 3.0;                   // side vertex to the end of the scanned columns (+ Δx, + 5 % width)
+  int reacquire_rings = 6;                         // rings around the previous P0 ...
+  int reacquire_ring_step_px = 6;                  // ... this far apart, 8 probes per ring
+  int grid_step_px = 8;                            // then a grid over the whole image
   int max_attempts = kMaxRhombusAttemptsPerFrame;  // full attempts per frame (<= kMaxRhombusAttemptsPerFrame)
 };
 
@@ -64,10 +64,10 @@ enum class RhombusStatus : std::uint8_t { kFound = 0, kNotFound };
 // Why the last attempt of a frame failed (diagnostics; kNone after kFound).
 enum class RhombusReject : std::uint8_t {
   kNone = 0,
-  kUnsupportedImage,   // not CV_8UC1 / CV_8UC3
-  kNoMemberPixel,      // no seed found
-  kTouchesBorder,      // partial marker
-  kCapacityExceeded,   // more than kMaxRhombusColumns columns (counted)
+  kUnsupportedImage,  // not CV_8UC1 / CV_8UC3
+  kNoMemberPixel,     // no seed found
+  kTouchesBorder,     // partial marker
+  kCapacityExceeded,  // more than kMaxRhombusColumns columns (counted)
   kTooFewColumns,
   kEdgesNotStraight,
   kBadVertices,
@@ -85,14 +85,19 @@ class RhombusDetector {
   RhombusStatus detect(const cv::Mat& image, RhombusDetection& out) noexcept;
 
   void reset_tracking() noexcept { has_track_ = false; }
-  void set_seed(const Eigen::Vector2d& p0_px) noexcept { p0_px_ = p0_px; has_track_ = true; }
+  void set_seed(const Eigen::Vector2d& p0_px) noexcept {
+    p0_px_ = p0_px;
+    has_track_ = true;
+  }
   bool tracking() const noexcept { return has_track_; }
   RhombusReject last_reject() const noexcept { return last_reject_; }
   std::uint64_t capacity_exceeded_count() const noexcept { return capacity_exceeded_; }
   const RhombusDetectorConfig& config() const noexcept { return config_; }
 
  private:
-  struct Box { double u_min, u_max, v_min, v_max; };
+  struct Box {
+    double u_min, u_max, v_min, v_max;
+  };
   bool attempt(const cv::Mat& image, const Eigen::Vector2d& seed, RhombusDetection& out) noexcept;
   bool validate(std::size_t count, const RhombusEdgeLines& e) noexcept;
   bool already_rejected(const Eigen::Vector2d& p) const noexcept;

@@ -41,9 +41,9 @@ struct EdgeLineConfig {
 };
 
 struct RhombusEdgeLines {
-  std::array<Line2d, 4> lines;           // indexed by RhombusEdge
-  std::array<int, 4> point_count{};      // points in each final fit
-  std::array<double, 4> rms_px{};        // RMS distance of those points from their line
+  std::array<Line2d, 4> lines;                 // indexed by RhombusEdge
+  std::array<int, 4> point_count{};            // points in each final fit
+  std::array<double, 4> rms_px{};              // RMS distance of those points from their line
   std::array<Eigen::Vector2d, 4> vertices_px;  // indexed by RhombusVertex (perimeter order)
 };
 

@@ -34,16 +34,16 @@ struct BoundaryPair {
 };
 
 struct EdgeScanConfig {
-  int step_px = 1;            // Δx
-  double min_len_px = 3.0;    // MIN_LEN
-  int level_offset_px = 3;    // where the inside / outside score levels are read
+  int step_px = 1;          // Δx
+  double min_len_px = 3.0;  // MIN_LEN
+  int level_offset_px = 3;  // where the inside / outside score levels are read
 };
 
 enum class EdgeScanStatus : std::uint8_t {
   kOk = 0,
-  kSeedOutside,        // P0 is not a member pixel (or not in the image)
-  kTouchesBorder,      // the member region reaches the image border: a partial marker
-  kCapacityExceeded,   // more than out.size() columns
+  kSeedOutside,       // P0 is not a member pixel (or not in the image)
+  kTouchesBorder,     // the member region reaches the image border: a partial marker
+  kCapacityExceeded,  // more than out.size() columns
 };
 
 // Pairs are written left to right into out[0 .. count); `count` is set on every

@@ -17,7 +17,7 @@ namespace coopnav::vision {
 
 struct RhombusMembership {
   float weight_b = -0.5f, weight_g = -0.5f, weight_r = 1.0f;  // for CV_8UC3
-  float weight_gray = 1.0f;                                    // for CV_8UC1
+  float weight_gray = 1.0f;                                   // for CV_8UC1
   float bias = 0.0f;
   float threshold = 60.0f;  // gray levels of score
 

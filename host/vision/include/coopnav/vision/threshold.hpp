@@ -26,8 +26,8 @@ struct ThresholdConfig {
 
 enum class ThresholdStatus {
   kOk,
-  kWrongImage,     // gray not CV_8UC1, or binary not CV_8UC1 of gray's size
-  kBadThreshold,   // threshold outside 0..255
+  kWrongImage,    // gray not CV_8UC1, or binary not CV_8UC1 of gray's size
+  kBadThreshold,  // threshold outside 0..255
 };
 
 // Otsu's threshold of an 8-bit image: the same value cv::threshold(...,

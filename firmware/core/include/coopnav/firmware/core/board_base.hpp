@@ -49,7 +49,7 @@ class BoardBase {
     self().apply_output();
     if (state_changed_) {
       state_changed_ = false;
-      self().send_status();     // report the change at once ...
+      self().send_status();      // report the change at once ...
       status_period_.restart();  // ... and keep the status cycle from here
     } else if (status_period_.due()) {
       self().send_status();
@@ -69,7 +69,9 @@ class BoardBase {
 
  protected:
   BoardBase(hal::CanPort& can, hal::Watchdog& watchdog, std::uint32_t status_period_ticks) noexcept
-      : can_(can), watchdog_(watchdog), status_period_(status_period_ticks),
+      : can_(can),
+        watchdog_(watchdog),
+        status_period_(status_period_ticks),
         heartbeat_period_(heartbeat_period_ticks()) {}
 
   // A state change, reported at the end of the tick it happens in.
@@ -131,9 +133,7 @@ class BoardBase {
           enter(BoardState::kIdle);
         }
         break;
-      default:
-        self().handle_command(message);
-        break;
+      default: self().handle_command(message); break;
     }
   }
 

@@ -17,7 +17,8 @@ using BoardState = proto::BoardState;
 // ErrorFlags bits (5-bit signal of odometry and heartbeat frames).
 namespace error_flag {
 inline constexpr std::uint8_t kEncoderStall = proto::BoardErrorFlags::kDriveFault;  // wheel: bit0
-inline constexpr std::uint8_t kServoFault = proto::BoardErrorFlags::kDriveFault;    // pan-tilt: bit0, no sensor: never set
+inline constexpr std::uint8_t kServoFault =
+    proto::BoardErrorFlags::kDriveFault;  // pan-tilt: bit0, no sensor: never set
 inline constexpr std::uint8_t kOverCurrent = proto::BoardErrorFlags::kOverCurrent;
 inline constexpr std::uint8_t kInvalidConfig = proto::BoardErrorFlags::kInvalidConfig;
 inline constexpr std::uint8_t kWatchdogReset = proto::BoardErrorFlags::kWatchdogReset;  // informational

@@ -18,9 +18,9 @@ namespace coopnav::firmware {
 
 enum class ConfigLoadStatus : std::uint8_t {
   kOk = 0,
-  kEmpty,        // the store holds nothing: the caller may use its defaults
-  kBadMagic,     // a record of another board type or garbage
-  kBadVersion,   // written by an incompatible firmware
+  kEmpty,       // the store holds nothing: the caller may use its defaults
+  kBadMagic,    // a record of another board type or garbage
+  kBadVersion,  // written by an incompatible firmware
   kBadSize,
   kBadCrc,
   kIoError,

@@ -16,18 +16,18 @@ namespace coopnav::firmware {
 
 // How one received frame is classified by a board.
 enum class RxKind : std::uint8_t {
-  kIgnored = 0,        // a valid protocol frame not addressed to this board (or reserved range)
-  kEmergencyStop,      // EMERGENCY_STOP (broadcast)
-  kClearErrors,        // CLEAR_ERRORS with this node's bit set
-  kHostHeartbeat,      // HOST_HEARTBEAT
-  kWheelVelocity,      // the velocity command for this wheel node
-  kPanTiltCommand,     // PANTILT_CMD (pan-tilt node)
-  kBusError,           // an error frame of the port (SocketCAN CAN_ERR_FLAG): bus status, not a bad frame
+  kIgnored = 0,     // a valid protocol frame not addressed to this board (or reserved range)
+  kEmergencyStop,   // EMERGENCY_STOP (broadcast)
+  kClearErrors,     // CLEAR_ERRORS with this node's bit set
+  kHostHeartbeat,   // HOST_HEARTBEAT
+  kWheelVelocity,   // the velocity command for this wheel node
+  kPanTiltCommand,  // PANTILT_CMD (pan-tilt node)
+  kBusError,        // an error frame of the port (SocketCAN CAN_ERR_FLAG): bus status, not a bad frame
   // Bad frames: counted, never acted on.
-  kBadNotClassic,      // extended id or remote frame
-  kBadUnknownId,       // id not defined by the protocol
-  kBadDlc,             // known id, wrong data length
-  kBadValue,           // a signal out of its DBC range (or not finite)
+  kBadNotClassic,  // extended id or remote frame
+  kBadUnknownId,   // id not defined by the protocol
+  kBadDlc,         // known id, wrong data length
+  kBadValue,       // a signal out of its DBC range (or not finite)
 };
 
 constexpr bool is_bad(RxKind kind) noexcept { return kind >= RxKind::kBadNotClassic; }

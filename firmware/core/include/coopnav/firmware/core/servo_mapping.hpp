@@ -13,28 +13,28 @@
 
 namespace coopnav::firmware {
 
-inline constexpr std::uint32_t kServoPulseMinNs = 1'000'000;  // 1.0 ms
-inline constexpr std::uint32_t kServoPulseMaxNs = 2'000'000;  // 2.0 ms
+inline constexpr std::uint32_t kServoPulseMinNs = 1'000'000;      // 1.0 ms
+inline constexpr std::uint32_t kServoPulseMaxNs = 2'000'000;      // 2.0 ms
 inline constexpr std::uint32_t kServoFramePeriodNs = 20'000'000;  // 50 Hz
 
 struct ServoCalibration {
   float angle_a_rad = -1.5708F;  // first calibration point
   float pulse_a_ns = 1'000'000.0F;
-  float angle_b_rad = 1.5708F;   // second calibration point
+  float angle_b_rad = 1.5708F;  // second calibration point
   float pulse_b_ns = 2'000'000.0F;
-  float min_angle_rad = -1.5F;   // command limits
+  float min_angle_rad = -1.5F;  // command limits
   float max_angle_rad = 1.5F;
-  float max_slew_rad_s = 2.0F;   // slew-rate limit of the commanded angle
-  float park_angle_rad = 0.0F;   // where "park" goes on command timeout
+  float max_slew_rad_s = 2.0F;  // slew-rate limit of the commanded angle
+  float park_angle_rad = 0.0F;  // where "park" goes on command timeout
 };
 
 enum class ServoCalibrationStatus : std::uint8_t {
   kOk = 0,
   kNonFinite,
-  kDegenerate,        // angle_a == angle_b
-  kEmptyLimits,       // min_angle >= max_angle
-  kPulseOutOfRange,   // pulse(min_angle) or pulse(max_angle) outside 1.0–2.0 ms
-  kBadSlew,           // max_slew <= 0
+  kDegenerate,       // angle_a == angle_b
+  kEmptyLimits,      // min_angle >= max_angle
+  kPulseOutOfRange,  // pulse(min_angle) or pulse(max_angle) outside 1.0–2.0 ms
+  kBadSlew,          // max_slew <= 0
   kParkOutsideLimits,
 };
 

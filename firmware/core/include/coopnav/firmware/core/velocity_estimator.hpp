@@ -21,8 +21,7 @@ class VelocityEstimator {
 
   // window in [1, kMaxWindow], counts_per_rev > 0, period_s > 0; returns false
   // (unchanged) otherwise. Resets the history to `position_counts`.
-  bool configure(std::size_t window, float counts_per_rev, float period_s,
-                 std::int64_t position_counts) noexcept;
+  bool configure(std::size_t window, float counts_per_rev, float period_s, std::int64_t position_counts) noexcept;
 
   // One period: the new 64-bit position; returns the velocity in rad/s. Until
   // N samples exist, the difference spans the samples available.

@@ -40,7 +40,9 @@ class FakeEncoderCounter final : public hal::EncoderCounter {
   std::uint16_t count() const noexcept override { return raw_; }
   void set_count(std::uint16_t raw) noexcept { raw_ = raw; }
   // Moves the counter by `counts` (wrapping modulo 2^16 as the hardware does).
-  void advance(std::int32_t counts) noexcept { raw_ = static_cast<std::uint16_t>(raw_ + static_cast<std::uint32_t>(counts)); }
+  void advance(std::int32_t counts) noexcept {
+    raw_ = static_cast<std::uint16_t>(raw_ + static_cast<std::uint32_t>(counts));
+  }
 
  private:
   std::uint16_t raw_ = 0;

@@ -10,9 +10,9 @@
 namespace coopnav::firmware::hal {
 
 enum class TickStatus : unsigned char {
-  kOk = 0,    // woke at the deadline
-  kOverrun,   // one or more deadlines had already passed (see missed_ticks())
-  kStopped,   // the port asked the loop to end (POSIX: SIGINT/SIGTERM)
+  kOk = 0,   // woke at the deadline
+  kOverrun,  // one or more deadlines had already passed (see missed_ticks())
+  kStopped,  // the port asked the loop to end (POSIX: SIGINT/SIGTERM)
 };
 
 class TickSource {

@@ -18,9 +18,9 @@ namespace coopnav::firmware::plant {
 
 struct DcMotorParams {
   double motor_gain_rad_s_per_v = 52.4;  // motor shaft no-load speed per volt (6000 rpm at 12 V)
-  double gear_ratio = 30.0;               // motor turns per wheel turn (wheel: 21 rad/s at 12 V)
-  double time_constant_s = 0.05;          // mechanical time constant τ
-  double friction_v = 0.6;                // Coulomb friction as a voltage V_f
+  double gear_ratio = 30.0;              // motor turns per wheel turn (wheel: 21 rad/s at 12 V)
+  double time_constant_s = 0.05;         // mechanical time constant τ
+  double friction_v = 0.6;               // Coulomb friction as a voltage V_f
   double supply_voltage_v = 12.0;
 };
 

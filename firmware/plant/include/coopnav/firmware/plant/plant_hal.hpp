@@ -57,7 +57,8 @@ class WheelPlant final : public hal::MotorDriver, public hal::EncoderCounter {
 
 class PanTiltPlant final : public hal::ServoOutput {
  public:
-  explicit PanTiltPlant(const ServoModelParams& params = {}) noexcept : servo_{ServoModel(params), ServoModel(params)} {}
+  explicit PanTiltPlant(const ServoModelParams& params = {}) noexcept
+      : servo_{ServoModel(params), ServoModel(params)} {}
 
   void set_pulse_ns(std::size_t channel, std::uint32_t pulse_ns) noexcept override {
     if (channel < kChannels) servo_[channel].set_pulse_ns(pulse_ns);

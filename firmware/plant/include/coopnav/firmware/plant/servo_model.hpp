@@ -12,9 +12,9 @@
 namespace coopnav::firmware::plant {
 
 struct ServoModelParams {
-  double center_pulse_ns = 1.5e6;              // pulse of angle 0
-  double rad_per_ns = 3.14159265358979e-6;     // 1.0–2.0 ms ↔ ±π/2 (π rad per ms)
-  double max_speed_rad_s = 5.0;                // about 0.2 s / 60°
+  double center_pulse_ns = 1.5e6;           // pulse of angle 0
+  double rad_per_ns = 3.14159265358979e-6;  // 1.0–2.0 ms ↔ ±π/2 (π rad per ms)
+  double max_speed_rad_s = 5.0;             // about 0.2 s / 60°
 };
 
 class ServoModel {
