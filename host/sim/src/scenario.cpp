@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "camera_section.hpp"
 #include "coopnav/common/angles.hpp"
 #include "coopnav/common/yaml_file.hpp"
 #include "coopnav/common/yaml_reader.hpp"
@@ -127,13 +128,7 @@ CameraFloorSpec parse_camera(const Reader& r, const YAML::Node& n) {
   const std::string key = "camera_floor";
   r.check_keys(n, key, {"width_px", "height_px", "hfov_deg", "mount", "noise_sigma_gray", "supersample", "threshold"});
   CameraFloorSpec c;
-  c.width_px = r.integer(n, key, "width_px");
-  c.height_px = r.integer(n, key, "height_px");
-  r.in_range(n, key, "width_px", c.width_px, 8, 4096);
-  r.in_range(n, key, "height_px", c.height_px, 8, 4096);
-  const double hfov_deg = r.number(n, key, "hfov_deg");
-  r.in_range(n, key, "hfov_deg", hfov_deg, 1.0, 170.0);
-  c.hfov_rad = deg_to_rad(hfov_deg);
+  detail::read_camera_image(r, n, key, c.width_px, c.height_px, c.hfov_rad);
   const YAML::Node m = r.require(n, key, "mount");
   r.check_keys(m, key + ".mount", {"x_m", "y_m", "z_m", "pitch_deg"});
   c.mount.x_m = r.number(m, key + ".mount", "x_m");
@@ -143,10 +138,7 @@ CameraFloorSpec parse_camera(const Reader& r, const YAML::Node& n) {
   const double pitch_deg = r.number(m, key + ".mount", "pitch_deg");
   r.in_range(m, key + ".mount", "pitch_deg", pitch_deg, 1.0, 90.0);
   c.mount.pitch_rad = deg_to_rad(pitch_deg);
-  c.noise_sigma_gray = r.number_or(n, key, "noise_sigma_gray", 0.0);
-  r.in_range(n, key, "noise_sigma_gray", c.noise_sigma_gray, 0.0, 100.0);
-  c.supersample = r.integer_or(n, key, "supersample", c.supersample);
-  r.in_range(n, key, "supersample", c.supersample, 1, 8);
+  detail::read_camera_rendering(r, n, key, c.noise_sigma_gray, c.supersample);
   c.threshold = r.integer_or(n, key, "threshold", c.threshold);
   r.in_range(n, key, "threshold", c.threshold, 0, 255);
   return c;

@@ -7,6 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "camera_section.hpp"
 #include "coopnav/common/angles.hpp"
 #include "coopnav/common/yaml_reader.hpp"
 
@@ -77,13 +78,7 @@ CameraMarkerSpec parse_camera_marker(const Reader& r, const YAML::Node& n) {
       n, key,
       {"width_px", "height_px", "hfov_deg", "k1", "k2", "p1", "p2", "k3", "mount", "noise_sigma_gray", "supersample"});
   CameraMarkerSpec c;
-  c.width_px = r.integer(n, key, "width_px");
-  c.height_px = r.integer(n, key, "height_px");
-  r.in_range(n, key, "width_px", c.width_px, 8, 4096);
-  r.in_range(n, key, "height_px", c.height_px, 8, 4096);
-  const double hfov_deg = r.number(n, key, "hfov_deg");
-  r.in_range(n, key, "hfov_deg", hfov_deg, 1.0, 170.0);
-  c.hfov_rad = deg_to_rad(hfov_deg);
+  detail::read_camera_image(r, n, key, c.width_px, c.height_px, c.hfov_rad);
   c.k1 = r.number_or(n, key, "k1", 0.0);
   c.k2 = r.number_or(n, key, "k2", 0.0);
   c.p1 = r.number_or(n, key, "p1", 0.0);
@@ -99,10 +94,7 @@ CameraMarkerSpec parse_camera_marker(const Reader& r, const YAML::Node& n) {
   c.mount.forward_m = r.number_or(m, mkey, "forward_m", c.mount.forward_m);
   c.mount.up_m = r.number_or(m, mkey, "up_m", c.mount.up_m);
   r.in_range(m, mkey, "z_m", c.mount.z_m, 0.01, 5.0);
-  c.noise_sigma_gray = r.number_or(n, key, "noise_sigma_gray", 0.0);
-  r.in_range(n, key, "noise_sigma_gray", c.noise_sigma_gray, 0.0, 100.0);
-  c.supersample = r.integer_or(n, key, "supersample", c.supersample);
-  r.in_range(n, key, "supersample", c.supersample, 1, 8);
+  detail::read_camera_rendering(r, n, key, c.noise_sigma_gray, c.supersample);
   return c;
 }
 
