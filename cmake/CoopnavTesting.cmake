@@ -48,6 +48,12 @@ function(coopnav_add_benchmark)
   cmake_parse_arguments(B "" "NAME" "SOURCES;LIBS" ${ARGN})
   add_executable(${B_NAME} ${B_SOURCES})
   target_link_libraries(${B_NAME} PRIVATE coopnav_warnings ${B_LIBS})
+  # Figures under ASan mean nothing: the sanitizer build (tools/check's
+  # host-debug) builds a benchmark only when asked by name; the release build
+  # (tools/check too) compiles them all.
+  if(COOPNAV_SANITIZE)
+    set_target_properties(${B_NAME} PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  endif()
   set_property(GLOBAL APPEND PROPERTY COOPNAV_BENCHMARKS "$<TARGET_FILE:${B_NAME}>")
 endfunction()
 
