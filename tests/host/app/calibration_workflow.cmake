@@ -4,7 +4,7 @@
 coopnav_add_test(NAME test_calibration_workflow
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_calibration_workflow.cpp
   LIBS coopnav_loop coopnav_calibration opencv_imgcodecs coopnav_warnings
-  LABELS unit TIMEOUT 120)
+  LABELS unit TIMEOUT 300)
 add_dependencies(test_calibration_workflow coopnav)
 target_compile_definitions(test_calibration_workflow PRIVATE COOPNAV_EXE="$<TARGET_FILE:coopnav>"
                                                              COOPNAV_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")

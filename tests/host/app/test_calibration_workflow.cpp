@@ -112,17 +112,30 @@ int count_homography_lines(const std::string& text) {
   return n;
 }
 
-// One configured workspace: views rendered and calibrated, robot.yaml pointing
-// at the camera file, pairs.txt written. `expected` is the homography the
-// pairs come from.
-struct Workspace {
-  TempDir dir;
-  Eigen::Matrix3d expected;
-  Workspace() {
+// One configured workspace: the camera file of calibrated_once(), robot.yaml
+// pointing at it, pairs.txt written. `expected` is the homography the pairs
+// come from.
+// The views rendered and calibrated once for the whole test program (the
+// slow part under the sanitizers): the folder holding views/ and
+// floor_camera.yml, as the first two steps of the workflow wrote them.
+const TempDir& calibrated_once() {
+  static const TempDir dir;
+  static const bool done = [] {
     Run r = run_coopnav(dir, "calibrate --pattern chessboard:9x6:0.025 --render-views views --views 6");
     if (r.status != 0) throw std::runtime_error("render-views: " + r.out);
     r = run_coopnav(dir, "calibrate --pattern chessboard:9x6:0.025 --out floor_camera.yml views/view_*.png");
     if (r.status != 0) throw std::runtime_error("calibrate: " + r.out);
+    return true;
+  }();
+  (void)done;
+  return dir;
+}
+
+struct Workspace {
+  TempDir dir;
+  Eigen::Matrix3d expected;
+  Workspace() {
+    fs::copy_file(calibrated_once() / "floor_camera.yml", dir / "floor_camera.yml");
     write_text(dir / "robot.yaml", robot_yaml_with_calibration_file());
     const coopnav::loop::HostConfig before = coopnav::loop::load_host_config(dir / "robot.yaml");
     expected = write_pairs(dir / "pairs.txt", before.camera_floor.H_floor_image,
