@@ -23,6 +23,7 @@
 
 #include "command.hpp"
 #include "coopnav/common/angles.hpp"
+#include "coopnav/common/file_replace.hpp"
 #include "coopnav/common/yaml_file.hpp"
 #include "coopnav/loop/host_config_file.hpp"
 #include "coopnav/vision/floor_calibration.hpp"
@@ -295,8 +296,9 @@ std::string with_floor_homography(const std::string& text, const std::string& pa
   return text.substr(0, at) + "\n" + line + text.substr(at);
 }
 
-// Writes `text` over `target` safely: a temporary file beside it with the
-// target's mode, flushed to disk, then renamed over it.
+// Writes `text` over `target` safely (common/file_replace.hpp: a temporary
+// file beside it with the target's mode, flushed, renamed over it), after
+// refusing a read-only target or one this user cannot write.
 void replace_file(const std::string& target, const std::string& text) {
   struct stat st {};
   if (::stat(target.c_str(), &st) != 0) throw ConfigError(target + ": " + std::strerror(errno));
@@ -310,28 +312,7 @@ void replace_file(const std::string& target, const std::string& text) {
   if (::access(target.c_str(), W_OK) != 0) {
     throw ConfigError(target + ": not writable (" + std::strerror(errno) + "); nothing changed");
   }
-  std::string tmp = target + ".XXXXXX";
-  const int fd = ::mkstemp(tmp.data());
-  if (fd < 0) {
-    throw std::runtime_error("cannot create a temporary file beside " + target + ": " + std::strerror(errno));
-  }
-  bool ok = ::fchmod(fd, st.st_mode & 07777) == 0;
-  if (ok && ::geteuid() == 0) ok = ::fchown(fd, st.st_uid, st.st_gid) == 0;  // root keeps the owner
-  std::size_t done = 0;
-  while (ok && done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    ok = n > 0;
-    if (ok) done += static_cast<std::size_t>(n);
-  }
-  const int saved = errno;
-  ok = ok && ::fsync(fd) == 0;
-  ok = (::close(fd) == 0) && ok;
-  if (!ok || ::rename(tmp.c_str(), target.c_str()) != 0) {
-    const int e = ok ? errno : saved;
-    ::unlink(tmp.c_str());
-    throw std::runtime_error("cannot write " + target + ": " + std::strerror(e) + "; nothing changed");
-  }
+  replace_file_contents(target, text);
 }
 
 // Sets camera_floor.homography (image px -> robot floor m, h33 = 1) in the host

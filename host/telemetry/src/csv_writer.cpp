@@ -2,8 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
+
+#include "coopnav/common/file_replace.hpp"
 
 namespace coopnav::telemetry {
 
@@ -49,11 +50,6 @@ void CsvWriter::row(const std::vector<double>& values) {
   ++rows_;
 }
 
-void write_text_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
-  out << text;
-  if (!out) throw std::runtime_error("error while writing '" + path + "'");
-}
+void write_text_file(const std::string& path, const std::string& text) { replace_file_contents(path, text); }
 
 }  // namespace coopnav::telemetry

@@ -27,7 +27,9 @@ class CsvWriter {
   std::string out_;
 };
 
-// Writes `text` to `path`; throws std::runtime_error naming the path on failure.
+// Writes `text` as the whole of `path`, never half of it (a temporary file
+// renamed over it: common/file_replace.hpp); throws std::runtime_error naming
+// the path on failure.
 void write_text_file(const std::string& path, const std::string& text);
 
 }  // namespace coopnav::telemetry
