@@ -29,7 +29,7 @@ void check_unique_keys_everywhere(const YAML::Node& root, const std::string& sou
       std::set<std::string> seen;
       for (const auto& kv : p.node) {
         const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("(a non-scalar key)");
-        const std::string shown = key.size() > 60 ? key.substr(0, 60) + "..." : key;
+        const std::string shown = YamlReader::shorten(key);
         const std::string path = p.path.empty() ? shown : p.path + "." + shown;
         if (!seen.insert(key).second) {
           int first_line = 0;  // the first occurrence, for the message

@@ -233,12 +233,10 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
     loop::CycleSnapshot s;
     while (host.telemetry().pop(s)) recorder.add(s, world, record);
   };
-  bool stop_passed_on = false;
+  // HostLoop::request_stop() is idempotent: passing the flag on every cycle is harmless.
   auto poll_operator_stop = [&] {
-    if (stop_passed_on || options.stop_requested == nullptr || !options.stop_requested->load(std::memory_order_relaxed))
-      return;
-    host.request_stop();
-    stop_passed_on = true;
+    if (options.stop_requested != nullptr && options.stop_requested->load(std::memory_order_relaxed))
+      host.request_stop();
   };
   auto report_progress = [&] {
     if (!options.progress || world.time_s() < next_progress_s) return;
