@@ -11,7 +11,10 @@
 #include <string_view>
 
 #include "command.hpp"
+#include "coopnav/common/file_replace.hpp"
 #include "coopnav/loop/host_config_file.hpp"
+#include "coopnav/runner/run_summary.hpp"
+#include "coopnav/runner/trajectory_file.hpp"
 #include "coopnav/sim/mission_run.hpp"
 #include "coopnav/sim/world_spec.hpp"
 #include "coopnav/telemetry/mission_report.hpp"
@@ -100,6 +103,7 @@ int run_sim(int argc, char** argv) {
   }
   const coopnav::loop::HostConfig base = coopnav::loop::load_host_config(config_path);
   options.scenario_name = scenario_arg;
+  options.config_name = config_path;
   if (!seed_given) options.seed = ws.scenario.seed;
   // Progress: one line rewritten in place on a terminal; in a log, a line of
   // its own every 10 s of simulated time.
@@ -119,12 +123,18 @@ int run_sim(int argc, char** argv) {
               options.realtime ? "wall clock" : "lock-step", options.can_interface.empty() ? "" : ", CAN on ",
               options.can_interface.c_str(), out_dir.c_str());
   std::fflush(stdout);  // the header before the run, also into a pipe
-  const coopnav::telemetry::MissionRecord record = coopnav::sim::run_mission(ws, base, options);
+  coopnav::telemetry::create_output_folder(out_dir);
+  const std::string trajectory_path = out_dir + "/trajectory.csv";
+  const std::string summary_path = out_dir + "/summary.json";
+  coopnav::runner::TrajectoryFile trajectory(trajectory_path, /*with_truth=*/true);
+  options.trajectory = &trajectory;
+  const coopnav::sim::MissionRun record = coopnav::sim::run_mission(ws, base, options);
   if (!quiet && terminal) std::fputs("\n", stderr);
-  coopnav::telemetry::write_mission_report(record, out_dir);
+  trajectory.close();
+  coopnav::replace_file_contents(summary_path, record.summary_json);
+  coopnav::telemetry::write_mission_plots(record, out_dir);
   const coopnav::telemetry::MissionSummary& s = record.summary;
-  std::printf("mission %s after %.1f s%s%s\n", s.mission_completed ? "completed" : "ABORTED", s.duration_s,
-              s.mission_completed ? "" : ": ", s.abort_reason.c_str());
+  coopnav::runner::print_run_report(record.report, stdout);
   std::printf("  humanoid: max lateral deviation %.3f m, final position error %.3f m, final heading error %.2f deg\n",
               s.humanoid_max_lateral_deviation_m, s.humanoid_final_position_error_m,
               s.humanoid_final_heading_error_deg);
@@ -132,14 +142,8 @@ int run_sim(int argc, char** argv) {
               s.marker_lost_total_s, static_cast<unsigned long long>(s.ir_commands_sent));
   std::printf("  SLAM: %d landmarks, max rho error %.4f m, max alpha error %.3f deg\n", s.landmarks, s.max_rho_error_m,
               s.max_alpha_error_deg);
-  std::printf(
-      "  loop: period %.0f ms, %llu cycles, overruns %llu; execution CPU p50 %.0f us p99 %.0f us max %.0f us, "
-      "wall p50 %.0f us p99 %.0f us max %.0f us\n",
-      s.loop.period_ms, static_cast<unsigned long long>(s.loop.cycles),
-      static_cast<unsigned long long>(s.loop.overruns), s.loop.exec_cpu_p50_us, s.loop.exec_cpu_p99_us,
-      s.loop.exec_cpu_max_us, s.loop.exec_p50_us, s.loop.exec_p99_us, s.loop.exec_max_us);
-  std::printf("  wrote:");
-  for (const std::string& f : coopnav::telemetry::mission_report_files())
+  std::printf("  wrote: %s %s", summary_path.c_str(), trajectory_path.c_str());
+  for (const std::string& f : coopnav::telemetry::mission_plot_files())
     std::printf(" %s/%s", out_dir.c_str(), f.c_str());
   std::printf("\n");
   return s.mission_completed ? 0 : 1;

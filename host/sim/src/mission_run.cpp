@@ -1,10 +1,7 @@
 #include "coopnav/sim/mission_run.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
-#include <ctime>
 #include <memory>
 #include <stdexcept>
 #include <thread>
@@ -13,13 +10,10 @@
 #include "coopnav/common/angles.hpp"
 #include "coopnav/ir/ir_link.hpp"
 #include "coopnav/loop/frame_exchange.hpp"
-#include "coopnav/loop/host_loop.hpp"
-#include "coopnav/loop/ir_channel.hpp"
 #include "coopnav/rt/periodic_loop.hpp"
-#include "coopnav/rt/rt_setup.hpp"
+#include "coopnav/runner/run_summary.hpp"
 #include "coopnav/sim/can_bridge.hpp"
 #include "coopnav/sim/locked_can_port.hpp"
-#include "coopnav/sim/lockstep_clock.hpp"
 #include "coopnav/sim/mission_config.hpp"
 #include "coopnav/sim/slam_experiment.hpp"
 
@@ -43,7 +37,6 @@ class Recorder {
     // Marker loss, outside P_D repositioning (the follower not following).
     if (s.humanoid_valid) {
       last_valid_ns_ = s.t_ns;
-      seen_ = true;
       run_s_ = 0.0;
     } else if (s.follower != navigation::FollowerMode::kFollowing) {
       run_s_ = 0.0;
@@ -55,7 +48,6 @@ class Recorder {
       record.summary.marker_lost_max_s = std::max(record.summary.marker_lost_max_s, run_s_);
     }
     prev_ns_ = s.t_ns;
-    last_ = s;
     const coopnav::Pose2D H = world.T_world_humanoid();
     if (s.outcome == loop::MissionOutcome::kRunning) {
       record.summary.humanoid_max_lateral_deviation_m =
@@ -76,8 +68,6 @@ class Recorder {
     m.landmarks = s.landmarks;
     record.samples.push_back(m);
   }
-  const loop::CycleSnapshot& last() const noexcept { return last_; }
-  bool seen() const noexcept { return seen_; }
 
  private:
   const navigation::MissionPath& path_;
@@ -87,14 +77,13 @@ class Recorder {
   std::int64_t last_valid_ns_ = 0;
   std::int64_t prev_ns_ = -1;
   double run_s_ = 0.0;
-  bool seen_ = false;
-  loop::CycleSnapshot last_{};
 };
 
 // Renders the cameras when their frames are due.
 struct FrameSchedule {
   std::int64_t floor_period_ns, marker_period_ns;
   std::int64_t next_floor_ns = 0, next_marker_ns = 0;
+  std::uint64_t floor_rendered = 0, marker_rendered = 0;
 
   void render_due(SimWorld& world, loop::FrameExchange& floor, loop::FrameExchange& marker) {
     const auto t = static_cast<std::int64_t>(world.time_ns());
@@ -102,13 +91,74 @@ struct FrameSchedule {
       world.render_floor(floor.back().image);
       floor.publish(t);
       next_floor_ns = t + floor_period_ns;
+      ++floor_rendered;
     }
     if (t >= next_marker_ns) {
       world.render_marker(marker.back().image);
       marker.publish(t);
       next_marker_ns = t + marker_period_ns;
+      ++marker_rendered;
     }
   }
+};
+
+// The world beside the loop: stepped to the loop's deadlines (lock-step) or
+// kept up with the wall clock (real time), its cameras rendered when due.
+class WorldEnvironment final : public runner::Environment {
+ public:
+  WorldEnvironment(SimWorld& world, CanBridge* bridge, SpinLock& bus_lock, FrameSchedule& frames,
+                   loop::FrameExchange& floor, loop::FrameExchange& marker, const MissionRunOptions& options,
+                   std::function<void()> progress)
+      : world_(world),
+        bridge_(bridge),
+        bus_lock_(bus_lock),
+        frames_(frames),
+        floor_(floor),
+        marker_(marker),
+        options_(options),
+        progress_(std::move(progress)) {}
+
+  std::int64_t now_ns() const override { return static_cast<std::int64_t>(world_.time_ns()); }
+  bool serve_ir_until(const std::function<bool()>& done, int timeout_ms) override {
+    return world_.serve_ir_until(done, timeout_ms);
+  }
+  void advance_to(std::int64_t deadline_ns) override {
+    if (bridge_ != nullptr) bridge_->pump_to_bus();
+    world_.step_ticks(static_cast<std::uint64_t>(deadline_ns - now_ns()) / SimWorld::kTickNs);
+    if (bridge_ != nullptr) bridge_->pump_from_bus();
+    if (options_.on_cycle) options_.on_cycle(world_, world_.time_s());
+    frames_.render_due(world_, floor_, marker_);
+    progress_();
+  }
+  void keep_pace(std::int64_t elapsed_ns) override {
+    while (now_ns() + static_cast<std::int64_t>(SimWorld::kTickNs) <= elapsed_ns) {
+      if (bridge_ != nullptr) bridge_->pump_to_bus();
+      {
+        SpinLockGuard g(bus_lock_);
+        world_.step_ticks(1);
+      }
+      if (bridge_ != nullptr) bridge_->pump_from_bus();
+    }
+    if (options_.on_cycle) options_.on_cycle(world_, world_.time_s());
+    {
+      SpinLockGuard g(bus_lock_);
+      frames_.render_due(world_, floor_, marker_);
+    }
+    progress_();
+    // Until the next tick is due.
+    const std::int64_t wait_ns = now_ns() + static_cast<std::int64_t>(SimWorld::kTickNs) - elapsed_ns;
+    if (wait_ns > 0) std::this_thread::sleep_for(std::chrono::nanoseconds(wait_ns));
+  }
+
+ private:
+  SimWorld& world_;
+  CanBridge* bridge_;
+  SpinLock& bus_lock_;
+  FrameSchedule& frames_;
+  loop::FrameExchange& floor_;
+  loop::FrameExchange& marker_;
+  const MissionRunOptions& options_;
+  std::function<void()> progress_;
 };
 
 void fill_map_figures(const loop::HostLoop& host, const WorldScenario& ws, MissionRecord& record) {
@@ -135,35 +185,9 @@ void fill_map_figures(const loop::HostLoop& host, const WorldScenario& ws, Missi
   record.summary.landmarks = host.slam().landmark_count();
 }
 
-// CPU time of the calling thread (the loop thread's cost without preemption).
-std::int64_t thread_cpu_ns() noexcept {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
-void fill_timing(const rt::LoopStats& stats, const rt::LatencyHistogram& wall_exec,
-                 const rt::LatencyHistogram& cpu_exec, std::int64_t period_ns, MissionRecord& record) {
-  telemetry::LoopTiming& t = record.summary.loop;
-  t.exec_cpu_p50_us = static_cast<double>(cpu_exec.percentile_ns(0.50)) * 1e-3;
-  t.exec_cpu_p99_us = static_cast<double>(cpu_exec.percentile_ns(0.99)) * 1e-3;
-  t.exec_cpu_max_us = static_cast<double>(cpu_exec.max_ns()) * 1e-3;
-  t.period_ms = static_cast<double>(period_ns) * 1e-6;
-  t.exec_p50_us = static_cast<double>(wall_exec.percentile_ns(0.50)) * 1e-3;
-  t.exec_p99_us = static_cast<double>(wall_exec.percentile_ns(0.99)) * 1e-3;
-  t.exec_p999_us = static_cast<double>(wall_exec.percentile_ns(0.999)) * 1e-3;
-  t.exec_max_us = static_cast<double>(wall_exec.max_ns()) * 1e-3;
-  t.exec_mean_us = wall_exec.mean_ns() * 1e-3;
-  t.wakeup_p99_us = static_cast<double>(stats.wakeup_latency.percentile_ns(0.99)) * 1e-3;
-  t.wakeup_max_us = static_cast<double>(stats.wakeup_latency.max_ns()) * 1e-3;
-  t.cycles = stats.cycles;
-  t.overruns = stats.overruns;
-  t.missed_cycles = stats.missed_cycles;
-}
-
 }  // namespace
 
-MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base, const MissionRunOptions& options) {
+MissionRun run_mission(const WorldScenario& ws, const loop::HostConfig& base, const MissionRunOptions& options) {
   SimWorld world(ws, options.seed);
   const std::uint16_t ir_port = options.ir_port_override != 0 ? options.ir_port_override : world.irtrans_port();
   const loop::HostConfig config = mission_host_config(ws, base, ir_port);
@@ -209,10 +233,11 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
     starter.join();
     if (failure) std::rethrow_exception(failure);
   }
-  loop::IrLinkChannel ir_channel(ir_link);
 
-  loop::HostLoop host(config, {*host_port, floor_frames, marker_frames, ir_channel});
-  MissionRecord record;
+  runner::MissionRunner mission(config, {*host_port, floor_frames, marker_frames, ir_link});
+  const loop::HostLoop& host = mission.host();
+  MissionRun result;
+  MissionRecord& record = result;
   record.summary.scenario = options.scenario_name;
   record.summary.seed = options.seed;
   for (std::size_t i = 0; i <= host.path().leg_count(); ++i)
@@ -223,137 +248,48 @@ MissionRecord run_mission(const WorldScenario& ws, const loop::HostConfig& base,
   Recorder recorder(host.path(), config.camera_marker.frame_period_ns, options.record_every_cycles);
   FrameSchedule frames{config.camera_floor.frame_period_ns, config.camera_marker.frame_period_ns};
 
-  rt::LatencyHistogram wall_exec;
-  rt::LatencyHistogram cpu_exec;
-  std::uint64_t wall_over_period = 0;
-  std::atomic<bool> loop_done{false};
-  rt::LoopStats stats;
   double next_progress_s = 0.0;
-  auto drain_telemetry = [&] {
-    loop::CycleSnapshot s;
-    while (host.telemetry().pop(s)) recorder.add(s, world, record);
-  };
-  // HostLoop::request_stop() is idempotent: passing the flag on every cycle is harmless.
-  auto poll_operator_stop = [&] {
-    if (options.stop_requested != nullptr && options.stop_requested->load(std::memory_order_relaxed))
-      host.request_stop();
-  };
   auto report_progress = [&] {
     if (!options.progress || world.time_s() < next_progress_s) return;
     next_progress_s = world.time_s() + 1.0;
     const coopnav::Pose2D H = world.T_world_humanoid();
     options.progress({world.time_s(), host.path().project(H.x_m, H.y_m).progress_m, host.path().length_m(),
-                      navigation::phase_name(recorder.last().phase)});
+                      navigation::phase_name(mission.last_snapshot().phase)});
   };
-  // Lock-step: the cycle's IR command takes effect now, at the cycle's time.
-  bool ir_link_stalled = false;
-  auto serve_ir_at = [&](std::int64_t t_ns) {
-    if (ir_link_stalled) return;
-    ir_link.service_at(t_ns);
-    if (!world.serve_ir_until([&] { return ir_link.service_done(); }, kIrWaitTimeoutMs)) {
-      ir_link_stalled = true;  // never on loopback; the run goes on without IR
-    }
-  };
-
-  if (!options.realtime) {
-    // Lock-step: the world thread is this one; the loop runs on its own thread.
-    LockStepClock clock;
-    std::thread loop_thread([&] {
-      rt::PeriodicLoop<LockStepClock> executive(clock, period_ns);
-      rt::MonotonicClock wall;
-      executive.run([&](std::uint64_t index, std::int64_t deadline) {
-        if (options.on_loop_thread) options.on_loop_thread(index);
-        const std::int64_t c0 = thread_cpu_ns();
-        const std::int64_t t0 = wall.now_ns();
-        const rt::CycleResult r = host.cycle(index, deadline);
-        const std::int64_t dt = wall.now_ns() - t0;
-        cpu_exec.add(thread_cpu_ns() - c0);
-        wall_exec.add(dt);
-        if (dt > period_ns) ++wall_over_period;
-        return r;
-      });
-      if (options.on_loop_thread) options.on_loop_thread(kLoopThreadEnded);
-      stats = executive.stats();
-      loop_done.store(true, std::memory_order_release);
-      clock.finish();
-    });
-    std::int64_t deadline = 0;
-    while (clock.world_wait_turn(deadline)) {
-      drain_telemetry();  // the cycle that just ran, against the truth at its time
-      serve_ir_at(static_cast<std::int64_t>(world.time_ns()));  // its IR command takes effect now, at the cycle's time
-      if (bridge) bridge->pump_to_bus();
-      world.step_ticks(static_cast<std::uint64_t>(deadline - static_cast<std::int64_t>(world.time_ns())) /
-                       SimWorld::kTickNs);
-      if (bridge) bridge->pump_from_bus();
-      if (options.on_cycle) options.on_cycle(world, world.time_s());
-      frames.render_due(world, floor_frames, marker_frames);
-      report_progress();
-      poll_operator_stop();
-      clock.world_give_turn();
-    }
-    loop_thread.join();
-  } else {
-    // Wall clock: the loop with its real-time set-up, the world paced to CLOCK_MONOTONIC.
-    std::thread loop_thread([&] {
-      const rt::RtSetupReport report = rt::apply_rt_setup(config.loop.rt);
-      rt::print_rt_setup_report(config.loop.rt, report, stderr);
-      rt::MonotonicClock clock;
-      rt::PeriodicLoop<rt::MonotonicClock> executive(clock, period_ns);
-      executive.run([&](std::uint64_t index, std::int64_t deadline) {
-        const std::int64_t c0 = thread_cpu_ns();
-        const std::int64_t t0 = clock.now_ns();
-        const rt::CycleResult r = host.cycle(index, deadline);
-        const std::int64_t dt = clock.now_ns() - t0;
-        cpu_exec.add(thread_cpu_ns() - c0);
-        wall_exec.add(dt);
-        if (dt > period_ns) ++wall_over_period;
-        return r;
-      });
-      stats = executive.stats();
-      loop_done.store(true, std::memory_order_release);
-    });
-    rt::MonotonicClock wall;
-    const std::int64_t t0 = wall.now_ns();
-    while (!loop_done.load(std::memory_order_acquire)) {
-      const std::int64_t target = wall.now_ns() - t0;
-      while (static_cast<std::int64_t>(world.time_ns()) + static_cast<std::int64_t>(SimWorld::kTickNs) <= target) {
-        if (bridge) bridge->pump_to_bus();
-        {
-          SpinLockGuard g(bus_lock);
-          world.step_ticks(1);
-        }
-        if (bridge) bridge->pump_from_bus();
-      }
-      drain_telemetry();
-      if (options.on_cycle) options.on_cycle(world, world.time_s());
-      {
-        SpinLockGuard g(bus_lock);
-        frames.render_due(world, floor_frames, marker_frames);
-      }
-      report_progress();
-      poll_operator_stop();
-      wall.sleep_until(t0 + static_cast<std::int64_t>(world.time_ns()) + static_cast<std::int64_t>(SimWorld::kTickNs));
-    }
-    loop_thread.join();
+  WorldEnvironment environment(world, bridge.get(), bus_lock, frames, floor_frames, marker_frames, options,
+                               report_progress);
+  runner::RunOptions run_options;
+  run_options.lock_step = !options.realtime;
+  run_options.stop_requested = options.stop_requested;
+  run_options.trajectory = options.trajectory;
+  if (options.trajectory != nullptr) {
+    run_options.truth = [&world] { return runner::CycleTruth{world.T_world_robot(), world.T_world_humanoid()}; };
   }
-  drain_telemetry();
-  // Let the last `stop` reach the humanoid.
-  if (!options.realtime) serve_ir_at(static_cast<std::int64_t>(world.time_ns()));
-  ir_link.stop();
+  run_options.on_snapshot = [&](const loop::CycleSnapshot& s) { recorder.add(s, world, record); };
+  run_options.on_loop_thread = options.on_loop_thread;
+  result.report = mission.run(environment, run_options);
 
   telemetry::MissionSummary& s = record.summary;
-  s.mission_completed = host.outcome() == loop::MissionOutcome::kCompleted;
-  s.abort_reason = host.outcome() == loop::MissionOutcome::kAborted ? loop::to_string(host.abort_reason()) : "";
+  const runner::RunReport& r = result.report;
+  s.mission_completed = r.outcome == loop::MissionOutcome::kCompleted;
+  s.abort_reason = r.outcome == loop::MissionOutcome::kAborted ? loop::to_string(r.abort) : "";
   const coopnav::Pose2D H = world.T_world_humanoid();
   const coopnav::Pose2D end = host.path().end_pose();
   s.humanoid_final_position_error_m = std::hypot(H.x_m - end.x_m, H.y_m - end.y_m);
   s.humanoid_final_heading_error_deg = std::abs(rad_to_deg(wrap_angle(H.yaw_rad - end.yaw_rad)));
-  s.ir_commands_sent = ir_link.status().commands_sent;
+  s.ir_commands_sent = r.ir.commands_sent;
   s.duration_s = world.time_s();
   fill_map_figures(host, ws, record);
-  fill_timing(stats, wall_exec, cpu_exec, period_ns, record);
-  s.loop.wall_cycles_over_period = wall_over_period;
-  return record;
+  s.loop = r.timing;
+
+  runner::CameraReport floor_report, marker_report;
+  floor_report.capture.frames_published = frames.floor_rendered;
+  floor_report.frames_overwritten = floor_frames.frames_overwritten();
+  marker_report.capture.frames_published = frames.marker_rendered;
+  marker_report.frames_overwritten = marker_frames.frames_overwritten();
+  result.summary_json = runner::summary_json({"sim", options.config_name, r, host, floor_report, marker_report,
+                                              options.trajectory != nullptr ? options.trajectory->rows() : 0, &s});
+  return result;
 }
 
 }  // namespace coopnav::sim

@@ -1,4 +1,4 @@
-# The main job's report: summary.json, trajectory.csv, PNG plots; the time-series plot.
+# The main job's plots (top view, x/y/θ, SLAM map) and the time-series plot.
 coopnav_add_test(NAME test_mission_report
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_mission_report.cpp ${CMAKE_CURRENT_LIST_DIR}/test_time_plot.cpp
           ${CMAKE_CURRENT_LIST_DIR}/strict_json.cpp

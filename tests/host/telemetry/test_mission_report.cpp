@@ -77,39 +77,11 @@ MissionRecord synthetic_record() {
   s.max_alpha_error_deg = 0.5;
   s.landmarks = 7;
   s.duration_s = 50.0;
-  s.loop = {20.0, 110.0, 420.5, 800.0, 950.25, 130.0, 35.0, 60.0, 2500, 3, 1};
   s.loop.exec_cpu_p50_us = 90.0;
   s.loop.exec_cpu_p99_us = 300.25;
   s.loop.exec_cpu_max_us = 700.5;
   s.loop.wall_cycles_over_period = 4;
   return r;
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::vector<std::string> split(const std::string& s, const std::string& sep) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t end = s.find(sep, start);
-    if (end == std::string::npos) {
-      out.push_back(s.substr(start));
-      return out;
-    }
-    out.push_back(s.substr(start, end - start));
-    start = end + sep.size();
-  }
-}
-
-double number_at(const JsonValue& v, const char* key) {
-  const JsonValue& x = v.at(key);
-  CHECK_TEXT(x.kind == JsonValue::Kind::kNumber, key);
-  return x.number;
 }
 
 // Pixels within `tolerance` of a colour in every channel (0 = exactly it; thin anti-aliased lines blend).
@@ -155,10 +127,10 @@ TEST_GROUP(MissionReport) {
 
 TEST(MissionReport, WritesEveryNamedFileIntoANewNestedFolder) {
   const fs::path out = dir / "nested" / "run1";
-  write_mission_report(synthetic_record(), out.string());
-  const std::vector<std::string> expected = {"summary.json",       "trajectory.csv",        "top_view.png",
-                                             "robot_xy_theta.png", "humanoid_xy_theta.png", "slam_map.png"};
-  const std::vector<std::string> names = mission_report_files();
+  write_mission_plots(synthetic_record(), out.string());
+  const std::vector<std::string> expected = {"top_view.png", "robot_xy_theta.png", "humanoid_xy_theta.png",
+                                             "slam_map.png"};
+  const std::vector<std::string> names = mission_plot_files();
   LONGS_EQUAL(expected.size(), names.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     STRCMP_EQUAL(expected[i].c_str(), names[i].c_str());
@@ -167,98 +139,8 @@ TEST(MissionReport, WritesEveryNamedFileIntoANewNestedFolder) {
   }
 }
 
-TEST(MissionReport, SummaryJsonHasTheIssueKeysWithTheRecordedValues) {
-  write_mission_report(synthetic_record(), dir.string());
-  const JsonValue s = parse_json(read_file(dir / "summary.json"));
-  CHECK(s.at("mission_completed").kind == JsonValue::Kind::kBool);
-  CHECK(s.at("mission_completed").boolean);
-  STRCMP_EQUAL("straight5m", s.at("scenario").text.c_str());
-  STRCMP_EQUAL("", s.at("abort_reason").text.c_str());
-  DOUBLES_EQUAL(7.0, number_at(s, "seed"), 0.0);
-  DOUBLES_EQUAL(0.0625, number_at(s, "humanoid_max_lateral_deviation_m"), 0.0);
-  DOUBLES_EQUAL(0.03125, number_at(s, "humanoid_final_position_error_m"), 0.0);
-  DOUBLES_EQUAL(1.5, number_at(s, "humanoid_final_heading_error_deg"), 0.0);
-  DOUBLES_EQUAL(0.5, number_at(s, "humanoid_open_loop_drift_hint_m"), 0.0);
-  DOUBLES_EQUAL(5.0, number_at(s, "marker_lost_max_s"), 0.0);
-  DOUBLES_EQUAL(5.25, number_at(s, "marker_lost_total_s"), 0.0);
-  DOUBLES_EQUAL(1234.0, number_at(s, "ir_commands_sent"), 0.0);
-  DOUBLES_EQUAL(0.01, number_at(s, "max_rho_error_m"), 0.0);
-  DOUBLES_EQUAL(0.5, number_at(s, "max_alpha_error_deg"), 0.0);
-  DOUBLES_EQUAL(7.0, number_at(s, "landmarks"), 0.0);
-  DOUBLES_EQUAL(50.0, number_at(s, "duration_s"), 0.0);
-  DOUBLES_EQUAL(kSamples, number_at(s, "samples"), 0.0);
-  const JsonValue& loop = s.at("loop");
-  DOUBLES_EQUAL(20.0, number_at(loop, "period_ms"), 0.0);
-  DOUBLES_EQUAL(110.0, number_at(loop, "exec_p50_us"), 0.0);
-  DOUBLES_EQUAL(420.5, number_at(loop, "exec_p99_us"), 0.0);
-  DOUBLES_EQUAL(800.0, number_at(loop, "exec_p999_us"), 0.0);
-  DOUBLES_EQUAL(950.25, number_at(loop, "exec_max_us"), 0.0);
-  DOUBLES_EQUAL(130.0, number_at(loop, "exec_mean_us"), 0.0);
-  DOUBLES_EQUAL(35.0, number_at(loop, "wakeup_p99_us"), 0.0);
-  DOUBLES_EQUAL(60.0, number_at(loop, "wakeup_max_us"), 0.0);
-  DOUBLES_EQUAL(2500.0, number_at(loop, "cycles"), 0.0);
-  DOUBLES_EQUAL(3.0, number_at(loop, "overruns"), 0.0);
-  DOUBLES_EQUAL(1.0, number_at(loop, "missed_cycles"), 0.0);
-  DOUBLES_EQUAL(4.0, number_at(loop, "wall_cycles_over_period"), 0.0);
-  DOUBLES_EQUAL(90.0, number_at(loop, "exec_cpu_p50_us"), 0.0);
-  DOUBLES_EQUAL(300.25, number_at(loop, "exec_cpu_p99_us"), 0.0);
-  DOUBLES_EQUAL(700.5, number_at(loop, "exec_cpu_max_us"), 0.0);
-}
-
-TEST(MissionReport, NonFiniteSummaryNumbersAreJsonNull) {
-  MissionSummary s = synthetic_record().summary;
-  s.mission_completed = false;
-  s.abort_reason = "wheel board \"L\" silent";
-  s.max_rho_error_m = std::numeric_limits<double>::quiet_NaN();
-  s.loop.exec_max_us = std::numeric_limits<double>::infinity();
-  const JsonValue v = parse_json(mission_summary_json(s, 0));
-  CHECK(v.at("max_rho_error_m").kind == JsonValue::Kind::kNull);
-  CHECK(v.at("loop").at("exec_max_us").kind == JsonValue::Kind::kNull);
-  CHECK_FALSE(v.at("mission_completed").boolean);
-  STRCMP_EQUAL("wheel board \"L\" silent", v.at("abort_reason").text.c_str());
-}
-
-TEST(MissionReport, TrajectoryCsvHasTheHeaderAndOneParsableRowPerSample) {
-  const MissionRecord record = synthetic_record();
-  write_mission_report(record, dir.string());
-  std::vector<std::string> lines = split(read_file(dir / "trajectory.csv"), "\r\n");
-  STRCMP_EQUAL("", lines.back().c_str());  // the file ends with a line break
-  lines.pop_back();
-  LONGS_EQUAL(kSamples + 1, lines.size());
-  const std::vector<std::string> header = split(lines[0], ",");
-  LONGS_EQUAL(kTrajectoryColumns.size(), header.size());
-  for (std::size_t c = 0; c < header.size(); ++c)
-    STRCMP_EQUAL(std::string(kTrajectoryColumns[c]).c_str(), header[c].c_str());
-  STRCMP_EQUAL("t_s", header[0].c_str());
-
-  const auto field = [&](int row, int column) {
-    return split(lines[static_cast<std::size_t>(row) + 1], ",")[static_cast<std::size_t>(column)];
-  };
-  const auto value = [&](int row, int column) { return std::strtod(field(row, column).c_str(), nullptr); };
-  for (const int i : {0, 37, kInvalidFirst, kSamples - 1}) {
-    const MissionSample& m = record.samples[static_cast<std::size_t>(i)];
-    LONGS_EQUAL(kTrajectoryColumns.size(), split(lines[static_cast<std::size_t>(i) + 1], ",").size());
-    DOUBLES_EQUAL(m.t_s, value(i, 0), 1e-9);
-    DOUBLES_EQUAL(m.robot_true.x_m, value(i, 1), 1e-8);
-    DOUBLES_EQUAL(m.robot_true.y_m, value(i, 2), 1e-8);
-    DOUBLES_EQUAL(90.0, value(i, 3), 1e-7);  // 450° wrapped
-    DOUBLES_EQUAL(m.robot_estimate.y_m, value(i, 5), 1e-8);
-    DOUBLES_EQUAL(90.5, value(i, 6), 1e-7);
-    DOUBLES_EQUAL(m.humanoid_true.x_m, value(i, 7), 1e-8);
-    DOUBLES_EQUAL(10.0, value(i, 14), 1e-7);  // pan_deg
-    DOUBLES_EQUAL(i % 3, value(i, 15), 0.0);
-    DOUBLES_EQUAL(i / 100, value(i, 18), 0.0);
-    DOUBLES_EQUAL(0.05, value(i, 19), 1e-9);
-  }
-  DOUBLES_EQUAL(1.0, value(37, 10), 0.0);
-  DOUBLES_EQUAL(record.samples[37].humanoid_estimate.x_m, value(37, 11), 1e-8);
-  DOUBLES_EQUAL(0.0, value(kInvalidFirst, 10), 0.0);
-  STRCMP_EQUAL("nan", field(kInvalidFirst, 11).c_str());
-  STRCMP_EQUAL("nan", field(kInvalidFirst, 13).c_str());
-}
-
 TEST(MissionReport, TopViewFollowsTheDataAndShowsBothTruePaths) {
-  write_mission_report(synthetic_record(), dir.string());
+  write_mission_plots(synthetic_record(), dir.string());
   const cv::Mat img = cv::imread((dir / "top_view.png").string());
   CHECK(!img.empty());
   // 5 m tall, ~0.1 m wide data: the height bound (760 px + margins) sets the scale.
@@ -271,7 +153,7 @@ TEST(MissionReport, TopViewFollowsTheDataAndShowsBothTruePaths) {
 }
 
 TEST(MissionReport, TimePlotsStackThreePanelsWithTrueAndEstimatedSeries) {
-  write_mission_report(synthetic_record(), dir.string());
+  write_mission_plots(synthetic_record(), dir.string());
   for (const char* name : {"robot_xy_theta.png", "humanoid_xy_theta.png"}) {
     const cv::Mat img = cv::imread((dir / name).string());
     LONGS_EQUAL_TEXT(1000, img.cols, name);
@@ -288,7 +170,7 @@ TEST(MissionReport, TimePlotsStackThreePanelsWithTrueAndEstimatedSeries) {
 }
 
 TEST(MissionReport, SlamMapShowsTheTrueLinesAndTheLandmarks) {
-  write_mission_report(synthetic_record(), dir.string());
+  write_mission_plots(synthetic_record(), dir.string());
   const cv::Mat img = cv::imread((dir / "slam_map.png").string());
   CHECK(!img.empty());
   CHECK(count_colour(img, mission_colours::kTrueLine) > 500);
@@ -296,13 +178,13 @@ TEST(MissionReport, SlamMapShowsTheTrueLinesAndTheLandmarks) {
 }
 
 TEST(MissionReport, ADivergedEstimateDoesNotTakeOverTheTopView) {
-  write_mission_report(synthetic_record(), (dir / "normal").string());
+  write_mission_plots(synthetic_record(), (dir / "normal").string());
   MissionRecord wild = synthetic_record();
   wild.samples[200].robot_estimate = {1.0e9, -1.0e9, 0.0};
   wild.samples[201].robot_estimate.x_m = std::numeric_limits<double>::quiet_NaN();
   wild.samples[300].humanoid_estimate.y_m = std::numeric_limits<double>::infinity();
   wild.lines[0].estimate_rho_m = std::numeric_limits<double>::quiet_NaN();
-  write_mission_report(wild, (dir / "wild").string());
+  write_mission_plots(wild, (dir / "wild").string());
   const cv::Mat normal = cv::imread((dir / "normal" / "top_view.png").string());
   const cv::Mat img = cv::imread((dir / "wild" / "top_view.png").string());
   // The view grows by at most 5 m beyond the ground truth (plus margin), so the true paths stay long lines.
@@ -315,11 +197,7 @@ TEST(MissionReport, ADivergedEstimateDoesNotTakeOverTheTopView) {
 
 TEST(MissionReport, AnEmptyRecordStillGivesValidFiles) {
   MissionRecord empty;
-  write_mission_report(empty, dir.string());
-  const JsonValue s = parse_json(read_file(dir / "summary.json"));
-  DOUBLES_EQUAL(0.0, number_at(s, "samples"), 0.0);
-  const std::vector<std::string> lines = split(read_file(dir / "trajectory.csv"), "\r\n");
-  LONGS_EQUAL(2, lines.size());  // header and the empty text after its line break
+  write_mission_plots(empty, dir.string());
   for (const char* name : {"top_view.png", "robot_xy_theta.png", "humanoid_xy_theta.png", "slam_map.png"})
     CHECK_TEXT(!cv::imread((dir / name).string()).empty(), name);
 }
@@ -329,11 +207,11 @@ TEST(MissionReport, AFolderThatCannotBeCreatedIsNamedInTheError) {
   std::ofstream(dir / "a_file") << "x";
   const std::string bad = (dir / "a_file" / "out").string();
   try {
-    write_mission_report(synthetic_record(), bad);
+    write_mission_plots(synthetic_record(), bad);
     FAIL("no exception for an output folder below a regular file");
   } catch (const std::runtime_error& e) {
     CHECK_TEXT(std::string(e.what()).find(bad) != std::string::npos, e.what());
   }
   const std::string file_as_dir = (dir / "a_file").string();
-  CHECK_THROWS(std::runtime_error, write_mission_report(synthetic_record(), file_as_dir));
+  CHECK_THROWS(std::runtime_error, write_mission_plots(synthetic_record(), file_as_dir));
 }

@@ -4,24 +4,25 @@
 // cameras' images through the host's vision, the IRTrans client and server
 // over TCP — then the run's summary figures from the ground truth.
 //
-// Two threads in lock-step (the default): the loop thread runs
-// rt::PeriodicLoop on a LockStepClock whose sleep_until(deadline) hands the
-// turn to the world thread; that thread advances the world to the deadline
-// (1 ms ticks), waits until the IRTrans server has every IR command the loop
-// requested, renders the frames that are due into the loop's frame exchanges,
-// records the previous cycle's snapshot against the truth, and hands the turn
-// back. Simulated time alone decides everything, so the same scenario and seed
-// give bit-identical results, as fast as the machine allows. The loop thread
-// allocates nothing after start-up (TheLoopThreadDoesNotAllocateAfterWarmUp
-// in tests/host/sim/test_mission_runs.cpp checks it after a warm-up).
-// Execution time is measured on the wall clock (exec_* figures); lock-step
-// overruns are counted against simulated time (a cycle takes none of it), and
-// cycles whose wall time exceeded the period are counted apart
+// The loop is assembled and run by runner::MissionRunner, the same as on the
+// robot (`coopnav run`); this driver passes it the world's adapters: the
+// in-process CAN bus or SocketCAN, two frame exchanges the world renders
+// into, the IRTrans client against the world's server, and a
+// runner::Environment that advances the world.
+//
+// Lock-step (the default): the world advances to each cycle's deadline (1 ms
+// ticks) between cycles, serves every IR command the loop requested, renders
+// the frames that are due and records the cycle's snapshot against the truth.
+// Simulated time alone decides everything, so the same scenario and seed
+// give bit-identical results, as fast as the machine allows. Execution time
+// is measured on the wall clock (exec_* figures); lock-step overruns are
+// counted against simulated time (a cycle takes none of it), and cycles
+// whose wall time exceeded the period are counted apart
 // (wall_cycles_over_period).
 //
 // realtime = true: the loop runs on CLOCK_MONOTONIC with the configuration's
 // real-time set-up (SCHED_FIFO, mlockall ... as permitted; reported), and
-// the world thread paces itself to the wall clock (catching up after a slow
+// the world paces itself to the wall clock (catching up after a slow
 // render). Not deterministic.
 //
 // can_interface non-empty ("vcan0"): the loop talks SocketCAN on it, and the
@@ -40,6 +41,8 @@
 #include <string>
 
 #include "coopnav/loop/host_config.hpp"
+#include "coopnav/runner/mission_runner.hpp"
+#include "coopnav/runner/trajectory_file.hpp"
 #include "coopnav/sim/world.hpp"
 #include "coopnav/sim/world_spec.hpp"
 #include "coopnav/telemetry/mission_record.hpp"
@@ -55,6 +58,7 @@ struct MissionProgress {
 
 struct MissionRunOptions {
   std::string scenario_name;  // for the summary
+  std::string config_name;    // the host configuration file, for the summary
   std::uint32_t seed = 1;
   bool realtime = false;
   std::string can_interface;  // "" = in-process bus
@@ -77,13 +81,21 @@ struct MissionRunOptions {
   // request_stop(); the run ends "stopped by the operator" and its record
   // holds everything up to then. nullptr: not polled.
   const std::atomic<bool>* stop_requested = nullptr;
+  // Every cycle's row, with the truth columns (opened with truth); null: none.
+  runner::TrajectoryFile* trajectory = nullptr;
 };
 
-inline constexpr std::uint64_t kLoopThreadEnded = ~std::uint64_t{0};
+using runner::kLoopThreadEnded;
+
+// A run's record (samples for the plots, the truth figures), the runner's
+// report and summary.json's text (runner/run_summary.hpp) for it.
+struct MissionRun : telemetry::MissionRecord {
+  runner::RunReport report;
+  std::string summary_json;
+};
 
 // Runs the scenario's mission. `base`: the host configuration's tunable
 // sections (mission_config.hpp says which come from the scenario).
-telemetry::MissionRecord run_mission(const WorldScenario& scenario, const loop::HostConfig& base,
-                                     const MissionRunOptions& options);
+MissionRun run_mission(const WorldScenario& scenario, const loop::HostConfig& base, const MissionRunOptions& options);
 
 }  // namespace coopnav::sim

@@ -1,4 +1,4 @@
-// coopnav/sim/lockstep_clock.hpp — the clock of a lock-step simulation, for
+// coopnav/rt/lockstep_clock.hpp — the clock of a lock-step simulation, for
 // rt::PeriodicLoop: simulated time, and sleep_until(deadline) hands the turn
 // to the world thread, which advances the world to the deadline and hands it
 // back. Exactly one of the two threads runs at a time, so whatever they share
@@ -13,7 +13,7 @@
 #include <atomic>
 #include <cstdint>
 
-namespace coopnav::sim {
+namespace coopnav::rt {
 
 class LockStepClock {
  public:
@@ -56,4 +56,4 @@ class LockStepClock {
   std::int64_t deadline_ns_ = 0;  // written by the loop before handing over
 };
 
-}  // namespace coopnav::sim
+}  // namespace coopnav::rt

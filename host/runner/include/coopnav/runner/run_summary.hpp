@@ -1,0 +1,58 @@
+// coopnav/runner/run_summary.hpp — summary.json, the one end-of-run record
+// that `coopnav run` and `coopnav sim` both write (docs/telemetry.md lists
+// every key), and the run's report on stdout.
+//
+// Keys: command, config, outcome, mission_completed, abort_reason,
+// duration_s, robot_final_estimate {x_m, y_m, yaw_deg}, landmarks,
+// trajectory_rows, loop {period_ms, cycles, overruns, missed_cycles,
+// wall_cycles_over_period, exec_p50_us, exec_p99_us, exec_p999_us,
+// exec_max_us, exec_mean_us, exec_cpu_p50_us, exec_cpu_p99_us,
+// exec_cpu_max_us, wakeup_p99_us, wakeup_max_us, rt (null in lock-step)},
+// counters {the loop's LoopCounters}, cameras {floor, marker: frames_published,
+// frames_overwritten, read_failures, convert_errors, last_error}, ir
+// {commands_sent, commands_refused, send_failures, reconnects,
+// requests_dropped, stalled}. The simulator adds its truth (`truth` given):
+// scenario, seed, humanoid_max_lateral_deviation_m,
+// humanoid_final_position_error_m, humanoid_final_heading_error_deg,
+// humanoid_open_loop_drift_hint_m, marker_lost_max_s, marker_lost_total_s,
+// max_rho_error_m, max_alpha_error_deg. A non-finite number is written as
+// null, so the file is always valid JSON.
+//
+// Not real-time code: allocates, does file I/O (replace_file_contents: the
+// file is whole or absent). Throws std::runtime_error naming the path.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+#include "coopnav/camera/capture_thread.hpp"
+#include "coopnav/loop/host_loop.hpp"
+#include "coopnav/runner/mission_runner.hpp"
+#include "coopnav/telemetry/mission_record.hpp"
+
+namespace coopnav::runner {
+
+struct CameraReport {
+  camera::CaptureStats capture;          // the simulator: frames rendered, no failures
+  std::uint64_t frames_overwritten = 0;  // FrameExchange: published before the loop took the last one
+};
+
+struct SummaryInputs {
+  std::string command;  // "run" or "sim"
+  std::string config;   // the host configuration file
+  const RunReport& report;
+  const loop::HostLoop& host;
+  CameraReport floor, marker;
+  std::uint64_t trajectory_rows = 0;
+  const telemetry::MissionSummary* truth = nullptr;  // the simulator's
+};
+
+std::string summary_json(const SummaryInputs& in);
+void write_summary(const std::string& path, const SummaryInputs& in);
+
+// "mission completed after 12.3 s" / "mission ABORTED after ...: reason", the
+// loop line (period, cycles, overruns) and the execution time, to `out`.
+void print_run_report(const RunReport& report, std::FILE* out);
+
+}  // namespace coopnav::runner
