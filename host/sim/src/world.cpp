@@ -222,6 +222,8 @@ bool SimWorld::set_irtrans_available(bool available) noexcept {
   return irtrans_ ? irtrans_->set_available(available) : !available;
 }
 
+int SimWorld::ir_clients() const noexcept { return irtrans_ ? irtrans_->clients() : 0; }
+
 bool SimWorld::wait_ir_commands(std::uint64_t count, int timeout_ms) {
   if (!irtrans_) return count == 0;
   return serve_ir_until([&] { return irtrans_->commands_accepted() >= count; }, timeout_ms);

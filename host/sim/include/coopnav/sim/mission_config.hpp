@@ -12,6 +12,8 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "coopnav/loop/host_config.hpp"
 #include "coopnav/sim/world_spec.hpp"
@@ -20,5 +22,13 @@ namespace coopnav::sim {
 
 loop::HostConfig mission_host_config(const WorldScenario& scenario, const loop::HostConfig& base,
                                      std::uint16_t irtrans_port);
+
+// What a configuration file for the real-interface twin (config/twin.yaml,
+// `coopnav twin`) must agree on with the scenario the twin simulates: every
+// value mission_host_config() takes from the scenario. One line per value
+// that differs, naming the configuration key and both values ("camera_floor.fx:
+// the file says 140, the scenario 138.564"); empty when they agree (numbers
+// within 1e-6 relative).
+std::vector<std::string> scenario_mismatches(const WorldScenario& scenario, const loop::HostConfig& config);
 
 }  // namespace coopnav::sim

@@ -167,6 +167,8 @@ class SimWorld {
   // IRTrans. irtrans_port() is 0 when the server is off.
   std::uint16_t irtrans_port() const noexcept;
   std::uint64_t ir_commands_received() const noexcept;
+  // IR clients connected now (0 when the server is off).
+  int ir_clients() const noexcept;
   // Serves the IR clients (simulated time does not advance) until the server
   // has accepted at least `count` commands in total, or timeout_ms of wall
   // time passed; true when reached. The lock-step host calls it with its IR
