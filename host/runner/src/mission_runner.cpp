@@ -170,6 +170,7 @@ RunReport MissionRunner::run(Environment& environment, const RunOptions& options
   report.abort = host_->abort_reason();
   report.timing = timing_of(times, period_ns);
   report.ir = devices_.ir.status();
+  report.can = devices_.can.counters();
   return report;
 }
 

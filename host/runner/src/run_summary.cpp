@@ -117,6 +117,16 @@ std::string summary_json(const SummaryInputs& in) {
   write_camera(j, "floor", in.floor);
   write_camera(j, "marker", in.marker);
   j.end_object();
+  j.key("can").begin_object();
+  j.key("tx_frames").value(integer(r.can.tx_frames));
+  j.key("rx_frames").value(integer(r.can.rx_frames));
+  j.key("tx_dropped").value(integer(r.can.tx_dropped));
+  j.key("rx_dropped").value(integer(r.can.rx_dropped));
+  j.key("error_frames").value(integer(r.can.error_frames));
+  j.key("bus_off_events").value(integer(r.can.bus_off_events));
+  j.key("restarts").value(integer(r.can.restarts));
+  j.key("reopens").value(integer(r.can.reopens));
+  j.end_object();
   j.key("ir").begin_object();
   j.key("commands_sent").value(integer(r.ir.commands_sent));
   j.key("commands_refused").value(integer(r.ir.commands_refused));

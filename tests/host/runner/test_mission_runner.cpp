@@ -138,6 +138,7 @@ TEST(MissionRunner, NoWheelBoardOnTheBusAbortsWithEveryCycleRecordedAndTheHumano
                                           "loop",
                                           "counters",
                                           "cameras",
+                                          "can",
                                           "ir"};
   CHECK(keys(s) == expected);
   STRCMP_EQUAL("aborted", s.at("outcome").text.c_str());
@@ -146,6 +147,8 @@ TEST(MissionRunner, NoWheelBoardOnTheBusAbortsWithEveryCycleRecordedAndTheHumano
   DOUBLES_EQUAL(static_cast<double>(r.timing.cycles), s.at("trajectory_rows").number, 0.0);
   DOUBLES_EQUAL(static_cast<double>(r.ir.commands_sent), s.at("ir").at("commands_sent").number, 0.0);
   CHECK(s.at("loop").at("rt").kind == JsonValue::Kind::kNull);
+  DOUBLES_EQUAL(static_cast<double>(r.can.tx_frames), s.at("can").at("tx_frames").number, 0.0);
+  CHECK(r.can.tx_frames > r.timing.cycles);  // wheel and pan-tilt commands every cycle
 
   telemetry::MissionSummary truth;
   truth.scenario = "straight5m";

@@ -62,8 +62,7 @@ TEST(TwinConfig, EveryValueThatDiffersIsNamed) {
   t = replaced(t, "    - straight_m: 5.0", "    - straight_m: 4.0");
   t = replaced(t, "  wheel_radius_m: 0.030", "  wheel_radius_m: 0.031");
   write_text(dir / "twin.yaml", t);
-  const std::vector<std::string> m =
-      sim::scenario_mismatches(straight5m(), loop::load_host_config(dir / "twin.yaml"));
+  const std::vector<std::string> m = sim::scenario_mismatches(straight5m(), loop::load_host_config(dir / "twin.yaml"));
   LONGS_EQUAL(3, m.size());
   STRCMP_CONTAINS("robot.wheel_radius_m: the file says 0.031, the scenario 0.03", m[0].c_str());
   STRCMP_CONTAINS("camera_floor.fx: the file says 140", m[1].c_str());

@@ -110,6 +110,7 @@ struct RunReport {
   bool rt_applied = false;  // real time: the set-up below was tried
   rt::RtSetupReport rt;
   ir::IrLinkStatus ir;      // after stop()
+  CanCounters can;          // the CAN port's, after the loop ended
   bool ir_stalled = false;  // lock-step: the IR server did not answer in time (the run went on without IR)
 };
 
