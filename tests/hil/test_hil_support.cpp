@@ -86,6 +86,8 @@ TEST(CandumpLog, DataExtendedRemoteAndErrorFramesAreParsed) {
       "(1700000000.000004) vcan0 20000040#0000000000000000\n"
       "(1700000000.000005) vcan0 181#\n");
   LONGS_EQUAL(5, frames.size());
+  DOUBLES_EQUAL(1700000000.000001, frames[0].t_s, 1e-7);
+  DOUBLES_EQUAL(1700000000.000005, frames[4].t_s, 1e-7);
   UNSIGNED_LONGS_EQUAL(0x123, frames[0].id);
   LONGS_EQUAL(4, frames[0].data.size());
   UNSIGNED_LONGS_EQUAL(0xEF, frames[0].data[3]);

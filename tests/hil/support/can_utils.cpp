@@ -3,6 +3,7 @@
 
 #include <signal.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -30,6 +31,7 @@ std::vector<LoggedFrame> parse_candump_log(const std::string& text) {
     const std::size_t hash = frame.find('#');
     if (hash == std::string::npos) continue;
     LoggedFrame f;
+    f.t_s = std::strtod(stamp.c_str() + 1, nullptr);
     f.interface = iface;
     const std::string id_text = frame.substr(0, hash);
     std::uint32_t raw = 0;

@@ -15,6 +15,7 @@ namespace coopnav::hil {
 
 // One line of `candump -L`: "(1700000000.123456) vcan0 123#DEADBEEF".
 struct LoggedFrame {
+  double t_s = 0.0;  // candump's timestamp: the kernel's receive time, CLOCK_REALTIME seconds
   std::string interface;
   std::uint32_t id = 0;   // without flag bits
   bool extended = false;  // 8 hex digits
