@@ -91,3 +91,79 @@ TEST(FrameConvert, EmptyAndUnsupportedTypes) {
   LONGS_EQUAL(CV_8UC1, cv_type_of(PixelFormat::kGray));
   LONGS_EQUAL(CV_8UC3, cv_type_of(PixelFormat::kBgr));
 }
+
+// encode_yuyv(): the inverse of OpenCV's cv::COLOR_YUV2BGR_YUYV (the V4L2
+// backend's decoder of a YUYV camera) within YUYV's losses.
+namespace {
+
+cv::Mat smooth_bgr(int rows, int cols) {
+  cv::Mat m(rows, cols, CV_8UC3);
+  for (int y = 0; y < rows; ++y) {
+    for (int x = 0; x < cols; ++x) {
+      m.at<cv::Vec3b>(y, x) =
+          cv::Vec3b(static_cast<uchar>(x * 255 / (cols - 1)), static_cast<uchar>(y * 255 / (rows - 1)),
+                    static_cast<uchar>((x + y) / 4 % 256));
+    }
+  }
+  return m;
+}
+
+cv::Mat decode_yuyv(const cv::Mat& yuyv) {
+  cv::Mat bgr;
+  cv::cvtColor(yuyv, bgr, cv::COLOR_YUV2BGR_YUYV);
+  return bgr;
+}
+
+}  // namespace
+
+TEST(FrameConvert, YuyvOfGrayDecodesToTheSameGray) {
+  cv::Mat gray(8, 256, CV_8UC1);
+  for (int y = 0; y < gray.rows; ++y) {
+    for (int x = 0; x < gray.cols; ++x) gray.at<uchar>(y, x) = static_cast<uchar>((x + 37 * y) % 256);
+  }
+  cv::Mat yuyv(gray.size(), CV_8UC2);
+  const uchar* buffer = yuyv.data;
+  CHECK(encode_yuyv(gray, yuyv) == ConvertResult::kOk);
+  POINTERS_EQUAL(buffer, yuyv.data);
+  // Neutral chroma, luma in the limited range.
+  for (int x = 0; x < gray.cols; x += 2) {
+    LONGS_EQUAL(128, yuyv.at<cv::Vec2b>(0, x)[1]);
+    LONGS_EQUAL(128, yuyv.at<cv::Vec2b>(0, x + 1)[1]);
+  }
+  LONGS_EQUAL(16, yuyv.at<cv::Vec2b>(0, 0)[0]);     // black
+  LONGS_EQUAL(235, yuyv.at<cv::Vec2b>(0, 255)[0]);  // white
+  cv::Mat back;
+  cv::cvtColor(decode_yuyv(yuyv), back, cv::COLOR_BGR2GRAY);
+  CHECK(cv::norm(back, gray, cv::NORM_INF) <= 2.0);
+}
+
+TEST(FrameConvert, YuyvOfSmoothBgrDecodesWithinAFewLevels) {
+  const cv::Mat bgr = smooth_bgr(48, 640);
+  cv::Mat yuyv(bgr.size(), CV_8UC2);
+  CHECK(encode_yuyv(bgr, yuyv) == ConvertResult::kOk);
+  const cv::Mat back = decode_yuyv(yuyv);
+  const double worst = cv::norm(back, bgr, cv::NORM_INF);
+  CHECK_TEXT(worst <= 4.0, ("worst channel error " + std::to_string(worst)).c_str());
+  // Saturated primaries come back as themselves (to the rounding of 8 bits).
+  const cv::Mat primaries[] = {cv::Mat(2, 2, CV_8UC3, cv::Scalar(255, 0, 0)),
+                               cv::Mat(2, 2, CV_8UC3, cv::Scalar(0, 255, 0)),
+                               cv::Mat(2, 2, CV_8UC3, cv::Scalar(0, 0, 255))};
+  for (const cv::Mat& p : primaries) {
+    cv::Mat y2(2, 2, CV_8UC2);
+    CHECK(encode_yuyv(p, y2) == ConvertResult::kOk);
+    CHECK(cv::norm(decode_yuyv(y2), p, cv::NORM_INF) <= 4.0);
+  }
+}
+
+TEST(FrameConvert, YuyvRefusesOddWidthWrongSizeAndTypes) {
+  cv::Mat out(4, 6, CV_8UC2, cv::Scalar(1, 2));
+  const cv::Mat before = out.clone();
+  cv::Mat odd_out(4, 5, CV_8UC2);
+  CHECK(encode_yuyv(cv::Mat(4, 5, CV_8UC3, cv::Scalar(0)), odd_out) == ConvertResult::kWrongSize);
+  CHECK(encode_yuyv(cv::Mat(4, 8, CV_8UC3, cv::Scalar(0)), out) == ConvertResult::kWrongSize);
+  CHECK(encode_yuyv(cv::Mat(), out) == ConvertResult::kEmpty);
+  CHECK(encode_yuyv(cv::Mat(4, 6, CV_8UC4, cv::Scalar(0)), out) == ConvertResult::kUnsupportedType);
+  cv::Mat wrong_out(4, 6, CV_8UC3);
+  CHECK(encode_yuyv(cv::Mat(4, 6, CV_8UC1, cv::Scalar(0)), wrong_out) == ConvertResult::kUnsupportedType);
+  CHECK(equal(out, before));
+}
