@@ -58,6 +58,8 @@ constexpr const char* kHelp =
     "  --boards none    no simulated boards on the bus (real coopnav-board processes there);\n"
     "                   the simulated robot then stands\n"
     "  --ir none        no IRTrans server (another one serves the host); the humanoid stands\n"
+    "                   (with --boards none too nothing moves: each camera is rendered once\n"
+    "                   and that frame written at its rate)\n"
     "  --no-cameras     render nothing into V4L2 (CAN and IR only)\n"
     "  --quiet          no progress line\n"
     "\n"

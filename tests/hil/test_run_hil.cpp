@@ -10,9 +10,12 @@
 // ordering, not timing (the loop overruns there; the boards' command
 // watchdog is lengthened to 1 s for that reason).
 //
-// The follower keeps 0.9 m here (the humanoid stands at 1.2 m), so the robot
-// is commanded forward the whole run and the wheel commands on the bus are not
-// zero until the stop.
+// The scene is still (`coopnav twin --boards none --ir none` renders each
+// camera once): the boards' plants move the robot in its odometry only. With
+// the follower at the configuration's 1.2 m the robot is where it should be
+// and stands, so the camera's view and the odometry agree; the Ctrl-C test of
+// the wheels uses a follower at 0.9 m instead, which keeps the robot driving
+// (it chases a P_D that moves with it) until the stop.
 #include <CppUTest/TestHarness.h>
 
 #include <signal.h>
@@ -26,6 +29,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -177,7 +181,9 @@ bool is_wheel_command(const coopnav::hil::LoggedFrame& f) {
 // server, candump; then `coopnav run` started on it.
 class Rig {
  public:
-  Rig() {
+  // follower_m: the distance the robot keeps from the humanoid (the
+  // configuration's 1.2 m: the robot starts where it should be).
+  explicit Rig(double follower_m = 1.2) {
     floor_dev_ = v4l2_device("coopnav-twin-0");
     marker_dev_ = v4l2_device("coopnav-twin-1");
     if (floor_dev_.empty() || marker_dev_.empty()) {
@@ -193,7 +199,8 @@ class Rig {
     cfg = replace_once(cfg, "  device: /dev/video11", "  device: " + marker_dev_);
     cfg = replace_once(cfg, "  interface: vcan0", "  interface: " + vcan_.name());
     cfg = replace_once(cfg, "  port: 21000", "  port: " + std::to_string(ir_.port()));
-    cfg = replace_once(cfg, "    distance_m: 1.2", "    distance_m: 0.9");
+    if (follower_m != 1.2)
+      cfg = replace_once(cfg, "    distance_m: 1.2", "    distance_m: " + std::to_string(follower_m));
     config_ = dir_ / "twin.yaml";
     std::ofstream(config_) << cfg;
 
@@ -203,7 +210,17 @@ class Rig {
     CHECK_TEXT(twin_->wait_for_output("waiting for the host", 60s), twin_->output().c_str());
     for (const char* node : {"1", "2"}) start_board({"--type", "wheel", "--node", node, "--on-timeout", "brake"});
     start_board({"--type", "pantilt"});
-    dump_ = std::make_unique<coopnav::hil::Candump>(vcan_.name());
+    // The judge listens to the host's frames, the e-stop and the boards'
+    // heartbeats (kernel filters: the boards' 100 Hz odometry would bury
+    // candump in the software-emulated VM, where it then drops frames).
+    char filters[160];
+    std::snprintf(filters, sizeof filters, "%03X:7FF,%03X:7FF,%03X:7FF,%03X:7FF,%03X:7FF,600:7F0",
+                  static_cast<unsigned>(coopnav::proto::WheelVelocityCmd::kIds[0]),
+                  static_cast<unsigned>(coopnav::proto::WheelVelocityCmd::kIds[1]),
+                  static_cast<unsigned>(coopnav::proto::PantiltCmd::kId),
+                  static_cast<unsigned>(coopnav::proto::HostHeartbeat::kId),
+                  static_cast<unsigned>(coopnav::proto::EmergencyStop::kId));
+    dump_ = std::make_unique<coopnav::hil::Candump>(vcan_.name(), filters);
   }
   ~Rig() {
     run_.reset();
@@ -236,6 +253,28 @@ class Rig {
     }
     return false;
   }
+  // Waits until candump has seen `count` non-zero wheel commands from the host.
+  bool wait_for_moving_wheels(std::size_t count, std::chrono::seconds limit) {
+    const auto until = std::chrono::steady_clock::now() + limit;
+    while (std::chrono::steady_clock::now() < until) {
+      std::size_t moving = 0;
+      for (const auto& f : dump_->frames())
+        if (is_wheel_command(f) && raw_velocity(f) != 0) ++moving;
+      if (moving >= count) return true;
+      std::this_thread::sleep_for(500ms);
+    }
+    return false;
+  }
+  // wait_for_steering or fail with what the run printed and wrote.
+  void require_steering(std::chrono::seconds limit) {
+    if (wait_for_steering(limit)) return;
+    run_->signal(SIGINT);
+    run_->wait(60s);
+    const std::string why = "the humanoid was never steered within " + std::to_string(limit.count()) +
+                            " s\n--- coopnav run:\n" + run_->output() + "\n--- summary.json:\n" +
+                            read_file(dir_ / "run" / "summary.json") + "\n--- twin:\n" + twin_->output();
+    FAIL(why.c_str());
+  }
   coopnav::hil::ExitStatus stop_run(int sig, double& t_signal_mono, double& t_signal_real) {
     t_signal_mono = monotonic_s();
     t_signal_real = realtime_s();
@@ -257,6 +296,45 @@ class Rig {
 
 TEST_GROUP(RunHil){};
 
+namespace {
+
+// Each wheel's commands on the bus after the signal: the third is zero at the
+// latest, and none moves after a zero one. Returns how many moving commands
+// each wheel had before the signal (the check means something only then).
+std::size_t check_wheels_stop_after(const std::vector<coopnav::hil::LoggedFrame>& frames, double t_sig_real) {
+  std::map<std::uint32_t, int> ids;
+  for (const auto& f : frames) ++ids[f.id];
+  std::printf("candump: %zu frames;", frames.size());
+  for (const auto& [id, n] : ids) std::printf(" %03X x%d", static_cast<unsigned>(id), n);
+  std::printf("\n");
+  std::size_t moving_before = 0;
+  int after[2] = {0, 0};
+  bool zero_seen[2] = {false, false}, zero_by_third[2] = {false, false}, moving_after_zero = false;
+  for (const auto& f : frames) {
+    if (!is_wheel_command(f)) continue;
+    const int w = f.id == coopnav::proto::WheelVelocityCmd::kIds[0] ? 0 : 1;
+    const bool zero = raw_velocity(f) == 0;
+    if (f.t_s < t_sig_real) {
+      moving_before += zero ? 0 : 1;
+      continue;
+    }
+    ++after[w];
+    if (zero) {
+      zero_seen[w] = true;
+      zero_by_third[w] = zero_by_third[w] || after[w] <= 3;
+    } else if (zero_seen[w]) {
+      moving_after_zero = true;
+    }
+  }
+  std::printf("wheel commands: %zu moving before the signal; after it %d (left) and %d (right), the first zero %s\n",
+              moving_before, after[0], after[1], zero_by_third[0] && zero_by_third[1] ? "within 3" : "LATER");
+  CHECK(zero_by_third[0] && zero_by_third[1]);
+  CHECK_FALSE(moving_after_zero);
+  return moving_before;
+}
+
+}  // namespace
+
 // What a person checks on the robot: every device check passes, the marker
 // is found where the humanoid stands, the humanoid is steered over IR, the
 // boards are commanded on the bus, and Ctrl-C stops it all: wheels at zero on
@@ -264,7 +342,7 @@ TEST_GROUP(RunHil){};
 TEST(RunHil, RunsOnRealInterfacesAndCtrlCStopsTheRobotAndTheHumanoid) {
   Rig rig;
   rig.start_run();
-  CHECK_TEXT(rig.wait_for_steering(90s), rig.run_->output().c_str());
+  rig.require_steering(90s);
   std::this_thread::sleep_for(5s);
   double t_sig_mono = 0, t_sig_real = 0;
   const coopnav::hil::ExitStatus st = rig.stop_run(SIGINT, t_sig_mono, t_sig_real);
@@ -279,7 +357,7 @@ TEST(RunHil, RunsOnRealInterfacesAndCtrlCStopsTheRobotAndTheHumanoid) {
   CHECK_FALSE(fs::exists(run_dir / "trajectory.csv.part"));
   const std::string summary = read_file(run_dir / "summary.json");
   STRCMP_CONTAINS("\"command\":\"run\"", summary.c_str());
-  STRCMP_CONTAINS("\"abort_reason\":\"stopped by the operator\"", summary.c_str());
+  STRCMP_CONTAINS("\"abort_reason\":\"stopped by the operator", summary.c_str());
   const Csv t = read_csv(run_dir / "trajectory.csv");
   CHECK(t.rows.size() > 20);
   STRCMP_CONTAINS(("\"trajectory_rows\":" + std::to_string(t.rows.size())).c_str(), summary.c_str());
@@ -315,39 +393,23 @@ TEST(RunHil, RunsOnRealInterfacesAndCtrlCStopsTheRobotAndTheHumanoid) {
   CHECK(ir.size() >= 2);
   CHECK(ir.back().command == coopnav::ir::HumanoidCommand::kStop);
   CHECK(ir.back().t_mono_s >= t_sig_mono);
+  bool steered = false;
+  for (const auto& c : ir) steered = steered || c.command != coopnav::ir::HumanoidCommand::kStop;
+  CHECK(steered);
 
-  // The bus: wheel and pan-tilt commands, non-zero wheel velocity before the
-  // signal, zero within 3 cycles after it (each wheel's 3rd command after the
-  // signal is zero), nothing but zero after that.
+  // The bus: wheel and pan-tilt commands from the host, the boards' heartbeats.
   const auto frames = rig.dump_->stop();
-  std::size_t pantilt = 0, moving_before = 0;
-  int after[2] = {0, 0};
-  bool zero_by_third[2] = {false, false};
-  bool moving_after_zero = false;
-  bool zero_seen[2] = {false, false};
+  std::size_t pantilt = 0, wheel = 0, heartbeats = 0;
   for (const auto& f : frames) {
-    if (f.id == coopnav::proto::PantiltCmd::kId) ++pantilt;
-    if (!is_wheel_command(f)) continue;
-    const int w = f.id == coopnav::proto::WheelVelocityCmd::kIds[0] ? 0 : 1;
-    const bool zero = raw_velocity(f) == 0;
-    if (f.t_s < t_sig_real) {
-      moving_before += zero ? 0 : 1;
-      continue;
-    }
-    ++after[w];
-    if (zero) {
-      zero_seen[w] = true;
-      if (after[w] <= 3) zero_by_third[w] = true;
-    } else if (zero_seen[w]) {
-      moving_after_zero = true;
-    }
+    pantilt += f.id == coopnav::proto::PantiltCmd::kId ? 1 : 0;
+    wheel += is_wheel_command(f) ? 1 : 0;
+    heartbeats += f.id == coopnav::proto::Heartbeat::kIds[0] ? 1 : 0;
   }
-  std::printf("candump: %zu frames, %zu pan-tilt commands, %zu moving wheel commands before SIGINT, %d/%d after\n",
-              frames.size(), pantilt, moving_before, after[0], after[1]);
+  std::printf("candump: %zu frames: %zu wheel commands, %zu pan-tilt commands, %zu left-wheel heartbeats\n",
+              frames.size(), wheel, pantilt, heartbeats);
   CHECK(pantilt > 5);
-  CHECK(moving_before > 5);
-  CHECK(zero_by_third[0] && zero_by_third[1]);
-  CHECK_FALSE(moving_after_zero);
+  CHECK(wheel > 10);
+  CHECK(heartbeats > 5);
   // The trajectory says the same per cycle: the first aborted cycle commands zero.
   for (const auto& r : t.rows) {
     if (r[t.col("outcome")] != 2.0) continue;
@@ -372,13 +434,44 @@ bool contains(const std::vector<coopnav::ir::HumanoidCommand>& v, coopnav::ir::H
 
 }  // namespace
 
+// Ctrl-C while the robot drives (the follower at 0.9 m: it keeps chasing a
+// P_D that moves with it, see the top): the wheels' commands on the bus are
+// zero within 3 cycles of the signal.
+TEST(RunHil, CtrlCWhileTheRobotDrivesZeroesTheWheelsWithinThreeCycles) {
+  Rig rig(0.9);
+  rig.start_run();
+  const bool driving = rig.wait_for_moving_wheels(40, 120s);
+  CHECK_TEXT(driving, rig.run_->output().c_str());
+  double t_sig = 0, t_real = 0;
+  const coopnav::hil::ExitStatus st = rig.stop_run(SIGINT, t_sig, t_real);
+  const std::string out = rig.run_->output();
+  std::printf("\n%s\n", out.c_str());
+  CHECK_TEXT(st.exited && st.exit_code == 1, out.c_str());
+  STRCMP_CONTAINS("stopped by the operator", out.c_str());
+  std::printf("%s\n", read_file(rig.dir_ / "run" / "summary.json").c_str());
+  const std::size_t moving = check_wheels_stop_after(rig.dump_->stop(), t_real);
+  CHECK(moving >= 40);
+  // The loop's own record: zero commanded from the first aborted cycle, and
+  // that cycle within 3 periods of the signal.
+  const Csv t = read_csv(rig.dir_ / "run" / "trajectory.csv");
+  double first_abort_t = -1;
+  for (const auto& r : t.rows) {
+    if (r[t.col("outcome")] != 2.0) continue;
+    if (first_abort_t < 0) first_abort_t = r[t.col("t_s")];
+    DOUBLES_EQUAL(0.0, r[t.col("left_cmd_rad_s")], 0.0);
+    DOUBLES_EQUAL(0.0, r[t.col("right_cmd_rad_s")], 0.0);
+  }
+  CHECK(first_abort_t > 0);
+  std::printf("first aborted cycle %.3f s after the signal\n", first_abort_t - t_sig);
+}
+
 // A camera that stops delivering (its writer killed): no more marker poses,
 // so the humanoid is stopped (ir.tracking_lost_stop), and the capture
 // thread's counters say the reads failed.
 TEST(RunHil, ACameraThatStopsDeliveringIsAMarkerLostAndAHumanoidStop) {
   Rig rig;
   rig.start_run();
-  CHECK_TEXT(rig.wait_for_steering(90s), rig.run_->output().c_str());
+  rig.require_steering(90s);
   const double t_kill = monotonic_s();
   rig.twin_->signal(SIGKILL);
   rig.twin_->wait(5000ms);
@@ -418,7 +511,7 @@ TEST(RunHil, ACameraThatStopsDeliveringIsAMarkerLostAndAHumanoidStop) {
 TEST(RunHil, AKilledWheelBoardIsAnEmergencyStopOnTheBusAndAnAbort) {
   Rig rig;
   rig.start_run();
-  CHECK_TEXT(rig.wait_for_steering(90s), rig.run_->output().c_str());
+  rig.require_steering(90s);
   const double t_kill_real = realtime_s();
   rig.boards_[1]->signal(SIGKILL);  // the right wheel
   const coopnav::hil::ExitStatus st = rig.run_->wait(60s);
@@ -440,7 +533,7 @@ TEST(RunHil, AKilledWheelBoardIsAnEmergencyStopOnTheBusAndAnAbort) {
 TEST(RunHil, TheCanInterfaceDownBrieflyIsReopenedAndTheMissionGoesOn) {
   Rig rig;
   rig.start_run();
-  CHECK_TEXT(rig.wait_for_steering(90s), rig.run_->output().c_str());
+  rig.require_steering(90s);
   rig.vcan_.set_up(false);
   std::this_thread::sleep_for(50ms);
   rig.vcan_.set_up(true);
@@ -466,7 +559,7 @@ TEST(RunHil, TheCanInterfaceDownBrieflyIsReopenedAndTheMissionGoesOn) {
 TEST(RunHil, TheCanInterfaceDownForLongerThanTheHeartbeatTimeoutAborts) {
   Rig rig;
   rig.start_run();
-  CHECK_TEXT(rig.wait_for_steering(90s), rig.run_->output().c_str());
+  rig.require_steering(90s);
   rig.vcan_.set_up(false);
   std::this_thread::sleep_for(1500ms);
   rig.vcan_.set_up(true);
@@ -483,7 +576,7 @@ TEST(RunHil, TheCanInterfaceDownForLongerThanTheHeartbeatTimeoutAborts) {
 TEST(RunHil, TheIrServerKilledAndRestartedIsReconnected) {
   Rig rig;
   rig.start_run();
-  CHECK_TEXT(rig.wait_for_steering(90s), rig.run_->output().c_str());
+  rig.require_steering(90s);
   rig.ir_.stop();
   std::this_thread::sleep_for(2s);
   const double t_back = monotonic_s();

@@ -8,8 +8,10 @@
 #include <stdexcept>
 #include <thread>
 
+#include "coopnav/can/socketcan_open.hpp"
 #include "coopnav/common/angles.hpp"
 #include "coopnav/navigation/mission_path.hpp"
+#include "coopnav/protocol.hpp"
 #include "coopnav/rt/periodic_loop.hpp"
 #include "coopnav/sim/can_bridge.hpp"
 #include "coopnav/sim/world.hpp"
@@ -82,12 +84,18 @@ TwinResult run_twin(const WorldScenario& ws, const loop::HostConfig& config, con
     throw std::runtime_error("the IRTrans server could not listen on port " + std::to_string(config.ir.port));
   }
   std::unique_ptr<CanBridge> bridge;
+  std::unique_ptr<can::SocketCanPort> listener;  // --boards none: the real pan-tilt board's status
   if (options.boards == TwinBoards::kSim) {
     bridge = std::make_unique<CanBridge>(config.can.interface, world.host_bus_node());
   } else {
     world.wheel_left().set_powered(false);
     world.wheel_right().set_powered(false);
     world.pantilt().set_powered(false);
+    if (options.follow_head) {
+      listener = can::open_socketcan(config.can.interface);
+      const CanFilter only_status{proto::PantiltStatus::kId, CanFrame::kMaxStandardId, false};
+      listener->set_filters(&only_status, 1);
+    }
   }
   navigation::MissionPath path;
   if (!path.build(ws.world.humanoid.start, ws.world.mission.data(), ws.world.mission.size())) {
@@ -105,6 +113,7 @@ TwinResult run_twin(const WorldScenario& ws, const loop::HostConfig& config, con
   std::int64_t next_floor = 0, next_marker = 0, next_truth = 0, next_progress = kProgressEveryNs;
   std::int64_t last_host_ns = -1;  // the last time the host was heard (CAN frame or IR client)
   std::uint64_t can_seen = 0;
+  bool marker_stale = false;
   coopnav::Pose2D robot_prev = world.T_world_robot(), humanoid_prev = world.T_world_humanoid();
   for (;;) {
     if (options.stop_requested != nullptr && options.stop_requested->load(std::memory_order_relaxed)) {
@@ -127,14 +136,35 @@ TwinResult run_twin(const WorldScenario& ws, const loop::HostConfig& config, con
           std::max(r.humanoid_max_lateral_deviation_m, path.project(H.x_m, H.y_m).distance_m);
     }
     const auto t = static_cast<std::int64_t>(world.time_ns());
+    // The real pan-tilt board's head, as it reports it.
+    bool head_moved = false;
+    if (listener) {
+      CanFrame f;
+      while (listener->receive(f, 0) == CanStatus::kOk) {
+        proto::PantiltStatus st;
+        if (proto::decode(f, st) != proto::DecodeStatus::kOk) continue;
+        const double pan = static_cast<double>(st.pan_current_rad), tilt = static_cast<double>(st.tilt_current_rad);
+        if (pan != world.pan_rad() || tilt != world.tilt_rad()) {
+          world.set_head_angles(pan, tilt);
+          head_moved = true;
+          ++r.head_updates;
+        }
+      }
+    }
+    // Nothing moves without boards and IR: each camera is rendered once and
+    // that frame written at the camera's rate (the marker camera again when
+    // the real head moved).
+    const bool still = options.boards == TwinBoards::kNone && options.ir == TwinIr::kNone;
+    if (head_moved) marker_stale = true;
     if (t >= next_floor) {
-      world.render_floor(floor_img);
+      if (!still || r.frames_floor == 0) world.render_floor(floor_img);
       if (options.floor_out) options.floor_out(floor_img);
       ++r.frames_floor;
       next_floor = t + config.camera_floor.frame_period_ns;
     }
     if (t >= next_marker) {
-      world.render_marker(marker_img);
+      if (!still || r.frames_marker == 0 || marker_stale) world.render_marker(marker_img);
+      marker_stale = false;
       if (options.marker_out) options.marker_out(marker_img);
       ++r.frames_marker;
       next_marker = t + config.camera_marker.frame_period_ns;
@@ -192,6 +222,7 @@ std::string twin_summary_json(const std::string& scenario, std::uint32_t seed, c
   j.end_object();
   j.key("ir_commands").value(n(r.ir_commands));
   j.key("late_ticks").value(n(r.late_ticks));
+  j.key("head_updates").value(n(r.head_updates));
   j.key("truth_rows").value(n(r.truth_rows));
   j.end_object();
   return j.str() + "\n";

@@ -82,6 +82,7 @@ TEST(Twin, RendersCamerasMovesTheHumanoidOnTheHostsCommandsAndEndsWhenTheHostHas
   }
   sim::TwinOptions o;
   o.boards = sim::TwinBoards::kNone;
+  o.follow_head = false;  // no CAN interface here
   o.host_gone_after_ns = 300'000'000;
   o.truth_csv = dir / "truth.csv";
   std::atomic<int> floor_frames{0}, marker_frames{0};
@@ -134,6 +135,7 @@ TEST(Twin, TheStopFlagEndsIt) {
   loop::HostConfig config = loop::load_host_config(source("config/twin.yaml"));
   sim::TwinOptions o;
   o.boards = sim::TwinBoards::kNone;
+  o.follow_head = false;  // no CAN interface here
   o.ir = sim::TwinIr::kNone;
   std::atomic<bool> stop{false};
   o.stop_requested = &stop;

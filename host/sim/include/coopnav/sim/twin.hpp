@@ -5,12 +5,18 @@
 //   boards   the world's wheel and pan-tilt boards (the firmware cores on
 //            their plants) bridged to a SocketCAN interface (CanBridge), or
 //            none (TwinBoards::kNone: real coopnav-board processes are on the
-//            bus, and the simulated robot does not move)
+//            bus, and the simulated robot does not move; its head follows the
+//            real pan-tilt board's PANTILT_STATUS on can.interface unless
+//            follow_head is false)
 //   cameras  each camera rendered at its configured frame period and handed
 //            to `floor_out` / `marker_out` (`coopnav twin`: a V4L2 output
 //            device, YUYV as a UVC webcam gives it)
 //   IRTrans  the world's server on the configured port (TwinIr::kSim), or
 //            none: the humanoid then never moves
+//
+// With neither boards nor IR nothing in the world moves: each camera's frame
+// is rendered once and written again at the camera's rate (a still scene at
+// a fraction of the cost, for slow machines and emulators).
 //
 // One thread: the world advances in 1 ms ticks to the wall clock
 // (CLOCK_MONOTONIC), pumps CAN both ways each tick, renders and writes the
@@ -51,6 +57,7 @@ struct TwinOptions {
   std::uint32_t seed = 1;
   TwinBoards boards = TwinBoards::kSim;
   TwinIr ir = TwinIr::kSim;
+  bool follow_head = true;                         // TwinBoards::kNone: the head at the real board's reported angles
   std::function<void(const cv::Mat&)> floor_out;   // CV_8UC1 frames; may be empty
   std::function<void(const cv::Mat&)> marker_out;  // CV_8UC3 frames; may be empty
   const std::atomic<bool>* stop_requested = nullptr;
@@ -80,7 +87,9 @@ struct TwinResult {
   std::uint64_t frames_floor = 0, frames_marker = 0;
   std::uint64_t can_from_host = 0, can_to_host = 0;
   std::uint64_t ir_commands = 0;
-  std::uint64_t late_ticks = 0;  // ticks run more than one period late (the world fell behind the wall clock)
+  std::uint64_t late_ticks = 0;
+  std::uint64_t head_updates = 0;  // TwinBoards::kNone: head angles taken from the real board  // ticks run more than
+                                   // one period late (the world fell behind the wall clock)
   double humanoid_max_lateral_deviation_m = 0.0;  // from the mission path, over the whole run
   double humanoid_final_position_error_m = 0.0;   // to the path's end point
   double humanoid_final_heading_error_deg = 0.0;

@@ -147,8 +147,16 @@ class SimWorld {
   // Ground truth.
   const coopnav::Pose2D& T_world_robot() const noexcept { return robot_.pose(); }
   const coopnav::Pose2D& T_world_humanoid() const noexcept { return humanoid_.pose(); }
-  double pan_rad() const noexcept { return pantilt_->pan_rad(); }
-  double tilt_rad() const noexcept { return pantilt_->tilt_rad(); }
+  double pan_rad() const noexcept { return head_override_ ? head_pan_rad_ : pantilt_->pan_rad(); }
+  double tilt_rad() const noexcept { return head_override_ ? head_tilt_rad_ : pantilt_->tilt_rad(); }
+  // The head at these angles from now on, whatever the simulated pan-tilt
+  // board does: for a world whose pan-tilt board is a real one on the bus
+  // (the twin's --boards none follows its PANTILT_STATUS).
+  void set_head_angles(double pan_rad, double tilt_rad) noexcept {
+    head_override_ = true;
+    head_pan_rad_ = pan_rad;
+    head_tilt_rad_ = tilt_rad;
+  }
   Eigen::Isometry3d T_world_floor_camera() const noexcept;
   Eigen::Isometry3d T_world_marker_camera() const noexcept;
   Eigen::Isometry3d T_world_marker() const noexcept;
@@ -189,6 +197,8 @@ class SimWorld {
 
   WorldScenario scenario_;
   std::uint32_t seed_;
+  bool head_override_ = false;
+  double head_pan_rad_ = 0.0, head_tilt_rad_ = 0.0;
   SimWorldOptions options_;
   std::unique_ptr<can::InProcessBus> bus_;
   CanPort* host_node_ = nullptr;
