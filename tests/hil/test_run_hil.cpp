@@ -220,7 +220,8 @@ class Rig {
                   static_cast<unsigned>(coopnav::proto::PantiltCmd::kId),
                   static_cast<unsigned>(coopnav::proto::HostHeartbeat::kId),
                   static_cast<unsigned>(coopnav::proto::EmergencyStop::kId));
-    dump_ = std::make_unique<coopnav::hil::Candump>(vcan_.name(), filters);
+    filters_ = filters;
+    dump_ = std::make_unique<coopnav::hil::Candump>(vcan_.name(), filters_);
   }
   ~Rig() {
     run_.reset();
@@ -288,6 +289,7 @@ class Rig {
   fs::path dir_, config_;
   std::unique_ptr<coopnav::hil::ChildProcess> twin_;
   std::vector<std::unique_ptr<coopnav::hil::ChildProcess>> boards_;
+  std::string filters_;
   std::unique_ptr<coopnav::hil::Candump> dump_;
   std::unique_ptr<coopnav::hil::ChildProcess> run_;
 };
@@ -537,6 +539,8 @@ TEST(RunHil, TheCanInterfaceDownBrieflyIsReopenedAndTheMissionGoesOn) {
   rig.vcan_.set_up(false);
   std::this_thread::sleep_for(50ms);
   rig.vcan_.set_up(true);
+  rig.dump_->stop();  // candump ends when its interface goes down: a new one
+  rig.dump_ = std::make_unique<coopnav::hil::Candump>(rig.vcan_.name(), rig.filters_);
   std::this_thread::sleep_for(5s);
   double t_sig = 0, t_real = 0;
   const coopnav::hil::ExitStatus st = rig.stop_run(SIGINT, t_sig, t_real);
@@ -546,11 +550,9 @@ TEST(RunHil, TheCanInterfaceDownBrieflyIsReopenedAndTheMissionGoesOn) {
   STRCMP_CONTAINS("stopped by the operator", out.c_str());  // not the heartbeat rule
   const std::string summary = read_file(rig.dir_ / "run" / "summary.json");
   CHECK_TEXT(summary.find("\"reopens\":0") == std::string::npos, summary.c_str());
-  // The bus carried commands again after it came back.
-  const auto frames = rig.dump_->stop();
+  // The bus carried the host's commands again after it came back.
   std::size_t late = 0;
-  for (const auto& f : frames)
-    if (is_wheel_command(f) && f.t_s > t_real - 4.0) ++late;
+  for (const auto& f : rig.dump_->stop()) late += is_wheel_command(f) ? 1 : 0;
   CHECK(late > 5);
 }
 
