@@ -2,7 +2,7 @@
 #
 #   coopnav_add_hil_test(NAME <name> SOURCES <files...> [LIBS <targets...>]
 #                        [TIMEOUT <s>] [ARGS <args...>] [PROCESSORS <n>]
-#                        [DEPENDS <targets...>] [V4L2])
+#                        [DEPENDS <targets...>] [LABELS <labels...>] [V4L2])
 #
 # Builds a CppUTest executable (main: tests/support/cpputest_main.cpp) linked
 # with coopnav_hil_support (tests/hil/support: RAII vcan interface with a
@@ -23,6 +23,8 @@
 #               they are built first. Pass their paths to the test with
 #               target_compile_definitions(<name> PRIVATE
 #                 MY_BOARD_EXE="$<TARGET_FILE:my_board>").
+#   LABELS      more CTest labels besides "hil" (e.g. release-only: tools/check
+#               runs it in the release build only, not under the sanitizers)
 #   V4L2        the test needs the two V4L2 loopback devices (coopnav-twin-0/1)
 #               rather than vcan: tools/hil-run --v4l2 (directly when this
 #               kernel has them, else the VM with tools/vcan-vm --v4l2). The
@@ -38,7 +40,7 @@ set(COOPNAV_HIL_RUN ${CMAKE_SOURCE_DIR}/tools/hil-run)
 set(COOPNAV_VCAN_VM_CACHE ${CMAKE_BINARY_DIR}/vcan-vm)
 
 function(coopnav_add_hil_test)
-  cmake_parse_arguments(T "V4L2" "NAME;TIMEOUT;PROCESSORS" "SOURCES;LIBS;ARGS;DEPENDS" ${ARGN})
+  cmake_parse_arguments(T "V4L2" "NAME;TIMEOUT;PROCESSORS" "SOURCES;LIBS;ARGS;DEPENDS;LABELS" ${ARGN})
   if(NOT T_NAME OR NOT T_SOURCES)
     message(FATAL_ERROR "coopnav_add_hil_test needs NAME and SOURCES")
   endif()
@@ -64,7 +66,7 @@ function(coopnav_add_hil_test)
   add_test(NAME ${T_NAME}
            COMMAND ${COOPNAV_HIL_RUN} --name ${T_NAME} --cache ${COOPNAV_VCAN_VM_CACHE} ${run_options}
                    --timeout ${T_TIMEOUT} -- $<TARGET_FILE:${T_NAME}> -v ${T_ARGS})
-  set_tests_properties(${T_NAME} PROPERTIES LABELS hil TIMEOUT ${ctest_timeout}
+  set_tests_properties(${T_NAME} PROPERTIES LABELS "hil;${T_LABELS}" TIMEOUT ${ctest_timeout}
                        PROCESSORS ${T_PROCESSORS}
                        # One HIL test at a time: each may boot a VM, and their
                        # timing checks must not share two cores with another VM.
