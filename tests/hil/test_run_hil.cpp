@@ -596,3 +596,39 @@ TEST(RunHil, TheIrServerKilledAndRestartedIsReconnected) {
   CHECK(after.size() >= 2);  // the reconnect's command and the final `stop`
   CHECK(after.back() == coopnav::ir::HumanoidCommand::kStop);
 }
+
+// `coopnav run` killed (SIGKILL: no stop cycles, no `stop`) while the robot
+// drives: the wheel boards' own command watchdogs take over. Each reports
+// TIMEOUT in its heartbeat (State, bits 0-2) within its watchdog (1 s in this
+// rig, lengthened for the emulated VM; 100 ms by default) plus one
+// heartbeat period, and never before the kill.
+TEST(RunHil, SigkillOfTheHostLeavesTheWheelsToTheBoardsWatchdogs) {
+  Rig rig(0.9);
+  rig.start_run();
+  CHECK_TEXT(rig.wait_for_moving_wheels(40, 120s), rig.run_->output().c_str());
+  const double t_kill = realtime_s();
+  rig.run_->signal(SIGKILL);
+  rig.run_->wait(10s);
+  std::this_thread::sleep_for(3s);
+  constexpr std::uint8_t kTimeout = 3;  // VAL_ ... State 3 "TIMEOUT" (protocols/coopnav.dbc)
+  double first_timeout[2] = {-1, -1};
+  bool timeout_before_kill = false;
+  for (const auto& f : rig.dump_->stop()) {
+    const int w = f.id == coopnav::proto::Heartbeat::kIds[0] ? 0 : f.id == coopnav::proto::Heartbeat::kIds[1] ? 1 : -1;
+    if (w < 0 || f.data.empty() || (f.data[0] & 0x7) != kTimeout) continue;
+    if (f.t_s < t_kill) timeout_before_kill = true;
+    if (f.t_s >= t_kill && first_timeout[w] < 0) first_timeout[w] = f.t_s - t_kill;
+  }
+  std::printf("wheel boards in TIMEOUT %.3f s (left) and %.3f s (right) after the host was killed\n", first_timeout[0],
+              first_timeout[1]);
+  CHECK_FALSE(timeout_before_kill);
+  for (const double t : first_timeout) {
+    CHECK(t >= 0.0);
+    CHECK(t <= 1.0 + 0.1 + 0.3);  // watchdog + one heartbeat period + the emulator's scheduling
+  }
+  // Nothing was renamed: the killed run leaves its trajectory in .part, whole rows.
+  const Csv t = read_csv(rig.dir_ / "run" / "trajectory.csv.part");
+  CHECK_FALSE(fs::exists(rig.dir_ / "run" / "trajectory.csv"));
+  CHECK(t.header.size() == 21);
+  std::printf("trajectory.csv.part after SIGKILL: %zu whole rows\n", t.rows.size());
+}
