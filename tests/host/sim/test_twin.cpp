@@ -95,13 +95,21 @@ TEST(Twin, RendersCamerasMovesTheHumanoidOnTheHostsCommandsAndEndsWhenTheHostHas
     sizes_ok = sizes_ok && m.type() == CV_8UC3 && m.cols == config.camera_marker.intrinsics.width_px;
     ++marker_frames;
   };
-  // The host: connects, has the humanoid walk for 1.5 s, stops it, goes.
+  // The host: connects (once the twin's world, and its server, is up: slow
+  // under the sanitizers), has the humanoid walk for 1.5 s, stops it, goes.
   std::thread host([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
     ir::IrLinkConfig l;
     l.port = config.ir.port;
     ir::IrLink link(l);
-    link.start();
+    for (int attempt = 0;; ++attempt) {
+      try {
+        link.start();
+        break;
+      } catch (const std::runtime_error&) {
+        if (attempt > 200) throw;
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      }
+    }
     link.request(ir::HumanoidCommand::kWalkForward);
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));
     link.request(ir::HumanoidCommand::kStop);
@@ -139,13 +147,10 @@ TEST(Twin, TheStopFlagEndsIt) {
   o.ir = sim::TwinIr::kNone;
   std::atomic<bool> stop{false};
   o.stop_requested = &stop;
-  std::thread stopper([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    stop = true;
-  });
+  // Set on the twin's first progress report, about a second into its run.
+  o.progress = [&](double, std::uint64_t, std::uint64_t) { stop = true; };
   const sim::TwinResult r = sim::run_twin(ws, config, o);
-  stopper.join();
   STRCMP_EQUAL("stopped (SIGINT/SIGTERM)", r.end_reason.c_str());
-  CHECK(r.duration_s > 0.2 && r.duration_s < 5.0);
+  CHECK(r.duration_s > 0.5 && r.duration_s < 5.0);
   DOUBLES_EQUAL(0.0, r.humanoid_walked_m, 0.0);
 }
