@@ -39,3 +39,29 @@ if(COOPNAV_ARM_GXX)
 else()
   message(STATUS "arm-none-eabi-g++ not found: test_protocol_arm_compile not registered")
 endif()
+
+# Property tests of the generator (tests/protocol/dbcgen_properties.py, Hypothesis):
+# generated DBC text gives a header that compiles or a FILE:LINE refusal.
+# Label `property` only: tools/check runs it once, in the debug build.
+# Needs a Python with Debian's python3-hypothesis (tools/setup): the build's
+# interpreter, or /usr/bin/python3 when that one lacks the module (a pyenv
+# python3 first in PATH, say).
+set(COOPNAV_HYPOTHESIS_PYTHON "")
+foreach(candidate IN ITEMS ${COOPNAV_PYTHON} /usr/bin/python3)
+  execute_process(COMMAND ${candidate} -c "import hypothesis" RESULT_VARIABLE no_hypothesis OUTPUT_QUIET ERROR_QUIET)
+  if(no_hypothesis EQUAL 0)
+    set(COOPNAV_HYPOTHESIS_PYTHON ${candidate})
+    break()
+  endif()
+endforeach()
+if(COOPNAV_HYPOTHESIS_PYTHON)
+  add_test(NAME test_dbcgen_properties
+    COMMAND ${COOPNAV_HYPOTHESIS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/dbcgen_properties.py
+      ${COOPNAV_DBCGEN} ${CMAKE_CXX_COMPILER} ${CMAKE_SOURCE_DIR}/shared/include --examples 60)
+else()
+  # Registered anyway, so a machine without the module fails loudly instead of skipping.
+  add_test(NAME test_dbcgen_properties
+    COMMAND ${CMAKE_COMMAND} -E echo "test_dbcgen_properties: no Python with hypothesis (tools/setup installs python3-hypothesis)")
+  set_tests_properties(test_dbcgen_properties PROPERTIES WILL_FAIL ON)
+endif()
+set_tests_properties(test_dbcgen_properties PROPERTIES LABELS property TIMEOUT 300)
