@@ -58,7 +58,7 @@ inline cv::Mat image_from(const std::uint8_t* data, std::size_t size, int type, 
         for (int c = 0; c < image.cols; ++c) {
           for (int ch = 0; ch < channels; ++ch) {
             const int src_ch = file_channels == 3 ? ch : 0;
-            const std::size_t i = at + (static_cast<std::size_t>(r) * image.cols + c) * file_channels + src_ch;
+            const std::size_t i = at + static_cast<std::size_t>((r * image.cols + c) * file_channels + src_ch);
             image.ptr<std::uint8_t>(r)[c * channels + ch] = i < size ? data[i] : 0;
           }
         }

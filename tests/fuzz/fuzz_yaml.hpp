@@ -23,7 +23,8 @@ inline void check_refusal(const std::string& message, const std::string& source,
   const std::string_view rest = std::string_view(message).substr(source.size() + 1);
   if (!rest.empty() && rest[0] >= '0' && rest[0] <= '9') {
     std::size_t line = 0, i = 0;
-    while (i < rest.size() && i < 9 && rest[i] >= '0' && rest[i] <= '9') line = line * 10 + (rest[i++] - '0');
+    while (i < rest.size() && i < 9 && rest[i] >= '0' && rest[i] <= '9')
+      line = line * 10 + static_cast<std::size_t>(rest[i++] - '0');
     std::size_t lines = 1;
     for (char c : text) lines += (c == '\n' || c == '\r') ? 1 : 0;
     FUZZ_CHECK(line >= 1 && line <= lines + 1,

@@ -4,7 +4,7 @@
 //     frame_from(), made with the generated codec (protocols/coopnav.dbc) as
 //     the host and the boards send them;
 //   - real rendered frames of the simulator: the floor camera (PGM, gray) and
-//     the marker camera (PPM, BGR stored as PPM's RGB) of
+//     the marker camera (PPM at half size, BGR stored as PPM's RGB) of
 //     tools/scenarios/straight5m.yaml, at a few robot poses.
 // Run once by hand when the formats change (tools/fuzz --help says how):
 //   build/fuzz/tests/fuzz/make_seeds SOURCE_DIR
@@ -19,6 +19,7 @@
 #include <vector>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "coopnav/protocol.hpp"
 #include "coopnav/sim/floor_camera.hpp"
@@ -49,9 +50,11 @@ void put(std::vector<std::uint8_t>& out, const CanFrame& f) {
   for (std::uint8_t b : f.data) out.push_back(b);
 }
 
-CanFrame odometry(std::uint8_t node, std::int32_t count, std::uint8_t sequence, float velocity) {
+// `count` taken modulo 2^24 into the signal's signed range, as a board sends it.
+CanFrame odometry(std::uint8_t node, std::int64_t count, std::uint8_t sequence, float velocity) {
+  constexpr std::int64_t kModulus = std::int64_t{1} << 24;
   proto::WheelOdometry m;
-  m.encoder_count = count;
+  m.encoder_count = static_cast<std::int32_t>(((count + kModulus / 2) % kModulus + kModulus) % kModulus - kModulus / 2);
   m.sequence = sequence;
   m.measured_velocity_rad_s = velocity;
   m.pwm_duty = 0.3F;
@@ -208,6 +211,8 @@ void image_seeds() {
   sim::SimWorld world(ws, 1, options);
   cv::Mat bgr;
   world.render_marker(bgr);
+  // Half size (the corpus stays small; the detector takes any size).
+  cv::resize(cv::Mat(bgr), bgr, cv::Size(bgr.cols / 2, bgr.rows / 2), 0, 0, cv::INTER_AREA);
   write_pnm("rhombus_detector", "sim-marker-0.ppm", bgr);
   // The green channel: the red marker dark on a light surround (the gray detector's membership).
   cv::Mat marker_gray;

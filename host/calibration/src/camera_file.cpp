@@ -35,8 +35,27 @@ CameraIntrinsics read_camera_file(const std::string& path, double* rms_px) {
   }
   if (!opened) throw std::runtime_error("cannot read camera file '" + path + "'");
   cv::Mat K, D;
-  fs["camera_matrix"] >> K;
-  fs["distortion_coefficients"] >> D;
+  // A key that is not a matrix (a mapping without rows/cols/dt, say) makes
+  // OpenCV throw cv::Exception, and rows/cols that are not small integers
+  // make it allocate rows x cols first (gigabytes) and check the data after:
+  // both are refused here, naming the path and the key.
+  const auto read_matrix = [&](const char* key, cv::Mat& m) {
+    const cv::FileNode node = fs[key];
+    if (node.empty()) return;  // missing: the size checks below name it
+    const auto small = [](const cv::FileNode& n) {
+      return n.isInt() && static_cast<int>(n) >= 0 && static_cast<int>(n) <= 8;
+    };
+    if (!node.isMap() || !small(node["rows"]) || !small(node["cols"])) {
+      throw std::runtime_error("camera file '" + path + "': " + key + " is not a matrix of at most 8 x 8 values");
+    }
+    try {
+      node >> m;
+    } catch (const cv::Exception& e) {
+      throw std::runtime_error("camera file '" + path + "': " + key + " is not a matrix (" + e.err + ")");
+    }
+  };
+  read_matrix("camera_matrix", K);
+  read_matrix("distortion_coefficients", D);
   if (K.rows != 3 || K.cols != 3) {
     throw std::runtime_error("camera file '" + path + "': camera_matrix missing or not 3x3");
   }

@@ -28,7 +28,7 @@ void BoardLink::on_odometry(std::uint8_t node, const proto::WheelOdometry& odo) 
   }
   w.last_count = odo.encoder_count;
   w.last_sequence = odo.sequence;
-  w.measured_velocity_rad_s = odo.measured_velocity_rad_s;
+  w.measured_velocity_rad_s = static_cast<double>(odo.measured_velocity_rad_s);
 }
 
 void BoardLink::drain(std::int64_t now_ns) noexcept {
@@ -55,8 +55,8 @@ void BoardLink::drain(std::int64_t now_ns) noexcept {
       h.error_flags = hb.error_flags;
     } else if (proto::decode(frame, pts) == proto::DecodeStatus::kOk) {
       have_pantilt_ = true;
-      pan_rad_ = pts.pan_current_rad;
-      tilt_rad_ = pts.tilt_current_rad;
+      pan_rad_ = static_cast<double>(pts.pan_current_rad);
+      tilt_rad_ = static_cast<double>(pts.tilt_current_rad);
     }
   }
   if (n == kMaxFramesPerDrain) ++counters_.drain_limit_hits;

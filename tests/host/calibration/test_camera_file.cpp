@@ -71,6 +71,47 @@ TEST(CameraFile, NamesTheMissingKey) {
   std::remove(path.c_str());
 }
 
+// Found by tests/fuzz fuzz_camera_file (inputs in tests/fuzz/corpus/camera_file/regress-*).
+TEST(CameraFile, AKeyThatIsNotAMatrixIsRefusedWithTheFileNotAnOpenCvException) {
+  const std::string path = tempPath("not_a_matrix.yml");
+  {
+    std::ofstream f(path);
+    f << "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
+         "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 1., 0., 0., 0., 1., 0., 0., 0., "
+         "1. ]\n"
+         "distortion_coefficients: !!opencv-matrix\n   ro: 1\n";
+  }
+  try {
+    read_camera_file(path);
+    FAIL("no exception");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()).find(path) != std::string::npos);
+    CHECK(std::string(e.what()).find("distortion_coefficients") != std::string::npos);
+  }
+  std::remove(path.c_str());
+}
+
+TEST(CameraFile, RowsThatAreNotASmallIntegerAreRefusedBeforeOpenCvAllocates) {
+  const std::string path = tempPath("huge_rows.yml");
+  for (const char* rows : {"turn_done_deg4", "1000000", "-1", "2.5"}) {
+    {
+      std::ofstream f(path);
+      f << "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
+           "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 1., 0., 0., 0., 1., 0., 0., "
+           "0., 1. ]\n"
+           "distortion_coefficients: !!opencv-matrix\n   rows: "
+        << rows << "\n   cols: 1\n   dt: d\n   data: [ 0.1, -0.05, 0., 0. ]\n";
+    }
+    try {
+      read_camera_file(path);
+      FAIL("no exception");
+    } catch (const std::runtime_error& e) {
+      CHECK(std::string(e.what()).find("distortion_coefficients is not a matrix") != std::string::npos);
+    }
+  }
+  std::remove(path.c_str());
+}
+
 TEST(CameraFile, NamesAnUnwritablePath) {
   try {
     write_camera_file("/nonexistent-dir/camera.yml", calib_test::truthCamera(), 0.0);
