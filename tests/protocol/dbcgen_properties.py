@@ -29,6 +29,9 @@ import subprocess
 import sys
 import tempfile
 
+# Hypothesis keeps a cache folder (.hypothesis/) in the working directory; put it in /tmp instead.
+os.environ.setdefault("HYPOTHESIS_STORAGE_DIRECTORY", os.path.join(tempfile.gettempdir(), "coopnav-hypothesis"))
+
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
