@@ -27,6 +27,28 @@ function(coopnav_add_fuzz_target)
   set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT ${timeout})
 endfunction()
 
+# Build time (tools/check runs this build): the Eigen-heavy solvers no fuzz
+# target reaches (camera calibration, P4P) compile at -O0, still instrumented;
+# they are linked only because coopnav_loop links their libraries.
+set_source_files_properties(
+  ${CMAKE_SOURCE_DIR}/host/calibration/src/zhang_closed_form.cpp ${CMAKE_SOURCE_DIR}/host/calibration/src/refinement.cpp
+  ${CMAKE_SOURCE_DIR}/host/calibration/src/crossing_refiner.cpp ${CMAKE_SOURCE_DIR}/host/calibration/src/reprojection.cpp
+  ${CMAKE_SOURCE_DIR}/host/calibration/src/homography.cpp ${CMAKE_SOURCE_DIR}/host/calibration/src/line_grid_detector.cpp
+  ${CMAKE_SOURCE_DIR}/host/calibration/src/calibrate.cpp ${CMAKE_SOURCE_DIR}/host/calibration/src/pattern_spec.cpp
+  DIRECTORY ${CMAKE_SOURCE_DIR}/host/calibration PROPERTIES COMPILE_OPTIONS -O0)
+set_source_files_properties(
+  ${CMAKE_SOURCE_DIR}/host/pose/src/humanoid_pose.cpp ${CMAKE_SOURCE_DIR}/host/pose/src/kamata_p4p.cpp
+  ${CMAKE_SOURCE_DIR}/host/pose/src/pose_refine.cpp
+  DIRECTORY ${CMAKE_SOURCE_DIR}/host/pose PROPERTIES COMPILE_OPTIONS -O0)
+
+# The scenario readers without the rest of the simulator (renderers, boards,
+# telemetry): the two sources of host/sim that parse, in a library of their own.
+add_library(coopnav_fuzz_scenario_readers STATIC ${CMAKE_SOURCE_DIR}/host/sim/src/scenario.cpp
+                                                 ${CMAKE_SOURCE_DIR}/host/sim/src/world_spec.cpp)
+target_include_directories(coopnav_fuzz_scenario_readers PUBLIC ${CMAKE_SOURCE_DIR}/host/sim/include)
+target_link_libraries(coopnav_fuzz_scenario_readers PUBLIC coopnav_common coopnav_estimation coopnav_navigation
+  coopnav_vision coopnav_ir yaml-cpp opencv_core PRIVATE coopnav_warnings)
+
 # CAN receive paths: host gate, host loop, the boards.
 coopnav_add_fuzz_target(NAME protocol_rx_filter SOURCES fuzz_protocol_rx_filter.cpp LIBS coopnav_can)
 coopnav_add_fuzz_target(NAME board_link SOURCES fuzz_board_link.cpp LIBS coopnav_loop)
@@ -40,7 +62,7 @@ coopnav_add_fuzz_target(NAME yaml_document SOURCES fuzz_yaml_document.cpp LIBS c
   ARGS -max_len=8192 -dict=${CMAKE_CURRENT_SOURCE_DIR}/yaml.dict)
 coopnav_add_fuzz_target(NAME host_config SOURCES fuzz_host_config.cpp LIBS coopnav_loop
   ARGS -max_len=16384 -dict=${CMAKE_CURRENT_SOURCE_DIR}/yaml.dict)
-coopnav_add_fuzz_target(NAME scenario SOURCES fuzz_scenario.cpp LIBS coopnav_sim
+coopnav_add_fuzz_target(NAME scenario SOURCES fuzz_scenario.cpp LIBS coopnav_fuzz_scenario_readers
   ARGS -max_len=16384 -dict=${CMAKE_CURRENT_SOURCE_DIR}/yaml.dict)
 coopnav_add_fuzz_target(NAME camera_file SOURCES fuzz_camera_file.cpp LIBS coopnav_calibration
   ARGS -max_len=4096 -dict=${CMAKE_CURRENT_SOURCE_DIR}/yaml.dict)

@@ -20,8 +20,10 @@ using namespace coopnav;
 
 namespace {
 
-void check_unique(const YAML::Node& node, int depth) {
+// Each collection once (an alias is its anchored node: the same text position).
+void check_unique(const YAML::Node& node, int depth, std::set<int>& visited) {
   if (depth > 200) return;  // deeper trees are checked by the parser alone
+  if ((node.IsMap() || node.IsSequence()) && !visited.insert(node.Mark().pos).second) return;
   if (node.IsMap()) {
     std::set<std::string> keys;
     for (const auto& kv : node) {
@@ -29,10 +31,10 @@ void check_unique(const YAML::Node& node, int depth) {
         FUZZ_CHECK(keys.insert(kv.first.Scalar()).second,
                    "an accepted document gives the key '" + kv.first.Scalar() + "' twice");
       }
-      check_unique(kv.second, depth + 1);
+      check_unique(kv.second, depth + 1, visited);
     }
   } else if (node.IsSequence()) {
-    for (const auto& item : node) check_unique(item, depth + 1);
+    for (const auto& item : node) check_unique(item, depth + 1, visited);
   }
 }
 
@@ -43,7 +45,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string source = "fuzz.yaml";
   YAML::Node root;
   const bool ok = fuzz::accepted_or_refused(text, source, [&] { root = parse_yaml_document(text, source); });
-  if (ok) check_unique(root, 0);
+  std::set<int> visited;
+  if (ok) check_unique(root, 0, visited);
   // The same text again: the same verdict.
   bool again = true;
   try {

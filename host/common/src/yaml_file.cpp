@@ -15,16 +15,20 @@ namespace {
 // Every mapping of the tree, depth first: no key twice. The key is named by
 // its path from the root ("robot.baseline_m", "mission.legs[1].turn_deg"), as
 // the typed readers name keys. Iterative: a deeply nested document cannot
-// overflow the stack here.
+// overflow the stack here. Each collection is visited once: an alias (*a) is
+// the anchored node itself (same position in the text), so a document of
+// aliases of aliases (2^n paths through n lines) costs O(n), not O(2^n).
 void check_unique_keys_everywhere(const YAML::Node& root, const std::string& source) {
   struct Pending {
     YAML::Node node;
     std::string path;
   };
   std::vector<Pending> pending{{root, ""}};
+  std::set<int> visited;  // text positions of the collections checked
   while (!pending.empty()) {
     const Pending p = pending.back();
     pending.pop_back();
+    if ((p.node.IsMap() || p.node.IsSequence()) && !visited.insert(p.node.Mark().pos).second) continue;
     if (p.node.IsMap()) {
       std::set<std::string> seen;
       for (const auto& kv : p.node) {

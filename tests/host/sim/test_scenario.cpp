@@ -160,6 +160,22 @@ TEST(Scenario, AKeyGivenTwiceIsRejectedWithBothLines) {
   CHECK_TEXT(contains(nested, "test.yaml:4: key 'floor.appearance': given twice (first on line 3)"), nested.c_str());
 }
 
+// Found by tests/fuzz (fuzz_host_config ran out of memory): the duplicate-key
+// check walked every path through aliases, 2^n of them for n lines of aliases
+// of aliases. Each collection is checked once now; a key given twice inside an
+// aliased mapping is still named.
+TEST(Scenario, AliasesOfAliasesAreCheckedOnceNotOncePerPath) {
+  std::string aliases = "x0: &a0 {k: 1, j: 2}\n";
+  for (int i = 1; i <= 40; ++i) {
+    aliases += "x" + std::to_string(i) + ": &a" + std::to_string(i) + " {p: *a" + std::to_string(i - 1) + ", q: *a" +
+               std::to_string(i - 1) + "}\n";
+  }
+  const std::string e = error_of(aliases);  // 2^40 paths: returns only if each node is visited once
+  CHECK_TEXT(contains(e, "unknown key") || contains(e, "key 'x0'"), e.c_str());
+  const std::string twice = error_of("x0: &a {k: 1, k: 2}\nx1: *a\n");
+  CHECK_TEXT(contains(twice, "test.yaml:1: key 'x0.k': given twice (first on line 1)"), twice.c_str());
+}
+
 TEST(Scenario, ASecondDocumentIsRejected) {
   const std::string e = error_of(kValid + "---\nseed: 5\n");
   CHECK_TEXT(contains(e, "a second YAML document"), e.c_str());
