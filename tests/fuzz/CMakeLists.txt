@@ -42,9 +42,10 @@ set_source_files_properties(
   DIRECTORY ${CMAKE_SOURCE_DIR}/host/pose PROPERTIES COMPILE_OPTIONS -O0)
 
 # The scenario readers without the rest of the simulator (renderers, boards,
-# telemetry): the two sources of host/sim that parse, in a library of their own.
+# telemetry): the sources of host/sim that parse (and floor_renderer.cpp for
+# the floor lines' canonical form and grids), in a library of their own.
 add_library(coopnav_fuzz_scenario_readers STATIC ${CMAKE_SOURCE_DIR}/host/sim/src/scenario.cpp
-                                                 ${CMAKE_SOURCE_DIR}/host/sim/src/world_spec.cpp)
+  ${CMAKE_SOURCE_DIR}/host/sim/src/world_spec.cpp ${CMAKE_SOURCE_DIR}/host/sim/src/floor_renderer.cpp)
 target_include_directories(coopnav_fuzz_scenario_readers PUBLIC ${CMAKE_SOURCE_DIR}/host/sim/include)
 target_link_libraries(coopnav_fuzz_scenario_readers PUBLIC coopnav_common coopnav_estimation coopnav_navigation
   coopnav_vision coopnav_ir yaml-cpp opencv_core PRIVATE coopnav_warnings)
