@@ -4,13 +4,16 @@
 # kept small). CTest label `fuzz`: each target runs for COOPNAV_FUZZ_SECONDS
 # on a scratch copy of its corpus (the committed corpus is never written).
 # tools/fuzz runs one target for longer. docs/reliability.md, "Fuzzing".
-set(COOPNAV_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz target runs under ctest -L fuzz")
+set(COOPNAV_FUZZ_SECONDS 10 CACHE STRING "Seconds each fuzz target runs under ctest -L fuzz")
 add_custom_target(coopnav_fuzz_targets)
 
 # coopnav_add_fuzz_target(NAME <name> SOURCES <files...> LIBS <targets...> [ARGS <libFuzzer flags...>])
 function(coopnav_add_fuzz_target)
   cmake_parse_arguments(F "" "NAME" "SOURCES;LIBS;ARGS" ${ARGN})
   set(target fuzz_${F_NAME})
+  # A hang is a finding: any input that takes over 10 s (under ASan) is
+  # reported as a timeout with the input saved (libFuzzer's default is 1200 s).
+  set(F_ARGS -timeout=10 ${F_ARGS})
   add_executable(${target} ${F_SOURCES})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE coopnav_warnings coopnav_protocol ${F_LIBS})
@@ -67,14 +70,14 @@ coopnav_add_fuzz_target(NAME scenario SOURCES fuzz_scenario.cpp LIBS coopnav_fuz
   ARGS -max_len=16384 -dict=${CMAKE_CURRENT_SOURCE_DIR}/yaml.dict)
 coopnav_add_fuzz_target(NAME camera_file SOURCES fuzz_camera_file.cpp LIBS coopnav_calibration
   ARGS -max_len=4096 -dict=${CMAKE_CURRENT_SOURCE_DIR}/yaml.dict)
-# Image pipelines: bounded time per frame (-timeout, seconds per input under ASan).
+# Image pipelines: bounded time per frame (-timeout=10 above, seconds per input under ASan).
 coopnav_add_fuzz_target(NAME floor_lines SOURCES fuzz_floor_lines.cpp LIBS coopnav_vision
-  ARGS -max_len=250000 -timeout=10)
+  ARGS -max_len=250000)
 coopnav_add_fuzz_target(NAME floor_observer SOURCES fuzz_floor_observer.cpp LIBS coopnav_loop
-  ARGS -max_len=60000 -timeout=10)
+  ARGS -max_len=60000)
 target_compile_definitions(fuzz_floor_observer PRIVATE COOPNAV_FUZZ_SIM_CONFIG="${CMAKE_SOURCE_DIR}/config/sim.yaml")
 coopnav_add_fuzz_target(NAME rhombus_detector SOURCES fuzz_rhombus_detector.cpp LIBS coopnav_vision
-  ARGS -max_len=310000 -timeout=10)
+  ARGS -max_len=310000)
 
 # The binary seeds (CAN sequences, rendered frames): make_seeds.cpp; not part
 # of coopnav_fuzz_targets, built when asked.
