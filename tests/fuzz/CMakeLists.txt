@@ -54,10 +54,10 @@ target_link_libraries(coopnav_fuzz_scenario_readers PUBLIC coopnav_common coopna
   coopnav_vision coopnav_ir yaml-cpp opencv_core PRIVATE coopnav_warnings)
 
 # CAN receive paths: host gate, host loop, the boards.
-coopnav_add_fuzz_target(NAME protocol_rx_filter SOURCES fuzz_protocol_rx_filter.cpp LIBS coopnav_can)
-coopnav_add_fuzz_target(NAME board_link SOURCES fuzz_board_link.cpp LIBS coopnav_loop)
+coopnav_add_fuzz_target(NAME protocol_rx_filter SOURCES fuzz_protocol_rx_filter.cpp LIBS coopnav_can ARGS -max_len=4096)
+coopnav_add_fuzz_target(NAME board_link SOURCES fuzz_board_link.cpp LIBS coopnav_loop ARGS -max_len=4096)
 coopnav_add_fuzz_target(NAME firmware_rx SOURCES fuzz_firmware_rx.cpp
-  LIBS coopnav_firmware_core coopnav_firmware_fake)
+  LIBS coopnav_firmware_core coopnav_firmware_fake ARGS -max_len=4096)
 # IRTrans line parsers: the client's replies, the simulator's server.
 coopnav_add_fuzz_target(NAME irtrans_client SOURCES fuzz_irtrans_client.cpp LIBS coopnav_ir ARGS -max_len=4096)
 coopnav_add_fuzz_target(NAME irtrans_server SOURCES fuzz_irtrans_server.cpp LIBS coopnav_ir ARGS -max_len=4096)

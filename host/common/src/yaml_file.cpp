@@ -6,7 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <vector>
+
+#include <yaml-cpp/eventhandler.h>
 
 namespace coopnav {
 
@@ -55,6 +58,47 @@ void check_unique_keys_everywhere(const YAML::Node& root, const std::string& sou
   }
 }
 
+// yaml-cpp 0.7 (Debian 12) never returns from some malformed texts: a ','
+// where a block node is expected (a line "," at the top level, after a
+// sequence item or a flow mapping) makes its parser create nodes forever,
+// taking all memory (found by tests/fuzz). This pass parses the text with a
+// handler that only counts events and stops the parser after more events
+// than the text can hold (a real document has well under one per byte);
+// then the text is loaded for real. Throws YAML::ParserException at the
+// event's mark.
+class EventBudget final : public YAML::EventHandler {
+ public:
+  explicit EventBudget(std::size_t text_bytes) noexcept : budget_(4 * text_bytes + 16) {}
+  void OnDocumentStart(const YAML::Mark& m) override { spend(m); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { spend(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { spend(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { spend(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    spend(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    spend(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void spend(const YAML::Mark& m) {
+    if (budget_ == 0) throw YAML::ParserException(m, "the parser makes no progress here (a stray ','?)");
+    --budget_;
+  }
+  std::size_t budget_;
+};
+
+void check_parser_progress(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  EventBudget budget(text.size());
+  while (parser.HandleNextDocument(budget)) {
+  }
+}
+
 // The line (1-based) of the last "---" marker at or before `line`: where the
 // second document of a text begins.
 int document_marker_line(const std::string& text, int line) {
@@ -97,6 +141,7 @@ YAML::Node parse_yaml_document(const std::string& text, const std::string& sourc
   }
   std::vector<YAML::Node> docs;
   try {
+    check_parser_progress(text);
     docs = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);

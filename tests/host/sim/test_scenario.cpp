@@ -176,6 +176,15 @@ TEST(Scenario, AliasesOfAliasesAreCheckedOnceNotOncePerPath) {
   CHECK_TEXT(contains(twice, "test.yaml:1: key 'x0.k': given twice (first on line 1)"), twice.c_str());
 }
 
+// Found by tests/fuzz (fuzz_scenario hung): Debian's yaml-cpp 0.7 never
+// returns from a ',' where a block node is expected; refused at its line.
+TEST(Scenario, AStrayCommaIsRefusedInsteadOfHangingTheParser) {
+  for (const char* text : {",", "seed: 1\n---\n,", "- 1\n,", "{seed: 1}\n,", "# comment\n,"}) {
+    const std::string e = error_of(text);
+    CHECK_TEXT(contains(e, "test.yaml:") && contains(e, "not valid YAML"), e.c_str());
+  }
+}
+
 TEST(Scenario, ASecondDocumentIsRejected) {
   const std::string e = error_of(kValid + "---\nseed: 5\n");
   CHECK_TEXT(contains(e, "a second YAML document"), e.c_str());
