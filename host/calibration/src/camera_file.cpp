@@ -28,9 +28,11 @@ void write_camera_file(const std::string& path, const CameraIntrinsics& camera, 
 CameraIntrinsics read_camera_file(const std::string& path, double* rms_px) {
   cv::FileStorage fs;
   bool opened = false;
+  // OpenCV's parser throws cv::Exception on most malformed files, and
+  // std::length_error on some (found by tests/fuzz fuzz_camera_file).
   try {
     opened = fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception&) {
+  } catch (const std::exception&) {
     opened = false;
   }
   if (!opened) throw std::runtime_error("cannot read camera file '" + path + "'");
@@ -52,6 +54,8 @@ CameraIntrinsics read_camera_file(const std::string& path, double* rms_px) {
       node >> m;
     } catch (const cv::Exception& e) {
       throw std::runtime_error("camera file '" + path + "': " + key + " is not a matrix (" + e.err + ")");
+    } catch (const std::exception& e) {
+      throw std::runtime_error("camera file '" + path + "': " + key + " is not a matrix (" + e.what() + ")");
     }
   };
   read_matrix("camera_matrix", K);

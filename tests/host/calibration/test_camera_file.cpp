@@ -112,6 +112,22 @@ TEST(CameraFile, RowsThatAreNotASmallIntegerAreRefusedBeforeOpenCvAllocates) {
   std::remove(path.c_str());
 }
 
+TEST(CameraFile, AFileOpenCvsParserThrowsLengthErrorOnIsRefusedAsUnreadable) {
+  const std::string path = tempPath("length_error.yml");
+  {
+    std::ofstream f(path);
+    f << "%YAML:1.0\n---\nimage_width: 160\nk: !!opencv-matrix\n   rows: 3\n   : adat[ 1.3%YAML:1.0\n---\n"
+         "image_width: 160\n";
+  }
+  try {
+    read_camera_file(path);
+    FAIL("no exception");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()).find(path) != std::string::npos);
+  }
+  std::remove(path.c_str());
+}
+
 TEST(CameraFile, NamesAnUnwritablePath) {
   try {
     write_camera_file("/nonexistent-dir/camera.yml", calib_test::truthCamera(), 0.0);
