@@ -3,8 +3,9 @@
 // and re-acquisition paths run too.
 //
 // Invariants (rhombus_detector.hpp):
-//  - kFound: four finite vertices and a finite centroid inside the image
-//    (a detection never touches the border), finite non-negative edge rms
+//  - kFound: a finite centroid inside the image (a detection never touches
+//    the border), four finite vertices inside it up to the detector's end
+//    tolerance (an edge intersection may lie just outside), finite non-negative edge rms
 //    values, 1 <= attempts <= max_attempts, tracking on; last_reject kNone;
 //  - kNotFound: a reason (last_reject not kNone);
 //  - an image that is neither CV_8UC1 nor CV_8UC3 is kUnsupportedImage;
@@ -30,13 +31,21 @@ void check(const vision::RhombusDetector& d, vision::RhombusStatus s, const visi
   FUZZ_CHECK(d.last_reject() == vision::RhombusReject::kNone, "kFound with a reject reason");
   FUZZ_CHECK(d.tracking(), "kFound without tracking");
   FUZZ_CHECK(out.attempts >= 1 && out.attempts <= d.config().max_attempts, "attempts " + std::to_string(out.attempts));
-  const auto inside = [&](const Eigen::Vector2d& p) {
-    return p.allFinite() && p.x() >= -0.5 && p.y() >= -0.5 && p.x() <= image.cols - 0.5 && p.y() <= image.rows - 0.5;
+  // Vertices are intersections of the fitted edges: a marker one pixel off
+  // the border may have one a little outside the image, within the detector's
+  // end tolerance (end_tolerance_px + the scan step + 5 % of the width,
+  // rhombus_detector.hpp). The centroid is inside.
+  const vision::RhombusDetectorConfig& c = d.config();
+  const double margin = c.end_tolerance_px + c.scan.step_px + 0.05 * image.cols;
+  const auto within = [&](const Eigen::Vector2d& p, double m) {
+    return p.allFinite() && p.x() >= -0.5 - m && p.y() >= -0.5 - m && p.x() <= image.cols - 0.5 + m &&
+           p.y() <= image.rows - 0.5 + m;
   };
+  const auto inside = [&](const Eigen::Vector2d& p) { return within(p, margin); };
   for (const Eigen::Vector2d& v : out.vertices_px) {
     FUZZ_CHECK(inside(v), "a vertex outside the image: " + std::to_string(v.x()) + ", " + std::to_string(v.y()));
   }
-  FUZZ_CHECK(inside(out.centroid_px), "the centroid outside the image");
+  FUZZ_CHECK(within(out.centroid_px, 0.0), "the centroid outside the image");
   for (double rms : out.edge_rms_px) FUZZ_CHECK(std::isfinite(rms) && rms >= 0.0, "edge rms " + std::to_string(rms));
 }
 
