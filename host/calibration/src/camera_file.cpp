@@ -36,6 +36,9 @@ CameraIntrinsics read_camera_file(const std::string& path, double* rms_px) {
     opened = false;
   }
   if (!opened) throw std::runtime_error("cannot read camera file '" + path + "'");
+  // fs[key] asserts (cv::Exception) unless the top level is a mapping.
+  if (!fs.root().isMap())
+    throw std::runtime_error("camera file '" + path + "': the top level is not a mapping of keys");
   cv::Mat K, D;
   // A key that is not a matrix (a mapping without rows/cols/dt, say) makes
   // OpenCV throw cv::Exception, and rows/cols that are not small integers

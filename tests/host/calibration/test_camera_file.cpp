@@ -128,6 +128,21 @@ TEST(CameraFile, AFileOpenCvsParserThrowsLengthErrorOnIsRefusedAsUnreadable) {
   std::remove(path.c_str());
 }
 
+TEST(CameraFile, AFileWhoseTopLevelIsNotAMappingIsRefusedWithItsPath) {
+  const std::string path = tempPath("sequence.yml");
+  {
+    std::ofstream f(path);
+    f << "%YAML:1.0\n---\n- 1\n- 2\n";
+  }
+  try {
+    read_camera_file(path);
+    FAIL("no exception");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()).find(path) != std::string::npos);
+  }
+  std::remove(path.c_str());
+}
+
 TEST(CameraFile, NamesAnUnwritablePath) {
   try {
     write_camera_file("/nonexistent-dir/camera.yml", calib_test::truthCamera(), 0.0);
