@@ -2,6 +2,8 @@
 // that name the key and its line.
 #include <CppUTest/TestHarness.h>
 
+#include <cstdio>
+
 #include <string>
 
 #include "coopnav/common/angles.hpp"
@@ -167,8 +169,9 @@ TEST(Scenario, AKeyGivenTwiceIsRejectedWithBothLines) {
 TEST(Scenario, AliasesOfAliasesAreCheckedOnceNotOncePerPath) {
   std::string aliases = "x0: &a0 {k: 1, j: 2}\n";
   for (int i = 1; i <= 40; ++i) {
-    aliases += "x" + std::to_string(i) + ": &a" + std::to_string(i) + " {p: *a" + std::to_string(i - 1) + ", q: *a" +
-               std::to_string(i - 1) + "}\n";
+    char line[96];  // (snprintf: GCC 12's -Wrestrict misfires on chains of std::string +)
+    std::snprintf(line, sizeof line, "x%d: &a%d {p: *a%d, q: *a%d}\n", i, i, i - 1, i - 1);
+    aliases += line;
   }
   const std::string e = error_of(aliases);  // 2^40 paths: returns only if each node is visited once
   CHECK_TEXT(contains(e, "unknown key") || contains(e, "key 'x0'"), e.c_str());
