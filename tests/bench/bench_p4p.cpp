@@ -1,6 +1,11 @@
-// Kamata's P4P (and with Gauss–Newton refinement) vs OpenCV's cv::solvePnP
+// Kamata's P4P (alone, with Gauss–Newton refinement, and as the seed of the
+// two-branch planar solver, planar_pose.hpp) vs OpenCV's cv::solvePnP
 // SOLVEPNP_IPPE on the same noisy views of the rhombus marker: position and
-// angle error distributions side by side, time per call, and the ratio.
+// angle error distributions side by side, time per call, and the ratios.
+//
+// Goals (checked, exit status 1 if one is missed): at σ = 0.5 and 1.0 px the
+// two-branch solver's median, p90 and p99 of position and of angle error are
+// each <= IPPE's, at <= 0.5x IPPE's time per call.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,6 +19,7 @@
 #include "coopnav/common/angles.hpp"
 #include "coopnav/common/camera_model.hpp"
 #include "coopnav/pose/kamata_p4p.hpp"
+#include "coopnav/pose/planar_pose.hpp"
 #include "coopnav/pose/pose_refine.hpp"
 #include "coopnav/pose/rhombus_marker_model.hpp"
 
@@ -88,6 +94,28 @@ double time_per_call_us(const std::vector<View>& views, Solve&& solve) {
          (kTimingRepeats * static_cast<double>(views.size()));
 }
 
+// The goal rows: value / IPPE's for each figure, and whether each is <= 1.
+bool print_ratios(const Errors& e, const Errors& ref, double us, double us_ref) {
+  bool ok = true;
+  std::printf("  two-branch / IPPE      ");
+  const double qs[] = {0.5, 0.9, 0.99};
+  const char* names[] = {"median", "p90", "p99"};
+  for (int m = 0; m < 2; ++m) {
+    const std::vector<double>& a = m == 0 ? e.position_mm : e.angle_deg;
+    const std::vector<double>& b = m == 0 ? ref.position_mm : ref.angle_deg;
+    std::printf("%s ", m == 0 ? "pos:" : "| angle:");
+    for (int q = 0; q < 3; ++q) {
+      const double r = percentile(a, qs[q]) / percentile(b, qs[q]);
+      ok = ok && r <= 1.0;
+      std::printf("%s %.3f%s  ", names[q], r, r <= 1.0 ? "" : " (MISSED)");
+    }
+  }
+  const double rt = us / us_ref;
+  ok = ok && rt <= 0.5 && e.failures <= ref.failures;
+  std::printf("| time %.3f (goal <= 0.5%s)\n", rt, rt <= 0.5 ? "" : ", MISSED");
+  return ok;
+}
+
 void print_row(const char* name, const Errors& e, double us) {
   std::printf(
       "  %-22s pos mm: median %7.2f  p90 %7.2f  p99 %8.2f | angle deg: median %6.2f  p90 %6.2f  p99 %7.2f | %7.2f "
@@ -112,9 +140,13 @@ int main() {
 
   std::printf("P4P on %d noisy views of a 0.20 x 0.16 m rhombus, 1..3 m, 640x480, f = 600 px\n", kViews);
   std::mt19937 rng(42);
+  bool goals_met = true;
   for (const double sigma : {0.5, 1.0}) {
     const std::vector<View> views = make_views(k, model, sigma, rng);
-    Errors kamata, refined, ippe;
+    PlanarPoseConfig planar_config;
+    planar_config.vertex_sigma = sigma / k.fx;
+    Errors kamata, refined, planar, ippe;
+    PlanarPoseCounters counters;
     for (const View& v : views) {
       const ImagePoints x = normalised(k, v.px);
       Eigen::Isometry3d T;
@@ -125,6 +157,12 @@ int main() {
         kamata.add(T, v.T_true);
         refine_pose_gauss_newton(model, x, T);
         refined.add(T, v.T_true);
+      }
+      PlanarPoseResult pr;
+      if (solve_planar_pose(model, x, nullptr, planar_config, pr, &counters) == PlanarPoseStatus::kOk) {
+        planar.add(pr.T_camera_marker, v.T_true);
+      } else {
+        ++planar.failures;
       }
       std::vector<cv::Point2d> image;
       for (const auto& p : v.px) image.emplace_back(p.x(), p.y());
@@ -154,6 +192,11 @@ int main() {
       if (solve_kamata_p4p(model, x, T) == P4PStatus::kOk) refine_pose_gauss_newton(model, x, T);
       sink = sink + T.translation().z();
     });
+    const double us_planar = time_per_call_us(views, [&](const View& v) {
+      PlanarPoseResult pr;
+      solve_planar_pose(model, normalised(k, v.px), nullptr, planar_config, pr);
+      sink = sink + pr.T_camera_marker.translation().z();
+    });
     std::vector<cv::Point2d> image(4);
     const double us_ippe = time_per_call_us(views, [&](const View& v) {
       for (std::size_t i = 0; i < 4; ++i) image[i] = cv::Point2d(v.px[i].x(), v.px[i].y());
@@ -164,9 +207,16 @@ int main() {
     std::printf("\n sigma = %.1f px\n", sigma);
     print_row("Kamata", kamata, us_kamata);
     print_row("Kamata + Gauss-Newton", refined, us_refined);
+    print_row("Kamata + two-branch", planar, us_planar);
     print_row("cv::solvePnP IPPE", ippe, us_ippe);
+    goals_met = print_ratios(planar, ippe, us_planar, us_ippe) && goals_met;
+    std::printf(
+        "  two-branch: Kamata's branch not chosen %u, close %u, single minimum %u, started from Kamata's pose %u of "
+        "%d\n",
+        counters.flipped_chosen, counters.close, counters.single, counters.kamata_seeded, kViews);
     std::printf("  time ratio IPPE / Kamata = %.2f, IPPE / (Kamata + GN) = %.2f\n", us_ippe / us_kamata,
                 us_ippe / us_refined);
   }
-  return 0;
+  std::printf("\ngoals %s\n", goals_met ? "met" : "MISSED");
+  return goals_met ? 0 : 1;
 }
