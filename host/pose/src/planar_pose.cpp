@@ -1,6 +1,6 @@
-// The two-branch planar pose: Kamata's seed, LM refinement of it and of its
-// flipped twin, choice by reprojection error and (when close) by a previous
-// pose; see the header for the method.
+// The two-branch planar pose: Kamata's closed form and the homography
+// analysis's two candidates, LM refinement of both branches, choice by
+// reprojection error and (when close) by a previous pose; see the header.
 #include "coopnav/pose/planar_pose.hpp"
 
 #include <algorithm>
@@ -385,8 +385,8 @@ PlanarPoseStatus solve_planar_pose(const ModelPoints& p, const ImagePoints& x,
     }
   }
 
-  // 2. The two candidates of the homography analysis; each branch starts from
-  // Kamata's pose instead when that lies in its basin (nearer face normal) and
+  // 2–3. The two candidates of the homography analysis; the one nearer
+  // Kamata's pose is the seed branch, started from Kamata's pose if that
   // reprojects better.
   Candidate a, b;
   std::array<Eigen::Matrix3d, 2> R_pair;
@@ -411,6 +411,7 @@ PlanarPoseStatus solve_planar_pose(const ModelPoints& p, const ImagePoints& x,
   }
   if (!a.valid) return fail(out, PlanarPoseStatus::kSeedFailed, counters);
 
+  // 4. Refine both.
   int iterations = refine(p, x, a, config.seed_iterations);
   if (!a.valid || !a.R.allFinite() || !a.t.allFinite() || !std::isfinite(a.ssr)) {
     return fail(out, PlanarPoseStatus::kRefineFailed, counters);
@@ -424,24 +425,26 @@ PlanarPoseStatus solve_planar_pose(const ModelPoints& p, const ImagePoints& x,
   const bool b_usable = b.valid && b.R.allFinite() && b.t.allFinite() && std::isfinite(b.ssr) &&
                         rotation_angle_between(a.R, b.R) > config.distinct_rotation_rad;
 
+  // 5. Choose.
   const double sigma2 = config.vertex_sigma * config.vertex_sigma;
   const Candidate* chosen = &a;
   const Candidate* other = &a;
   out.branch = PoseBranch::kSeed;
   out.decision = BranchDecision::kSingle;
   out.close = false;
-  double score_a = 0.0, score_b = 0.0;  // −2 ln(evidence) up to a common constant
-  if (b_usable && sigma2 > 0.0) {
-    score_a = a.ssr / sigma2;
-    score_b = b.ssr / sigma2;
-    if (config.volume_term) {
+  double score_a = 0.0, score_b = 0.0;  // −2 ln(evidence) up to a common constant (SSR alone if σ = 0)
+  if (b_usable) {
+    const double inv_sigma2 = sigma2 > 0.0 ? 1.0 / sigma2 : 1.0;
+    score_a = a.ssr * inv_sigma2;
+    score_b = b.ssr * inv_sigma2;
+    if (config.volume_term && sigma2 > 0.0) {
       score_a += log_det_information(a);
       score_b += log_det_information(b);
     }
     const bool b_better = score_b < score_a;
     chosen = b_better ? &b : &a;
     other = b_better ? &a : &b;
-    out.close = std::abs(score_b - score_a) < config.close_chi2;
+    out.close = sigma2 > 0.0 && std::abs(score_b - score_a) < config.close_chi2;
     out.decision = out.close ? BranchDecision::kCloseReprojection : BranchDecision::kReprojection;
     if (out.close && previous_T_camera_marker != nullptr && previous_T_camera_marker->matrix().allFinite()) {
       out.decision = BranchDecision::kClosePrevious;
@@ -451,7 +454,7 @@ PlanarPoseStatus solve_planar_pose(const ModelPoints& p, const ImagePoints& x,
     out.branch = chosen == &b ? PoseBranch::kFlipped : PoseBranch::kSeed;
   }
 
-  // 5. Covariance at the chosen optimum.
+  // 6. Covariance at the chosen optimum.
   const Eigen::LLT<Matrix6d> llt(chosen->n.H);
   if (llt.info() != Eigen::Success) return fail(out, PlanarPoseStatus::kRefineFailed, counters);
   const Matrix6d cov = sigma2 * llt.solve(Matrix6d::Identity());
