@@ -117,11 +117,63 @@ TEST(HumanoidPose, DegenerateVerticesGiveAnErrorAndLeaveTheOutputUntouched) {
                                                  Eigen::Vector2d(320, 240), Eigen::Vector2d(330, 240)};
   HumanoidPoseEstimate e;
   e.world_humanoid = Pose2D{9.0, 9.0, 0.5};
+  PlanarPoseStatus planar = PlanarPoseStatus::kOk;
+  PlanarPoseCounters counters;
+  HumanoidPoseOptions o;
+  o.planar_status = &planar;
+  o.counters = &counters;
+  CHECK(HumanoidPoseStatus::kMarkerPoseFailed ==
+        estimate_humanoid_pose(s, on_a_line, kRobot, kPan, kTilt, Eigen::Matrix3d::Zero(), o, e));
+  CHECK(PlanarPoseStatus::kEdgeOn == planar);
+  LONGS_EQUAL(1, counters.by_status[static_cast<std::size_t>(PlanarPoseStatus::kEdgeOn)]);
+  DOUBLES_EQUAL(9.0, e.world_humanoid.x_m, 0.0);
+
+  // The earlier path reports Kamata's own status.
+  HumanoidPoseSetup kamata = s;
+  kamata.solver = MarkerSolver::kKamataRefined;
   P4PStatus why = P4PStatus::kOk;
   CHECK(HumanoidPoseStatus::kP4PFailed ==
-        estimate_humanoid_pose(s, on_a_line, kRobot, kPan, kTilt, Eigen::Matrix3d::Zero(), e, &why));
+        estimate_humanoid_pose(kamata, on_a_line, kRobot, kPan, kTilt, Eigen::Matrix3d::Zero(), e, &why));
   CHECK(P4PStatus::kMarkerEdgeOn == why);
   DOUBLES_EQUAL(9.0, e.world_humanoid.x_m, 0.0);
+}
+
+TEST(HumanoidPose, BothSolversAgreeOnExactVerticesAndOnTheCovariance) {
+  HumanoidPoseSetup two = vga_setup();
+  HumanoidPoseSetup kamata = two;
+  kamata.solver = MarkerSolver::kKamataRefined;
+  const Pose2D truth = humanoid_ahead(kRobot, kPan, 1.8, -0.1, deg_to_rad(-30.0));
+  std::array<Eigen::Vector2d, 4> px;
+  CHECK(vertices_of(two, T_world_camera_of(two, kRobot, kPan, kTilt), truth, px));
+  HumanoidPoseEstimate a, b;
+  CHECK(HumanoidPoseStatus::kOk == estimate(two, px, a));
+  CHECK(HumanoidPoseStatus::kOk == estimate(kamata, px, b));
+  DOUBLES_EQUAL(b.world_humanoid.x_m, a.world_humanoid.x_m, 1e-9);
+  DOUBLES_EQUAL(b.world_humanoid.y_m, a.world_humanoid.y_m, 1e-9);
+  // σ²(JᵀJ)⁻¹ through the analytic chain Jacobian = σ²·J·Jᵀ by finite differences (no distortion here).
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const double scale = std::sqrt(b.covariance(i, i) * b.covariance(j, j));
+      DOUBLES_EQUAL(b.covariance(i, j) / scale, a.covariance(i, j) / scale, 1e-3);
+    }
+  }
+}
+
+TEST(HumanoidPose, APreviousPoseDecidesACloseBranchChoice) {
+  // Far away and seen square-on, the flipped branch explains the image almost
+  // as well; a previous pose on the true side must win.
+  HumanoidPoseSetup s = vga_setup();
+  s.vertex_sigma_px = 2.0;
+  const Pose2D truth = humanoid_ahead(kRobot, kPan, 3.5, 0.0, deg_to_rad(6.0));
+  std::array<Eigen::Vector2d, 4> px;
+  CHECK(vertices_of(s, T_world_camera_of(s, kRobot, kPan, kTilt), truth, px));
+  HumanoidPoseEstimate e;
+  HumanoidPoseOptions o;
+  o.previous_world_humanoid = &truth;
+  CHECK(HumanoidPoseStatus::kOk == solve_humanoid_pose(s, px, kRobot, kPan, kTilt, o, e));
+  CHECK(e.marker.close);
+  CHECK(BranchDecision::kClosePrevious == e.marker.decision);
+  DOUBLES_EQUAL(0.0, wrap_angle(truth.yaw_rad - e.world_humanoid.yaw_rad), 1e-6);
 }
 
 TEST(HumanoidPose, EstimateDoesNotAllocate) {
