@@ -16,11 +16,12 @@ using coopnav::Pose2D;
 using coopnav::wrap_angle;
 using coopnav::ir::HumanoidCommand;
 using namespace coopnav::navigation;
+using coopnav::test::CountAllocations;
 
 namespace {
 
-constexpr double kDt = 0.02;                 // the loop's period
-constexpr int kCyclesPerMeasurement = 5;     // a marker pose every 0.1 s
+constexpr double kDt = 0.02;              // the loop's period
+constexpr int kCyclesPerMeasurement = 5;  // a marker pose every 0.1 s
 const double kSigmaXY = 0.02, kSigmaYaw = deg_to_rad(2.0);
 
 Eigen::Matrix3d measurement_covariance() {
@@ -46,7 +47,7 @@ Pose2D noisy(const Pose2D& p, std::mt19937& rng) {
 }
 
 // Runs `seconds` of `command`, measuring every kCyclesPerMeasurement cycles.
-void run(HumanoidPoseFilter& f, Truth& truth, HumanoidCommand command, double seconds, std::mt19937& rng) {
+void run_for(HumanoidPoseFilter& f, Truth& truth, HumanoidCommand command, double seconds, std::mt19937& rng) {
   const int cycles = static_cast<int>(std::lround(seconds / kDt));
   for (int i = 0; i < cycles; ++i) {
     truth.step(command, kDt);
@@ -75,18 +76,20 @@ TEST(HumanoidFilter, WalkingEstimatesTheSpeedAndSmoothsThePose) {
   HumanoidPoseFilter f;
   Truth truth;
   f.update(noisy(truth.p, rng), measurement_covariance());
-  run(f, truth, HumanoidCommand::kWalkForward, 10.0, rng);  // settle
+  run_for(f, truth, HumanoidCommand::kWalkForward, 10.0, rng);  // settle
   double sum_sq = 0.0;
   int n = 0;
   for (int k = 0; k < 200; ++k) {
-    run(f, truth, HumanoidCommand::kWalkForward, 0.1, rng);
+    run_for(f, truth, HumanoidCommand::kWalkForward, 0.1, rng);
     sum_sq += std::pow(f.pose().x_m - truth.p.x_m, 2) + std::pow(f.pose().y_m - truth.p.y_m, 2);
     ++n;
   }
   const double rms = std::sqrt(sum_sq / n);
   CHECK(rms < 0.6 * kSigmaXY * std::sqrt(2.0));  // better than one measurement
   DOUBLES_EQUAL(0.075, f.speed_m_s(), 0.01);     // the true speed, not the gait's 0.08
-  LONGS_EQUAL(0, f.counters().rejected);
+  // A consistent filter rejects ~1 % of true measurements at the χ²(3) 99 % gate (300 here).
+  CHECK(f.counters().rejected <= 6);
+  CHECK(f.counters().accepted >= 294);
 }
 
 TEST(HumanoidFilter, TheCommandDrivesThePrediction) {
@@ -116,7 +119,7 @@ TEST(HumanoidFilter, TheGateRejectsAWrongBranchPoseAndTakesTheAlternative) {
   HumanoidPoseFilter f;
   Truth truth;
   f.update(noisy(truth.p, rng), measurement_covariance());
-  run(f, truth, HumanoidCommand::kWalkForward, 5.0, rng);
+  run_for(f, truth, HumanoidCommand::kWalkForward, 5.0, rng);
   const HumanoidPoseFilter::State before = f.state();
   // The marker's wrong planar minimum: the heading mirrored about the line of
   // sight (here 35° off), the position a few centimetres away, reported with

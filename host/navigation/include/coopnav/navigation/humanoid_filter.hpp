@@ -44,23 +44,23 @@ struct HumanoidGait {
 
 struct HumanoidFilterConfig {
   HumanoidGait gait{};
-  double speed_noise_m_s_per_sqrt_s = 0.02;        // random walk of v
-  double heading_noise_rad_per_sqrt_s = 0.02;      // random walk of θ
-  double turn_rate_noise_ratio = 0.1;              // 1σ of the turn rate / turn rate, while turning
-  double lateral_slip_ratio = 0.05;                // 1σ sideways speed / |v|
-  double position_noise_m_per_sqrt_s = 0.005;      // anything else
-  double initial_speed_sigma_m_s = 0.08;           // v's 1σ at (re)initialisation (v = 0)
-  double gate_chi2 = 11.34;                        // χ²(3) at 99 %
-  int reinit_after_rejections = 8;                 // consecutive rejections before a restart
-  double min_measurement_variance = 1e-8;          // floor on the measurement covariance's diagonal
+  double speed_noise_m_s_per_sqrt_s = 0.02;    // random walk of v
+  double heading_noise_rad_per_sqrt_s = 0.02;  // random walk of θ
+  double turn_rate_noise_ratio = 0.1;          // 1σ of the turn rate / turn rate, while turning
+  double lateral_slip_ratio = 0.05;            // 1σ sideways speed / |v|
+  double position_noise_m_per_sqrt_s = 0.005;  // anything else
+  double initial_speed_sigma_m_s = 0.08;       // v's 1σ at (re)initialisation (v = 0)
+  double gate_chi2 = 11.34;                    // χ²(3) at 99 %
+  int reinit_after_rejections = 8;             // consecutive rejections before a restart
+  double min_measurement_variance = 1e-8;      // floor on the measurement covariance's diagonal
 };
 
 enum class FilterUpdate : std::uint8_t {
-  kInitialised = 0,   // first measurement (or after a restart): the state is set to it
-  kAccepted,          // within the gate
+  kInitialised = 0,      // first measurement (or after a restart): the state is set to it
+  kAccepted,             // within the gate
   kAcceptedAlternative,  // the measurement failed the gate, the alternative passed and was used
-  kRejected,          // outside the gate: state unchanged (prediction only)
-  kBadMeasurement,    // non-finite pose or covariance not positive definite: ignored
+  kRejected,             // outside the gate: state unchanged (prediction only)
+  kBadMeasurement,       // non-finite pose or covariance not positive definite: ignored
 };
 
 struct HumanoidFilterCounters {
