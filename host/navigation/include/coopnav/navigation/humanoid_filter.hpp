@@ -20,7 +20,7 @@
 // consecutive rejections the filter restarts from the next measurement (it
 // has lost the humanoid, e.g. after a missed command).
 //
-// Memory: sizeof(HumanoidPoseFilter) ≈ 0.4 KB, fixed. Every call O(1) (4x4 and
+// Memory: sizeof(HumanoidPoseFilter) = 304 bytes on x86-64, fixed. Every call O(1) (4x4 and
 // 3x3 matrices), no allocation, no exceptions, real-time safe.
 #pragma once
 

@@ -24,7 +24,7 @@
 //
 // solve_humanoid_pose(), estimate_humanoid_pose(): O(1) (one two-branch solve;
 // or 17 P4P solves and refinements on the earlier path), memory: the estimate
-// (≈ 0.9 KB) on the caller's stack, no allocation, no exceptions, real-time safe.
+// (992 bytes on x86-64) on the caller's stack, no allocation, no exceptions, real-time safe.
 #pragma once
 
 #include <array>

@@ -41,9 +41,10 @@
 // solve_planar_pose(): O(1) — at most one Kamata solve per starting vertex (4),
 // one 8x8 LU solve (the homography), at most seed_iterations + flip_iterations
 // LM iterations (each: an 8x6 Jacobian and a 6x6 Cholesky solve), one 6x6
-// inverse. Memory: the result struct
-// (≈ 470 bytes) on the caller's stack, nothing else. No allocation, no
-// exceptions, real-time safe. Every output field is finite on every status.
+// inverse. Memory: the caller's result struct (608 bytes on x86-64) and about
+// 2 KB of stack (three candidates with their normal equations), nothing else.
+// No allocation, no exceptions, real-time safe. Every output field is finite
+// on every status.
 #pragma once
 
 #include <array>
