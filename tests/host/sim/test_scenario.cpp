@@ -176,7 +176,10 @@ TEST(Scenario, AliasesOfAliasesAreCheckedOnceNotOncePerPath) {
   const std::string e = error_of(aliases);  // 2^40 paths: returns only if each node is visited once
   CHECK_TEXT(contains(e, "unknown key") || contains(e, "key 'x0'"), e.c_str());
   const std::string twice = error_of("x0: &a {k: 1, k: 2}\nx1: *a\n");
-  CHECK_TEXT(contains(twice, "test.yaml:1: key 'x0.k': given twice (first on line 1)"), twice.c_str());
+  // Named by the path it was first reached on (the anchor's or the alias's), at its line.
+  CHECK_TEXT((contains(twice, "test.yaml:1: key 'x0.k': given twice (first on line 1)") ||
+              contains(twice, "test.yaml:1: key 'x1.k': given twice (first on line 1)")),
+             twice.c_str());
 }
 
 // Found by tests/fuzz (fuzz_scenario hung): Debian's yaml-cpp 0.7 never
