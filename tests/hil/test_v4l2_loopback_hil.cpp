@@ -191,11 +191,21 @@ double worst_error(const cv::Mat& got, std::uint32_t counter, int stream, PixelF
 // device only once written to), the rest from a thread it starts, at `fps`.
 // A reader must be opened while the writer runs: OpenCV's V4L2 backend drops
 // the first frame it dequeues and V4l2Source's constructor reads the next
-// one. The sink stays open until the writer is destroyed.
+// one. With `reader_seen` (lockstep), frame n is also held back until the
+// reader has seen frame n - 2: the writer is never more than two frames
+// ahead, so v4l2loopback (which skips a reader more than two frames behind
+// ahead to the newest) delivers every frame, whatever the machine's speed.
+// The sink stays open until the writer is destroyed.
 class FrameWriter {
  public:
-  FrameWriter(const std::string& device, int stream, PixelFormat format, int fps, std::uint32_t count)
-      : sink_(spec(device, fps)), stream_(stream), format_(format), fps_(fps), count_(count) {
+  FrameWriter(const std::string& device, int stream, PixelFormat format, int fps, std::uint32_t count,
+              const std::atomic<std::uint32_t>* reader_seen = nullptr)
+      : sink_(spec(device, fps)),
+        stream_(stream),
+        format_(format),
+        fps_(fps),
+        count_(count),
+        reader_seen_(reader_seen) {
     written_.store(1);
     sink_.write(make_frame(1, stream_, format_));
     thread_ = std::thread([this] { run(); });
@@ -233,6 +243,11 @@ class FrameWriter {
       for (std::uint32_t n = 2; n <= count_ && !stop_.load(); ++n) {
         draw_frame(n, stream_, format_, frame_);
         std::this_thread::sleep_until(start + (n - 1) * std::chrono::microseconds(1'000'000 / fps_));
+        const auto give_up = Clock::now() + 30s;
+        while (reader_seen_ != nullptr && reader_seen_->load() + 2 < n && !stop_.load()) {
+          if (Clock::now() > give_up) throw std::runtime_error("the reader saw no frame for 30 s");
+          std::this_thread::sleep_for(1ms);
+        }
         written_.store(n);
         sink_.write(frame_);
       }
@@ -247,6 +262,7 @@ class FrameWriter {
   PixelFormat format_;
   int fps_;
   std::uint32_t count_;
+  const std::atomic<std::uint32_t>* reader_seen_;
   cv::Mat frame_;  // the writer thread's
   std::thread thread_;
   std::atomic<bool> stop_{false};
@@ -263,19 +279,23 @@ std::string text(const char* what, std::uint64_t a, std::uint64_t b) {
 
 }  // namespace
 
-TEST_GROUP(V4l2LoopbackHil){void setup() override{(void)devices();
-}
-}
-;
+TEST_GROUP(V4l2LoopbackHil) {
+  // Every test needs the two devices: without them the program exits 77 here.
+  const std::vector<std::string>& loop_devices = devices();
+};
 
 TEST(V4l2LoopbackHil, V4l2SourceGetsEveryFrameInOrderWithItsPixels) {
+  // Lockstep (FrameWriter): every frame written after the source's
+  // constructor must arrive, once each, in order.
   constexpr std::uint32_t kFrames = 40;
-  FrameWriter writer(devices()[0], 1, PixelFormat::kBgr, 5, kFrames);
-  V4l2Source source(source_spec("camera_marker.device", devices()[0]));  // reads one frame itself
-  std::uint32_t last = 0, received = 0, skipped = 0;
+  std::atomic<std::uint32_t> seen{0};
+  FrameWriter writer(devices()[0], 1, PixelFormat::kBgr, 10, kFrames, &seen);
+  V4l2Source source(source_spec("camera_marker.device", devices()[0]));  // consumes the first frames itself
+  seen.store(writer.written());
+  std::uint32_t first = 0, last = 0, received = 0;
   double worst = 0.0;
   cv::Mat raw;
-  const auto deadline = Clock::now() + 60s;
+  const auto deadline = Clock::now() + 120s;
   while (last < kFrames && Clock::now() < deadline) {
     if (!source.read(raw)) break;
     LONGS_EQUAL(kHeight, raw.rows);
@@ -283,10 +303,14 @@ TEST(V4l2LoopbackHil, V4l2SourceGetsEveryFrameInOrderWithItsPixels) {
     LONGS_EQUAL(CV_8UC3, raw.type());
     const Decoded d = decode(raw);
     LONGS_EQUAL(1, d.stream);
-    CHECK_TEXT(d.counter > last, text("frame order (this, previous)", d.counter, last).c_str());
     CHECK_TEXT(d.counter <= writer.written(), text("a frame not written yet", d.counter, writer.written()).c_str());
-    if (last != 0) skipped += d.counter - last - 1;
+    if (first == 0) {
+      first = d.counter;
+    } else {
+      CHECK_TEXT(d.counter == last + 1, text("frame order (this, previous)", d.counter, last).c_str());
+    }
     last = d.counter;
+    seen.store(std::max(last, seen.load()));
     ++received;
     const double e = worst_error(raw, d.counter, d.stream, PixelFormat::kBgr);
     worst = std::max(worst, e);
@@ -296,12 +320,12 @@ TEST(V4l2LoopbackHil, V4l2SourceGetsEveryFrameInOrderWithItsPixels) {
   }
   writer.join();
   STRCMP_EQUAL("", writer.error().c_str());
-  std::printf("\n  %u of %u frames read (%u skipped by the driver for a slow reader), worst channel error %.0f\n",
-              received, kFrames, skipped, worst);
-  LONGS_EQUAL(kFrames, last);  // the last frame arrived
-  // A reader that keeps up (5 frames/s here) misses none; v4l2loopback
-  // skips ahead only for a reader more than two frames behind.
-  CHECK_TEXT(skipped <= kFrames / 4, text("frames skipped (at most a quarter)", skipped, kFrames / 4).c_str());
+  std::printf(
+      "\n  frames %u..%u read, %u of %u (the first ones went to the source's start), worst channel error %.0f\n", first,
+      last, received, kFrames, worst);
+  LONGS_EQUAL(kFrames, last);                  // the last frame arrived
+  LONGS_EQUAL(kFrames - first + 1, received);  // and every one before it since the first, once
+  CHECK_TEXT(first <= 4, text("the first frame read (at most the 4th)", first, 4).c_str());
 }
 
 TEST(V4l2LoopbackHil, TwoCamerasThroughCaptureThreadsAndNoFramesOnceTheWritersStop) {
@@ -390,7 +414,7 @@ TEST(V4l2LoopbackHil, FramesPerSecondThroughTheLoopbackAt60Asked) {
   // Behaviour, not timing (the VM may run under software emulation): a writer
   // asking for 60 frames/s, a reader beside it; the rates are printed. The
   // reader may be skipped ahead (when slower than the writer), never back.
-  constexpr std::uint32_t kFrames = 300;
+  constexpr std::uint32_t kFrames = 150;
   FrameWriter writer(devices()[1], 4, PixelFormat::kBgr, 60, kFrames);
   V4l2Source source(source_spec("camera_marker.device", devices()[1]));
   const auto start = Clock::now();

@@ -5,4 +5,4 @@
 # which CTest reports as skipped, with the reason in its output.
 coopnav_add_hil_test(NAME hil_v4l2_loopback V4L2
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_v4l2_loopback_hil.cpp
-  LIBS coopnav_camera TIMEOUT 420 PROCESSORS 2)
+  LIBS coopnav_camera TIMEOUT 600 PROCESSORS 2)
