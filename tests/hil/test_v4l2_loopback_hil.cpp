@@ -452,6 +452,17 @@ TEST(V4l2LoopbackHil, ASecondWriterOnAFedDeviceIsRefusedByName) {
     const std::string m = e.what();
     CHECK_TEXT(m.rfind("twin.camera_floor '" + devices()[0] + "': is not a V4L2 video output", 0) == 0, m.c_str());
   }
+  // A frame of the wrong size is refused by name too, and the sink goes on.
+  try {
+    writer.join();
+    writer.sink().write(cv::Mat(240, 320, CV_8UC3, cv::Scalar::all(0)));
+    FAIL("a 320x240 frame was written as 640x480");
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    CHECK_TEXT(m.rfind("hil writer '" + devices()[0] + "': cannot write a 320x240 frame", 0) == 0, m.c_str());
+  }
+  writer.sink().write(make_frame(2, 6, PixelFormat::kGray));
+  LONGS_EQUAL(2, writer.sink().frames_written());
 }
 
 TEST(V4l2LoopbackHil, V4l2CtlSeesTwoDevicesAnd640x480Yuyv) {
