@@ -632,3 +632,41 @@ TEST(RunHil, SigkillOfTheHostLeavesTheWheelsToTheBoardsWatchdogs) {
   CHECK(t.header.size() == 21);
   std::printf("trajectory.csv.part after SIGKILL: %zu whole rows\n", t.rows.size());
 }
+
+// A babbling node: two cangen processes flooding the bus with frames that
+// fail the protocol's checks — an unknown id of the highest priority after
+// the e-stop (0x003, 8 bytes) and the left wheel's odometry id with a wrong
+// length (0x181, 2 bytes) — 4000 frames/s each asked (about a 1 Mbit/s bus
+// between them; the emulated VM delivers what it can). The loop counts and
+// drops them and acts on none: no e-stop, no odometry from them (the robot,
+// standing, stays where it is), the mission goes on to the operator's stop.
+TEST(RunHil, ABabblingNodeIsCountedAndIgnored) {
+  Rig rig;
+  rig.start_run();
+  rig.require_steering(90s);
+  {
+    coopnav::hil::ChildProcess unknown({"cangen", rig.vcan_.name(), "-g", "0.25", "-I", "3", "-L", "8", "-D", "r"});
+    coopnav::hil::ChildProcess bad_odometry(
+        {"cangen", rig.vcan_.name(), "-g", "0.25", "-I", "181", "-L", "2", "-D", "r"});
+    std::this_thread::sleep_for(8s);
+  }
+  std::this_thread::sleep_for(2s);
+  double t_sig = 0, t_real = 0;
+  const coopnav::hil::ExitStatus st = rig.stop_run(SIGINT, t_sig, t_real);
+  const std::string out = rig.run_->output();
+  std::printf("\n%s\n", out.c_str());
+  CHECK_TEXT(st.exited && st.exit_code == 1, out.c_str());
+  STRCMP_CONTAINS("stopped by the operator", out.c_str());
+  const std::string summary = read_file(rig.dir_ / "run" / "summary.json");
+  std::printf("%s\n", summary.c_str());
+  STRCMP_CONTAINS("\"estops_sent\":0", summary.c_str());
+  const std::size_t at = summary.find("\"frames_rejected\":");
+  CHECK(at != std::string::npos);
+  const double rejected = std::strtod(summary.c_str() + at + 18, nullptr);
+  std::printf("frames rejected by the loop: %.0f\n", rejected);
+  CHECK(rejected > 1000);
+  // The robot stood: its odometry took nothing from the babbler.
+  const Csv t = read_csv(rig.dir_ / "run" / "trajectory.csv");
+  const auto& last = t.rows.back();
+  CHECK(std::hypot(last[t.col("robot_est_x_m")], last[t.col("robot_est_y_m")]) < 0.05);
+}

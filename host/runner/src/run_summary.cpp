@@ -117,6 +117,14 @@ std::string summary_json(const SummaryInputs& in) {
   write_camera(j, "floor", in.floor);
   write_camera(j, "marker", in.marker);
   j.end_object();
+  const loop::BoardLinkCounters& b = in.host.boards().counters();
+  j.key("boards").begin_object();
+  j.key("frames_received").value(integer(b.frames_received));
+  j.key("frames_rejected").value(integer(b.frames_rejected));
+  j.key("odometry_frames").value(integer(b.odometry_frames));
+  j.key("send_failures").value(integer(b.send_failures));
+  j.key("drain_limit_hits").value(integer(b.drain_limit_hits));
+  j.end_object();
   j.key("can").begin_object();
   j.key("tx_frames").value(integer(r.can.tx_frames));
   j.key("rx_frames").value(integer(r.can.rx_frames));

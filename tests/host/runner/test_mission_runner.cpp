@@ -138,6 +138,7 @@ TEST(MissionRunner, NoWheelBoardOnTheBusAbortsWithEveryCycleRecordedAndTheHumano
                                           "loop",
                                           "counters",
                                           "cameras",
+                                          "boards",
                                           "can",
                                           "ir"};
   CHECK(keys(s) == expected);

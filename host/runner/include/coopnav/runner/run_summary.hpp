@@ -9,7 +9,9 @@
 // exec_max_us, exec_mean_us, exec_cpu_p50_us, exec_cpu_p99_us,
 // exec_cpu_max_us, wakeup_p99_us, wakeup_max_us, rt (null in lock-step)},
 // counters {the loop's LoopCounters}, cameras {floor, marker: frames_published,
-// frames_overwritten, read_failures, convert_errors, last_error}, can
+// frames_overwritten, read_failures, convert_errors, last_error}, boards
+// {frames_received, frames_rejected, odometry_frames, send_failures,
+// drain_limit_hits: the loop's CAN side, BoardLinkCounters}, can
 // {tx_frames, rx_frames, tx_dropped, rx_dropped, error_frames,
 // bus_off_events, restarts, reopens}, ir
 // {commands_sent, commands_refused, send_failures, reconnects,
