@@ -276,6 +276,16 @@ class Rig {
                             read_file(dir_ / "run" / "summary.json") + "\n--- twin:\n" + twin_->output();
     FAIL(why.c_str());
   }
+  // SIGINT, then what a stop by the operator must give: exit 1 and the
+  // reason. Returns what the run printed (also printed here).
+  std::string stop_by_operator(double& t_signal_mono, double& t_signal_real) {
+    const coopnav::hil::ExitStatus st = stop_run(SIGINT, t_signal_mono, t_signal_real);
+    const std::string out = run_->output();
+    std::printf("\n%s\n", out.c_str());
+    CHECK_TEXT(st.exited && st.exit_code == 1, out.c_str());
+    STRCMP_CONTAINS("stopped by the operator", out.c_str());
+    return out;
+  }
   coopnav::hil::ExitStatus stop_run(int sig, double& t_signal_mono, double& t_signal_real) {
     t_signal_mono = monotonic_s();
     t_signal_real = realtime_s();
@@ -347,11 +357,7 @@ TEST(RunHil, RunsOnRealInterfacesAndCtrlCStopsTheRobotAndTheHumanoid) {
   rig.require_steering(90s);
   std::this_thread::sleep_for(5s);
   double t_sig_mono = 0, t_sig_real = 0;
-  const coopnav::hil::ExitStatus st = rig.stop_run(SIGINT, t_sig_mono, t_sig_real);
-  const std::string out = rig.run_->output();
-  std::printf("\n%s\n", out.c_str());
-  CHECK_TEXT(st.exited && st.exit_code == 1, out.c_str());  // aborted by the operator
-  STRCMP_CONTAINS("stopped by the operator", out.c_str());
+  const std::string out = rig.stop_by_operator(t_sig_mono, t_sig_real);
   CHECK_TEXT(out.find("error:") == std::string::npos, out.c_str());
 
   // Whole output files, renamed from their temporary names.
@@ -445,11 +451,7 @@ TEST(RunHil, CtrlCWhileTheRobotDrivesZeroesTheWheelsWithinThreeCycles) {
   const bool driving = rig.wait_for_moving_wheels(40, 120s);
   CHECK_TEXT(driving, rig.run_->output().c_str());
   double t_sig = 0, t_real = 0;
-  const coopnav::hil::ExitStatus st = rig.stop_run(SIGINT, t_sig, t_real);
-  const std::string out = rig.run_->output();
-  std::printf("\n%s\n", out.c_str());
-  CHECK_TEXT(st.exited && st.exit_code == 1, out.c_str());
-  STRCMP_CONTAINS("stopped by the operator", out.c_str());
+  rig.stop_by_operator(t_sig, t_real);
   std::printf("%s\n", read_file(rig.dir_ / "run" / "summary.json").c_str());
   const std::size_t moving = check_wheels_stop_after(rig.dump_->stop(), t_real);
   CHECK(moving >= 40);
@@ -480,10 +482,7 @@ TEST(RunHil, ACameraThatStopsDeliveringIsAMarkerLostAndAHumanoidStop) {
   // OpenCV's V4L2 backend gives up a read after 10 s without a frame.
   std::this_thread::sleep_for(14s);
   double t_sig = 0, t_real = 0;
-  const coopnav::hil::ExitStatus st = rig.stop_run(SIGINT, t_sig, t_real);
-  const std::string out = rig.run_->output();
-  std::printf("\n%s\n", out.c_str());
-  CHECK_TEXT(st.exited && st.exit_code == 1, out.c_str());
+  rig.stop_by_operator(t_sig, t_real);
   // The humanoid stopped after the frames stopped, before the operator's stop.
   std::vector<coopnav::ir::HumanoidCommand> between;
   for (const auto& c : rig.ir_.commands())
@@ -543,11 +542,7 @@ TEST(RunHil, TheCanInterfaceDownBrieflyIsReopenedAndTheMissionGoesOn) {
   rig.dump_ = std::make_unique<coopnav::hil::Candump>(rig.vcan_.name(), rig.filters_);
   std::this_thread::sleep_for(5s);
   double t_sig = 0, t_real = 0;
-  const coopnav::hil::ExitStatus st = rig.stop_run(SIGINT, t_sig, t_real);
-  const std::string out = rig.run_->output();
-  std::printf("\n%s\n", out.c_str());
-  CHECK_TEXT(st.exited && st.exit_code == 1, out.c_str());
-  STRCMP_CONTAINS("stopped by the operator", out.c_str());  // not the heartbeat rule
+  rig.stop_by_operator(t_sig, t_real);
   const std::string summary = read_file(rig.dir_ / "run" / "summary.json");
   CHECK_TEXT(summary.find("\"reopens\":0") == std::string::npos, summary.c_str());
   // The bus carried the host's commands again after it came back.
@@ -585,11 +580,7 @@ TEST(RunHil, TheIrServerKilledAndRestartedIsReconnected) {
   rig.ir_.restart();
   std::this_thread::sleep_for(6s);
   double t_sig = 0, t_real = 0;
-  const coopnav::hil::ExitStatus st = rig.stop_run(SIGINT, t_sig, t_real);
-  const std::string out = rig.run_->output();
-  std::printf("\n%s\n", out.c_str());
-  CHECK_TEXT(st.exited && st.exit_code == 1, out.c_str());
-  STRCMP_CONTAINS("stopped by the operator", out.c_str());
+  rig.stop_by_operator(t_sig, t_real);
   const std::string summary = read_file(rig.dir_ / "run" / "summary.json");
   CHECK_TEXT(summary.find("\"reconnects\":0") == std::string::npos, summary.c_str());
   const auto after = commands_after(rig.ir_, t_back);
@@ -652,11 +643,7 @@ TEST(RunHil, ABabblingNodeIsCountedAndIgnored) {
   }
   std::this_thread::sleep_for(2s);
   double t_sig = 0, t_real = 0;
-  const coopnav::hil::ExitStatus st = rig.stop_run(SIGINT, t_sig, t_real);
-  const std::string out = rig.run_->output();
-  std::printf("\n%s\n", out.c_str());
-  CHECK_TEXT(st.exited && st.exit_code == 1, out.c_str());
-  STRCMP_CONTAINS("stopped by the operator", out.c_str());
+  rig.stop_by_operator(t_sig, t_real);
   const std::string summary = read_file(rig.dir_ / "run" / "summary.json");
   std::printf("%s\n", summary.c_str());
   STRCMP_CONTAINS("\"estops_sent\":0", summary.c_str());

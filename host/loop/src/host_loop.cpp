@@ -60,9 +60,9 @@ pose::HumanoidPoseSetup humanoid_pose_setup(const HostConfig& c) {
   s.marker_mount = c.camera_marker.marker_mount;
   s.marker = c.camera_marker.marker;
   s.vertex_sigma_px = c.camera_marker.vertex_sigma_px;
-  // The loop keeps Kamata + refinement for now: with the two-branch solver
-  // curve90's map ended 0.148 m off (0.052 m with this one) and the mission
-  // took 8 s longer, not yet understood (docs/pose.md, "Limits").
+  // The loop's marker solver is Kamata + refinement: with the two-branch
+  // solver curve90's map ended 0.148 m off (0.052 m with this one) and the
+  // mission took 8 s longer (docs/pose.md, "Limits").
   s.solver = pose::MarkerSolver::kKamataRefined;
   return s;
 }

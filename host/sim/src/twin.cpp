@@ -134,6 +134,12 @@ TwinResult run_twin(const WorldScenario& ws, const loop::HostConfig& config, con
       humanoid_prev = H;
       r.humanoid_max_lateral_deviation_m =
           std::max(r.humanoid_max_lateral_deviation_m, path.project(H.x_m, H.y_m).distance_m);
+      // The truth every truth period of world time, also while catching up after a slow render.
+      const auto tw = static_cast<std::int64_t>(world.time_ns());
+      if (tw >= next_truth) {
+        truth.add(static_cast<double>(tw) * 1e-9, static_cast<double>(t0 + tw) * 1e-9, world);
+        next_truth += options.truth_period_ns;
+      }
     }
     const auto t = static_cast<std::int64_t>(world.time_ns());
     // The real pan-tilt board's head, as it reports it.
@@ -168,10 +174,6 @@ TwinResult run_twin(const WorldScenario& ws, const loop::HostConfig& config, con
       if (options.marker_out) options.marker_out(marker_img);
       ++r.frames_marker;
       next_marker = t + config.camera_marker.frame_period_ns;
-    }
-    if (t >= next_truth) {
-      truth.add(static_cast<double>(t) * 1e-9, static_cast<double>(t0 + t) * 1e-9, world);
-      next_truth = t + options.truth_period_ns;
     }
     // The host: heard while it sends on CAN or holds an IR connection.
     bool heard = world.ir_clients() > 0;

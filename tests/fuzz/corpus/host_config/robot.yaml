@@ -78,7 +78,7 @@ can:
   interface: can0
   heartbeat_timeout_ms: 300
 ir:
-  host: 192.168.1.50        # the IRTrans LAN module
+  host: 127.0.0.1           # loopback in this seed (config/robot.yaml names the LAN module)
   port: 21000
   repeat_period_ms: 1000
   lost_stop_ms: 500
