@@ -60,14 +60,14 @@ Figures time_board(posix::BoardOptions options, bool wheel) {
   std::vector<double> ns;
   ns.reserve(kTicks);
   CanFrame frame;
-  proto::PantiltCmd pantilt;
+  proto::PanTiltCmd pan_tilt;
   for (int i = 0; i < kTicks; ++i) {
     if (i % 10 == 0) {
       if (wheel) {
         host->send(wheel_command(i % 4000 < 2000 ? 8.0F : -8.0F, static_cast<std::uint8_t>(i)), 0);
       } else {
-        pantilt.pan_angle_rad = i % 4000 < 2000 ? 1.0F : -1.0F;
-        encode(pantilt, frame);
+        pan_tilt.pan_angle_rad = i % 4000 < 2000 ? 1.0F : -1.0F;
+        encode(pan_tilt, frame);
         host->send(frame, 0);
       }
     }

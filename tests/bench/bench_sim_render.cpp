@@ -54,7 +54,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 void point_head(sim::SimWorld& world, float pan_rad, float tilt_rad) {
   for (int i = 0; i < 50; ++i) {  // 1 s: the servos reach the angles
-    coopnav::proto::PantiltCmd cmd;
+    coopnav::proto::PanTiltCmd cmd;
     cmd.pan_angle_rad = pan_rad;
     cmd.tilt_angle_rad = tilt_rad;
     coopnav::CanFrame f;

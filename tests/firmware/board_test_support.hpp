@@ -35,8 +35,8 @@ inline CanFrame clear_errors(std::uint8_t node_mask) {
   return frame;
 }
 
-inline CanFrame pantilt_command(float pan_rad, float tilt_rad) {
-  proto::PantiltCmd command;
+inline CanFrame pan_tilt_command(float pan_rad, float tilt_rad) {
+  proto::PanTiltCmd command;
   command.pan_angle_rad = pan_rad;
   command.tilt_angle_rad = tilt_rad;
   CanFrame frame;
@@ -48,11 +48,11 @@ inline CanFrame pantilt_command(float pan_rad, float tilt_rad) {
 struct SentFrames {
   int odometry = 0;
   int heartbeats = 0;
-  int pantilt_status = 0;
+  int pan_tilt_status = 0;
   int other = 0;
   proto::WheelOdometry last_odometry{};
   proto::Heartbeat last_heartbeat{};
-  proto::PantiltStatus last_pantilt{};
+  proto::PanTiltStatus last_pan_tilt{};
 };
 
 inline SentFrames drain_sent(fake::FakeCanPort& can) {
@@ -62,7 +62,7 @@ inline SentFrames drain_sent(fake::FakeCanPort& can) {
     std::uint8_t node = 0;
     proto::WheelOdometry odometry;
     proto::Heartbeat heartbeat;
-    proto::PantiltStatus status;
+    proto::PanTiltStatus status;
     if (decode(frame, odometry, node) == proto::DecodeStatus::kOk) {
       ++sent.odometry;
       sent.last_odometry = odometry;
@@ -70,8 +70,8 @@ inline SentFrames drain_sent(fake::FakeCanPort& can) {
       ++sent.heartbeats;
       sent.last_heartbeat = heartbeat;
     } else if (decode(frame, status) == proto::DecodeStatus::kOk) {
-      ++sent.pantilt_status;
-      sent.last_pantilt = status;
+      ++sent.pan_tilt_status;
+      sent.last_pan_tilt = status;
     } else {
       ++sent.other;
     }

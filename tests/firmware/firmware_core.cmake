@@ -10,7 +10,7 @@ coopnav_add_test(NAME test_fw_wheel_control SOURCES ${CMAKE_CURRENT_LIST_DIR}/te
   LIBS ${_fw_libs} coopnav_firmware_plant TIMEOUT 60)
 coopnav_add_test(NAME test_fw_servo_mapping SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_servo_mapping.cpp
   LIBS ${_fw_libs} TIMEOUT 60)
-coopnav_add_test(NAME test_fw_pantilt_board SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_pantilt_board.cpp
+coopnav_add_test(NAME test_fw_pan_tilt_board SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_pan_tilt_board.cpp
   LIBS ${_fw_libs} TIMEOUT 60)
 coopnav_add_test(NAME test_fw_config_record SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_config_record.cpp
   LIBS ${_fw_libs} TIMEOUT 60)

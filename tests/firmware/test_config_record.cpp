@@ -4,7 +4,7 @@
 
 #include "coopnav/firmware/core/board_state.hpp"
 #include "coopnav/firmware/core/config_record.hpp"
-#include "coopnav/firmware/core/pantilt_config.hpp"
+#include "coopnav/firmware/core/pan_tilt_config.hpp"
 #include "coopnav/firmware/core/wheel_config.hpp"
 #include "coopnav/firmware/fake/fake_hal.hpp"
 
@@ -14,13 +14,13 @@ TEST_GROUP(ConfigRecord) { fake::FakeConfigStore store; };
 
 TEST(ConfigRecord, WheelConfigRoundTrips) {
   WheelConfig saved;
-  saved.node_id = kNodeWheelRight;
+  saved.node_id = coopnav::proto::kNodeWheelR;
   saved.kp_duty_per_rad_s = 0.2F;
   saved.timeout_action = TimeoutAction::kBrake;
   CHECK(save_config(store, kWheelConfigMagic, saved) == hal::ConfigStoreStatus::kOk);
   WheelConfig loaded;
   CHECK(load_config(store, kWheelConfigMagic, loaded) == ConfigLoadStatus::kOk);
-  UNSIGNED_LONGS_EQUAL(kNodeWheelRight, loaded.node_id);
+  UNSIGNED_LONGS_EQUAL(coopnav::proto::kNodeWheelR, loaded.node_id);
   DOUBLES_EQUAL(static_cast<double>(0.2F), static_cast<double>(loaded.kp_duty_per_rad_s), 0.0);
   CHECK(loaded.timeout_action == TimeoutAction::kBrake);
 }

@@ -48,17 +48,18 @@ TEST_GROUP(PosixOptions){};
 TEST(PosixOptions, WheelDefaultsAreNodeOneWithTheDefaultConfiguration) {
   const BoardOptions options = parse({"--type", "wheel", "--can", "vcan0"});
   CHECK(options.type == BoardType::kWheel);
-  UNSIGNED_LONGS_EQUAL(kNodeWheelLeft, options.wheel.node_id);
+  UNSIGNED_LONGS_EQUAL(proto::kNodeWheelL, options.wheel.node_id);
   UNSIGNED_LONGS_EQUAL(100, options.wheel.command_timeout_ms);
   CHECK(options.wheel.timeout_action == TimeoutAction::kRampToZero);
   STRCMP_EQUAL("vcan0", options.can.c_str());
 }
 
 TEST(PosixOptions, PanTiltDefaultsToNodeThree) {
-  const BoardOptions options = parse({"--type", "pantilt", "--can", "inproc", "--on-timeout", "park", "--slew", "1.5"});
-  UNSIGNED_LONGS_EQUAL(kNodePanTilt, options.pantilt.node_id);
-  CHECK(options.pantilt.timeout_action == PanTiltTimeoutAction::kPark);
-  DOUBLES_EQUAL(1.5, static_cast<double>(options.pantilt.servo[1].max_slew_rad_s), 1e-6);
+  const BoardOptions options =
+      parse({"--type", "pan_tilt", "--can", "inproc", "--on-timeout", "park", "--slew", "1.5"});
+  UNSIGNED_LONGS_EQUAL(proto::kNodePanTilt, options.pan_tilt.node_id);
+  CHECK(options.pan_tilt.timeout_action == PanTiltTimeoutAction::kPark);
+  DOUBLES_EQUAL(1.5, static_cast<double>(options.pan_tilt.servo[1].max_slew_rad_s), 1e-6);
 }
 
 TEST(PosixOptions, PlantAndControllerOptionsReachTheirStructs) {
@@ -77,16 +78,16 @@ TEST(PosixOptions, HelpIsRecognisedAndDescribesEveryRequiredOption) {
   bool help = false;
   parse({"--help"}, &help);
   CHECK(help);
-  CHECK(contains(board_usage(), "--type wheel|pantilt"));
+  CHECK(contains(board_usage(), "--type wheel|pan_tilt"));
   CHECK(contains(board_usage(), "--can IFACE|inproc"));
 }
 
 TEST(PosixOptions, RefusesWhatItCannotRunWithAnActionableMessage) {
-  CHECK(contains(refusal({"--can", "vcan0"}), "--type wheel|pantilt is required"));
+  CHECK(contains(refusal({"--can", "vcan0"}), "--type wheel|pan_tilt is required"));
   CHECK(contains(refusal({"--type", "wheel"}), "--can IFACE|inproc is required"));
-  CHECK(contains(refusal({"--type", "robot", "--can", "x"}), "not wheel or pantilt"));
+  CHECK(contains(refusal({"--type", "robot", "--can", "x"}), "not wheel or pan_tilt"));
   CHECK(contains(refusal({"--type", "wheel", "--can", "x", "--node", "3"}), "invalid wheel configuration"));
-  CHECK(contains(refusal({"--type", "pantilt", "--can", "x", "--node", "1"}), "invalid pan-tilt configuration"));
+  CHECK(contains(refusal({"--type", "pan_tilt", "--can", "x", "--node", "1"}), "invalid pan-tilt configuration"));
   CHECK(contains(refusal({"--type", "wheel", "--can", "x", "--kp", "fast"}), "is not a number"));
   CHECK(contains(refusal({"--type", "wheel", "--can", "x", "--on-timeout", "park"}), "ramp or brake"));
   CHECK(contains(refusal({"--type", "wheel", "--can", "x", "--bogus", "1"}), "unknown option"));
@@ -129,8 +130,8 @@ TEST(PosixRunner, PanTiltServosFollowTheCommand) {
   auto bus = std::make_unique<can::InProcessBus>();
   can::InProcessNode* board_node = bus->add_node();
   can::InProcessNode* host = bus->add_node();
-  BoardRunner runner(parse({"--type", "pantilt", "--can", "inproc"}), *board_node);
-  proto::PantiltCmd command;
+  BoardRunner runner(parse({"--type", "pan_tilt", "--can", "inproc"}), *board_node);
+  proto::PanTiltCmd command;
   command.pan_angle_rad = 0.5F;
   command.tilt_angle_rad = -0.25F;
   CanFrame frame;
@@ -144,6 +145,6 @@ TEST(PosixRunner, PanTiltServosFollowTheCommand) {
     }
   }
   // The plant servo sits where the calibrated pulse puts it (default map: ±π/2 ↔ 1–2 ms).
-  DOUBLES_EQUAL(0.5, runner.pantilt_plant()->servo(0).angle_rad(), 0.002);
-  DOUBLES_EQUAL(-0.25, runner.pantilt_plant()->servo(1).angle_rad(), 0.002);
+  DOUBLES_EQUAL(0.5, runner.pan_tilt_plant()->servo(0).angle_rad(), 0.002);
+  DOUBLES_EQUAL(-0.25, runner.pan_tilt_plant()->servo(1).angle_rad(), 0.002);
 }

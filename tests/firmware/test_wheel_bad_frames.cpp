@@ -21,7 +21,7 @@ TEST_GROUP(WheelBadFrames) {
 
   void setup() override {
     WheelConfig config;
-    config.node_id = kNodeWheelLeft;
+    config.node_id = coopnav::proto::kNodeWheelL;
     CHECK(board.configure(config, false) == WheelConfigStatus::kOk);
   }
   // Delivers one frame and checks it changed nothing but the counters.
@@ -36,7 +36,7 @@ TEST_GROUP(WheelBadFrames) {
 };
 
 TEST(WheelBadFrames, VelocityCommandWithWrongDlcIsCountedAndIgnored) {
-  CanFrame frame = t::velocity_command(kNodeWheelLeft, 5.0F);
+  CanFrame frame = t::velocity_command(coopnav::proto::kNodeWheelL, 5.0F);
   frame.dlc = 2;
   expectRejected(frame);
   frame.dlc = 8;
@@ -46,7 +46,7 @@ TEST(WheelBadFrames, VelocityCommandWithWrongDlcIsCountedAndIgnored) {
 }
 
 TEST(WheelBadFrames, VelocityOutOfTheDbcRangeIsCountedAndIgnored) {
-  CanFrame frame = t::velocity_command(kNodeWheelLeft, 1.0F);
+  CanFrame frame = t::velocity_command(coopnav::proto::kNodeWheelL, 1.0F);
   frame.data[0] = 0x40;  // raw 0x7D40 = 32064 → 32.064 rad/s > 30
   frame.data[1] = 0x7D;
   expectRejected(frame);
@@ -57,9 +57,9 @@ TEST(WheelBadFrames, VelocityOutOfTheDbcRangeIsCountedAndIgnored) {
 }
 
 TEST(WheelBadFrames, OutOfRangeCommandDoesNotFeedTheWatchdog) {
-  can.inject(t::velocity_command(kNodeWheelLeft, 2.0F));
+  can.inject(t::velocity_command(coopnav::proto::kNodeWheelL, 2.0F));
   board.tick();
-  CanFrame bad = t::velocity_command(kNodeWheelLeft, 1.0F);
+  CanFrame bad = t::velocity_command(coopnav::proto::kNodeWheelL, 1.0F);
   bad.data[1] = 0x80;
   for (int i = 0; i < 100; ++i) {
     can.inject(bad);
@@ -86,7 +86,7 @@ TEST(WheelBadFrames, UnknownIdIsCounted) {
 }
 
 TEST(WheelBadFrames, ExtendedAndRemoteFramesAreCounted) {
-  CanFrame frame = t::velocity_command(kNodeWheelLeft, 5.0F);
+  CanFrame frame = t::velocity_command(coopnav::proto::kNodeWheelL, 5.0F);
   frame.flags = CanFrame::kFlagExtended;
   expectRejected(frame);
   frame.flags = CanFrame::kFlagRemote;
@@ -121,7 +121,7 @@ TEST(WheelBadFrames, FloodDoesNotStopControlOrTelemetry) {
   CanFrame junk;
   junk.id = 0x10F;
   junk.dlc = 8;
-  can.inject(t::velocity_command(kNodeWheelLeft, 4.0F));
+  can.inject(t::velocity_command(coopnav::proto::kNodeWheelL, 4.0F));
   board.tick();
   t::drain_sent(can);
   int odometry = 0;

@@ -20,7 +20,7 @@ TEST_GROUP(WheelBoard) {
   WheelConfig config;
 
   void setup() override {
-    config.node_id = kNodeWheelLeft;
+    config.node_id = coopnav::proto::kNodeWheelL;
     config.command_timeout_ms = 100;
     CHECK(board.configure(config, false) == WheelConfigStatus::kOk);
     t::drain_sent(can);
@@ -30,7 +30,7 @@ TEST_GROUP(WheelBoard) {
   }
   // A command arrives before the next tick, which processes it.
   void command(float velocity_rad_s) {
-    can.inject(t::velocity_command(kNodeWheelLeft, velocity_rad_s));
+    can.inject(t::velocity_command(coopnav::proto::kNodeWheelL, velocity_rad_s));
     board.tick();
   }
 };
@@ -47,7 +47,7 @@ TEST(WheelBoard, SetsFiltersForTheHostToBoardRanges) {
   telemetry.id = 0x182;
   telemetry.dlc = 8;
   CHECK_FALSE(can.inject(telemetry));
-  CHECK(can.inject(t::velocity_command(kNodeWheelLeft, 0.0F)));
+  CHECK(can.inject(t::velocity_command(coopnav::proto::kNodeWheelL, 0.0F)));
 }
 
 TEST(WheelBoard, ValidCommandStartsDriving) {
@@ -121,7 +121,7 @@ TEST(WheelBoard, ResumingAfterABrakeStartsTheRampAtTheMeasuredSpeed) {
   board.tick();
   const float measured = board.velocity_rad_s();
   CHECK(measured > 1.0F);
-  can.inject(t::velocity_command(kNodeWheelLeft, 20.0F));
+  can.inject(t::velocity_command(coopnav::proto::kNodeWheelL, 20.0F));
   encoder.advance(2);
   board.tick();
   CHECK(board.state() == BoardState::kRunning);
@@ -141,7 +141,7 @@ TEST(WheelBoard, NextValidCommandResumesAfterTimeout) {
 TEST(WheelBoard, CommandForTheOtherWheelDoesNotFeedTheWatchdog) {
   command(5.0F);
   for (int i = 0; i < 100; ++i) {
-    can.inject(t::velocity_command(kNodeWheelRight, 5.0F));
+    can.inject(t::velocity_command(coopnav::proto::kNodeWheelR, 5.0F));
     board.tick();
   }
   CHECK(board.state() == BoardState::kTimeout);
@@ -197,7 +197,7 @@ TEST(WheelBoard, EncoderNotMovingUnderHighDutyLatchesStall) {
   board.configure(config, false);
   // Command far above what the wheel does; the encoder never moves (jammed wheel).
   for (int i = 0; i < 300; ++i) {
-    can.inject(t::velocity_command(kNodeWheelLeft, 20.0F));
+    can.inject(t::velocity_command(coopnav::proto::kNodeWheelL, 20.0F));
     board.tick();
     if (board.state() == BoardState::kFault) break;
   }
@@ -210,7 +210,7 @@ TEST(WheelBoard, MovingEncoderUnderHighDutyIsNotAStall) {
   config.stall_time_ms = 50;
   board.configure(config, false);
   for (int i = 0; i < 300; ++i) {
-    can.inject(t::velocity_command(kNodeWheelLeft, 20.0F));
+    can.inject(t::velocity_command(coopnav::proto::kNodeWheelL, 20.0F));
     encoder.advance(3);
     board.tick();
   }

@@ -45,7 +45,7 @@ struct ClosedLoop {
 
   void configure(const Design& design, float max_accel_rad_s2 = 1e5F) {
     WheelConfig config;
-    config.node_id = kNodeWheelLeft;
+    config.node_id = coopnav::proto::kNodeWheelL;
     config.kp_duty_per_rad_s = design.kp;
     config.ki_duty_per_rad = design.ki;
     config.max_accel_rad_s2 = max_accel_rad_s2;
@@ -53,7 +53,7 @@ struct ClosedLoop {
   }
   // One millisecond: the host's 100 Hz command stream, the board tick, the physics.
   void step(float command_rad_s) {
-    if (tick_count % 10 == 0) can.inject(t::velocity_command(kNodeWheelLeft, command_rad_s));
+    if (tick_count % 10 == 0) can.inject(t::velocity_command(coopnav::proto::kNodeWheelL, command_rad_s));
     board.tick();
     wheel.step(kPeriodS);
     ++tick_count;

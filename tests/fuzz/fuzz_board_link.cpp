@@ -113,8 +113,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         FUZZ_CHECK(std::isfinite(t.measured_velocity_rad_s), "measured velocity not finite");
       }
     }
-    if (link.have_pantilt()) {
-      const double limit = proto::PantiltStatus::kSignals[0].maximum + 1e-6;
+    if (link.have_pan_tilt()) {
+      const double limit = proto::PanTiltStatus::kSignals[0].maximum + 1e-6;
       FUZZ_CHECK(std::isfinite(link.pan_rad()) && std::fabs(link.pan_rad()) <= limit, "pan out of range");
       FUZZ_CHECK(std::isfinite(link.tilt_rad()) && std::fabs(link.tilt_rad()) <= limit, "tilt out of range");
     }
@@ -136,7 +136,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if ((op & 0x20u) != 0) {
       port.sent.clear();
       link.send_wheels(static_cast<double>(in.f32()), static_cast<double>(in.f32()));
-      link.send_pantilt(static_cast<double>(in.f32()), static_cast<double>(in.f32()));
+      link.send_pan_tilt(static_cast<double>(in.f32()), static_cast<double>(in.f32()));
       link.send_host_heartbeat(static_cast<proto::HostState>(in.u8() & 7u));
       link.send_emergency_stop(static_cast<proto::StopReason>(in.u8() & 7u));
       for (const CanFrame& f : port.sent) {

@@ -17,7 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "coopnav/firmware/core/pantilt_board.hpp"
+#include "coopnav/firmware/core/pan_tilt_board.hpp"
 #include "coopnav/firmware/core/protocol_io.hpp"
 #include "coopnav/firmware/core/wheel_board.hpp"
 #include "coopnav/firmware/fake/fake_can_port.hpp"
@@ -33,7 +33,7 @@ namespace {
 void check_classification(const CanFrame& f, std::uint8_t node) {
   const RxMessage m = classify_frame(f, node);
   const double velocity_max = proto::WheelVelocityCmd::kSignals[0].maximum;
-  const double angle_max = proto::PantiltCmd::kSignals[0].maximum;
+  const double angle_max = proto::PanTiltCmd::kSignals[0].maximum;
   switch (m.kind) {
     case RxKind::kWheelVelocity:
       FUZZ_CHECK(node == 1 || node == 2, "a velocity command for node " + std::to_string(node));
@@ -41,7 +41,7 @@ void check_classification(const CanFrame& f, std::uint8_t node) {
                  "velocity " + std::to_string(m.velocity_rad_s) + " from " + fuzz::describe(f));
       break;
     case RxKind::kPanTiltCommand:
-      FUZZ_CHECK(node == proto::kNodePantilt, "a pan-tilt command for node " + std::to_string(node));
+      FUZZ_CHECK(node == proto::kNodePanTilt, "a pan-tilt command for node " + std::to_string(node));
       FUZZ_CHECK(std::isfinite(m.pan_rad) && std::isfinite(m.tilt_rad) &&
                      std::fabs(static_cast<double>(m.pan_rad)) <= angle_max + 1e-6 &&
                      std::fabs(static_cast<double>(m.tilt_rad)) <= angle_max + 1e-6,
@@ -73,22 +73,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Bytes in(data, size);
   const std::uint8_t setup = in.u8();
 
-  fake::FakeCanPort wheel_can, pantilt_can;
+  fake::FakeCanPort wheel_can, pan_tilt_can;
   fake::FakeMotorDriver motor;
   fake::FakeEncoderCounter encoder;
-  fake::FakeWatchdog wheel_dog, pantilt_dog;
+  fake::FakeWatchdog wheel_dog, pan_tilt_dog;
   fake::FakeServoOutput servos;
   WheelBoard wheel{WheelBoardHal{wheel_can, motor, encoder, wheel_dog}};
-  PanTiltBoard pantilt{PanTiltBoardHal{pantilt_can, servos, pantilt_dog}};
+  PanTiltBoard pan_tilt{PanTiltBoardHal{pan_tilt_can, servos, pan_tilt_dog}};
   WheelConfig wc;
-  wc.node_id = (setup & 1u) != 0 ? kNodeWheelRight : kNodeWheelLeft;
+  wc.node_id = (setup & 1u) != 0 ? proto::kNodeWheelR : proto::kNodeWheelL;
   wc.timeout_action = (setup & 2u) != 0 ? TimeoutAction::kBrake : TimeoutAction::kRampToZero;
   FUZZ_CHECK(wheel.configure(wc, false) == WheelConfigStatus::kOk, "wheel configuration");
   PanTiltConfig pc;
   pc.timeout_action = (setup & 4u) != 0 ? PanTiltTimeoutAction::kPark : PanTiltTimeoutAction::kHold;
-  FUZZ_CHECK(pantilt.configure(pc, false) == PanTiltConfigStatus::kOk, "pan-tilt configuration");
+  FUZZ_CHECK(pan_tilt.configure(pc, false) == PanTiltConfigStatus::kOk, "pan-tilt configuration");
 
-  std::uint64_t injected_wheel = 0, injected_pantilt = 0;
+  std::uint64_t injected_wheel = 0, injected_pan_tilt = 0;
   while (!in.empty()) {
     const std::uint8_t op = in.u8();
     if ((op & 0x80u) != 0) {
@@ -98,16 +98,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for (int t = 0; t < ticks; ++t) {
         encoder.advance(step);
         wheel.tick();
-        pantilt.tick();
+        pan_tilt.tick();
       }
     } else {
       const CanFrame f = fuzz::frame_from(in);
       for (std::uint8_t node = 0; node <= 4; ++node) check_classification(f, node);
       if (wheel_can.inject(f)) ++injected_wheel;
-      if (pantilt_can.inject(f)) ++injected_pantilt;
+      if (pan_tilt_can.inject(f)) ++injected_pan_tilt;
       if ((op & 0x40u) != 0) {
         wheel.tick();
-        pantilt.tick();
+        pan_tilt.tick();
       }
     }
     // The wheel board.
@@ -124,7 +124,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // The pan-tilt board.
     for (std::size_t s = 0; s < 2; ++s) {
       const ServoCalibration& cal = pc.servo[s];
-      const float cmd = pantilt.commanded_rad(s), cur = pantilt.current_rad(s);
+      const float cmd = pan_tilt.commanded_rad(s), cur = pan_tilt.current_rad(s);
       FUZZ_CHECK(std::isfinite(cmd) && cmd >= cal.min_angle_rad && cmd <= cal.max_angle_rad,
                  "commanded angle " + std::to_string(cmd));
       FUZZ_CHECK(std::isfinite(cur) && cur >= cal.min_angle_rad - 1e-4F && cur <= cal.max_angle_rad + 1e-4F,
@@ -135,17 +135,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
     }
     check_sent(wheel_can);
-    check_sent(pantilt_can);
+    check_sent(pan_tilt_can);
   }
   // Drain what is still queued, then every frame the boards took was counted once.
   for (int t = 0; t < 20; ++t) {
     wheel.tick();
-    pantilt.tick();
+    pan_tilt.tick();
   }
   check_sent(wheel_can);
-  check_sent(pantilt_can);
-  FUZZ_CHECK(wheel_can.received_pending() == 0 && pantilt_can.received_pending() == 0, "frames left unread");
+  check_sent(pan_tilt_can);
+  FUZZ_CHECK(wheel_can.received_pending() == 0 && pan_tilt_can.received_pending() == 0, "frames left unread");
   FUZZ_CHECK(counted(wheel.rx_counters()) == injected_wheel, "wheel rx counters do not add up");
-  FUZZ_CHECK(counted(pantilt.rx_counters()) == injected_pantilt, "pan-tilt rx counters do not add up");
+  FUZZ_CHECK(counted(pan_tilt.rx_counters()) == injected_pan_tilt, "pan-tilt rx counters do not add up");
   return 0;
 }

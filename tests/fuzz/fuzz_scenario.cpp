@@ -81,8 +81,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const sim::CameraMarkerSpec& m = ws.camera_marker;
   FUZZ_CHECK(m.width_px > 0 && m.height_px > 0 && m.supersample > 0, "camera_marker size");
-  FUZZ_CHECK(finite({m.hfov_rad, m.k1, m.k2, m.p1, m.p2, m.k3, m.noise_sigma_gray, m.mount.x_m, m.mount.y_m,
-                     m.mount.z_m, m.mount.forward_m, m.mount.up_m}),
+  FUZZ_CHECK(finite({m.hfov_rad, m.k1, m.k2, m.p1, m.p2, m.k3, m.noise_sigma_gray, m.pan_tilt.pivot_robot_m.x(),
+                     m.pan_tilt.pivot_robot_m.y(), m.pan_tilt.pivot_robot_m.z(), m.p_pan_tilt_camera_m.x(),
+                     m.p_pan_tilt_camera_m.z()}),
              "camera_marker not finite");
   return 0;
 }

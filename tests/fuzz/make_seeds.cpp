@@ -73,13 +73,13 @@ CanFrame heartbeat(std::uint8_t node) {
   return f;
 }
 
-CanFrame pantilt_status(float pan, float tilt) {
-  proto::PantiltStatus m;
+CanFrame pan_tilt_status(float pan, float tilt) {
+  proto::PanTiltStatus m;
   m.pan_commanded_rad = m.pan_current_rad = pan;
   m.tilt_commanded_rad = m.tilt_current_rad = tilt;
   m.state = proto::BoardState::kRunning;
   CanFrame f;
-  if (encode(m, f) != proto::EncodeStatus::kOk) throw std::runtime_error("pantilt status");
+  if (encode(m, f) != proto::EncodeStatus::kOk) throw std::runtime_error("pan_tilt status");
   return f;
 }
 
@@ -92,12 +92,12 @@ CanFrame velocity_cmd(std::uint8_t node, float v, std::uint8_t counter) {
   return f;
 }
 
-CanFrame pantilt_cmd(float pan, float tilt) {
-  proto::PantiltCmd m;
+CanFrame pan_tilt_cmd(float pan, float tilt) {
+  proto::PanTiltCmd m;
   m.pan_angle_rad = pan;
   m.tilt_angle_rad = tilt;
   CanFrame f;
-  if (encode(m, f) != proto::EncodeStatus::kOk) throw std::runtime_error("pantilt cmd");
+  if (encode(m, f) != proto::EncodeStatus::kOk) throw std::runtime_error("pan_tilt cmd");
   return f;
 }
 
@@ -133,7 +133,7 @@ void can_seeds() {
   for (std::uint8_t cycle = 0; cycle < 6; ++cycle) {
     const std::vector<CanFrame> frames = {
         odometry(1, 8'388'000 + cycle * 300, cycle, 1.5F), odometry(2, -200 - cycle * 280, cycle, -1.4F),
-        pantilt_status(0.1F * cycle, -0.2F), heartbeat(static_cast<std::uint8_t>(1 + cycle % 3))};
+        pan_tilt_status(0.1F * cycle, -0.2F), heartbeat(static_cast<std::uint8_t>(1 + cycle % 3))};
     link.push_back(static_cast<std::uint8_t>(0x40 | (cycle % 2 != 0 ? 0x20 : 0) | frames.size()));
     for (const CanFrame& f : frames) {
       put(rx, f);
@@ -166,7 +166,7 @@ void can_seeds() {
     cmd(host_heartbeat(i));
     cmd(velocity_cmd(1, 2.0F + i, i));
     cmd(velocity_cmd(2, -2.0F - i, i));
-    cmd(pantilt_cmd(0.3F * i, -0.1F * i));
+    cmd(pan_tilt_cmd(0.3F * i, -0.1F * i));
     tick(20);
   }
   cmd(estop());

@@ -174,8 +174,8 @@ CanFrame velocity_command(std::uint8_t node, float velocity_rad_s, std::uint8_t 
   return frame;
 }
 
-CanFrame pantilt_command(float pan_rad, float tilt_rad) {
-  proto::PantiltCmd command;
+CanFrame pan_tilt_command(float pan_rad, float tilt_rad) {
+  proto::PanTiltCmd command;
   command.pan_angle_rad = pan_rad;
   command.tilt_angle_rad = tilt_rad;
   CanFrame frame;

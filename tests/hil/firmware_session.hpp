@@ -74,6 +74,6 @@ class Session {
 };
 
 CanFrame velocity_command(std::uint8_t node, float velocity_rad_s, std::uint8_t counter);
-CanFrame pantilt_command(float pan_rad, float tilt_rad);
+CanFrame pan_tilt_command(float pan_rad, float tilt_rad);
 
 }  // namespace coopnav::hil::firmware

@@ -14,7 +14,7 @@
 #include "firmware_session.hpp"
 
 using coopnav::CanFrame;
-using coopnav::hil::firmware::pantilt_command;
+using coopnav::hil::firmware::pan_tilt_command;
 using coopnav::hil::firmware::Received;
 using coopnav::hil::firmware::Session;
 using coopnav::hil::firmware::velocity_command;
@@ -33,8 +33,8 @@ proto::WheelOdometry odometry_of(const Received& r) {
   return odometry;
 }
 
-proto::PantiltStatus pantilt_of(const Received& r) {
-  proto::PantiltStatus status;
+proto::PanTiltStatus pan_tilt_of(const Received& r) {
+  proto::PanTiltStatus status;
   CHECK(decode(r.frame, status) == proto::DecodeStatus::kOk);
   return status;
 }
@@ -69,7 +69,7 @@ double settled_velocity(const std::vector<Received>& frames, std::size_t tail, s
 
 // Sequence counter of an odometry or pan-tilt status frame (decoded by the codec).
 std::uint8_t sequence_of(const Received& r) {
-  if (r.frame.id == proto::PantiltStatus::kId) return pantilt_of(r).sequence;
+  if (r.frame.id == proto::PanTiltStatus::kId) return pan_tilt_of(r).sequence;
   return odometry_of(r).sequence;
 }
 
@@ -209,10 +209,10 @@ TEST(FirmwareHil, TelemetryRatesMatchTheDbcCycleTimes) {
          proto::WheelOdometry::kIds[1],
          proto::WheelOdometry::kCycleTimeMs,
          proto::Heartbeat::kIds[1]},
-        {"firmware_rates_pantilt",
-         {"--type", "pantilt"},
-         proto::PantiltStatus::kId,
-         proto::PantiltStatus::kCycleTimeMs,
+        {"firmware_rates_pan_tilt",
+         {"--type", "pan_tilt"},
+         proto::PanTiltStatus::kId,
+         proto::PanTiltStatus::kCycleTimeMs,
          proto::Heartbeat::kIds[2]},
     };
     for (const Board& board : boards) {
@@ -240,23 +240,23 @@ TEST(FirmwareHil, TelemetryRatesMatchTheDbcCycleTimes) {
 
 TEST(FirmwareHil, PanTiltReachesCommandedAnglesAtTheSlewLimit) {
   guarded([] {
-    Session session("firmware_pantilt");
-    session.start_board({"--type", "pantilt", "--slew", "2", "--servo-speed", "5"});
+    Session session("firmware_pan_tilt");
+    session.start_board({"--type", "pan_tilt", "--slew", "2", "--servo-speed", "5"});
     session.wait_for_boards(1);
     const double start = session.now_s();
     auto reached = [&] {
-      const auto frames = session.frames_of(proto::PantiltStatus::kId, start);
+      const auto frames = session.frames_of(proto::PanTiltStatus::kId, start);
       if (frames.empty()) return false;
-      const proto::PantiltStatus s = pantilt_of(frames.back());
+      const proto::PanTiltStatus s = pan_tilt_of(frames.back());
       return std::fabs(s.pan_current_rad - 0.8F) < 0.002F && std::fabs(s.tilt_current_rad + 0.4F) < 0.002F;
     };
     // Command until the board reports both angles reached (0.4 s at 2 rad/s; cap 5 s), then 0.2 s more.
     while (session.now_s() - start < 5.0 && !reached()) {
-      session.run(0.25, kCommandPeriodS, [&](double) { session.send(pantilt_command(0.8F, -0.4F)); });
+      session.run(0.25, kCommandPeriodS, [&](double) { session.send(pan_tilt_command(0.8F, -0.4F)); });
     }
-    session.run(0.2, kCommandPeriodS, [&](double) { session.send(pantilt_command(0.8F, -0.4F)); });
+    session.run(0.2, kCommandPeriodS, [&](double) { session.send(pan_tilt_command(0.8F, -0.4F)); });
     session.stop_boards();
-    const auto status = session.frames_of(proto::PantiltStatus::kId, start);
+    const auto status = session.frames_of(proto::PanTiltStatus::kId, start);
     // Slew, in board time: periodic status frames are 20 ticks apart, so the
     // sequence number is the board's clock (the kernel timestamps measure the
     // OS as much as the firmware). Least-squares slope of the reported pan
@@ -265,8 +265,8 @@ TEST(FirmwareHil, PanTiltReachesCommandedAnglesAtTheSlewLimit) {
     double reached_s = -1.0;
     std::int64_t board_ticks = 0;
     for (std::size_t k = 0; k < status.size(); ++k) {
-      const proto::PantiltStatus s = pantilt_of(status[k]);
-      if (k > 0) board_ticks += static_cast<std::uint8_t>(s.sequence - pantilt_of(status[k - 1]).sequence) * 20;
+      const proto::PanTiltStatus s = pan_tilt_of(status[k]);
+      if (k > 0) board_ticks += static_cast<std::uint8_t>(s.sequence - pan_tilt_of(status[k - 1]).sequence) * 20;
       const auto pan = static_cast<double>(s.pan_current_rad);
       const double t = static_cast<double>(board_ticks) * 1e-3;
       if (pan > 0.1 && pan < 0.7) {
@@ -289,7 +289,7 @@ TEST(FirmwareHil, PanTiltReachesCommandedAnglesAtTheSlewLimit) {
         slew, n, reached_s);
     DOUBLES_EQUAL(2.0, slew, 0.2);
     CHECK(reached_s > 0.0);
-    const proto::PantiltStatus last = pantilt_of(status.back());
+    const proto::PanTiltStatus last = pan_tilt_of(status.back());
     DOUBLES_EQUAL(0.8, static_cast<double>(last.pan_commanded_rad), 0.001);
     DOUBLES_EQUAL(0.8, static_cast<double>(last.pan_current_rad), 0.001);
     DOUBLES_EQUAL(-0.4, static_cast<double>(last.tilt_current_rad), 0.001);

@@ -68,8 +68,8 @@ TEST(MissionCanHil, AShortMissionRunsWithEveryFrameThroughSocketCan) {
   // The host's commands and the boards' answers all crossed the interface.
   for (std::uint32_t id :
        {coopnav::proto::WheelVelocityCmd::kIds[0], coopnav::proto::WheelVelocityCmd::kIds[1],
-        coopnav::proto::PantiltCmd::kId, coopnav::proto::HostHeartbeat::kId, coopnav::proto::WheelOdometry::kIds[0],
-        coopnav::proto::WheelOdometry::kIds[1], coopnav::proto::PantiltStatus::kId, coopnav::proto::Heartbeat::kIds[0],
+        coopnav::proto::PanTiltCmd::kId, coopnav::proto::HostHeartbeat::kId, coopnav::proto::WheelOdometry::kIds[0],
+        coopnav::proto::WheelOdometry::kIds[1], coopnav::proto::PanTiltStatus::kId, coopnav::proto::Heartbeat::kIds[0],
         coopnav::proto::Heartbeat::kIds[1], coopnav::proto::Heartbeat::kIds[2]}) {
     CHECK_TEXT(ids.count(id) == 1, ("no frame with id " + std::to_string(id) + " on the bus").c_str());
   }

@@ -209,7 +209,7 @@ class Rig {
                                  "--ir", "none", "--out", (dir_ / "twin").string(), "--quiet"});
     CHECK_TEXT(twin_->wait_for_output("waiting for the host", 60s), twin_->output().c_str());
     for (const char* node : {"1", "2"}) start_board({"--type", "wheel", "--node", node, "--on-timeout", "brake"});
-    start_board({"--type", "pantilt"});
+    start_board({"--type", "pan_tilt"});
     // The judge listens to the host's frames, the e-stop and the boards'
     // heartbeats (kernel filters: the boards' 100 Hz odometry would bury
     // candump in the software-emulated VM, where it then drops frames).
@@ -217,7 +217,7 @@ class Rig {
     std::snprintf(filters, sizeof filters, "%03X:7FF,%03X:7FF,%03X:7FF,%03X:7FF,%03X:7FF,600:7F0",
                   static_cast<unsigned>(coopnav::proto::WheelVelocityCmd::kIds[0]),
                   static_cast<unsigned>(coopnav::proto::WheelVelocityCmd::kIds[1]),
-                  static_cast<unsigned>(coopnav::proto::PantiltCmd::kId),
+                  static_cast<unsigned>(coopnav::proto::PanTiltCmd::kId),
                   static_cast<unsigned>(coopnav::proto::HostHeartbeat::kId),
                   static_cast<unsigned>(coopnav::proto::EmergencyStop::kId));
     filters_ = filters;
@@ -407,15 +407,15 @@ TEST(RunHil, RunsOnRealInterfacesAndCtrlCStopsTheRobotAndTheHumanoid) {
 
   // The bus: wheel and pan-tilt commands from the host, the boards' heartbeats.
   const auto frames = rig.dump_->stop();
-  std::size_t pantilt = 0, wheel = 0, heartbeats = 0;
+  std::size_t pan_tilt = 0, wheel = 0, heartbeats = 0;
   for (const auto& f : frames) {
-    pantilt += f.id == coopnav::proto::PantiltCmd::kId ? 1 : 0;
+    pan_tilt += f.id == coopnav::proto::PanTiltCmd::kId ? 1 : 0;
     wheel += is_wheel_command(f) ? 1 : 0;
     heartbeats += f.id == coopnav::proto::Heartbeat::kIds[0] ? 1 : 0;
   }
   std::printf("candump: %zu frames: %zu wheel commands, %zu pan-tilt commands, %zu left-wheel heartbeats\n",
-              frames.size(), wheel, pantilt, heartbeats);
-  CHECK(pantilt > 5);
+              frames.size(), wheel, pan_tilt, heartbeats);
+  CHECK(pan_tilt > 5);
   CHECK(wheel > 10);
   CHECK(heartbeats > 5);
   // The trajectory says the same per cycle: the first aborted cycle commands zero.

@@ -39,7 +39,7 @@ ARGS = None
 CLI = None
 
 IDENT = st.from_regex(r"[A-Za-z_][A-Za-z0-9_]{0,10}", fullmatch=True)
-NAMES = st.sampled_from(["HOST", "WHEEL_L", "WHEEL_R", "PANTILT", "NODE", "x", "_A1"])
+NAMES = st.sampled_from(["HOST", "WHEEL_L", "WHEEL_R", "PAN_TILT", "NODE", "x", "_A1"])
 SIGNAL_NAMES = st.one_of(st.sampled_from(["Value", "Counter", "State", "Flags", "Angle", "class", "int",
                                           "Value_", "VALUE", "k", "Reason"]), IDENT)
 NUMBERS = st.one_of(st.sampled_from([0, 1, -1, 0.5, 0.001, 0.0001, 0.01, 255, 65535, -32768, 32767, 1e9, -1e9,
@@ -129,7 +129,7 @@ def dbc_text(draw):
 def valid_dbc_text(draw):
     """A DBC built to the rules (unique ids and names, signals laid out inside the DLC
     with ranges their bits hold), sometimes damaged in one line like dbc_text's."""
-    nodes = ["HOST"] + draw(st.lists(st.sampled_from(["WHEEL_L", "WHEEL_R", "PANTILT"]), max_size=3, unique=True))
+    nodes = ["HOST"] + draw(st.lists(st.sampled_from(["WHEEL_L", "WHEEL_R", "PAN_TILT"]), max_size=3, unique=True))
     lines = ['VERSION "prop"', "", "NS_ :", "\tCM_", "\tBA_DEF_", "\tBA_", "\tVAL_", "", "BS_:", "",
              "BU_: " + " ".join(nodes), ""]
     tail = ['BA_DEF_ BO_ "GenMsgCycleTime" INT 0 65535;', 'BA_DEF_ SG_ "CoopnavEnum" STRING ;',

@@ -33,15 +33,15 @@ TEST(ProtocolFamilies, IdsFollowTheFunctionNodeScheme) {
 TEST(ProtocolFamilies, NodeConstantsAddressTheirBoards) {
   LONGS_EQUAL(1, kNodeWheelL);
   LONGS_EQUAL(2, kNodeWheelR);
-  LONGS_EQUAL(3, kNodePantilt);
+  LONGS_EQUAL(3, kNodePanTilt);
   LONGS_EQUAL(0x101, WheelVelocityCmd::id_for_node(kNodeWheelL));
   LONGS_EQUAL(0x182, WheelOdometry::id_for_node(kNodeWheelR));
-  LONGS_EQUAL(0x603, Heartbeat::id_for_node(kNodePantilt));
+  LONGS_EQUAL(0x603, Heartbeat::id_for_node(kNodePanTilt));
   STRCMP_EQUAL("WHEEL_R_ODOM", WheelOdometry::kNames[1]);
 }
 
 TEST(ProtocolFamilies, NodesWithoutAMemberAreRefused) {
-  for (const std::uint8_t node : {std::uint8_t{0}, kNodePantilt, std::uint8_t{15}, kNoNode}) {
+  for (const std::uint8_t node : {std::uint8_t{0}, kNodePanTilt, std::uint8_t{15}, kNoNode}) {
     LONGS_EQUAL(kNoId, WheelOdometry::id_for_node(node));
     WheelOdometry odom{};
     CanFrame frame{};
@@ -52,7 +52,7 @@ TEST(ProtocolFamilies, NodesWithoutAMemberAreRefused) {
 }
 
 TEST(ProtocolFamilies, DecodeReportsTheNode) {
-  for (const std::uint8_t node : {kNodeWheelL, kNodeWheelR, kNodePantilt}) {
+  for (const std::uint8_t node : {kNodeWheelL, kNodeWheelR, kNodePanTilt}) {
     Heartbeat beat{};
     beat.state = BoardState::kIdle;
     beat.firmware_major = node;
@@ -127,10 +127,10 @@ TEST(ProtocolTable, CycleTimesOfThePeriodicMessages) {
   LONGS_EQUAL(10, WheelOdometry::kCycleTimeMs);     // 100 Hz
   LONGS_EQUAL(100, Heartbeat::kCycleTimeMs);        // 10 Hz
   LONGS_EQUAL(100, HostHeartbeat::kCycleTimeMs);    // 10 Hz
-  LONGS_EQUAL(20, PantiltStatus::kCycleTimeMs);     // 50 Hz
+  LONGS_EQUAL(20, PanTiltStatus::kCycleTimeMs);     // 50 Hz
   LONGS_EQUAL(0, EmergencyStop::kCycleTimeMs);      // on event
   LONGS_EQUAL(20, WheelVelocityCmd::kCycleTimeMs);  // the host loop's default period
-  LONGS_EQUAL(20, PantiltCmd::kCycleTimeMs);
+  LONGS_EQUAL(20, PanTiltCmd::kCycleTimeMs);
 }
 
 TEST(ProtocolTable, EveryFieldIsLittleEndianInsideItsDlc) {
@@ -151,5 +151,5 @@ TEST(ProtocolTable, EnumNamesComeFromTheDbc) {
   STRCMP_EQUAL("?", to_string(static_cast<BoardState>(7)));
   CHECK(!is_valid(static_cast<HostState>(4)));
   LONGS_EQUAL(0x1F, BoardErrorFlags::kAll);
-  LONGS_EQUAL(0x10, PantiltStatusFlags::kParked);
+  LONGS_EQUAL(0x10, PanTiltStatusFlags::kParked);
 }

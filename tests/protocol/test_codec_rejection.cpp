@@ -144,15 +144,15 @@ TEST(ProtocolDecodeRejects, RawValuesJustOutsideMinMax) {
 TEST_GROUP(ProtocolEncodeRejects){};
 
 TEST(ProtocolEncodeRejects, OneLsbAboveMaxAndBelowMin) {
-  PantiltCmd cmd{};
-  const double lsb = PantiltCmd::kSignals[0].factor;
-  cmd.pan_angle_rad = static_cast<float>(PantiltCmd::kSignals[0].maximum + lsb);
+  PanTiltCmd cmd{};
+  const double lsb = PanTiltCmd::kSignals[0].factor;
+  cmd.pan_angle_rad = static_cast<float>(PanTiltCmd::kSignals[0].maximum + lsb);
   CanFrame frame{};
   LONGS_EQUAL(static_cast<int>(EncodeStatus::kOutOfRange), static_cast<int>(encode(cmd, frame)));
-  cmd.pan_angle_rad = static_cast<float>(PantiltCmd::kSignals[0].minimum - lsb);
+  cmd.pan_angle_rad = static_cast<float>(PanTiltCmd::kSignals[0].minimum - lsb);
   LONGS_EQUAL(static_cast<int>(EncodeStatus::kOutOfRange), static_cast<int>(encode(cmd, frame)));
   cmd.pan_angle_rad = 0.0f;
-  cmd.tilt_angle_rad = static_cast<float>(PantiltCmd::kSignals[1].maximum + lsb);
+  cmd.tilt_angle_rad = static_cast<float>(PanTiltCmd::kSignals[1].maximum + lsb);
   LONGS_EQUAL(static_cast<int>(EncodeStatus::kOutOfRange), static_cast<int>(encode(cmd, frame)));
 }
 
@@ -236,7 +236,7 @@ TEST(ProtocolEncodeRejects, FrameUntouchedOnError) {
   std::memset(frame.data, 0xA5, sizeof frame.data);
   frame.timestamp_ns = 42;
   const CanFrame before = frame;
-  PantiltStatus status{};
+  PanTiltStatus status{};
   status.tilt_current_rad = 2.0f;  // beyond [-1.571|1.571]
   LONGS_EQUAL(static_cast<int>(EncodeStatus::kOutOfRange), static_cast<int>(encode(status, frame)));
   CHECK(same_frame(before, frame));
@@ -249,7 +249,7 @@ TEST(ProtocolEncodeRejects, EncodeKeepsTheTimestamp) {
   CanFrame frame{};
   frame.timestamp_ns = 1234;
   ClearErrors clear{};
-  clear.node_mask = NodeMaskBits::kWheelL | NodeMaskBits::kPantilt;
+  clear.node_mask = NodeMaskBits::kWheelL | NodeMaskBits::kPanTilt;
   LONGS_EQUAL(static_cast<int>(EncodeStatus::kOk), static_cast<int>(encode(clear, frame)));
   LONGS_EQUAL(1234, frame.timestamp_ns);
   LONGS_EQUAL(0x0A, frame.data[0]);

@@ -79,9 +79,9 @@ RxMessage classify_frame(const CanFrame& frame, std::uint8_t node_id) noexcept {
       message.counter = heartbeat.counter;
       return message;
     }
-    case proto::PantiltCmd::kId: {
-      if (node_id != proto::kNodePantilt) break;
-      proto::PantiltCmd command;
+    case proto::PanTiltCmd::kId: {
+      if (node_id != proto::kNodePanTilt) break;
+      proto::PanTiltCmd command;
       const proto::DecodeStatus status = decode(frame, command);
       if (status != proto::DecodeStatus::kOk) {
         message.kind = from_status(status);
@@ -154,23 +154,23 @@ bool encode_heartbeat(std::uint8_t node_id, const BoardHeartbeat& heartbeat, Can
   return encode(message, node_id, out) == proto::EncodeStatus::kOk;
 }
 
-void encode_pantilt_status(const PanTiltStatus& status, CanFrame& out) noexcept {
-  const auto& angle_info = proto::PantiltStatus::kSignals[0];
+void encode_pan_tilt_status(const proto::PanTiltStatus& status, CanFrame& out) noexcept {
+  const auto& angle_info = proto::PanTiltStatus::kSignals[0];
   const auto lo = static_cast<float>(angle_info.minimum);
   const auto hi = static_cast<float>(angle_info.maximum);
-  proto::PantiltStatus message;
+  proto::PanTiltStatus message;
   message.pan_commanded_rad = clamp(status.pan_commanded_rad, lo, hi);
   message.tilt_commanded_rad = clamp(status.tilt_commanded_rad, lo, hi);
   message.pan_current_rad = clamp(status.pan_current_rad, lo, hi);
   message.tilt_current_rad = clamp(status.tilt_current_rad, lo, hi);
   message.state = status.state;
-  message.flags = static_cast<std::uint8_t>(status.flags & proto::PantiltStatusFlags::kAll);
+  message.flags = static_cast<std::uint8_t>(status.flags & proto::PanTiltStatusFlags::kAll);
   message.sequence = status.sequence;
   encode(message, out);  // every field is clamped into its range above: cannot fail
 }
 
 std::uint32_t odometry_period_ticks() noexcept { return proto::WheelOdometry::kCycleTimeMs; }
 std::uint32_t heartbeat_period_ticks() noexcept { return proto::Heartbeat::kCycleTimeMs; }
-std::uint32_t pantilt_status_period_ticks() noexcept { return proto::PantiltStatus::kCycleTimeMs; }
+std::uint32_t pan_tilt_status_period_ticks() noexcept { return proto::PanTiltStatus::kCycleTimeMs; }
 
 }  // namespace coopnav::firmware

@@ -9,7 +9,8 @@ WheelBoard::WheelBoard(const WheelBoardHal& hal) noexcept
 WheelConfigStatus WheelBoard::configure(const WheelConfig& config, bool watchdog_reset) noexcept {
   const WheelConfigStatus status = validate(config);
   config_ = config;
-  if (config_.node_id != kNodeWheelLeft && config_.node_id != kNodeWheelRight) config_.node_id = kNodeWheelLeft;
+  if (config_.node_id != proto::kNodeWheelL && config_.node_id != proto::kNodeWheelR)
+    config_.node_id = proto::kNodeWheelL;
   error_flags_ = watchdog_reset ? error_flag::kWatchdogReset : std::uint8_t{0};
   encoder_.reset(hal_.encoder.count());
   config_valid_ = status == WheelConfigStatus::kOk && loop_.configure(config_) &&

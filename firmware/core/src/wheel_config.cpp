@@ -16,7 +16,8 @@ bool finite_nonnegative(float value) noexcept { return std::isfinite(value) && v
 }  // namespace
 
 WheelConfigStatus validate(const WheelConfig& config) noexcept {
-  if (config.node_id != kNodeWheelLeft && config.node_id != kNodeWheelRight) return WheelConfigStatus::kBadNodeId;
+  if (config.node_id != proto::kNodeWheelL && config.node_id != proto::kNodeWheelR)
+    return WheelConfigStatus::kBadNodeId;
   if (config.timeout_action != TimeoutAction::kRampToZero && config.timeout_action != TimeoutAction::kBrake) {
     return WheelConfigStatus::kBadTimeoutAction;
   }

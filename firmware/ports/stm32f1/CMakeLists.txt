@@ -33,4 +33,4 @@ function(coopnav_stm32_image name main_source)
 endfunction()
 
 coopnav_stm32_image(coopnav_wheel_board_stm32 ${CMAKE_CURRENT_SOURCE_DIR}/app/main_wheel.cpp)
-coopnav_stm32_image(coopnav_pantilt_board_stm32 ${CMAKE_CURRENT_SOURCE_DIR}/app/main_pantilt.cpp)
+coopnav_stm32_image(coopnav_pan_tilt_board_stm32 ${CMAKE_CURRENT_SOURCE_DIR}/app/main_pan_tilt.cpp)

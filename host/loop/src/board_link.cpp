@@ -44,7 +44,7 @@ void BoardLink::drain(std::int64_t now_ns) noexcept {
     std::uint8_t node = 0;
     proto::WheelOdometry odo;
     proto::Heartbeat hb;
-    proto::PantiltStatus pts;
+    proto::PanTiltStatus pts;
     if (proto::decode(frame, odo, node) == proto::DecodeStatus::kOk) {
       on_odometry(node, odo);
     } else if (proto::decode(frame, hb, node) == proto::DecodeStatus::kOk) {
@@ -54,7 +54,7 @@ void BoardLink::drain(std::int64_t now_ns) noexcept {
       h.state = hb.state;
       h.error_flags = hb.error_flags;
     } else if (proto::decode(frame, pts) == proto::DecodeStatus::kOk) {
-      have_pantilt_ = true;
+      have_pan_tilt_ = true;
       pan_rad_ = static_cast<double>(pts.pan_current_rad);
       tilt_rad_ = static_cast<double>(pts.tilt_current_rad);
     }
@@ -105,8 +105,8 @@ bool BoardLink::send_wheels(double left_rad_s, double right_rad_s) noexcept {
   return ok;
 }
 
-bool BoardLink::send_pantilt(double pan_rad, double tilt_rad) noexcept {
-  proto::PantiltCmd cmd;
+bool BoardLink::send_pan_tilt(double pan_rad, double tilt_rad) noexcept {
+  proto::PanTiltCmd cmd;
   cmd.pan_angle_rad = static_cast<float>(pan_rad);
   cmd.tilt_angle_rad = static_cast<float>(tilt_rad);
   CanFrame frame;

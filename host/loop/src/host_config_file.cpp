@@ -385,19 +385,19 @@ class Parser {
     const std::string k = "camera_marker";
     keys(m, k,
          {"device", "calibration", "width_px", "height_px", "fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3",
-          "pantilt", "marker", "frame_period_ms", "vertex_sigma_px"});
+          "pan_tilt", "marker", "frame_period_ms", "vertex_sigma_px"});
     device(m, k, s.device);
     s.intrinsics = intrinsics(m, k);
 
-    const YAML::Node pt = section(m, k, "pantilt", kReq);
-    const std::string kp = "camera_marker.pantilt";
+    const YAML::Node pt = section(m, k, "pan_tilt", kReq);
+    const std::string kp = "camera_marker.pan_tilt";
     keys(pt, kp, {"pivot_x_m", "pivot_y_m", "pivot_z_m", "camera_x_m", "camera_y_m", "camera_z_m"});
     number(pt, kp, "pivot_x_m", kAny, kReq, s.pan_tilt.pivot_robot_m.x());
     number(pt, kp, "pivot_y_m", kAny, kReq, s.pan_tilt.pivot_robot_m.y());
     number(pt, kp, "pivot_z_m", kPositive, kReq, s.pan_tilt.pivot_robot_m.z());
-    number(pt, kp, "camera_x_m", kAny, kReq, s.p_pantilt_camera_m.x());
-    number(pt, kp, "camera_y_m", kAny, kReq, s.p_pantilt_camera_m.y());
-    number(pt, kp, "camera_z_m", kAny, kReq, s.p_pantilt_camera_m.z());
+    number(pt, kp, "camera_x_m", kAny, kReq, s.p_pan_tilt_camera_m.x());
+    number(pt, kp, "camera_y_m", kAny, kReq, s.p_pan_tilt_camera_m.y());
+    number(pt, kp, "camera_z_m", kAny, kReq, s.p_pan_tilt_camera_m.z());
 
     const YAML::Node mk = section(m, k, "marker", kReq);
     const std::string kk = "camera_marker.marker";

@@ -56,7 +56,7 @@ pose::HumanoidPoseSetup humanoid_pose_setup(const HostConfig& c) {
   pose::HumanoidPoseSetup s;
   s.camera = c.camera_marker.intrinsics;
   s.pan_tilt = c.camera_marker.pan_tilt;
-  s.T_pantilt_camera = pose::T_pantilt_camera_forward(c.camera_marker.p_pantilt_camera_m);
+  s.T_pan_tilt_camera = pose::T_pan_tilt_camera_forward(c.camera_marker.p_pan_tilt_camera_m);
   s.marker_mount = c.camera_marker.marker_mount;
   s.marker = c.camera_marker.marker;
   s.vertex_sigma_px = c.camera_marker.vertex_sigma_px;
@@ -149,7 +149,7 @@ void HostLoop::observe_marker(const CameraFrame& frame, std::int64_t now_ns) noe
 }
 
 double HostLoop::tilt_towards_marker(double distance_m) const noexcept {
-  const double eye_z = pose_setup_.pan_tilt.pivot_robot_m.z() + config_.camera_marker.p_pantilt_camera_m.z();
+  const double eye_z = pose_setup_.pan_tilt.pivot_robot_m.z() + config_.camera_marker.p_pan_tilt_camera_m.z();
   const double drop = eye_z - config_.camera_marker.marker_mount.centre_height_m;
   return std::clamp(std::atan2(drop, std::max(0.1, distance_m)), -kPanTiltLimitRad, kPanTiltLimitRad);
 }
@@ -273,7 +273,7 @@ rt::CycleResult HostLoop::cycle(std::uint64_t index, std::int64_t now_ns) noexce
 
   // 6. Send.
   boards_.send_wheels(left_cmd_, right_cmd_);
-  boards_.send_pantilt(pan_cmd_rad_, tilt_cmd_rad_);
+  boards_.send_pan_tilt(pan_cmd_rad_, tilt_cmd_rad_);
   if (index % heartbeat_every_cycles_ == 0) {
     boards_.send_host_heartbeat(outcome_ == MissionOutcome::kRunning ? proto::HostState::kRunning
                                                                      : proto::HostState::kStopping);

@@ -98,22 +98,6 @@ Pose2D floor_pose_of(const Eigen::Isometry3d& T) noexcept {
   return {T.translation().x(), T.translation().y(), std::atan2(T.linear()(1, 0), T.linear()(0, 0))};
 }
 
-Eigen::Isometry3d T_robot_pantilt(const PanTiltMount& mount, double pan_rad, double tilt_rad) noexcept {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = mount.pivot_robot_m;
-  T.linear() =
-      (Eigen::AngleAxisd(pan_rad, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(tilt_rad, Eigen::Vector3d::UnitY()))
-          .toRotationMatrix();
-  return T;
-}
-
-Eigen::Isometry3d T_pantilt_camera_forward(const Eigen::Vector3d& p_pantilt_camera_m) noexcept {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  T.translation() = p_pantilt_camera_m;
-  return T;
-}
-
 HumanoidPoseStatus solve_humanoid_pose(const HumanoidPoseSetup& setup,
                                        const std::array<Eigen::Vector2d, 4>& vertices_px, const Pose2D& world_robot,
                                        double pan_rad, double tilt_rad, HumanoidPoseEstimate& out,
@@ -128,7 +112,7 @@ HumanoidPoseStatus solve_humanoid_pose(const HumanoidPoseSetup& setup,
                                        double pan_rad, double tilt_rad, const HumanoidPoseOptions& options,
                                        HumanoidPoseEstimate& out) noexcept {
   const Eigen::Isometry3d T_world_camera =
-      to_isometry(world_robot) * T_robot_pantilt(setup.pan_tilt, pan_rad, tilt_rad) * setup.T_pantilt_camera;
+      to_isometry(world_robot) * T_robot_pan_tilt(setup.pan_tilt, pan_rad, tilt_rad) * setup.T_pan_tilt_camera;
   ChainResult r;
   const ChainStatus st =
       solve_chain(setup, vertices_px, T_world_camera, T_humanoid_marker(setup.marker_mount).inverse(), options, r);
@@ -156,7 +140,7 @@ HumanoidPoseStatus estimate_humanoid_pose(const HumanoidPoseSetup& setup,
                                           double pan_rad, double tilt_rad, const Eigen::Matrix3d& robot_covariance,
                                           const HumanoidPoseOptions& options, HumanoidPoseEstimate& out) noexcept {
   const Eigen::Isometry3d T_world_camera =
-      to_isometry(world_robot) * T_robot_pantilt(setup.pan_tilt, pan_rad, tilt_rad) * setup.T_pantilt_camera;
+      to_isometry(world_robot) * T_robot_pan_tilt(setup.pan_tilt, pan_rad, tilt_rad) * setup.T_pan_tilt_camera;
   const Eigen::Isometry3d T_marker_humanoid = T_humanoid_marker(setup.marker_mount).inverse();
 
   ChainResult nominal;

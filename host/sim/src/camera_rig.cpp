@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "coopnav/pose/pan_tilt_mount.hpp"
+
 namespace coopnav::sim {
 
 CameraIntrinsics marker_camera_intrinsics(const CameraMarkerSpec& spec) noexcept {
@@ -20,21 +22,9 @@ CameraIntrinsics marker_camera_intrinsics(const CameraMarkerSpec& spec) noexcept
   return k;
 }
 
-Eigen::Isometry3d T_robot_marker_camera(const PanTiltMount& mount, double pan_rad, double tilt_rad) noexcept {
-  Eigen::Isometry3d T_robot_head = Eigen::Isometry3d::Identity();
-  T_robot_head.translation() = Eigen::Vector3d(mount.x_m, mount.y_m, mount.z_m);
-  T_robot_head.linear() =
-      (Eigen::AngleAxisd(pan_rad, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(tilt_rad, Eigen::Vector3d::UnitY()))
-          .toRotationMatrix();
-  Eigen::Isometry3d T_head_camera = Eigen::Isometry3d::Identity();
-  Eigen::Matrix3d R;
-  // Columns: camera x (head right), camera y (head down), camera z (head forward).
-  R.col(0) = Eigen::Vector3d(0.0, -1.0, 0.0);
-  R.col(1) = Eigen::Vector3d(0.0, 0.0, -1.0);
-  R.col(2) = Eigen::Vector3d(1.0, 0.0, 0.0);
-  T_head_camera.linear() = R;
-  T_head_camera.translation() = Eigen::Vector3d(mount.forward_m, 0.0, mount.up_m);
-  return T_robot_head * T_head_camera;
+Eigen::Isometry3d T_robot_marker_camera(const CameraMarkerSpec& spec, double pan_rad, double tilt_rad) noexcept {
+  return pose::T_robot_pan_tilt(spec.pan_tilt, pan_rad, tilt_rad) *
+         pose::T_pan_tilt_camera_forward(spec.p_pan_tilt_camera_m);
 }
 
 }  // namespace coopnav::sim

@@ -38,8 +38,8 @@ loop::HostConfig mission_host_config(const WorldScenario& ws, const loop::HostCo
 
   const CameraMarkerSpec& m = w.camera_marker;
   c.camera_marker.intrinsics = marker_camera_intrinsics(m);
-  c.camera_marker.pan_tilt.pivot_robot_m = Eigen::Vector3d(m.mount.x_m, m.mount.y_m, m.mount.z_m);
-  c.camera_marker.p_pantilt_camera_m = Eigen::Vector3d(m.mount.forward_m, 0.0, m.mount.up_m);
+  c.camera_marker.pan_tilt = m.pan_tilt;
+  c.camera_marker.p_pan_tilt_camera_m = m.p_pan_tilt_camera_m;
 
   c.mission.humanoid_start = w.humanoid.start;
   c.mission.legs = w.mission;
@@ -117,10 +117,10 @@ std::vector<std::string> scenario_mismatches(const WorldScenario& scenario, cons
       c.number("camera_floor.mount (T_robot_camera[" + std::to_string(r) + "][" + std::to_string(k) + "])", mf(r, k),
                ms(r, k));
   c.intrinsics("camera_marker", config.camera_marker.intrinsics, want.camera_marker.intrinsics);
-  c.vector("camera_marker.pantilt.pivot", config.camera_marker.pan_tilt.pivot_robot_m,
+  c.vector("camera_marker.pan_tilt.pivot", config.camera_marker.pan_tilt.pivot_robot_m,
            want.camera_marker.pan_tilt.pivot_robot_m);
-  c.vector("camera_marker.pantilt.camera", config.camera_marker.p_pantilt_camera_m,
-           want.camera_marker.p_pantilt_camera_m);
+  c.vector("camera_marker.pan_tilt.camera", config.camera_marker.p_pan_tilt_camera_m,
+           want.camera_marker.p_pan_tilt_camera_m);
   c.pose("mission.humanoid_start", config.mission.humanoid_start, want.mission.humanoid_start);
   if (config.mission.legs.size() != want.mission.legs.size()) {
     c.text("mission.legs: the file has " + std::to_string(config.mission.legs.size()) + ", the scenario " +

@@ -90,10 +90,10 @@ TwinResult run_twin(const WorldScenario& ws, const loop::HostConfig& config, con
   } else {
     world.wheel_left().set_powered(false);
     world.wheel_right().set_powered(false);
-    world.pantilt().set_powered(false);
+    world.pan_tilt().set_powered(false);
     if (options.follow_head) {
       listener = can::open_socketcan(config.can.interface);
-      const CanFilter only_status{proto::PantiltStatus::kId, CanFrame::kMaxStandardId, false};
+      const CanFilter only_status{proto::PanTiltStatus::kId, CanFrame::kMaxStandardId, false};
       listener->set_filters(&only_status, 1);
     }
   }
@@ -147,7 +147,7 @@ TwinResult run_twin(const WorldScenario& ws, const loop::HostConfig& config, con
     if (listener) {
       CanFrame f;
       while (listener->receive(f, 0) == CanStatus::kOk) {
-        proto::PantiltStatus st;
+        proto::PanTiltStatus st;
         if (proto::decode(f, st) != proto::DecodeStatus::kOk) continue;
         const double pan = static_cast<double>(st.pan_current_rad), tilt = static_cast<double>(st.tilt_current_rad);
         if (pan != world.pan_rad() || tilt != world.tilt_rad()) {

@@ -110,9 +110,9 @@ SimWorld::SimWorld(const WorldScenario& scenario, std::uint32_t seed, const SimW
   const OdometrySpec& odo = scenario.scenario.odometry;
   wheel_left_.emplace(*left, wheel_params(options, odo, 1, low32(sub_seed(seed, Stream::kEncoderLeft))));
   wheel_right_.emplace(*right, wheel_params(options, odo, 2, low32(sub_seed(seed, Stream::kEncoderRight))));
-  SimPanTiltParams pt = options.pantilt;
+  SimPanTiltParams pt = options.pan_tilt;
   pt.config.node_id = 3;
-  pantilt_.emplace(*head, pt);
+  pan_tilt_.emplace(*head, pt);
   last_angle_left_rad_ = wheel_left_->wheel_angle_rad();
   last_angle_right_rad_ = wheel_right_->wheel_angle_rad();
   if (options.irtrans) {
@@ -151,7 +151,7 @@ void SimWorld::tick() noexcept {
   }
   wheel_left_->tick();
   wheel_right_->tick();
-  pantilt_->tick();
+  pan_tilt_->tick();
   const double left = wheel_left_->wheel_angle_rad(), right = wheel_right_->wheel_angle_rad();
   robot_.advance({right - last_angle_right_rad_, left - last_angle_left_rad_});
   last_angle_left_rad_ = left;
@@ -166,7 +166,7 @@ Eigen::Isometry3d SimWorld::T_world_floor_camera() const noexcept {
 }
 
 Eigen::Isometry3d SimWorld::T_world_marker_camera() const noexcept {
-  return to_isometry(robot_.pose()) * T_robot_marker_camera(scenario_.world.camera_marker.mount, pan_rad(), tilt_rad());
+  return to_isometry(robot_.pose()) * T_robot_marker_camera(scenario_.world.camera_marker, pan_rad(), tilt_rad());
 }
 
 Eigen::Isometry3d SimWorld::T_world_marker() const noexcept {

@@ -88,12 +88,13 @@ CameraMarkerSpec parse_camera_marker(const Reader& r, const YAML::Node& n) {
   if (!m) r.fail(n, "camera_marker.mount", "missing");
   const std::string mkey = key + ".mount";
   r.check_keys(m, mkey, {"x_m", "y_m", "z_m", "forward_m", "up_m"});
-  c.mount.x_m = r.number(m, mkey, "x_m");
-  c.mount.y_m = r.number(m, mkey, "y_m");
-  c.mount.z_m = r.number(m, mkey, "z_m");
-  c.mount.forward_m = r.number_or(m, mkey, "forward_m", c.mount.forward_m);
-  c.mount.up_m = r.number_or(m, mkey, "up_m", c.mount.up_m);
-  r.in_range(m, mkey, "z_m", c.mount.z_m, 0.01, 5.0);
+  Eigen::Vector3d& pivot = c.pan_tilt.pivot_robot_m;
+  pivot.x() = r.number(m, mkey, "x_m");
+  pivot.y() = r.number(m, mkey, "y_m");
+  pivot.z() = r.number(m, mkey, "z_m");
+  c.p_pan_tilt_camera_m.x() = r.number_or(m, mkey, "forward_m", c.p_pan_tilt_camera_m.x());
+  c.p_pan_tilt_camera_m.z() = r.number_or(m, mkey, "up_m", c.p_pan_tilt_camera_m.z());
+  r.in_range(m, mkey, "z_m", pivot.z(), 0.01, 5.0);
   detail::read_camera_rendering(r, n, key, c.noise_sigma_gray, c.supersample);
   return c;
 }

@@ -21,14 +21,14 @@ execute_process(
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "configuring the ARM build failed")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build ${BUILD_DIR} --target coopnav_wheel_board_stm32 coopnav_pantilt_board_stm32
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${BUILD_DIR} --target coopnav_wheel_board_stm32 coopnav_pan_tilt_board_stm32
                 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "building the ARM images failed (or an image does not fit / links a heap)")
 endif()
 
 set(dir ${BUILD_DIR}/firmware/ports/stm32f1)
-foreach(board wheel pantilt)
+foreach(board wheel pan_tilt)
   set(image ${dir}/coopnav_${board}_board_stm32)
   foreach(ext elf bin hex map)
     if(NOT EXISTS ${image}.${ext})

@@ -92,7 +92,7 @@ camera_marker:
   fy: 300
   cx: 160
   cy: 120
-  pantilt: {pivot_x_m: 0.05, pivot_y_m: 0, pivot_z_m: 0.45, camera_x_m: 0.03, camera_y_m: 0, camera_z_m: 0.05}
+  pan_tilt: {pivot_x_m: 0.05, pivot_y_m: 0, pivot_z_m: 0.45, camera_x_m: 0.03, camera_y_m: 0, camera_z_m: 0.05}
   marker: {width_m: 0.2, height_m: 0.16, centre_height_m: 0.35, back_offset_m: 0.06}
 can:
   interface: vcan0
@@ -129,7 +129,7 @@ TEST(HostConfigFile, ShippedSimulatorConfigParsesWithItsValues) {
   CHECK_FALSE(c.camera_floor.has_homography);
   CHECK_TRUE(c.camera_floor.device.empty());
   DOUBLES_EQUAL(0.45, c.camera_marker.pan_tilt.pivot_robot_m.z(), 1e-15);
-  DOUBLES_EQUAL(0.05, c.camera_marker.p_pantilt_camera_m.z(), 1e-15);
+  DOUBLES_EQUAL(0.05, c.camera_marker.p_pan_tilt_camera_m.z(), 1e-15);
   DOUBLES_EQUAL(0.16, c.camera_marker.marker.height_m, 1e-15);
   DOUBLES_EQUAL(0.06, c.camera_marker.marker_mount.back_offset_m, 1e-15);
   DOUBLES_EQUAL(0.005, c.slam.odometry_noise_gain, 1e-15);
@@ -319,7 +319,7 @@ TEST(HostConfigFile, GeometryMustBePositive) {
   expect_rejected("baseline_m: 0.250", "baseline_m: -0.25", "robot.baseline_m", "must be > 0");
   expect_rejected("z_m: 0.30", "z_m: 0", "camera_floor.mount.z_m", "must be > 0");
   expect_rejected("pitch_deg: 75", "pitch_deg: 0", "camera_floor.mount.pitch_deg", "(0, 90]");
-  expect_rejected("pivot_z_m: 0.45", "pivot_z_m: -0.45", "camera_marker.pantilt.pivot_z_m", "must be > 0");
+  expect_rejected("pivot_z_m: 0.45", "pivot_z_m: -0.45", "camera_marker.pan_tilt.pivot_z_m", "must be > 0");
   expect_rejected("width_m: 0.20", "width_m: 0", "camera_marker.marker.width_m", "must be > 0");
   expect_rejected("back_offset_m: 0.06", "back_offset_m: -0.01", "camera_marker.marker.back_offset_m", ">= 0");
 }

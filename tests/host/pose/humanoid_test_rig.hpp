@@ -27,7 +27,7 @@ inline pose::HumanoidPoseSetup vga_setup() {
 // The camera's pose in the world through the same chain the estimator composes.
 inline Eigen::Isometry3d T_world_camera_of(const pose::HumanoidPoseSetup& s, const coopnav::Pose2D& robot,
                                            double pan_rad, double tilt_rad) {
-  return coopnav::to_isometry(robot) * pose::T_robot_pantilt(s.pan_tilt, pan_rad, tilt_rad) * s.T_pantilt_camera;
+  return coopnav::to_isometry(robot) * pose::T_robot_pan_tilt(s.pan_tilt, pan_rad, tilt_rad) * s.T_pan_tilt_camera;
 }
 
 // Exact (distorted) pixel positions of the vertices of the marker on a humanoid at `humanoid`.

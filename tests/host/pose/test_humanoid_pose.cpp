@@ -29,14 +29,14 @@ TEST_GROUP(HumanoidPose){};
 TEST(HumanoidPose, PanRotatesTheCameraAboutTheRobotsVerticalAxis) {
   const PanTiltMount mount;
   const Eigen::Isometry3d T =
-      T_robot_pantilt(mount, deg_to_rad(90.0), 0.0) * T_pantilt_camera_forward(Eigen::Vector3d::Zero());
+      T_robot_pan_tilt(mount, deg_to_rad(90.0), 0.0) * T_pan_tilt_camera_forward(Eigen::Vector3d::Zero());
   CHECK(T.linear().col(2).isApprox(Eigen::Vector3d::UnitY(), 1e-12));  // optical axis towards robot +y (left)
   CHECK(T.translation().isApprox(mount.pivot_robot_m, 1e-12));
 }
 
 TEST(HumanoidPose, PositiveTiltLooksDown) {
   const Eigen::Isometry3d T =
-      T_robot_pantilt(PanTiltMount{}, 0.0, deg_to_rad(30.0)) * T_pantilt_camera_forward(Eigen::Vector3d::Zero());
+      T_robot_pan_tilt(PanTiltMount{}, 0.0, deg_to_rad(30.0)) * T_pan_tilt_camera_forward(Eigen::Vector3d::Zero());
   const Eigen::Vector3d axis = T.linear().col(2);
   DOUBLES_EQUAL(-std::sin(deg_to_rad(30.0)), axis.z(), 1e-12);
   CHECK(axis.x() > 0.0);

@@ -28,7 +28,7 @@ sim::SimWorldOptions no_ir() {
 struct HostInbox {
   int odometry[3] = {0, 0, 0};
   int heartbeats[4] = {0, 0, 0, 0};
-  int pantilt_status = 0;
+  int pan_tilt_status = 0;
   proto::WheelOdometry last_odometry[3] = {};
   std::uint64_t last_timestamp_ns = 0;
 
@@ -39,14 +39,14 @@ struct HostInbox {
       std::uint8_t node = 0;
       proto::WheelOdometry odo;
       proto::Heartbeat hb;
-      proto::PantiltStatus pts;
+      proto::PanTiltStatus pts;
       if (proto::decode(frame, odo, node) == proto::DecodeStatus::kOk) {
         ++odometry[node];
         last_odometry[node] = odo;
       } else if (proto::decode(frame, hb, node) == proto::DecodeStatus::kOk) {
         ++heartbeats[node];
       } else if (proto::decode(frame, pts) == proto::DecodeStatus::kOk) {
-        ++pantilt_status;
+        ++pan_tilt_status;
       }
     }
   }
@@ -161,19 +161,19 @@ TEST(WorldBoards, TheCommandWatchdogStopsTheRobotWhenTheHostFallsSilent) {
   DOUBLES_EQUAL(x, world.T_world_robot().x_m, 1e-12);
 }
 
-TEST(WorldBoards, PantiltCommandsPointTheMarkerCamera) {
+TEST(WorldBoards, PanTiltCommandsPointTheMarkerCamera) {
   sim::SimWorld world(sim::test::world_scenario(), 5, no_ir());
   const Eigen::Vector3d axis0 = world.T_world_marker_camera().linear().col(2);
   DOUBLES_EQUAL(1.0, axis0.x(), 1e-12);  // head at park (0, 0): straight ahead, level
   for (int i = 0; i < 50; ++i) {
-    CHECK(sim::test::send_pantilt(world.host_bus_node(), 0.5F, 0.3F));
+    CHECK(sim::test::send_pan_tilt(world.host_bus_node(), 0.5F, 0.3F));
     world.step(0.02);
   }
   // The servo plants follow the core's slew-limited angle (2 rad/s): there after 1 s.
   DOUBLES_EQUAL(0.5, world.pan_rad(), 1e-3);
   DOUBLES_EQUAL(0.3, world.tilt_rad(), 1e-3);
-  DOUBLES_EQUAL(world.pantilt().core().current_rad(0), world.pan_rad(), 1e-3);
-  DOUBLES_EQUAL(world.pantilt().core().current_rad(1), world.tilt_rad(), 1e-3);
+  DOUBLES_EQUAL(world.pan_tilt().core().current_rad(0), world.pan_rad(), 1e-3);
+  DOUBLES_EQUAL(world.pan_tilt().core().current_rad(1), world.tilt_rad(), 1e-3);
   // Optical axis: yawed left by the pan (robot yaw 0), pitched down by the tilt.
   const Eigen::Vector3d axis = world.T_world_marker_camera().linear().col(2);
   DOUBLES_EQUAL(0.5, std::atan2(axis.y(), axis.x()), 2e-3);
@@ -227,7 +227,7 @@ TEST(WorldBoards, SteppingDoesNotAllocate) {
   for (int i = 0; i < 50; ++i) {  // 1 s: boards, plants, bus, IR poll, robot, humanoid
     sim::test::send_wheel_velocity(world.host_bus_node(), proto::kNodeWheelL, 3.0F, counter);
     sim::test::send_wheel_velocity(world.host_bus_node(), proto::kNodeWheelR, 4.0F, counter);
-    sim::test::send_pantilt(world.host_bus_node(), 0.2F, 0.1F);
+    sim::test::send_pan_tilt(world.host_bus_node(), 0.2F, 0.1F);
     ++counter;
     world.step(0.02);
     CanFrame frame;

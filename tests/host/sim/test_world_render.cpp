@@ -29,7 +29,7 @@ sim::SimWorldOptions no_ir() {
 void point_head(sim::SimWorld& world, float pan_rad, float tilt_rad, double seconds) {
   const int cycles = static_cast<int>(std::lround(seconds / 0.02));
   for (int i = 0; i < cycles; ++i) {
-    CHECK(sim::test::send_pantilt(world.host_bus_node(), pan_rad, tilt_rad));
+    CHECK(sim::test::send_pan_tilt(world.host_bus_node(), pan_rad, tilt_rad));
     world.step(0.02);
   }
 }
@@ -288,7 +288,7 @@ Outputs run_scripted(std::uint32_t seed) {
   for (int cycle = 0; cycle < 60; ++cycle) {  // 1.2 s at 20 ms
     CHECK(sim::test::send_wheel_velocity(world.host_bus_node(), 1, cycle < 30 ? 5.0F : 2.0F, counter));
     CHECK(sim::test::send_wheel_velocity(world.host_bus_node(), 2, cycle < 30 ? 5.0F : 6.0F, counter));
-    CHECK(sim::test::send_pantilt(world.host_bus_node(), 0.01F * static_cast<float>(cycle), 0.05F));
+    CHECK(sim::test::send_pan_tilt(world.host_bus_node(), 0.01F * static_cast<float>(cycle), 0.05F));
     ++counter;
     if (cycle == 5 || cycle == 40) {
       CHECK(link.request(cycle == 5 ? coopnav::ir::HumanoidCommand::kWalkForward

@@ -37,7 +37,7 @@ TEST(WorldSpec, OneFileHoldsTheSlamAndTheWorldSections) {
   DOUBLES_EQUAL(coopnav::deg_to_rad(30.0), w.world.obstacles[0].yaw_rad, 1e-12);
   DOUBLES_EQUAL(0.5, w.world.obstacles[0].gray, 1e-12);
   LONGS_EQUAL(80, w.world.camera_marker.width_px);
-  DOUBLES_EQUAL(0.30, w.world.camera_marker.mount.z_m, 1e-12);
+  DOUBLES_EQUAL(0.30, w.world.camera_marker.pan_tilt.pivot_robot_m.z(), 1e-12);
   DOUBLES_EQUAL(coopnav::deg_to_rad(60.0), w.world.camera_marker.hfov_rad, 1e-12);
 }
 

@@ -65,8 +65,8 @@ inline bool send_wheel_velocity(CanPort& port, std::uint8_t node, float velocity
   return port.send(frame, 0) == CanStatus::kOk;
 }
 
-inline bool send_pantilt(CanPort& port, float pan_rad, float tilt_rad) {
-  proto::PantiltCmd cmd;
+inline bool send_pan_tilt(CanPort& port, float pan_rad, float tilt_rad) {
+  proto::PanTiltCmd cmd;
   cmd.pan_angle_rad = pan_rad;
   cmd.tilt_angle_rad = tilt_rad;
   CanFrame frame;

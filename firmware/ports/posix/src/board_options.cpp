@@ -35,7 +35,7 @@ std::uint32_t to_uint(std::string_view option, const char* text, std::uint32_t m
 }  // namespace
 
 const char* board_usage() noexcept {
-  return "usage: coopnav-board --type wheel|pantilt --can IFACE|inproc [options]\n"
+  return "usage: coopnav-board --type wheel|pan_tilt --can IFACE|inproc [options]\n"
          "\n"
          "Runs a board's firmware core (the same code as the STM32 image) on Linux:\n"
          "on a SocketCAN interface (vcan0, can0, ...) or on an in-process bus with a\n"
@@ -43,13 +43,13 @@ const char* board_usage() noexcept {
          "(DC motor + gearbox + quadrature encoder, or two hobby servos), ticking at\n"
          "1 kHz on CLOCK_MONOTONIC absolute deadlines.\n"
          "\n"
-         "  --type wheel|pantilt     board core to run (required)\n"
+         "  --type wheel|pan_tilt     board core to run (required)\n"
          "  --node N                 node id: 1 left wheel, 2 right wheel, 3 pan-tilt\n"
-         "                           (default 1 for wheel, 3 for pantilt)\n"
+         "                           (default 1 for wheel, 3 for pan_tilt)\n"
          "  --can IFACE|inproc       CAN interface or the in-process bus (required)\n"
          "  --duration S             stop after S seconds (default: until SIGINT/SIGTERM)\n"
          "  --timeout-ms MS          command watchdog (default 100 wheel, 500 pan-tilt)\n"
-         "  --on-timeout ACTION      wheel: ramp|brake (default ramp); pantilt: hold|park (default hold)\n"
+         "  --on-timeout ACTION      wheel: ramp|brake (default ramp); pan_tilt: hold|park (default hold)\n"
          "  --watchdog-ms MS         emulated IWDG: abort when a tick hangs MS ms (default 50)\n"
          "  --stats                  print tick execution time statistics on exit\n"
          "wheel controller:\n"
@@ -101,10 +101,10 @@ BoardOptions parse_board_options(int argc, char** argv, bool& help) {
       const std::string_view type = value;
       if (type == "wheel")
         options.type = BoardType::kWheel;
-      else if (type == "pantilt")
+      else if (type == "pan_tilt")
         options.type = BoardType::kPanTilt;
       else
-        throw std::runtime_error("--type: '" + std::string(type) + "' is not wheel or pantilt");
+        throw std::runtime_error("--type: '" + std::string(type) + "' is not wheel or pan_tilt");
       have_type = true;
     } else if (arg == "--node") {
       node = to_uint(arg, value, 255);
@@ -155,14 +155,14 @@ BoardOptions parse_board_options(int argc, char** argv, bool& help) {
       throw std::runtime_error("unknown option '" + std::string(arg) + "' (see --help)");
     }
   }
-  if (!have_type) throw std::runtime_error("--type wheel|pantilt is required (see --help)");
+  if (!have_type) throw std::runtime_error("--type wheel|pan_tilt is required (see --help)");
   if (!have_can) throw std::runtime_error("--can IFACE|inproc is required (see --help)");
   if (options.motor.gear_ratio <= 0 || options.motor.time_constant_s <= 0 || options.motor.supply_voltage_v <= 0 ||
       options.encoder.counts_per_rev < 1 || options.encoder.noise_counts < 0 || options.servo.max_speed_rad_s <= 0) {
     throw std::runtime_error("plant parameters must be positive (gear ratio, time constant, supply, cpr, speeds)");
   }
   if (options.type == BoardType::kWheel) {
-    options.wheel.node_id = have_node ? static_cast<std::uint8_t>(node) : kNodeWheelLeft;
+    options.wheel.node_id = have_node ? static_cast<std::uint8_t>(node) : proto::kNodeWheelL;
     if (have_timeout) options.wheel.command_timeout_ms = static_cast<std::uint16_t>(timeout_ms);
     if (on_timeout == "brake")
       options.wheel.timeout_action = TimeoutAction::kBrake;
@@ -176,18 +176,18 @@ BoardOptions parse_board_options(int argc, char** argv, bool& help) {
           "acceleration > 0, timeout > 0)");
     }
   } else {
-    options.pantilt.node_id = have_node ? static_cast<std::uint8_t>(node) : kNodePanTilt;
-    if (have_timeout) options.pantilt.command_timeout_ms = static_cast<std::uint16_t>(timeout_ms);
+    options.pan_tilt.node_id = have_node ? static_cast<std::uint8_t>(node) : proto::kNodePanTilt;
+    if (have_timeout) options.pan_tilt.command_timeout_ms = static_cast<std::uint16_t>(timeout_ms);
     if (on_timeout == "park")
-      options.pantilt.timeout_action = PanTiltTimeoutAction::kPark;
+      options.pan_tilt.timeout_action = PanTiltTimeoutAction::kPark;
     else if (on_timeout.empty() || on_timeout == "hold")
-      options.pantilt.timeout_action = PanTiltTimeoutAction::kHold;
+      options.pan_tilt.timeout_action = PanTiltTimeoutAction::kHold;
     else
       throw std::runtime_error("--on-timeout for the pan-tilt is hold or park, not '" + on_timeout + "'");
     if (slew >= 0) {
-      for (ServoCalibration& servo : options.pantilt.servo) servo.max_slew_rad_s = static_cast<float>(slew);
+      for (ServoCalibration& servo : options.pan_tilt.servo) servo.max_slew_rad_s = static_cast<float>(slew);
     }
-    if (validate(options.pantilt) != PanTiltConfigStatus::kOk) {
+    if (validate(options.pan_tilt) != PanTiltConfigStatus::kOk) {
       throw std::runtime_error("invalid pan-tilt configuration (node must be 3, slew > 0, timeout > 0)");
     }
   }

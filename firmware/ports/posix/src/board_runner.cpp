@@ -18,9 +18,9 @@ BoardRunner::BoardRunner(const BoardOptions& options, CanPort& can) : options_(o
       throw std::runtime_error("the wheel board refused its configuration");
     }
   } else {
-    pantilt_plant_ = std::make_unique<plant::PanTiltPlant>(options.servo);
-    pantilt_ = std::make_unique<PanTiltBoard>(PanTiltBoardHal{can, *pantilt_plant_, watchdog_});
-    if (pantilt_->configure(options.pantilt, watchdog_.caused_last_reset()) != PanTiltConfigStatus::kOk) {
+    pan_tilt_plant_ = std::make_unique<plant::PanTiltPlant>(options.servo);
+    pan_tilt_ = std::make_unique<PanTiltBoard>(PanTiltBoardHal{can, *pan_tilt_plant_, watchdog_});
+    if (pan_tilt_->configure(options.pan_tilt, watchdog_.caused_last_reset()) != PanTiltConfigStatus::kOk) {
       throw std::runtime_error("the pan-tilt board refused its configuration");
     }
   }
@@ -28,18 +28,18 @@ BoardRunner::BoardRunner(const BoardOptions& options, CanPort& can) : options_(o
 
 BoardRunner::~BoardRunner() = default;
 
-BoardState BoardRunner::state() const noexcept { return wheel_ ? wheel_->state() : pantilt_->state(); }
+BoardState BoardRunner::state() const noexcept { return wheel_ ? wheel_->state() : pan_tilt_->state(); }
 
 void BoardRunner::step() noexcept {
   const std::int64_t start = monotonic_ns();
   if (wheel_) {
     wheel_->tick();
   } else {
-    pantilt_->tick();
+    pan_tilt_->tick();
   }
   const std::int64_t elapsed = monotonic_ns() - start;
   if (wheel_plant_) wheel_plant_->step(kPeriodS);
-  if (pantilt_plant_) pantilt_plant_->step(kPeriodS);
+  if (pan_tilt_plant_) pan_tilt_plant_->step(kPeriodS);
   if (stats_.ticks == 0 || elapsed < stats_.min_ns) stats_.min_ns = elapsed;
   if (elapsed > stats_.max_ns) stats_.max_ns = elapsed;
   ++stats_.ticks;

@@ -55,7 +55,7 @@ camera_marker:
   p1: 0.0
   p2: 0.0
   k3: 0.0
-  pantilt: {pivot_x_m: 0.05, pivot_y_m: 0.0, pivot_z_m: 0.45, camera_x_m: 0.03, camera_y_m: 0.0, camera_z_m: 0.05}
+  pan_tilt: {pivot_x_m: 0.05, pivot_y_m: 0.0, pivot_z_m: 0.45, camera_x_m: 0.03, camera_y_m: 0.0, camera_z_m: 0.05}
   marker: {width_m: 0.20, height_m: 0.16, centre_height_m: 0.35, back_offset_m: 0.06}
   frame_period_ms: 33.333
   vertex_sigma_px: 0.5

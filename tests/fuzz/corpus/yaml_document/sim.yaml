@@ -46,7 +46,7 @@ camera_marker:
   fy: 277.12812921102037
   cx: 159.5
   cy: 119.5
-  pantilt: {pivot_x_m: 0.05, pivot_y_m: 0.0, pivot_z_m: 0.45, camera_x_m: 0.03, camera_y_m: 0.0, camera_z_m: 0.05}
+  pan_tilt: {pivot_x_m: 0.05, pivot_y_m: 0.0, pivot_z_m: 0.45, camera_x_m: 0.03, camera_y_m: 0.0, camera_z_m: 0.05}
   marker: {width_m: 0.20, height_m: 0.16, centre_height_m: 0.35, back_offset_m: 0.06}
   frame_period_ms: 100
   vertex_sigma_px: 0.5

@@ -76,14 +76,14 @@ class BoardLink {
   // Step 6. Values outside the DBC's range are refused by the codec (never
   // saturated): the caller clamps to the boards' limits first.
   bool send_wheels(double left_rad_s, double right_rad_s) noexcept;
-  bool send_pantilt(double pan_rad, double tilt_rad) noexcept;
+  bool send_pan_tilt(double pan_rad, double tilt_rad) noexcept;
   bool send_host_heartbeat(proto::HostState state) noexcept;
   bool send_emergency_stop(proto::StopReason reason) noexcept;
 
   const BoardHealth& health(std::uint8_t node) const noexcept { return health_[index(node)]; }
   const WheelTrack& wheel(std::uint8_t node) const noexcept { return wheels_[node == kWheelRightNode ? 1 : 0]; }
-  bool have_pantilt() const noexcept { return have_pantilt_; }
-  double pan_rad() const noexcept { return pan_rad_; }  // the head's current angles (PANTILT_STATUS)
+  bool have_pan_tilt() const noexcept { return have_pan_tilt_; }
+  double pan_rad() const noexcept { return pan_rad_; }  // the head's current angles (PAN_TILT_STATUS)
   double tilt_rad() const noexcept { return tilt_rad_; }
   const BoardLinkCounters& counters() const noexcept { return counters_; }
 
@@ -97,7 +97,7 @@ class BoardLink {
   can::ProtocolRxFilter rx_filter_;
   std::array<BoardHealth, 3> health_{};
   std::array<WheelTrack, 2> wheels_{};  // left, right
-  bool have_pantilt_ = false;
+  bool have_pan_tilt_ = false;
   double pan_rad_ = 0.0, tilt_rad_ = 0.0;
   std::uint8_t wheel_counter_[2] = {0, 0};
   std::uint8_t heartbeat_counter_ = 0;

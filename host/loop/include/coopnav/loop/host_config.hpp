@@ -68,13 +68,13 @@ struct FloorCameraSection {
 };
 
 // camera_marker: {device, width_px, height_px, fx, fy, cx, cy, k1, k2, p1, p2, k3,
-//   pantilt: {pivot_x_m, pivot_y_m, pivot_z_m, camera_x_m, camera_y_m, camera_z_m},
+//   pan_tilt: {pivot_x_m, pivot_y_m, pivot_z_m, camera_x_m, camera_y_m, camera_z_m},
 //   marker: {width_m, height_m, centre_height_m, back_offset_m}, frame_period_ms, vertex_sigma_px}
 struct MarkerCameraSection {
   std::string device;
   CameraIntrinsics intrinsics{};
   pose::PanTiltMount pan_tilt{};
-  Eigen::Vector3d p_pantilt_camera_m{0.03, 0.0, 0.05};
+  Eigen::Vector3d p_pan_tilt_camera_m{0.03, 0.0, 0.05};
   pose::RhombusGeometry marker{};
   pose::MarkerMount marker_mount{};
   std::int64_t frame_period_ns = 100'000'000;

@@ -24,7 +24,7 @@
 //                  Without `homography` the image -> floor map is computed
 //                  from the intrinsics and the mount (vision::
 //                  floor_homography_from_pose) and has_homography stays false.
-//   camera_marker: required {width_px, height_px, fx, fy, cx, cy, pantilt:
+//   camera_marker: required {width_px, height_px, fx, fy, cx, cy, pan_tilt:
 //                  {pivot_x_m, pivot_y_m, pivot_z_m, camera_x_m, camera_y_m,
 //                  camera_z_m}, marker: {width_m, height_m, centre_height_m,
 //                  back_offset_m}; optional: device, k1..k3, frame_period_ms,

@@ -1,11 +1,11 @@
 // coopnav/pose/humanoid_pose.hpp — the humanoid's pose on the floor from the
 // four marker vertices in the marker camera's image (thesis §4.1, §4.8):
 //
-//   T_world_humanoid = T_world_robot · T_robot_pantilt(pan, tilt)
-//                      · T_pantilt_camera · T_camera_marker · T_marker_humanoid
+//   T_world_humanoid = T_world_robot · T_robot_pan_tilt(pan, tilt)
+//                      · T_pan_tilt_camera · T_camera_marker · T_marker_humanoid
 //
 // T_world_robot from SLAM (a floor pose), pan/tilt from the pan-tilt board,
-// T_pantilt_camera a calibrated extrinsic, T_camera_marker from the marker
+// T_pan_tilt_camera a calibrated extrinsic, T_camera_marker from the marker
 // solver (setup.solver: the two-branch planar solver of planar_pose.hpp, seeded
 // by Kamata's P4P, or — the earlier path — Kamata's P4P plus an optional
 // Gauss–Newton refinement), T_marker_humanoid from the mount
@@ -36,6 +36,7 @@
 #include "coopnav/common/camera_model.hpp"
 #include "coopnav/common/pose2d.hpp"
 #include "coopnav/pose/kamata_p4p.hpp"
+#include "coopnav/pose/pan_tilt_mount.hpp"
 #include "coopnav/pose/planar_pose.hpp"
 #include "coopnav/pose/pose_refine.hpp"
 #include "coopnav/pose/rhombus_marker_model.hpp"
@@ -46,18 +47,6 @@ using coopnav::Pose2D;  // common/pose2d.hpp, with to_isometry()
 // (x, y) of the origin and heading of the x axis projected on the floor.
 Pose2D floor_pose_of(const Eigen::Isometry3d& T_world_body) noexcept;
 
-// Pan about the robot's z axis, then tilt about the panned y axis (positive
-// tilt looks down), both axes through `pivot_robot_m`.
-struct PanTiltMount {
-  Eigen::Vector3d pivot_robot_m{0.0, 0.0, 0.30};
-};
-Eigen::Isometry3d T_robot_pantilt(const PanTiltMount& mount, double pan_rad, double tilt_rad) noexcept;
-
-// A camera looking along the pan-tilt head's x axis (camera z = x, camera x =
-// -y, camera y = -z), its centre at `p_pantilt_camera_m`: the nominal
-// T_pantilt_camera before calibration.
-Eigen::Isometry3d T_pantilt_camera_forward(const Eigen::Vector3d& p_pantilt_camera_m) noexcept;
-
 enum class MarkerSolver : std::uint8_t {
   kTwoBranch = 0,      // solve_planar_pose(): both planar minima, chosen (planar_pose.hpp)
   kKamataRefined = 1,  // solve_kamata_p4p() + refine_pose_gauss_newton(refine_iterations)
@@ -66,7 +55,7 @@ enum class MarkerSolver : std::uint8_t {
 struct HumanoidPoseSetup {
   CameraIntrinsics camera{};
   PanTiltMount pan_tilt{};
-  Eigen::Isometry3d T_pantilt_camera = T_pantilt_camera_forward(Eigen::Vector3d(0.03, 0.0, 0.02));
+  Eigen::Isometry3d T_pan_tilt_camera = T_pan_tilt_camera_forward(Eigen::Vector3d(0.03, 0.0, 0.02));
   MarkerMount marker_mount{};
   RhombusGeometry marker{};
   double vertex_sigma_px = 0.5;  // vertex position noise, for the covariance

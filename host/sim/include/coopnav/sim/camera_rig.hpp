@@ -4,9 +4,10 @@
 //
 // Pan-tilt kinematics (the DBC's sign conventions: pan positive to the left,
 // counter-clockwise seen from above; tilt positive downwards):
-//   T_robot_head   = Trans(pivot) · Rz(pan) · Ry(tilt)
-//   T_head_camera  = Trans(forward_m, 0, up_m) · R(optical: z = head x, x = −head y, y = −head z)
-// Ry(+tilt) turns head x towards −z: the camera looks down.
+//   T_robot_head   = pose::T_robot_pan_tilt(pivot, pan, tilt) = Trans(pivot) · Rz(pan) · Ry(tilt)
+//   T_head_camera  = pose::T_pan_tilt_camera_forward(camera centre in the head frame)
+// Ry(+tilt) turns head x towards −z: the camera looks down. The host's pose
+// chain (humanoid_pose.hpp) uses the same two functions.
 //
 // All calls O(1), noexcept, allocation free.
 #pragma once
@@ -24,6 +25,6 @@ namespace coopnav::sim {
 CameraIntrinsics marker_camera_intrinsics(const CameraMarkerSpec& spec) noexcept;
 
 // Pose of the marker camera in the robot frame for the head at (pan, tilt).
-Eigen::Isometry3d T_robot_marker_camera(const PanTiltMount& mount, double pan_rad, double tilt_rad) noexcept;
+Eigen::Isometry3d T_robot_marker_camera(const CameraMarkerSpec& spec, double pan_rad, double tilt_rad) noexcept;
 
 }  // namespace coopnav::sim

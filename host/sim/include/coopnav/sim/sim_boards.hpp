@@ -21,7 +21,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "coopnav/firmware/core/pantilt_board.hpp"
+#include "coopnav/firmware/core/pan_tilt_board.hpp"
 #include "coopnav/firmware/core/wheel_board.hpp"
 #include "coopnav/firmware/fake/fake_hal.hpp"
 #include "coopnav/firmware/plant/plant_hal.hpp"

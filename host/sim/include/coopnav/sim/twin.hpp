@@ -6,7 +6,7 @@
 //            their plants) bridged to a SocketCAN interface (CanBridge), or
 //            none (TwinBoards::kNone: real coopnav-board processes are on the
 //            bus, and the simulated robot does not move; its head follows the
-//            real pan-tilt board's PANTILT_STATUS on can.interface unless
+//            real pan-tilt board's PAN_TILT_STATUS on can.interface unless
 //            follow_head is false)
 //   cameras  each camera rendered at its configured frame period and handed
 //            to `floor_out` / `marker_out` (`coopnav twin`: a V4L2 output

@@ -12,7 +12,7 @@
 //    motor plants produce from the cores' PWM is what moves the true robot;
 //    the servo plants' angles are what points the marker camera;
 //  - the host's CAN node on the same bus (host_bus_node()): WheelVelocityCmd
-//    and PantiltCmd frames sent there drive the boards, odometry, status and
+//    and PanTiltCmd frames sent there drive the boards, odometry, status and
 //    heartbeats come back there;
 //  - an IRTrans server on 127.0.0.1 (irtrans_port()): the host's real IR
 //    client connects to it; every command is handed to the humanoid at the
@@ -103,7 +103,7 @@ struct SimWorldOptions {
   // Template for both wheel boards (node ids and encoder resolution are set
   // by the world: 1 / 2, the scenario's odometry.ticks_per_rev).
   SimWheelParams wheel{};
-  SimPanTiltParams pantilt{};
+  SimPanTiltParams pan_tilt{};
   bool irtrans = true;             // run the IRTrans server
   std::uint16_t irtrans_port = 0;  // 0: any free port
   HumanoidLook humanoid_look{};
@@ -147,11 +147,11 @@ class SimWorld {
   // Ground truth.
   const coopnav::Pose2D& T_world_robot() const noexcept { return robot_.pose(); }
   const coopnav::Pose2D& T_world_humanoid() const noexcept { return humanoid_.pose(); }
-  double pan_rad() const noexcept { return head_override_ ? head_pan_rad_ : pantilt_->pan_rad(); }
-  double tilt_rad() const noexcept { return head_override_ ? head_tilt_rad_ : pantilt_->tilt_rad(); }
+  double pan_rad() const noexcept { return head_override_ ? head_pan_rad_ : pan_tilt_->pan_rad(); }
+  double tilt_rad() const noexcept { return head_override_ ? head_tilt_rad_ : pan_tilt_->tilt_rad(); }
   // The head at these angles from now on, whatever the simulated pan-tilt
   // board does: for a world whose pan-tilt board is a real one on the bus
-  // (the twin's --boards none follows its PANTILT_STATUS).
+  // (the twin's --boards none follows its PAN_TILT_STATUS).
   void set_head_angles(double pan_rad, double tilt_rad) noexcept {
     head_override_ = true;
     head_pan_rad_ = pan_rad;
@@ -170,7 +170,7 @@ class SimWorld {
   // The boards (fault injection: set_powered(false) silences one).
   SimWheelBoard& wheel_left() noexcept { return *wheel_left_; }
   SimWheelBoard& wheel_right() noexcept { return *wheel_right_; }
-  SimPanTiltBoard& pantilt() noexcept { return *pantilt_; }
+  SimPanTiltBoard& pan_tilt() noexcept { return *pan_tilt_; }
 
   // IRTrans. irtrans_port() is 0 when the server is off.
   std::uint16_t irtrans_port() const noexcept;
@@ -204,7 +204,7 @@ class SimWorld {
   CanPort* host_node_ = nullptr;
   std::optional<SimWheelBoard> wheel_left_;
   std::optional<SimWheelBoard> wheel_right_;
-  std::optional<SimPanTiltBoard> pantilt_;
+  std::optional<SimPanTiltBoard> pan_tilt_;
   TrueDiffDrive robot_;
   HumanoidModel humanoid_;
   std::unique_ptr<ir::IrTransServer> irtrans_;

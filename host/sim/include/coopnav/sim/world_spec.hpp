@@ -34,6 +34,7 @@
 
 #include "coopnav/estimation/pose2d.hpp"
 #include "coopnav/navigation/mission_path.hpp"
+#include "coopnav/pose/pan_tilt_mount.hpp"
 #include "coopnav/sim/humanoid_model.hpp"
 #include "coopnav/sim/scenario.hpp"
 
@@ -52,21 +53,17 @@ struct HumanoidSpec {
   HumanoidParams params{};
 };
 
-// The pan-tilt head: pivot at (x_m, y_m, z_m) in the robot frame; the head
-// frame is the robot frame turned by pan about z (positive left) then by tilt
-// about the head's y (positive downwards); the camera centre sits at
-// (forward_m, 0, up_m) in the head frame, its optical axis along head x.
-struct PanTiltMount {
-  double x_m = 0.05, y_m = 0.0, z_m = 0.45;
-  double forward_m = 0.03, up_m = 0.05;
-};
-
 struct CameraMarkerSpec {
   int width_px = 160;
   int height_px = 120;
   double hfov_rad = 1.0;
   double k1 = 0.0, k2 = 0.0, p1 = 0.0, p2 = 0.0, k3 = 0.0;
-  PanTiltMount mount{};
+  // The file's mount: {x_m, y_m, z_m} is the pan-tilt pivot in the robot frame
+  // (pose::PanTiltMount: pan about z, positive left, then tilt about the head's
+  // y, positive downwards); the camera centre sits at (forward_m, 0, up_m) in
+  // the head frame, its optical axis along head x (pose::T_pan_tilt_camera_forward).
+  pose::PanTiltMount pan_tilt{Eigen::Vector3d(0.05, 0.0, 0.45)};
+  Eigen::Vector3d p_pan_tilt_camera_m{0.03, 0.0, 0.05};
   double noise_sigma_gray = 0.0;
   int supersample = 2;
 };

@@ -30,8 +30,4 @@ inline constexpr std::uint8_t kFaultMask = kEncoderStall | kOverCurrent | kInval
 inline constexpr std::uint8_t kFirmwareVersionMajor = 1;
 inline constexpr std::uint8_t kFirmwareVersionMinor = 0;
 
-inline constexpr std::uint8_t kNodeWheelLeft = proto::kNodeWheelL;
-inline constexpr std::uint8_t kNodeWheelRight = proto::kNodeWheelR;
-inline constexpr std::uint8_t kNodePanTilt = proto::kNodePantilt;
-
 }  // namespace coopnav::firmware

@@ -21,7 +21,7 @@ enum class RxKind : std::uint8_t {
   kClearErrors,     // CLEAR_ERRORS with this node's bit set
   kHostHeartbeat,   // HOST_HEARTBEAT
   kWheelVelocity,   // the velocity command for this wheel node
-  kPanTiltCommand,  // PANTILT_CMD (pan-tilt node)
+  kPanTiltCommand,  // PAN_TILT_CMD (pan-tilt node)
   kBusError,        // an error frame of the port (SocketCAN CAN_ERR_FLAG): bus status, not a bad frame
   // Bad frames: counted, never acted on.
   kBadNotClassic,  // extended id or remote frame
@@ -68,33 +68,15 @@ struct BoardHeartbeat {
   std::uint32_t uptime_ms = 0;
 };
 
-struct PanTiltStatus {
-  float pan_commanded_rad = 0.0F;
-  float tilt_commanded_rad = 0.0F;
-  float pan_current_rad = 0.0F;
-  float tilt_current_rad = 0.0F;
-  BoardState state = BoardState::kBoot;
-  std::uint8_t flags = 0;
-  std::uint8_t sequence = 0;
-};
-
-// Pan-tilt status Flags bits.
-namespace pantilt_flag {
-inline constexpr std::uint8_t kPanAtLimit = proto::PantiltStatusFlags::kPanAtLimit;
-inline constexpr std::uint8_t kTiltAtLimit = proto::PantiltStatusFlags::kTiltAtLimit;
-inline constexpr std::uint8_t kSlewing = proto::PantiltStatusFlags::kSlewing;
-inline constexpr std::uint8_t kHolding = proto::PantiltStatusFlags::kHolding;
-inline constexpr std::uint8_t kParked = proto::PantiltStatusFlags::kParked;
-}  // namespace pantilt_flag
-
 // Encoders return false when node_id has no such message.
 bool encode_wheel_odometry(std::uint8_t node_id, const WheelOdometry& odometry, CanFrame& out) noexcept;
 bool encode_heartbeat(std::uint8_t node_id, const BoardHeartbeat& heartbeat, CanFrame& out) noexcept;
-void encode_pantilt_status(const PanTiltStatus& status, CanFrame& out) noexcept;
+// Clamps the angles into the DBC range and masks the flags, so it cannot fail.
+void encode_pan_tilt_status(const proto::PanTiltStatus& status, CanFrame& out) noexcept;
 
 // Cycle times from the DBC's GenMsgCycleTime, in ticks of 1 ms.
 std::uint32_t odometry_period_ticks() noexcept;
 std::uint32_t heartbeat_period_ticks() noexcept;
-std::uint32_t pantilt_status_period_ticks() noexcept;
+std::uint32_t pan_tilt_status_period_ticks() noexcept;
 
 }  // namespace coopnav::firmware

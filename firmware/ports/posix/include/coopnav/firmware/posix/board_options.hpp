@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "coopnav/firmware/core/pantilt_config.hpp"
+#include "coopnav/firmware/core/pan_tilt_config.hpp"
 #include "coopnav/firmware/core/wheel_config.hpp"
 #include "coopnav/firmware/plant/dc_motor.hpp"
 #include "coopnav/firmware/plant/quadrature_encoder.hpp"
@@ -24,7 +24,7 @@ struct BoardOptions {
   std::uint32_t watchdog_ms = 50;  // emulated IWDG: the process aborts if a tick hangs this long
   bool print_stats = false;        // tick execution statistics on exit (stderr)
   WheelConfig wheel{};
-  PanTiltConfig pantilt{};
+  PanTiltConfig pan_tilt{};
   plant::DcMotorParams motor{};
   plant::QuadratureEncoderParams encoder{};
   plant::ServoModelParams servo{};

@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <memory>
 
-#include "coopnav/firmware/core/pantilt_board.hpp"
+#include "coopnav/firmware/core/pan_tilt_board.hpp"
 #include "coopnav/firmware/core/wheel_board.hpp"
 #include "coopnav/firmware/plant/plant_hal.hpp"
 #include "coopnav/firmware/posix/board_options.hpp"
@@ -48,18 +48,18 @@ class BoardRunner {
   BoardState state() const noexcept;
   // The board cores and plants (null for the other board type).
   const WheelBoard* wheel() const noexcept { return wheel_.get(); }
-  const PanTiltBoard* pantilt() const noexcept { return pantilt_.get(); }
+  const PanTiltBoard* pan_tilt() const noexcept { return pan_tilt_.get(); }
   const plant::WheelPlant* wheel_plant() const noexcept { return wheel_plant_.get(); }
-  const plant::PanTiltPlant* pantilt_plant() const noexcept { return pantilt_plant_.get(); }
+  const plant::PanTiltPlant* pan_tilt_plant() const noexcept { return pan_tilt_plant_.get(); }
 
  private:
   BoardOptions options_;
   PosixTickSource tick_;
   PosixWatchdog watchdog_;
   std::unique_ptr<plant::WheelPlant> wheel_plant_;
-  std::unique_ptr<plant::PanTiltPlant> pantilt_plant_;
+  std::unique_ptr<plant::PanTiltPlant> pan_tilt_plant_;
   std::unique_ptr<WheelBoard> wheel_;
-  std::unique_ptr<PanTiltBoard> pantilt_;
+  std::unique_ptr<PanTiltBoard> pan_tilt_;
   TickStats stats_{};
   double sum_ns_ = 0.0;
 };

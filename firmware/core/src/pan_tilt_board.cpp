@@ -1,15 +1,15 @@
-// Pan-tilt board core; see pantilt_board.hpp.
-#include "coopnav/firmware/core/pantilt_board.hpp"
+// Pan-tilt board core; see pan_tilt_board.hpp.
+#include "coopnav/firmware/core/pan_tilt_board.hpp"
 
 namespace coopnav::firmware {
 
 PanTiltBoard::PanTiltBoard(const PanTiltBoardHal& hal) noexcept
-    : BoardBase(hal.can, hal.watchdog, pantilt_status_period_ticks()), hal_(hal) {}
+    : BoardBase(hal.can, hal.watchdog, pan_tilt_status_period_ticks()), hal_(hal) {}
 
 PanTiltConfigStatus PanTiltBoard::configure(const PanTiltConfig& config, bool watchdog_reset) noexcept {
   const PanTiltConfigStatus status = validate(config);
   config_ = config;
-  config_.node_id = kNodePanTilt;
+  config_.node_id = proto::kNodePanTilt;
   error_flags_ = watchdog_reset ? error_flag::kWatchdogReset : std::uint8_t{0};
   config_valid_ = status == PanTiltConfigStatus::kOk;
   for (std::size_t i = 0; i < 2; ++i) {
@@ -44,9 +44,10 @@ void PanTiltBoard::handle_command(const RxMessage& message) noexcept {
   if (state_ == BoardState::kIdle || state_ == BoardState::kRunning || state_ == BoardState::kTimeout) {
     const float requested[2] = {message.pan_rad, message.tilt_rad};
     for (std::size_t i = 0; i < 2; ++i) commanded_rad_[i] = clamp_angle(config_.servo[i], requested[i]);
-    flags_ = static_cast<std::uint8_t>(flags_ & ~(pantilt_flag::kPanAtLimit | pantilt_flag::kTiltAtLimit));
-    if (commanded_rad_[0] != requested[0]) flags_ |= pantilt_flag::kPanAtLimit;
-    if (commanded_rad_[1] != requested[1]) flags_ |= pantilt_flag::kTiltAtLimit;
+    flags_ = static_cast<std::uint8_t>(
+        flags_ & ~(proto::PanTiltStatusFlags::kPanAtLimit | proto::PanTiltStatusFlags::kTiltAtLimit));
+    if (commanded_rad_[0] != requested[0]) flags_ |= proto::PanTiltStatusFlags::kPanAtLimit;
+    if (commanded_rad_[1] != requested[1]) flags_ |= proto::PanTiltStatusFlags::kTiltAtLimit;
     command_watchdog_.feed();
     enter(BoardState::kRunning);
   }
@@ -57,8 +58,8 @@ void PanTiltBoard::on_cleared() noexcept {
 }
 
 void PanTiltBoard::apply_output() noexcept {
-  constexpr std::uint8_t kTimeoutFlags = pantilt_flag::kHolding | pantilt_flag::kParked;
-  flags_ = static_cast<std::uint8_t>(flags_ & ~(kTimeoutFlags | pantilt_flag::kSlewing));
+  constexpr std::uint8_t kTimeoutFlags = proto::PanTiltStatusFlags::kHolding | proto::PanTiltStatusFlags::kParked;
+  flags_ = static_cast<std::uint8_t>(flags_ & ~(kTimeoutFlags | proto::PanTiltStatusFlags::kSlewing));
   if (state_ == BoardState::kBoot || state_ == BoardState::kEstop || state_ == BoardState::kFault) {
     for (std::size_t i = 0; i < 2; ++i) hal_.servos.disable(i);
     outputs_enabled_ = false;
@@ -75,19 +76,19 @@ void PanTiltBoard::apply_output() noexcept {
       }
     }
     slew_[i].step(target);
-    if (slew_[i].limiting()) flags_ |= pantilt_flag::kSlewing;
+    if (slew_[i].limiting()) flags_ |= proto::PanTiltStatusFlags::kSlewing;
     if (slew_[i].value() != config_.servo[i].park_angle_rad) parked = false;
     hal_.servos.set_pulse_ns(i, angle_to_pulse_ns(config_.servo[i], slew_[i].value()));
   }
   outputs_enabled_ = true;
   if (state_ == BoardState::kTimeout) {
-    if (config_.timeout_action == PanTiltTimeoutAction::kHold) flags_ |= pantilt_flag::kHolding;
-    if (config_.timeout_action == PanTiltTimeoutAction::kPark && parked) flags_ |= pantilt_flag::kParked;
+    if (config_.timeout_action == PanTiltTimeoutAction::kHold) flags_ |= proto::PanTiltStatusFlags::kHolding;
+    if (config_.timeout_action == PanTiltTimeoutAction::kPark && parked) flags_ |= proto::PanTiltStatusFlags::kParked;
   }
 }
 
 void PanTiltBoard::send_status() noexcept {
-  PanTiltStatus status;
+  proto::PanTiltStatus status;
   status.pan_commanded_rad = commanded_rad_[PanTiltConfig::kPan];
   status.tilt_commanded_rad = commanded_rad_[PanTiltConfig::kTilt];
   status.pan_current_rad = slew_[PanTiltConfig::kPan].value();
@@ -96,7 +97,7 @@ void PanTiltBoard::send_status() noexcept {
   status.flags = flags_;
   status.sequence = status_sequence_++;
   CanFrame frame;
-  encode_pantilt_status(status, frame);
+  encode_pan_tilt_status(status, frame);
   send(frame);
 }
 

@@ -1,4 +1,4 @@
-// coopnav/firmware/core/pantilt_config.hpp — the pan-tilt board's
+// coopnav/firmware/core/pan_tilt_config.hpp — the pan-tilt board's
 // configuration and its validation. Trivially copyable, 72 bytes.
 // validate() is O(1), noexcept, real-time safe.
 #pragma once

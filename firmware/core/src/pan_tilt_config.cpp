@@ -1,12 +1,12 @@
-// Pan-tilt configuration validation; see pantilt_config.hpp.
-#include "coopnav/firmware/core/pantilt_config.hpp"
+// Pan-tilt configuration validation; see pan_tilt_config.hpp.
+#include "coopnav/firmware/core/pan_tilt_config.hpp"
 
 #include "coopnav/firmware/core/board_state.hpp"
 
 namespace coopnav::firmware {
 
 PanTiltConfigStatus validate(const PanTiltConfig& config) noexcept {
-  if (config.node_id != kNodePanTilt) return PanTiltConfigStatus::kBadNodeId;
+  if (config.node_id != proto::kNodePanTilt) return PanTiltConfigStatus::kBadNodeId;
   if (config.command_timeout_ms == 0) return PanTiltConfigStatus::kBadTimeout;
   if (config.timeout_action != PanTiltTimeoutAction::kHold && config.timeout_action != PanTiltTimeoutAction::kPark) {
     return PanTiltConfigStatus::kBadTimeoutAction;

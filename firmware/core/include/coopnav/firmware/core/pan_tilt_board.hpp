@@ -1,7 +1,7 @@
-// coopnav/firmware/core/pantilt_board.hpp — the pan-tilt board core (node 3):
+// coopnav/firmware/core/pan_tilt_board.hpp — the pan-tilt board core (node 3):
 // two hobby servos at 50 Hz carrying the cameras.
 //
-// PANTILT_CMD angles are clamped to each servo's limits (Flags bit0/bit1),
+// PAN_TILT_CMD angles are clamped to each servo's limits (Flags bit0/bit1),
 // then followed at the servo's slew-rate limit (bit2 while slewing); the pulse
 // comes from the per-servo calibration (servo_mapping.hpp). Without a valid
 // command for command_timeout_ms: TIMEOUT, holding the position (bit3) or
@@ -22,7 +22,7 @@
 #include "coopnav/firmware/core/board_base.hpp"
 #include "coopnav/firmware/core/board_state.hpp"
 #include "coopnav/firmware/core/command_watchdog.hpp"
-#include "coopnav/firmware/core/pantilt_config.hpp"
+#include "coopnav/firmware/core/pan_tilt_config.hpp"
 #include "coopnav/firmware/core/periodic.hpp"
 #include "coopnav/firmware/core/protocol_io.hpp"
 #include "coopnav/firmware/core/rx_counters.hpp"

@@ -3,7 +3,7 @@
 #include <CppUTest/TestHarness.h>
 
 #include "board_test_support.hpp"
-#include "coopnav/firmware/core/pantilt_board.hpp"
+#include "coopnav/firmware/core/pan_tilt_board.hpp"
 #include "coopnav/firmware/fake/fake_can_port.hpp"
 #include "coopnav/firmware/fake/fake_hal.hpp"
 
@@ -34,7 +34,7 @@ TEST_GROUP(PanTiltBoard) {
     for (int i = 0; i < n; ++i) board.tick();
   }
   void command(float pan_rad, float tilt_rad) {
-    can.inject(t::pantilt_command(pan_rad, tilt_rad));
+    can.inject(t::pan_tilt_command(pan_rad, tilt_rad));
     board.tick();
   }
 };
@@ -52,19 +52,19 @@ TEST(PanTiltBoard, MovesAtTheSlewLimit) {
   ticks(99);  // 100 ticks at 2 rad/s = 0.2 rad
   DOUBLES_EQUAL(0.2, static_cast<double>(board.current_rad(0)), 1e-4);
   DOUBLES_EQUAL(-0.2, static_cast<double>(board.current_rad(1)), 1e-4);
-  CHECK((board.flags() & pantilt_flag::kSlewing) != 0);
+  CHECK((board.flags() & coopnav::proto::PanTiltStatusFlags::kSlewing) != 0);
   command(0.5F, -0.2F);  // the host keeps commanding (timeout is 200 ms)
   ticks(149);            // pan reaches 0.5 after 250 ms
   DOUBLES_EQUAL(0.5, static_cast<double>(board.current_rad(0)), 1e-6);
-  CHECK((board.flags() & pantilt_flag::kSlewing) == 0);
+  CHECK((board.flags() & coopnav::proto::PanTiltStatusFlags::kSlewing) == 0);
   UNSIGNED_LONGS_EQUAL(angle_to_pulse_ns(config.servo[0], 0.5F), servos.pulse_ns(0));
 }
 
 TEST(PanTiltBoard, CommandsBeyondTheLimitsAreClampedAndFlagged) {
   command(1.5F, 0.0F);
   DOUBLES_EQUAL(1.0, static_cast<double>(board.commanded_rad(0)), 1e-6);
-  CHECK((board.flags() & pantilt_flag::kPanAtLimit) != 0);
-  CHECK((board.flags() & pantilt_flag::kTiltAtLimit) == 0);
+  CHECK((board.flags() & coopnav::proto::PanTiltStatusFlags::kPanAtLimit) != 0);
+  CHECK((board.flags() & coopnav::proto::PanTiltStatusFlags::kTiltAtLimit) == 0);
 }
 
 TEST(PanTiltBoard, TimeoutHoldsPositionByDefault) {
@@ -77,7 +77,7 @@ TEST(PanTiltBoard, TimeoutHoldsPositionByDefault) {
   const float held = board.current_rad(0);
   ticks(300);
   DOUBLES_EQUAL(static_cast<double>(held), static_cast<double>(board.current_rad(0)), 0.0);
-  CHECK((board.flags() & pantilt_flag::kHolding) != 0);
+  CHECK((board.flags() & coopnav::proto::PanTiltStatusFlags::kHolding) != 0);
   CHECK(servos.enabled(0));
 }
 
@@ -89,7 +89,7 @@ TEST(PanTiltBoard, TimeoutParksWhenConfiguredTo) {
   ticks(1000);
   CHECK(board.state() == BoardState::kTimeout);
   DOUBLES_EQUAL(-0.5, static_cast<double>(board.current_rad(0)), 1e-6);
-  CHECK((board.flags() & pantilt_flag::kParked) != 0);
+  CHECK((board.flags() & coopnav::proto::PanTiltStatusFlags::kParked) != 0);
 }
 
 TEST(PanTiltBoard, NextCommandResumesAfterTimeout) {
@@ -108,7 +108,7 @@ TEST(PanTiltBoard, EmergencyStopCutsThePulsesUntilCleared) {
   CHECK_FALSE(servos.enabled(0) || servos.enabled(1));
   command(0.0F, 0.0F);
   CHECK(board.state() == BoardState::kEstop);
-  can.inject(t::clear_errors(NodeMaskBits::kPantilt));
+  can.inject(t::clear_errors(NodeMaskBits::kPanTilt));
   board.tick();
   CHECK(board.state() == BoardState::kIdle);
   CHECK(servos.enabled(0));
@@ -117,7 +117,7 @@ TEST(PanTiltBoard, EmergencyStopCutsThePulsesUntilCleared) {
 TEST(PanTiltBoard, StatusAt50HzHeartbeatAt10Hz) {
   ticks(1000);
   const t::SentFrames sent = t::drain_sent(can);
-  LONGS_EQUAL(50, sent.pantilt_status);
+  LONGS_EQUAL(50, sent.pan_tilt_status);
   LONGS_EQUAL(10, sent.heartbeats);
 }
 
@@ -127,15 +127,15 @@ TEST(PanTiltBoard, StatusCarriesCommandedAndCurrentAngles) {
   t::drain_sent(can);
   ticks(20);
   const t::SentFrames sent = t::drain_sent(can);
-  DOUBLES_EQUAL(0.5, static_cast<double>(sent.last_pantilt.pan_commanded_rad), 1e-3);
-  DOUBLES_EQUAL(-0.3, static_cast<double>(sent.last_pantilt.tilt_commanded_rad), 1e-3);
-  CHECK(sent.last_pantilt.pan_current_rad > 0.2F && sent.last_pantilt.pan_current_rad < 0.25F);
+  DOUBLES_EQUAL(0.5, static_cast<double>(sent.last_pan_tilt.pan_commanded_rad), 1e-3);
+  DOUBLES_EQUAL(-0.3, static_cast<double>(sent.last_pan_tilt.tilt_commanded_rad), 1e-3);
+  CHECK(sent.last_pan_tilt.pan_current_rad > 0.2F && sent.last_pan_tilt.pan_current_rad < 0.25F);
 }
 
 TEST(PanTiltBoard, BadFramesAreCountedAndIgnored) {
-  CanFrame wrong_dlc = t::pantilt_command(0.5F, 0.5F);
+  CanFrame wrong_dlc = t::pan_tilt_command(0.5F, 0.5F);
   wrong_dlc.dlc = 3;
-  CanFrame out_of_range = t::pantilt_command(0.5F, 0.5F);
+  CanFrame out_of_range = t::pan_tilt_command(0.5F, 0.5F);
   out_of_range.data[0] = 0xFF;  // raw 0x7FFF = 3.2767 rad > 1.5708
   out_of_range.data[1] = 0x7F;
   CanFrame unknown;

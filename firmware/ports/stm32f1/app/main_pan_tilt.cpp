@@ -5,7 +5,7 @@
 // (PanTiltConfig{}), corrupt = FAULT with the invalid-configuration flag.
 #include "bxcan.hpp"
 #include "coopnav/firmware/core/config_record.hpp"
-#include "coopnav/firmware/core/pantilt_board.hpp"
+#include "coopnav/firmware/core/pan_tilt_board.hpp"
 #include "system_devices.hpp"
 #include "timers.hpp"
 
