@@ -1,7 +1,9 @@
-# coopnav_sim: the sources in src/ (picked up automatically); public headers in
-# include/coopnav/sim/.
-file(GLOB coopnav_sim_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(coopnav_sim STATIC ${coopnav_sim_SOURCES})
-target_include_directories(coopnav_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(coopnav_sim PUBLIC coopnav_common coopnav_vision coopnav_estimation coopnav_navigation coopnav_pose coopnav_telemetry coopnav_ir coopnav_can coopnav_firmware_core coopnav_firmware_plant coopnav_firmware_fake coopnav_protocol coopnav_loop coopnav_runner yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs PRIVATE coopnav_warnings)
-coopnav_register_host_module(coopnav_sim)
+# host/sim: the world simulator, in four libraries by dependency (each its own
+# folder with include/coopnav/sim/ and src/; all in namespace coopnav::sim):
+#   render    coopnav_sim_render    the software renderers (floor, marker, calibration pattern)
+#   scenario  coopnav_sim_scenario  scenario files, the cameras they define, the scripted path
+#   world     coopnav_sim_world     the world: robot and humanoid plants, board cores, bus, IRTrans
+#   missions  coopnav_sim           the runs: coopnav sim, coopnav twin, coopnav slam
+# A user of the renderers alone (coopnav calibrate, the vision tests) links no
+# firmware, CAN or IR code.
+coopnav_add_present_subdirectories(render scenario world missions)

@@ -3,5 +3,5 @@
 # the heap allocations during our detect() calls (tests/support allocation counter).
 coopnav_add_benchmark(NAME bench_hough
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/bench_hough.cpp
-  LIBS coopnav_vision coopnav_sim coopnav_allocation_counter opencv_imgproc)
+  LIBS coopnav_vision coopnav_sim_render coopnav_allocation_counter opencv_imgproc)
 target_include_directories(bench_hough PRIVATE ${CMAKE_SOURCE_DIR}/tests/host/vision)

@@ -44,15 +44,6 @@ set_source_files_properties(
   ${CMAKE_SOURCE_DIR}/host/pose/src/pose_refine.cpp
   DIRECTORY ${CMAKE_SOURCE_DIR}/host/pose PROPERTIES COMPILE_OPTIONS -O0)
 
-# The scenario readers without the rest of the simulator (renderers, boards,
-# telemetry): the sources of host/sim that parse (and floor_renderer.cpp for
-# the floor lines' canonical form and grids), in a library of their own.
-add_library(coopnav_fuzz_scenario_readers STATIC ${CMAKE_SOURCE_DIR}/host/sim/src/scenario.cpp
-  ${CMAKE_SOURCE_DIR}/host/sim/src/world_spec.cpp ${CMAKE_SOURCE_DIR}/host/sim/src/floor_renderer.cpp)
-target_include_directories(coopnav_fuzz_scenario_readers PUBLIC ${CMAKE_SOURCE_DIR}/host/sim/include)
-target_link_libraries(coopnav_fuzz_scenario_readers PUBLIC coopnav_common coopnav_estimation coopnav_navigation
-  coopnav_vision coopnav_ir yaml-cpp opencv_core PRIVATE coopnav_warnings)
-
 # CAN receive paths: host gate, host loop, the boards.
 coopnav_add_fuzz_target(NAME protocol_rx_filter SOURCES fuzz_protocol_rx_filter.cpp LIBS coopnav_can ARGS -max_len=4096)
 coopnav_add_fuzz_target(NAME board_link SOURCES fuzz_board_link.cpp LIBS coopnav_loop ARGS -max_len=4096)
@@ -66,7 +57,7 @@ coopnav_add_fuzz_target(NAME yaml_document SOURCES fuzz_yaml_document.cpp LIBS c
   ARGS -max_len=8192 -dict=${CMAKE_CURRENT_SOURCE_DIR}/yaml.dict)
 coopnav_add_fuzz_target(NAME host_config SOURCES fuzz_host_config.cpp LIBS coopnav_loop
   ARGS -max_len=16384 -dict=${CMAKE_CURRENT_SOURCE_DIR}/yaml.dict)
-coopnav_add_fuzz_target(NAME scenario SOURCES fuzz_scenario.cpp LIBS coopnav_fuzz_scenario_readers
+coopnav_add_fuzz_target(NAME scenario SOURCES fuzz_scenario.cpp LIBS coopnav_sim_scenario
   ARGS -max_len=16384 -dict=${CMAKE_CURRENT_SOURCE_DIR}/yaml.dict)
 coopnav_add_fuzz_target(NAME camera_file SOURCES fuzz_camera_file.cpp LIBS coopnav_calibration
   ARGS -max_len=4096 -dict=${CMAKE_CURRENT_SOURCE_DIR}/yaml.dict)
@@ -82,4 +73,4 @@ coopnav_add_fuzz_target(NAME rhombus_detector SOURCES fuzz_rhombus_detector.cpp 
 # The binary seeds (CAN sequences, rendered frames): make_seeds.cpp; not part
 # of coopnav_fuzz_targets, built when asked.
 add_executable(make_seeds EXCLUDE_FROM_ALL make_seeds.cpp)
-target_link_libraries(make_seeds PRIVATE coopnav_warnings coopnav_sim coopnav_protocol)
+target_link_libraries(make_seeds PRIVATE coopnav_warnings coopnav_sim_world coopnav_protocol)

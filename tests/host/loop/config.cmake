@@ -1,7 +1,7 @@
 # The host loop's configuration file: parser, validator, shipped examples.
-# Links coopnav_sim only to compare the floor camera mount with sim::floor_camera_mount().
+# Links coopnav_sim_scenario only to compare the floor camera mount with sim::floor_camera_mount().
 coopnav_add_test(NAME test_host_config_file
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_host_config_file.cpp
-  LIBS coopnav_loop coopnav_sim coopnav_warnings
+  LIBS coopnav_loop coopnav_sim_scenario coopnav_warnings
   LABELS unit TIMEOUT 60)
 target_compile_definitions(test_host_config_file PRIVATE COOPNAV_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")

@@ -10,7 +10,7 @@ coopnav_add_test(NAME test_humanoid_pose
   LABELS unit TIMEOUT 120)
 coopnav_add_test(NAME test_humanoid_end_to_end
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_humanoid_end_to_end.cpp
-  LIBS coopnav_pose coopnav_vision coopnav_sim coopnav_warnings
+  LIBS coopnav_pose coopnav_vision coopnav_sim_render coopnav_warnings
   LABELS unit TIMEOUT 300)
 coopnav_add_test(NAME test_planar_pose
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_planar_pose.cpp

@@ -5,9 +5,9 @@ coopnav_add_test(NAME test_world
           ${CMAKE_CURRENT_LIST_DIR}/test_world_irtrans.cpp
           ${CMAKE_CURRENT_LIST_DIR}/test_world_spec.cpp
           ${CMAKE_CURRENT_LIST_DIR}/test_world_robot.cpp
-  LIBS coopnav_sim coopnav_allocation_counter
+  LIBS coopnav_sim_world coopnav_allocation_counter
   LABELS unit TIMEOUT 120)
 coopnav_add_test(NAME test_world_render
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_world_render.cpp
-  LIBS coopnav_sim
+  LIBS coopnav_sim_world
   LABELS unit TIMEOUT 120)

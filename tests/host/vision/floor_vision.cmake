@@ -1,12 +1,12 @@
 # Floor-line vision: threshold, Hough, homography, line conversion.
-# Images are rendered with the scene renderer (coopnav_sim).
+# Images are rendered with the scene renderer (coopnav_sim_render).
 coopnav_add_test(NAME test_floor_threshold
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_floor_threshold.cpp
-  LIBS coopnav_vision coopnav_sim coopnav_warnings opencv_imgproc
+  LIBS coopnav_vision coopnav_sim_render coopnav_warnings opencv_imgproc
   LABELS unit TIMEOUT 120)
 coopnav_add_test(NAME test_floor_hough
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_floor_hough.cpp
-  LIBS coopnav_vision coopnav_sim coopnav_allocation_counter coopnav_warnings opencv_imgproc
+  LIBS coopnav_vision coopnav_sim_render coopnav_allocation_counter coopnav_warnings opencv_imgproc
   LABELS unit TIMEOUT 120)
 coopnav_add_test(NAME test_floor_homography
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_floor_homography.cpp
@@ -14,9 +14,9 @@ coopnav_add_test(NAME test_floor_homography
   LABELS unit TIMEOUT 60)
 coopnav_add_test(NAME test_floor_lines
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_floor_lines.cpp
-  LIBS coopnav_vision coopnav_sim coopnav_allocation_counter coopnav_warnings opencv_imgproc
+  LIBS coopnav_vision coopnav_sim_render coopnav_allocation_counter coopnav_warnings opencv_imgproc
   LABELS unit TIMEOUT 120)
 coopnav_add_test(NAME test_floor_calibration
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_floor_calibration.cpp
-  LIBS coopnav_vision coopnav_sim coopnav_warnings
+  LIBS coopnav_vision coopnav_sim_render coopnav_warnings
   LABELS unit TIMEOUT 120)

@@ -35,7 +35,6 @@
 #include "coopnav/estimation/pose2d.hpp"
 #include "coopnav/navigation/mission_path.hpp"
 #include "coopnav/pose/pan_tilt_mount.hpp"
-#include "coopnav/sim/humanoid_model.hpp"
 #include "coopnav/sim/scenario.hpp"
 
 namespace coopnav::sim {
@@ -46,6 +45,18 @@ struct BoxObstacle {
   double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
   double length_m = 0.3, width_m = 0.3, height_m = 0.3;
   double gray = 0.45;  // 0..1
+};
+
+// The humanoid's gait and its errors (HumanoidModel, humanoid_model.hpp).
+struct HumanoidParams {
+  double walk_speed_m_s = 0.08;  // forward
+  double backward_speed_m_s = 0.06;
+  double turn_rate_rad_s = 0.35;            // on the spot, either way
+  double yaw_drift_rad_per_m = 0.07;        // 4°/m: about 0.87 m lateral drift over 5 m open loop
+  double yaw_noise_rad_per_sqrt_m = 0.015;  // random walk of the heading while walking
+  double lateral_slip_ratio = 0.02;         // sideways slip per metre walked (random sign per step)
+  double turn_rate_noise_ratio = 0.05;      // relative scatter of the turn rate
+  double command_latency_s = 0.15;          // IR transmission and gait start
 };
 
 struct HumanoidSpec {

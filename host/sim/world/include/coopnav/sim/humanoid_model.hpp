@@ -18,19 +18,9 @@
 
 #include "coopnav/estimation/pose2d.hpp"
 #include "coopnav/ir/ir_codes.hpp"
+#include "coopnav/sim/world_spec.hpp"  // HumanoidParams
 
 namespace coopnav::sim {
-
-struct HumanoidParams {
-  double walk_speed_m_s = 0.08;  // forward
-  double backward_speed_m_s = 0.06;
-  double turn_rate_rad_s = 0.35;            // on the spot, either way
-  double yaw_drift_rad_per_m = 0.07;        // 4°/m: about 0.87 m lateral drift over 5 m open loop
-  double yaw_noise_rad_per_sqrt_m = 0.015;  // random walk of the heading while walking
-  double lateral_slip_ratio = 0.02;         // sideways slip per metre walked (random sign per step)
-  double turn_rate_noise_ratio = 0.05;      // relative scatter of the turn rate
-  double command_latency_s = 0.15;          // IR transmission and gait start
-};
 
 class HumanoidModel {
  public:
