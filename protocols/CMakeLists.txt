@@ -18,5 +18,7 @@ add_custom_command(
 add_custom_target(coopnav_protocol_codegen DEPENDS ${COOPNAV_PROTOCOL_HEADER})
 
 add_library(coopnav_protocol INTERFACE)
-target_include_directories(coopnav_protocol INTERFACE ${COOPNAV_GENERATED_DIR} ${CMAKE_SOURCE_DIR}/shared/include)
+target_include_directories(coopnav_protocol INTERFACE ${COOPNAV_GENERATED_DIR})
+# The generated codec encodes into coopnav::CanFrame (shared/can_frame.hpp).
+target_link_libraries(coopnav_protocol INTERFACE coopnav_shared)
 add_dependencies(coopnav_protocol coopnav_protocol_codegen)

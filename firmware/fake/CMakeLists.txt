@@ -7,4 +7,4 @@ add_library(coopnav_firmware_fake STATIC ${COOPNAV_FIRMWARE_FAKE_SOURCES})
 target_include_directories(coopnav_firmware_fake PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Built with RTTI (coopnav_warnings, not coopnav_freestanding) so the sanitizer
 # build can check virtual calls on it; it never runs on the MCU.
-target_link_libraries(coopnav_firmware_fake PUBLIC coopnav_firmware_hal PRIVATE coopnav_warnings)
+target_link_libraries(coopnav_firmware_fake PUBLIC coopnav_firmware_hal coopnav_shared PRIVATE coopnav_warnings)

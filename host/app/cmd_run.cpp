@@ -45,9 +45,9 @@
 #include "coopnav/can/socketcan_open.hpp"
 #include "coopnav/common/angles.hpp"
 #include "coopnav/ir/ir_link.hpp"
-#include "coopnav/loop/frame_exchange.hpp"
 #include "coopnav/loop/host_config_file.hpp"
 #include "coopnav/navigation/mission_sequencer.hpp"
+#include "coopnav/rt/frame_exchange.hpp"
 #include "coopnav/runner/mission_runner.hpp"
 #include "coopnav/runner/run_summary.hpp"
 #include "coopnav/runner/trajectory_file.hpp"
@@ -58,6 +58,7 @@ using coopnav::app::UsageError;
 
 namespace loop = coopnav::loop;
 namespace camera = coopnav::camera;
+namespace rt = coopnav::rt;
 
 constexpr int kExitCompleted = 0;
 constexpr int kExitAborted = 1;
@@ -242,8 +243,8 @@ int run(int argc, char** argv) {
   }
 
   // 6. The loop and its frame exchanges (everything allocated here).
-  loop::FrameExchange floor_frames(kf.height_px, kf.width_px, CV_8UC1);
-  loop::FrameExchange marker_frames(km.height_px, km.width_px, CV_8UC3);
+  rt::FrameExchange floor_frames(kf.height_px, kf.width_px, CV_8UC1);
+  rt::FrameExchange marker_frames(km.height_px, km.width_px, CV_8UC3);
   coopnav::runner::MissionRunner mission(config, {*can_port, floor_frames, marker_frames, ir_link});
 
   camera::CaptureThread floor_capture(*floor_camera, camera::PixelFormat::kGray, floor_frames);

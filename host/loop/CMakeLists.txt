@@ -4,5 +4,5 @@
 file(GLOB coopnav_loop_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(coopnav_loop STATIC ${coopnav_loop_SOURCES})
 target_include_directories(coopnav_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(coopnav_loop PUBLIC coopnav_common coopnav_vision coopnav_calibration coopnav_estimation coopnav_pose coopnav_navigation coopnav_ir coopnav_rt coopnav_can coopnav_protocol coopnav_shared yaml-cpp opencv_core opencv_imgproc PRIVATE coopnav_warnings)
+target_link_libraries(coopnav_loop PUBLIC coopnav_common coopnav_vision coopnav_calibration coopnav_estimation coopnav_pose coopnav_navigation coopnav_ir coopnav_rt coopnav_can coopnav_protocol coopnav_shared yaml-cpp opencv_core PRIVATE coopnav_warnings)
 coopnav_register_host_module(coopnav_loop)

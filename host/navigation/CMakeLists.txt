@@ -3,5 +3,5 @@
 file(GLOB coopnav_navigation_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(coopnav_navigation STATIC ${coopnav_navigation_SOURCES})
 target_include_directories(coopnav_navigation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(coopnav_navigation PUBLIC coopnav_common coopnav_estimation coopnav_ir PRIVATE coopnav_warnings)
+target_link_libraries(coopnav_navigation PUBLIC coopnav_common coopnav_estimation coopnav_ir coopnav_shared PRIVATE coopnav_warnings)
 coopnav_register_host_module(coopnav_navigation)

@@ -38,7 +38,7 @@
 #include "coopnav/camera/frame_convert.hpp"
 #include "coopnav/camera/v4l2_sink.hpp"
 #include "coopnav/camera/v4l2_source.hpp"
-#include "coopnav/loop/frame_exchange.hpp"
+#include "coopnav/rt/frame_exchange.hpp"
 
 using coopnav::camera::CaptureStats;
 using coopnav::camera::CaptureThread;
@@ -47,8 +47,8 @@ using coopnav::camera::V4l2Sink;
 using coopnav::camera::V4l2SinkSpec;
 using coopnav::camera::V4l2Source;
 using coopnav::camera::V4l2Spec;
-using coopnav::loop::CameraFrame;
-using coopnav::loop::FrameExchange;
+using coopnav::rt::CameraFrame;
+using coopnav::rt::FrameExchange;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 

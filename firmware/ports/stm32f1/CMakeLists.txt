@@ -11,7 +11,7 @@ set(COOPNAV_STM32_STACK_BYTES 2048)    # _stack_size in the linker script
 file(GLOB COOPNAV_STM32_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(coopnav_stm32f1 STATIC ${COOPNAV_STM32_SOURCES})
 target_include_directories(coopnav_stm32f1 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(coopnav_stm32f1 PUBLIC coopnav_firmware_core coopnav_shared PRIVATE coopnav_freestanding)
+target_link_libraries(coopnav_stm32f1 PUBLIC coopnav_firmware_core coopnav_firmware_hal coopnav_shared PRIVATE coopnav_freestanding)
 
 function(coopnav_stm32_image name main_source)
   add_executable(${name} ${main_source})

@@ -129,7 +129,7 @@ HostLoop::HostLoop(const HostConfig& config, LoopIo io)
       std::max<std::int64_t>(1, std::int64_t{proto::HostHeartbeat::kCycleTimeMs} * 1'000'000 / config.loop.period_ns));
 }
 
-void HostLoop::observe_marker(const CameraFrame& frame, std::int64_t now_ns) noexcept {
+void HostLoop::observe_marker(const rt::CameraFrame& frame, std::int64_t now_ns) noexcept {
   ++counters_.marker_frames;
   vision::RhombusDetection d;
   if (detector_->detect(frame.image, d) != vision::RhombusStatus::kFound) return;
@@ -230,13 +230,13 @@ rt::CycleResult HostLoop::cycle(std::uint64_t index, std::int64_t now_ns) noexce
   humanoid_fresh_ = false;
   floor_lines_ = 0;
 
-  boards_.drain(now_ns);                                    // 1.
-  slam_->predict(boards_.take_increment());                 // 2. Eq. 3.8–3.10
-  if (const CameraFrame* f = io_.floor_frames.acquire()) {  // 3.
+  boards_.drain(now_ns);                                        // 1.
+  slam_->predict(boards_.take_increment());                     // 2. Eq. 3.8–3.10
+  if (const rt::CameraFrame* f = io_.floor_frames.acquire()) {  // 3.
     ++counters_.floor_frames;
     floor_lines_ = floor_->observe(f->image, *slam_).lines_used;
   }
-  if (const CameraFrame* m = io_.marker_frames.acquire()) observe_marker(*m, now_ns);  // 4.
+  if (const rt::CameraFrame* m = io_.marker_frames.acquire()) observe_marker(*m, now_ns);  // 4.
 
   // Safety before navigation.
   const std::int64_t hb_timeout = config_.can.heartbeat_timeout_ns;

@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "coopnav/can/inprocess_bus.hpp"
-#include "coopnav/loop/frame_exchange.hpp"
 #include "coopnav/loop/host_config_file.hpp"
 #include "coopnav/loop/host_loop.hpp"
 #include "coopnav/loop/ir_channel.hpp"
+#include "coopnav/rt/frame_exchange.hpp"
 
 using namespace coopnav;
 
@@ -46,8 +46,8 @@ TEST(OperatorStop, RequestStopAbortsTheMissionAndStopsTheLoop) {
   CHECK(host_node != nullptr);
   const CameraIntrinsics& kf = config.camera_floor.intrinsics;
   const CameraIntrinsics& km = config.camera_marker.intrinsics;
-  loop::FrameExchange floor(kf.height_px, kf.width_px, CV_8UC1);
-  loop::FrameExchange marker(km.height_px, km.width_px, CV_8UC3);
+  rt::FrameExchange floor(kf.height_px, kf.width_px, CV_8UC1);
+  rt::FrameExchange marker(km.height_px, km.width_px, CV_8UC3);
   RecordingIr ir_channel;
   loop::HostLoop host(config, {*host_node, floor, marker, ir_channel});
 

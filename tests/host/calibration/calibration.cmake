@@ -21,6 +21,6 @@ coopnav_add_test(NAME test_calibration_vs_opencv
 coopnav_add_test(NAME test_calibrate_command
   SOURCES test_calibrate_command.cpp ${CMAKE_SOURCE_DIR}/host/app/command.cpp
           ${CMAKE_SOURCE_DIR}/host/app/cmd_calibrate.cpp
-  LIBS coopnav_calibration coopnav_sim_render
+  LIBS coopnav_calibration coopnav_sim_render opencv_imgcodecs
   LABELS interop TIMEOUT 400)
 target_include_directories(test_calibrate_command PRIVATE ${CMAKE_SOURCE_DIR}/host/app)

@@ -74,7 +74,7 @@ TEST(CaptureThread, PublishesGoodFramesAndCountsWrongSizeAndFailedReads) {
                          {false, 0, 0, 0},                  // failed read
                          {true, kRows, kCols, 30},
                          {true, kRows, kCols + 1, 40}});  // wrong size: dropped
-  loop::FrameExchange exchange(kRows, kCols, CV_8UC1);
+  rt::FrameExchange exchange(kRows, kCols, CV_8UC1);
   std::vector<const uchar*> buffers;
   for (int i = 0; i < 3; ++i) {
     buffers.push_back(exchange.back().image.data);
@@ -97,7 +97,7 @@ TEST(CaptureThread, PublishesGoodFramesAndCountsWrongSizeAndFailedReads) {
   CHECK(s.read_failures >= 2);  // the scripted one and at least one after the script
   LONGS_EQUAL(published_before + 2, exchange.frames_published());
 
-  const loop::CameraFrame* f = exchange.acquire();
+  const rt::CameraFrame* f = exchange.acquire();
   CHECK(f != nullptr);
   LONGS_EQUAL(kRows, f->image.rows);
   LONGS_EQUAL(kCols, f->image.cols);
@@ -113,7 +113,7 @@ TEST(CaptureThread, PublishesGoodFramesAndCountsWrongSizeAndFailedReads) {
 
 TEST(CaptureThread, StopWithoutStartAndTwiceIsSafe) {
   ScriptedSource source({});
-  loop::FrameExchange exchange(kRows, kCols, CV_8UC3);
+  rt::FrameExchange exchange(kRows, kCols, CV_8UC3);
   CaptureThread capture(source, PixelFormat::kBgr, exchange);
   capture.stop();
   capture.start();

@@ -58,7 +58,7 @@ struct Rig {
   loop::HostConfig config;
   can::InProcessBus bus;
   CanPort* host_port;
-  loop::FrameExchange floor, marker;
+  rt::FrameExchange floor, marker;
   ir::IrLink link;
   ServerEnvironment environment{server};
 

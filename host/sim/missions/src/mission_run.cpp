@@ -9,7 +9,7 @@
 #include "coopnav/can/socketcan_open.hpp"
 #include "coopnav/common/angles.hpp"
 #include "coopnav/ir/ir_link.hpp"
-#include "coopnav/loop/frame_exchange.hpp"
+#include "coopnav/rt/frame_exchange.hpp"
 #include "coopnav/rt/periodic_loop.hpp"
 #include "coopnav/runner/run_summary.hpp"
 #include "coopnav/sim/can_bridge.hpp"
@@ -85,7 +85,7 @@ struct FrameSchedule {
   std::int64_t next_floor_ns = 0, next_marker_ns = 0;
   std::uint64_t floor_rendered = 0, marker_rendered = 0;
 
-  void render_due(SimWorld& world, loop::FrameExchange& floor, loop::FrameExchange& marker) {
+  void render_due(SimWorld& world, rt::FrameExchange& floor, rt::FrameExchange& marker) {
     const auto t = static_cast<std::int64_t>(world.time_ns());
     if (t >= next_floor_ns) {
       world.render_floor(floor.back().image);
@@ -107,7 +107,7 @@ struct FrameSchedule {
 class WorldEnvironment final : public runner::Environment {
  public:
   WorldEnvironment(SimWorld& world, CanBridge* bridge, SpinLock& bus_lock, FrameSchedule& frames,
-                   loop::FrameExchange& floor, loop::FrameExchange& marker, const MissionRunOptions& options,
+                   rt::FrameExchange& floor, rt::FrameExchange& marker, const MissionRunOptions& options,
                    std::function<void()> progress)
       : world_(world),
         bridge_(bridge),
@@ -155,8 +155,8 @@ class WorldEnvironment final : public runner::Environment {
   CanBridge* bridge_;
   SpinLock& bus_lock_;
   FrameSchedule& frames_;
-  loop::FrameExchange& floor_;
-  loop::FrameExchange& marker_;
+  rt::FrameExchange& floor_;
+  rt::FrameExchange& marker_;
   const MissionRunOptions& options_;
   std::function<void()> progress_;
 };
@@ -208,8 +208,8 @@ MissionRun run_mission(const WorldScenario& ws, const loop::HostConfig& base, co
 
   const CameraIntrinsics& kf = config.camera_floor.intrinsics;
   const CameraIntrinsics& km = config.camera_marker.intrinsics;
-  loop::FrameExchange floor_frames(kf.height_px, kf.width_px, CV_8UC1);
-  loop::FrameExchange marker_frames(km.height_px, km.width_px, CV_8UC3);
+  rt::FrameExchange floor_frames(kf.height_px, kf.width_px, CV_8UC1);
+  rt::FrameExchange marker_frames(km.height_px, km.width_px, CV_8UC3);
 
   // The real IR client; in lock-step it runs stepped: repeats, backoff and
   // reconnects on the loop's clock (service_at between cycles).

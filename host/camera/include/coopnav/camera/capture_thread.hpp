@@ -24,7 +24,7 @@
 
 #include "coopnav/camera/frame_convert.hpp"
 #include "coopnav/camera/frame_source.hpp"
-#include "coopnav/loop/frame_exchange.hpp"
+#include "coopnav/rt/frame_exchange.hpp"
 
 namespace coopnav::camera {
 
@@ -41,7 +41,7 @@ class CaptureThread {
  public:
   // `source` and `out` must outlive the thread. out's images have the
   // configured size and cv_type_of(format) (FrameExchange allocates them).
-  CaptureThread(FrameSource& source, PixelFormat format, loop::FrameExchange& out) noexcept
+  CaptureThread(FrameSource& source, PixelFormat format, rt::FrameExchange& out) noexcept
       : source_(source), format_(format), out_(out) {}
   ~CaptureThread() { stop(); }
   CaptureThread(const CaptureThread&) = delete;
@@ -57,7 +57,7 @@ class CaptureThread {
 
   FrameSource& source_;
   PixelFormat format_;
-  loop::FrameExchange& out_;
+  rt::FrameExchange& out_;
   std::thread thread_;
   std::atomic<bool> stop_requested_{false};
   std::atomic<std::uint64_t> published_{0}, read_failures_{0}, convert_errors_{0};

@@ -48,7 +48,6 @@
 #include "coopnav/estimation/ekf_slam.hpp"
 #include "coopnav/loop/board_link.hpp"
 #include "coopnav/loop/floor_observer.hpp"
-#include "coopnav/loop/frame_exchange.hpp"
 #include "coopnav/loop/host_config.hpp"
 #include "coopnav/loop/ir_channel.hpp"
 #include "coopnav/navigation/follower.hpp"
@@ -57,6 +56,7 @@
 #include "coopnav/navigation/mission_sequencer.hpp"
 #include "coopnav/navigation/polar_controller.hpp"
 #include "coopnav/pose/humanoid_pose.hpp"
+#include "coopnav/rt/frame_exchange.hpp"
 #include "coopnav/rt/periodic_loop.hpp"
 #include "coopnav/shared/can_port.hpp"
 #include "coopnav/shared/spsc_ring.hpp"
@@ -121,8 +121,8 @@ struct LoopCounters {
 
 struct LoopIo {
   CanPort& can;
-  FrameExchange& floor_frames;   // CV_8UC1, the floor camera's size
-  FrameExchange& marker_frames;  // CV_8UC3, the marker camera's size
+  rt::FrameExchange& floor_frames;   // CV_8UC1, the floor camera's size
+  rt::FrameExchange& marker_frames;  // CV_8UC3, the marker camera's size
   IrChannel& ir;
 };
 
@@ -158,7 +158,7 @@ class HostLoop {
   std::uint64_t ir_commands_expected() const noexcept { return 1 + counters_.ir_command_changes; }
 
  private:
-  void observe_marker(const CameraFrame& frame, std::int64_t now_ns) noexcept;
+  void observe_marker(const rt::CameraFrame& frame, std::int64_t now_ns) noexcept;
   void navigate(std::int64_t now_ns, double dt_s, bool ir_up) noexcept;
   void end(MissionOutcome outcome, AbortReason reason, std::int64_t now_ns) noexcept;
   void command_humanoid(ir::HumanoidCommand command) noexcept;

@@ -46,10 +46,10 @@
 #include <memory>
 
 #include "coopnav/ir/ir_link.hpp"
-#include "coopnav/loop/frame_exchange.hpp"
 #include "coopnav/loop/host_config.hpp"
 #include "coopnav/loop/host_loop.hpp"
 #include "coopnav/loop/ir_channel.hpp"
+#include "coopnav/rt/frame_exchange.hpp"
 #include "coopnav/rt/rt_setup.hpp"
 #include "coopnav/runner/trajectory_file.hpp"
 #include "coopnav/shared/can_port.hpp"
@@ -59,9 +59,9 @@ namespace coopnav::runner {
 
 struct Devices {
   CanPort& can;
-  loop::FrameExchange& floor_frames;   // CV_8UC1, the floor camera's size
-  loop::FrameExchange& marker_frames;  // CV_8UC3, the marker camera's size
-  ir::IrLink& ir;                      // started; stepped exactly when the run is lock-step
+  rt::FrameExchange& floor_frames;   // CV_8UC1, the floor camera's size
+  rt::FrameExchange& marker_frames;  // CV_8UC3, the marker camera's size
+  ir::IrLink& ir;                    // started; stepped exactly when the run is lock-step
 };
 
 // What runs beside the loop; every call on run()'s thread.

@@ -1,4 +1,4 @@
-// coopnav/loop/frame_exchange.hpp — a lock-free triple buffer of camera
+// coopnav/rt/frame_exchange.hpp — a lock-free triple buffer of camera
 // frames between one producer (a capture thread, or the simulator) and the
 // real-time loop (one consumer).
 //
@@ -22,7 +22,7 @@
 
 #include <opencv2/core.hpp>
 
-namespace coopnav::loop {
+namespace coopnav::rt {
 
 struct CameraFrame {
   cv::Mat image;
@@ -71,4 +71,4 @@ class FrameExchange {
   std::atomic<std::uint64_t> overwritten_{0};
 };
 
-}  // namespace coopnav::loop
+}  // namespace coopnav::rt
