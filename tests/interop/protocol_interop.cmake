@@ -11,9 +11,8 @@ endif()
 coopnav_add_test(NAME test_protocol_interop
   SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/test_protocol_interop.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/json_reader.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/candump_log.cpp
-  LIBS coopnav_protocol
+  LIBS coopnav_protocol coopnav_test_json
   LABELS interop
   TIMEOUT 120)
 target_include_directories(test_protocol_interop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/protocol)

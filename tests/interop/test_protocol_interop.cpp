@@ -18,10 +18,12 @@
 
 #include "candump_log.hpp"
 #include "codec_test_support.hpp"
-#include "json_reader.hpp"
+#include "strict_json.hpp"
 
 using namespace coopnav;
 using namespace coopnav::interop;
+using coopnav::test::JsonValue;
+using coopnav::test::parse_json;
 using namespace coopnav::proto;
 using namespace coopnav::proto::test;
 
@@ -110,7 +112,7 @@ std::vector<ExpectedFrame> make_frames() {
 struct Fixture {
   std::vector<ExpectedFrame> frames;
   std::string log_path;
-  Json candied;
+  JsonValue candied;
   std::string log2long;
   std::string error;  // why the fixture could not be built; empty when it was
 };
@@ -145,8 +147,8 @@ const Fixture& fixture() {
   return fixture;
 }
 
-const Json* candied_message(std::uint32_t id) {
-  for (const Json& msg : fixture().candied.at("messages").array) {
+const JsonValue* candied_message(std::uint32_t id) {
+  for (const JsonValue& msg : fixture().candied.at("messages").items) {
     if (static_cast<std::uint32_t>(msg.at("id").number) == id) return &msg;
   }
   return nullptr;
@@ -160,37 +162,37 @@ TEST_GROUP(CandiedInterop){void setup() override{if (!fixture().error.empty()) F
 ;
 
 TEST(CandiedInterop, ParsesTheDbcWithoutErrors) {
-  const Json& errors = fixture().candied.at("errors");
+  const JsonValue& errors = fixture().candied.at("errors");
   std::string text;
-  for (const Json& e : errors.array) {
-    text += "line " + std::to_string(static_cast<int>(e.at("line").number)) + ": " + e.at("message").string + "\n";
+  for (const JsonValue& e : errors.items) {
+    text += "line " + std::to_string(static_cast<int>(e.at("line").number)) + ": " + e.at("message").text + "\n";
   }
-  LONGS_EQUAL_TEXT(0, errors.array.size(), text.c_str());
-  STRCMP_EQUAL("2.2.0", fixture().candied.at("candied").string.c_str());
-  LONGS_EQUAL(kMessageCount, fixture().candied.at("messages").array.size());
+  LONGS_EQUAL_TEXT(0, errors.items.size(), text.c_str());
+  STRCMP_EQUAL("2.2.0", fixture().candied.at("candied").text.c_str());
+  LONGS_EQUAL(kMessageCount, fixture().candied.at("messages").items.size());
 }
 
 TEST(CandiedInterop, SeesTheSameLayoutAsOurGenerator) {
   for (const MessageInfo& info : kMessages) {
-    const Json* msg = candied_message(info.id);
+    const JsonValue* msg = candied_message(info.id);
     CHECK_TEXT(msg != nullptr, info.name);
-    STRCMP_EQUAL(info.name, msg->at("name").string.c_str());
+    STRCMP_EQUAL(info.name, msg->at("name").text.c_str());
     LONGS_EQUAL_TEXT(info.dlc, msg->at("dlc").number, info.name);
-    const auto& signals = msg->at("signals").array;
+    const auto& signals = msg->at("signals").items;
     LONGS_EQUAL_TEXT(info.signal_count, signals.size(), info.name);
     for (std::size_t s = 0; s < info.signal_count; ++s) {
       const SignalInfo& ours = info.signals[s];
-      const Json& theirs = signals[s];
-      STRCMP_EQUAL(ours.name, theirs.at("name").string.c_str());
+      const JsonValue& theirs = signals[s];
+      STRCMP_EQUAL(ours.name, theirs.at("name").text.c_str());
       LONGS_EQUAL_TEXT(ours.start_bit, theirs.at("startBit").number, ours.name);
       LONGS_EQUAL_TEXT(ours.length, theirs.at("length").number, ours.name);
       CHECK_TEXT(ours.is_signed == theirs.at("signed").boolean, ours.name);
-      STRCMP_EQUAL("Intel", theirs.at("endian").string.c_str());
+      STRCMP_EQUAL("Intel", theirs.at("endian").text.c_str());
       DOUBLES_EQUAL_TEXT(ours.factor, theirs.at("factor").number, 0.0, ours.name);
       DOUBLES_EQUAL_TEXT(ours.offset, theirs.at("offset").number, 0.0, ours.name);
       DOUBLES_EQUAL_TEXT(ours.minimum, theirs.at("min").number, 0.0, ours.name);
       DOUBLES_EQUAL_TEXT(ours.maximum, theirs.at("max").number, 0.0, ours.name);
-      STRCMP_EQUAL(ours.unit, theirs.at("unit").string.c_str());
+      STRCMP_EQUAL(ours.unit, theirs.at("unit").text.c_str());
     }
   }
 }
@@ -203,23 +205,23 @@ TEST(CandiedInterop, LogHoldsEveryMessageAtSeveralValues) {
 }
 
 TEST(CandiedInterop, DecodesEveryFrameWithinOneLsbOfOurDecoder) {
-  const auto& frames = fixture().candied.at("frames").array;
+  const auto& frames = fixture().candied.at("frames").items;
   LONGS_EQUAL(fixture().frames.size(), frames.size());
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const ExpectedFrame& ours = fixture().frames[i];
-    const Json& theirs = frames[i];
+    const JsonValue& theirs = frames[i];
     const std::string where = ours.name + " (log line " + std::to_string(i + 1) + ")";
     LONGS_EQUAL_TEXT(ours.frame.id, theirs.at("id").number, where.c_str());
-    CHECK_TEXT(theirs.at("name").kind == Json::Kind::kString, where.c_str());
-    STRCMP_EQUAL(ours.name.c_str(), theirs.at("name").string.c_str());
-    const Json& signals = theirs.at("signals");
-    LONGS_EQUAL_TEXT(ours.signals.size(), signals.object.size(), where.c_str());
+    CHECK_TEXT(theirs.at("name").kind == JsonValue::Kind::kString, where.c_str());
+    STRCMP_EQUAL(ours.name.c_str(), theirs.at("name").text.c_str());
+    const JsonValue& signals = theirs.at("signals");
+    LONGS_EQUAL_TEXT(ours.signals.size(), signals.keys.size(), where.c_str());
     for (const ExpectedSignal& s : ours.signals) {
-      const Json& sig = signals.at(s.info->name);
+      const JsonValue& sig = signals.at(s.info->name);
       const std::string what = where + " " + s.info->name;
       LONGS_EQUAL_TEXT(s.raw, static_cast<std::int64_t>(sig.at("raw").number), what.c_str());
       DOUBLES_EQUAL_TEXT(s.value, sig.at("value").number, s.info->factor, what.c_str());
-      if (!s.label.empty()) STRCMP_EQUAL(s.label.c_str(), sig.at("label").string.c_str());
+      if (!s.label.empty()) STRCMP_EQUAL(s.label.c_str(), sig.at("label").text.c_str());
     }
   }
 }

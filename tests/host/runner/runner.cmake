@@ -2,8 +2,6 @@
 # trajectory.csv and summary.json both commands write.
 coopnav_add_test(NAME test_runner
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_trajectory_file.cpp ${CMAKE_CURRENT_LIST_DIR}/test_mission_runner.cpp
-          ${CMAKE_CURRENT_LIST_DIR}/../telemetry/strict_json.cpp
-  LIBS coopnav_runner coopnav_sim coopnav_warnings
+  LIBS coopnav_runner coopnav_sim coopnav_test_json coopnav_warnings
   LABELS unit TIMEOUT 120)
-target_include_directories(test_runner PRIVATE ${CMAKE_CURRENT_LIST_DIR}/../telemetry)
 target_compile_definitions(test_runner PRIVATE COOPNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
