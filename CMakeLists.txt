@@ -10,6 +10,17 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+
+# ccache (tools/setup installs it) caches compilations across build trees and
+# clean clones: a rebuild of an unchanged file is a cache hit. Off: -DCOOPNAV_CCACHE=OFF.
+option(COOPNAV_CCACHE "Compile through ccache when it is installed" ON)
+if(COOPNAV_CCACHE)
+  find_program(COOPNAV_CCACHE_PROGRAM ccache)
+  if(COOPNAV_CCACHE_PROGRAM)
+    set(CMAKE_C_COMPILER_LAUNCHER ${COOPNAV_CCACHE_PROGRAM})
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${COOPNAV_CCACHE_PROGRAM})
+  endif()
+endif()
 include(CoopnavFlags)
 include(CoopnavModules)
 
@@ -50,6 +61,7 @@ if(COOPNAV_BUILD_HOST)
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)
   find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio highgui)
   find_package(yaml-cpp REQUIRED)
+  find_package(zstd REQUIRED CONFIG)
   find_package(Threads REQUIRED)
   add_subdirectory(host)
   enable_testing()
