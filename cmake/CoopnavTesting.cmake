@@ -20,11 +20,13 @@ add_library(coopnav_allocation_counter OBJECT ${CMAKE_SOURCE_DIR}/tests/support/
 target_include_directories(coopnav_allocation_counter PUBLIC ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(coopnav_allocation_counter PRIVATE coopnav_warnings)
 
-# The tests' one JSON reader (tests/support/strict_json.hpp): strict RFC 8259, for
-# the files we write (summary.json) and what third-party judges print.
-add_library(coopnav_test_json OBJECT ${CMAKE_SOURCE_DIR}/tests/support/strict_json.cpp)
-target_include_directories(coopnav_test_json PUBLIC ${CMAKE_SOURCE_DIR}/tests/support)
-target_link_libraries(coopnav_test_json PRIVATE coopnav_warnings)
+# What tests use to run third-party judges and read what they print
+# (tests/support): run_command.hpp (a shell command's output and status) and the
+# tests' one JSON reader, strict_json.hpp (strict RFC 8259: summary.json, the judges' JSON).
+add_library(coopnav_test_support OBJECT ${CMAKE_SOURCE_DIR}/tests/support/strict_json.cpp
+                                        ${CMAKE_SOURCE_DIR}/tests/support/run_command.cpp)
+target_include_directories(coopnav_test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests/support)
+target_link_libraries(coopnav_test_support PRIVATE coopnav_warnings)
 
 function(coopnav_add_test)
   cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS;ARGS" ${ARGN})

@@ -18,6 +18,7 @@
 
 #include "candump_log.hpp"
 #include "codec_test_support.hpp"
+#include "run_command.hpp"
 #include "strict_json.hpp"
 
 using namespace coopnav;
@@ -43,18 +44,6 @@ struct ExpectedFrame {
   std::string name;
   std::vector<ExpectedSignal> signals;
 };
-
-std::string run(const std::string& command) {
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) throw std::runtime_error("cannot run " + command);
-  std::string out;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
-  const int status = pclose(pipe);
-  if (status != 0) throw std::runtime_error(command + " failed with status " + std::to_string(status));
-  return out;
-}
 
 // Our encoder's frame for `msg`, and our decoder's view of it.
 template <typename Msg>
@@ -136,9 +125,11 @@ const Fixture& fixture() {
         t_us += 1000;
       }
       log.close();
-      f.candied = parse_json(run(std::string("'") + COOPNAV_NODE + "' '" + COOPNAV_DECODE_SCRIPT + "' '" +
-                                 COOPNAV_PROJECT_DBC + "' '" + f.log_path + "'"));
-      f.log2long = run(std::string("'") + COOPNAV_LOG2LONG + "' < '" + f.log_path + "'");
+      f.candied = parse_json(coopnav::test::run_command_or_throw(std::string("'") + COOPNAV_NODE + "' '" +
+                                                                 COOPNAV_DECODE_SCRIPT + "' '" + COOPNAV_PROJECT_DBC +
+                                                                 "' '" + f.log_path + "'"));
+      f.log2long =
+          coopnav::test::run_command_or_throw(std::string("'") + COOPNAV_LOG2LONG + "' < '" + f.log_path + "'");
     } catch (const std::exception& e) {
       f.error = e.what();
     }

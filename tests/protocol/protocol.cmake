@@ -17,6 +17,7 @@ coopnav_add_test(NAME test_protocol_codec
 
 coopnav_add_test(NAME test_protocol_dbcgen
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_dbcgen.cpp
+  LIBS coopnav_test_support
   LABELS unit
   TIMEOUT 120)
 target_compile_definitions(test_protocol_dbcgen PRIVATE

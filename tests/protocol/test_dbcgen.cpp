@@ -3,8 +3,6 @@
 // (paths from CMake) on the files in tests/protocol/bad/.
 #include <CppUTest/TestHarness.h>
 
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +10,8 @@
 #include <map>
 #include <sstream>
 #include <string>
+
+#include "run_command.hpp"
 
 namespace {
 
@@ -24,13 +24,10 @@ Run run_generator(const std::string& dbc_path, const std::string& extra = "--che
   // stderr to the pipe, stdout discarded.
   const std::string command =
       std::string("'") + COOPNAV_PYTHON + "' '" + COOPNAV_DBCGEN + "' '" + dbc_path + "' " + extra + " 2>&1 >/dev/null";
+  const coopnav::test::CommandOutput r = coopnav::test::run_command(command);
   Run run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  char buffer[512];
-  while (fgets(buffer, sizeof buffer, pipe) != nullptr) run.stderr_text += buffer;
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.exit_code = r.exit_code;
+  run.stderr_text = r.output;
   return run;
 }
 
@@ -59,14 +56,7 @@ const std::map<std::string, Run>& bad_runs() {
       if (entry.path().extension() == ".dbc") command += " '" + entry.path().string() + "'";
     }
     std::map<std::string, Run> out;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (pipe == nullptr) return out;
-    std::string text;
-    char buffer[4096];
-    std::size_t n = 0;
-    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) text.append(buffer, n);
-    pclose(pipe);
-    std::istringstream lines(text);
+    std::istringstream lines(coopnav::test::run_command(command).output);
     std::string line;
     while (std::getline(lines, line)) {
       const std::size_t tab1 = line.find('\t');
@@ -152,13 +142,8 @@ const std::string& markdown() {
   static const std::string text = [] {
     const std::string command =
         std::string("'") + COOPNAV_PYTHON + "' '" + COOPNAV_DBCGEN + "' '" + COOPNAV_PROJECT_DBC + "' --markdown -";
-    std::string out;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (pipe == nullptr) return out;
-    char buffer[512];
-    while (fgets(buffer, sizeof buffer, pipe) != nullptr) out += buffer;
-    if (pclose(pipe) != 0) out.clear();
-    return out;
+    coopnav::test::CommandOutput r = coopnav::test::run_command(command);
+    return r.exit_code == 0 ? r.output : std::string();
   }();
   return text;
 }
