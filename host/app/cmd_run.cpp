@@ -44,13 +44,16 @@
 #include "coopnav/camera/v4l2_source.hpp"
 #include "coopnav/can/socketcan_open.hpp"
 #include "coopnav/common/angles.hpp"
+#include "coopnav/common/monotonic.hpp"
 #include "coopnav/ir/ir_link.hpp"
+#include "coopnav/live/mission_recorder.hpp"
 #include "coopnav/loop/host_config_file.hpp"
 #include "coopnav/navigation/mission_sequencer.hpp"
 #include "coopnav/rt/frame_exchange.hpp"
 #include "coopnav/runner/mission_runner.hpp"
 #include "coopnav/runner/run_summary.hpp"
 #include "coopnav/runner/trajectory_file.hpp"
+#include "recording.hpp"
 
 namespace {
 
@@ -67,7 +70,7 @@ constexpr long kSignalPollNs = 50'000'000;  // how often the main thread looks f
 constexpr std::int64_t kProgressEveryNs = 1'000'000'000;
 
 constexpr const char* kHelp =
-    "usage: coopnav run --config FILE [--out DIR] [--quiet]\n"
+    "usage: coopnav run --config FILE [--out DIR] [--record FILE.mcap] [--quiet]\n"
     "\n"
     "Runs the mission of the configuration on the real robot: the host loop on a real-time\n"
     "thread (the file's loop.rt settings; refused steps are printed, not fatal) against the\n"
@@ -80,6 +83,8 @@ constexpr const char* kHelp =
     "  --out DIR      output folder (created): trajectory.csv (one row per cycle: the loop's\n"
     "                 estimates and commands) and summary.json (outcome, loop timing, counters);\n"
     "                 without --out nothing is written\n"
+    "  --record FILE  also record the run to FILE in MCAP (Foxglove, `mcap`): /robot/pose,\n"
+    "                 /humanoid/pose, /tf, /state, /log, on a thread of its own (docs/telemetry.md)\n"
     "  --quiet        no progress line\n"
     "\n"
     "Start-up checks, each failure one line: the file and its keys, then the output folder (these\n"
@@ -94,6 +99,7 @@ constexpr const char* kHelp =
 struct Options {
   std::string config_path;
   std::string out_dir;
+  std::string record_path;
   bool quiet = false;
 };
 
@@ -112,6 +118,8 @@ Options parse_options(int argc, char** argv, bool& help) {
       o.config_path = value();
     } else if (a == "--out") {
       o.out_dir = value();
+    } else if (a == "--record") {
+      o.record_path = value();
     } else if (a == "--quiet") {
       o.quiet = true;
     } else {
@@ -260,13 +268,27 @@ int run(int argc, char** argv) {
       o.out_dir.empty() ? "" : " -> ", o.out_dir.c_str());
   std::fflush(stdout);
 
+  // The recording (its file opened now: a path that cannot be written is a start-up error).
+  std::unique_ptr<coopnav::live::MissionRecorder> recorder;
+  if (!o.record_path.empty()) {
+    coopnav::live::RecorderOptions ro;
+    ro.path = o.record_path;
+    ro.pan_tilt = config.camera_marker.pan_tilt;
+    recorder = std::make_unique<coopnav::live::MissionRecorder>(ro);
+    recorder->log(coopnav::monotonic_ns(), coopnav::live::LogLevel::kInfo, "coopnav run " + o.config_path);
+  }
+
   // 7. The loop (real time), this thread beside it until the mission ends.
   std::atomic<bool> stop{false};
   RobotEnvironment environment(stop_signals, stop, mission, floor_capture, marker_capture, o.quiet);
   coopnav::runner::RunOptions run_options;
   run_options.stop_requested = &stop;
   run_options.trajectory = trajectory.get();
+  if (recorder) {
+    run_options.on_snapshot = [&](const loop::CycleSnapshot& s) { recorder->push(s, nullptr, nullptr); };
+  }
   const coopnav::runner::RunReport report = mission.run(environment, run_options);
+  if (recorder) coopnav::app::finish_recording(*recorder, o.record_path, report, coopnav::monotonic_ns());
   floor_capture.stop();
   marker_capture.stop();
   if (!o.quiet) std::fputs("\n", stderr);

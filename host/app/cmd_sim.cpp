@@ -6,12 +6,14 @@
 
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
 #include "command.hpp"
 #include "coopnav/common/file_replace.hpp"
+#include "coopnav/live/mission_recorder.hpp"
 #include "coopnav/loop/host_config_file.hpp"
 #include "coopnav/runner/run_summary.hpp"
 #include "coopnav/runner/trajectory_file.hpp"
@@ -19,12 +21,14 @@
 #include "coopnav/sim/world_spec.hpp"
 #include "coopnav/telemetry/mission_report.hpp"
 #include "operator_stop.hpp"
+#include "recording.hpp"
 #include "resources.hpp"
 
 namespace {
 
 constexpr const char* kHelp =
-    "usage: coopnav sim SCENARIO --out DIR [--seed N] [--config FILE] [--realtime] [--can IFACE] [--quiet]\n"
+    "usage: coopnav sim SCENARIO --out DIR [--seed N] [--config FILE] [--realtime] [--can IFACE]\n"
+    "                 [--record FILE.mcap] [--quiet]\n"
     "\n"
     "Runs the scenario's mission in the world simulator: the real host loop (SLAM on the floor\n"
     "camera, the marker camera's rhombus -> Kamata P4P, navigation) against the real board\n"
@@ -44,6 +48,9 @@ constexpr const char* kHelp =
     "  --realtime     run on the wall clock with the configuration's real-time settings\n"
     "                 (SCHED_FIFO, mlockall ... where permitted; the refusals are printed)\n"
     "  --can IFACE    put every CAN frame through SocketCAN on IFACE (e.g. vcan0, which must exist)\n"
+    "  --record FILE  also record the run to FILE in MCAP (Foxglove, `mcap`): /robot/pose,\n"
+    "                 /humanoid/pose, /tf, /state, /log and the true poses (/truth/...);\n"
+    "                 docs/telemetry.md\n"
     "  --quiet        no progress line\n"
     "\n"
     "Ctrl-C (or SIGTERM) stops the mission as the operator would: it ends \"stopped by the\n"
@@ -55,7 +62,7 @@ constexpr const char* kHelp =
 }  // namespace
 
 int run_sim(int argc, char** argv) {
-  std::string scenario_arg, out_dir, config_arg = "sim", can_iface;
+  std::string scenario_arg, out_dir, config_arg = "sim", can_iface, record_path;
   coopnav::sim::MissionRunOptions options;
   bool quiet = false, seed_given = false;
   for (int i = 1; i < argc; ++i) {
@@ -76,6 +83,8 @@ int run_sim(int argc, char** argv) {
       config_arg = value();
     } else if (a == "--can") {
       options.can_interface = value();
+    } else if (a == "--record") {
+      record_path = value();
     } else if (a == "--realtime") {
       options.realtime = true;
     } else if (a == "--quiet") {
@@ -128,9 +137,25 @@ int run_sim(int argc, char** argv) {
   const std::string summary_path = out_dir + "/summary.json";
   coopnav::runner::TrajectoryFile trajectory(trajectory_path, /*with_truth=*/true);
   options.trajectory = &trajectory;
+  std::unique_ptr<coopnav::live::MissionRecorder> recorder;
+  if (!record_path.empty()) {
+    coopnav::live::RecorderOptions ro;
+    ro.path = record_path;
+    ro.truth = true;
+    ro.pan_tilt = ws.world.camera_marker.pan_tilt;
+    recorder = std::make_unique<coopnav::live::MissionRecorder>(ro);
+    recorder->log(0, coopnav::live::LogLevel::kInfo,
+                  "coopnav sim " + scenario_path + " seed " + std::to_string(options.seed));
+    options.on_snapshot = [&](const coopnav::loop::CycleSnapshot& s, const coopnav::runner::CycleTruth& t) {
+      recorder->push(s, &t.robot, &t.humanoid);
+    };
+  }
   const coopnav::sim::MissionRun record = coopnav::sim::run_mission(ws, base, options);
   if (!quiet && terminal) std::fputs("\n", stderr);
   trajectory.close();
+  if (recorder)
+    coopnav::app::finish_recording(*recorder, record_path, record.report,
+                                   static_cast<std::int64_t>(record.summary.duration_s * 1e9));
   coopnav::replace_file_contents(summary_path, record.summary_json);
   coopnav::telemetry::write_mission_plots(record, out_dir);
   const coopnav::telemetry::MissionSummary& s = record.summary;

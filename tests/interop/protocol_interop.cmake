@@ -12,7 +12,7 @@ coopnav_add_test(NAME test_protocol_interop
   SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/test_protocol_interop.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/candump_log.cpp
-  LIBS coopnav_protocol coopnav_test_json
+  LIBS coopnav_protocol coopnav_test_support
   LABELS interop
   TIMEOUT 120)
 target_include_directories(test_protocol_interop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/protocol)
@@ -22,3 +22,28 @@ target_compile_definitions(test_protocol_interop PRIVATE
   COOPNAV_DECODE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/decode_candump.cjs"
   COOPNAV_PROJECT_DBC="${COOPNAV_DBC}"
   COOPNAV_INTEROP_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+# MCAP recordings (host/telemetry McapWriter) judged by @mcap/core (npm, same
+# package-lock.json), through tests/interop/read_mcap.cjs.
+coopnav_add_test(NAME test_mcap_interop
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_mcap_interop.cpp
+  LIBS coopnav_telemetry coopnav_test_support
+  LABELS interop
+  TIMEOUT 300)
+target_compile_definitions(test_mcap_interop PRIVATE
+  COOPNAV_NODE="${NODE}"
+  COOPNAV_MCAP_JUDGE="${CMAKE_CURRENT_SOURCE_DIR}/read_mcap.cjs"
+  COOPNAV_INTEROP_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+# `coopnav sim --record` judged by @mcap/core and @foxglove/schemas (ajv).
+coopnav_add_test(NAME test_record_interop
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_record_interop.cpp
+  LIBS coopnav_test_support
+  LABELS interop
+  TIMEOUT 600)
+add_dependencies(test_record_interop coopnav)
+target_compile_definitions(test_record_interop PRIVATE
+  COOPNAV_EXE="$<TARGET_FILE:coopnav>"
+  COOPNAV_NODE="${NODE}"
+  COOPNAV_MCAP_JUDGE="${CMAKE_CURRENT_SOURCE_DIR}/read_mcap.cjs"
+  COOPNAV_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/tools/scenarios")

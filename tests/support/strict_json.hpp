@@ -1,5 +1,5 @@
 // strict_json.hpp — the tests' one JSON (RFC 8259) reader (summary.json, what
-// the third-party judges print; library coopnav_test_json): it
+// the third-party judges print; library coopnav_test_support): it
 // rejects what the RFC rejects (NaN, Infinity, trailing commas, leading
 // zeros, unescaped control characters, trailing text) by throwing
 // std::runtime_error with the offset. Not for production use: recursive, allocates.

@@ -265,7 +265,10 @@ MissionRun run_mission(const WorldScenario& ws, const loop::HostConfig& base, co
   if (options.trajectory != nullptr) {
     run_options.truth = [&world] { return runner::CycleTruth{world.T_world_robot(), world.T_world_humanoid()}; };
   }
-  run_options.on_snapshot = [&](const loop::CycleSnapshot& s) { recorder.add(s, world, record); };
+  run_options.on_snapshot = [&](const loop::CycleSnapshot& s) {
+    recorder.add(s, world, record);
+    if (options.on_snapshot) options.on_snapshot(s, {world.T_world_robot(), world.T_world_humanoid()});
+  };
   run_options.on_loop_thread = options.on_loop_thread;
   result.report = mission.run(environment, run_options);
 

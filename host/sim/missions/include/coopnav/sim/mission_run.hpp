@@ -83,6 +83,9 @@ struct MissionRunOptions {
   const std::atomic<bool>* stop_requested = nullptr;
   // Every cycle's row, with the truth columns (opened with truth); null: none.
   runner::TrajectoryFile* trajectory = nullptr;
+  // Every drained snapshot with the truth at its cycle, on the world thread
+  // (e.g. a recorder's push(); must return quickly).
+  std::function<void(const loop::CycleSnapshot&, const runner::CycleTruth&)> on_snapshot;
 };
 
 using runner::kLoopThreadEnded;
