@@ -70,6 +70,10 @@ TEST(WorldIrTrans, CommandsFromTheRealIrClientMoveTheHumanoid) {
   world.step(1.0);
   DOUBLES_EQUAL(stopped.x_m, world.T_world_humanoid().x_m, 1e-12);
   DOUBLES_EQUAL(stopped.yaw_rad, world.T_world_humanoid().yaw_rad, 1e-12);
+  // The client counts a command when it has read the server's reply, on its
+  // own thread: wait for that (at most 5 s, serving the world meanwhile)
+  // rather than assume it happened while the world stepped.
+  for (int i = 0; i < 1000 && link.status().commands_sent < 4; ++i) world.wait_ir_commands(5, 5);
   LONGS_EQUAL(4, static_cast<long>(link.status().commands_sent));
 }
 
