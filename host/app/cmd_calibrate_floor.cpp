@@ -27,6 +27,7 @@
 #include "coopnav/common/yaml_file.hpp"
 #include "coopnav/loop/host_config_file.hpp"
 #include "coopnav/vision/floor_calibration.hpp"
+#include "coopnav/vision/undistort_map.hpp"
 
 namespace {
 
@@ -315,6 +316,16 @@ void replace_file(const std::string& target, const std::string& text) {
   replace_file_contents(target, text);
 }
 
+// The floor camera's intrinsics (lens distortion included) of the host
+// configuration at `path`, which must be valid.
+CameraIntrinsics floor_camera_lens(const std::string& path) {
+  try {
+    return loop::load_host_config(path).camera_floor.intrinsics;
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string(e.what()) + " (calibrate-floor updates a valid host configuration; fix it first)");
+  }
+}
+
 // Sets camera_floor.homography (image px -> robot floor m, h33 = 1) in the host
 // configuration at `path` (a symlink is followed: its target is updated). The
 // file must be a valid host configuration before and after; nothing is
@@ -349,7 +360,18 @@ int calibrate_floor_main(int argc, char** argv) {
     }
   }
   const Arguments a = parse_arguments(argc, argv);
-  const FloorCalibration cal = calibrate_floor_homography(read_pairs(a));
+  // The floor pipeline removes the lens distortion before the homography
+  // (loop/floor_observer.hpp): the pairs' raw pixels move to the pinhole frame too.
+  const CameraIntrinsics lens = floor_camera_lens(a.config_path);
+  std::vector<FloorPointPair> pairs = read_pairs(a);
+  if (has_lens_distortion(lens)) {
+    undistort_pair_pixels(pairs, lens);
+    std::printf(
+        "camera_floor lens k1 %.4g k2 %.4g p1 %.4g p2 %.4g k3 %.4g: pixels undistorted (homography in undistorted "
+        "pixels)\n",
+        lens.k1, lens.k2, lens.p1, lens.p2, lens.k3);
+  }
+  const FloorCalibration cal = calibrate_floor_homography(pairs);
   const Eigen::Matrix3d& A = cal.H_image_floor;
   std::printf("floor -> image homography A (Eq. 3.28, a33 = 1) from %zu pairs:\n", cal.pairs);
   for (int r = 0; r < 3; ++r) std::printf("  [%.10g, %.10g, %.10g]\n", A(r, 0), A(r, 1), A(r, 2));

@@ -4,6 +4,7 @@
 // then writes summary.json, trajectory.csv and the plots.
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
@@ -24,7 +25,8 @@
 namespace {
 
 constexpr const char* kHelp =
-    "usage: coopnav sim SCENARIO --out DIR [--seed N] [--config FILE] [--realtime] [--can IFACE] [--quiet]\n"
+    "usage: coopnav sim SCENARIO --out DIR [--seed N] [--config FILE] [--realtime] [--can IFACE]\n"
+    "                  [--frame-age-ms A] [--quiet]\n"
     "\n"
     "Runs the scenario's mission in the world simulator: the real host loop (SLAM on the floor\n"
     "camera, the marker camera's rhombus -> Kamata P4P, navigation) against the real board\n"
@@ -33,7 +35,8 @@ constexpr const char* kHelp =
     "machine allows.\n"
     "\n"
     "  SCENARIO       a scenario file with a `mission` and `humanoid.start`, or the name of a\n"
-    "                 bundled one: straight5m, curve90 (tools/scenarios/NAME.yaml)\n"
+    "                 bundled one: straight5m, curve90, straight5m-lens, curve90-lens\n"
+    "                 (tools/scenarios/NAME.yaml)\n"
     "  --out DIR      output folder (created): summary.json, trajectory.csv, top_view.png,\n"
     "                 robot_xy_theta.png, humanoid_xy_theta.png, slam_map.png\n"
     "  --seed N       seed of every random stream: slip, foot slip, pixel noise (default: the\n"
@@ -44,6 +47,8 @@ constexpr const char* kHelp =
     "  --realtime     run on the wall clock with the configuration's real-time settings\n"
     "                 (SCHED_FIFO, mlockall ... where permitted; the refusals are printed)\n"
     "  --can IFACE    put every CAN frame through SocketCAN on IFACE (e.g. vcan0, which must exist)\n"
+    "  --frame-age-ms A  camera frames reach the host A ms after their exposure (stamped with\n"
+    "                 it), as a webcam's do; 0 (default) to the shorter frame period\n"
     "  --quiet        no progress line\n"
     "\n"
     "Ctrl-C (or SIGTERM) stops the mission as the operator would: it ends \"stopped by the\n"
@@ -78,6 +83,8 @@ int run_sim(int argc, char** argv) {
       options.can_interface = value();
     } else if (a == "--realtime") {
       options.realtime = true;
+    } else if (a == "--frame-age-ms") {
+      options.frame_age_ns = static_cast<std::int64_t>(coopnav::app::parse_u32(value(), "--frame-age-ms")) * 1000000;
     } else if (a == "--quiet") {
       quiet = true;
     } else if (a.starts_with("-")) {

@@ -47,6 +47,7 @@
 #include <utility>
 #include <vector>
 
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "coopnav/common/angles.hpp"
@@ -64,6 +65,7 @@
 #include "coopnav/vision/hough.hpp"
 #include "coopnav/vision/rhombus_detector.hpp"
 #include "coopnav/vision/threshold.hpp"
+#include "coopnav/vision/undistort_map.hpp"
 
 namespace {
 
@@ -73,7 +75,7 @@ using Clock = std::chrono::steady_clock;
 struct Resolution {
   int width_px, height_px;
 };
-constexpr Resolution kResolutions[] = {{160, 120}, {320, 240}, {640, 480}};
+constexpr Resolution kResolutions[] = {{160, 120}, {320, 240}, {640, 480}, {1280, 720}};
 // The bench's mission timeout: the humanoid walks 0.08 m/s (straight5m), so a
 // 1 m leg takes ~25 s with the start-up; a run that has not ended by then failed.
 constexpr double kTimeoutBaseS = 60.0;
@@ -86,21 +88,25 @@ struct Options {
   bool quick = false;
   bool progress = false;
   bool vary_floor = true, vary_marker = true;  // --camera: which cameras take the resolution
+  std::string scenario = "straight5m";         // --scenario: a bundled straight mission (e.g. straight5m-lens)
   std::vector<Resolution> resolutions{std::begin(kResolutions), std::end(kResolutions)};
 };
 
 void usage(std::FILE* out) {
   std::fprintf(out,
                "usage: bench_host_loop [--seed N] [--mission-m D] [--quick] [--resolution WxH]... [--progress]\n"
-               "                       [--camera both|floor|marker]\n"
+               "                       [--camera both|floor|marker] [--scenario NAME]\n"
                "  The full host loop (run_mission, lock-step) on the straight5m scenario cut to one\n"
-               "  straight leg of D metres (default 1.0), both cameras at 160x120, 320x240 and 640x480:\n"
+               "  straight leg of D metres (default 1.0), both cameras at 160x120, 320x240, 640x480 and\n"
+               "  1280x720:\n"
                "  cycle execution time percentiles and the p99 ratio to 160x120; then the floor step\n"
                "  (FloorObserver vs cv::HoughLines) and the marker step (RhombusDetector + P4P) alone.\n"
                "  The mission times out after %.0f s + %.0f s per metre (simulated).\n"
                "  --seed N          world seed (default 1)\n"
                "  --quick           0.3 m mission unless --mission-m is given; fewer step repetitions\n"
-               "  --resolution WxH  only this one (160x120, 320x240 or 640x480); repeatable\n"
+               "  --resolution WxH  only this one (160x120, 320x240, 640x480 or 1280x720); repeatable\n"
+               "  --scenario NAME   tools/scenarios/NAME.yaml instead of straight5m (e.g. straight5m-lens:\n"
+               "                    part 2 then also times the undistortion against cv::remap)\n"
                "  --progress        the mission's progress once per simulated second, on stderr\n"
                "  --camera C        both (default), floor or marker: only that camera takes the resolution,\n"
                "                    the other keeps the scenario's (floor 160x120, marker 320x240)\n",
@@ -144,6 +150,8 @@ Options parse_options(int argc, char** argv) {
         throw std::runtime_error("--camera: both, floor or marker: " + v);
       o.vary_floor = v != "marker";
       o.vary_marker = v != "floor";
+    } else if (a == "--scenario") {
+      o.scenario = value();
     } else if (a == "--progress") {
       o.progress = true;
     } else if (a == "--resolution") {
@@ -156,7 +164,7 @@ Options parse_options(int argc, char** argv) {
           o.resolutions.push_back(r);
         }
       }
-      if (!known) throw std::runtime_error("--resolution: one of 160x120, 320x240, 640x480: " + v);
+      if (!known) throw std::runtime_error("--resolution: one of 160x120, 320x240, 640x480, 1280x720: " + v);
     } else {
       throw std::runtime_error("unknown option " + a + " (see --help)");
     }
@@ -197,7 +205,7 @@ LoopRow run_full_loop(const sim::WorldScenario& base, const loop::HostConfig& co
   row.r = r;
   const sim::WorldScenario ws = scenario_at(base, r, o);
   sim::MissionRunOptions mo;
-  mo.scenario_name = "straight5m cut to " + std::to_string(o.mission_m) + " m";
+  mo.scenario_name = o.scenario + " cut to " + std::to_string(o.mission_m) + " m";
   mo.seed = o.seed;
   mo.record_every_cycles = 10;
   mo.on_cycle = [&row](sim::SimWorld& world, double) { row.frames_rendered = world.frames_rendered(); };
@@ -221,8 +229,8 @@ LoopRow run_full_loop(const sim::WorldScenario& base, const loop::HostConfig& co
 
 void print_loop_table(const std::vector<LoopRow>& rows, const loop::HostConfig& config, const Options& o) {
   const double frame_period_s = static_cast<double>(config.camera_floor.frame_period_ns) * 1e-9;
-  std::printf("\nbench_host_loop part 1: full host loop, lock-step, seed %u, one straight leg of %.2f m, %s\n", o.seed,
-              o.mission_m,
+  std::printf("\nbench_host_loop part 1: full host loop, lock-step, %s, seed %u, one straight leg of %.2f m, %s\n",
+              o.scenario.c_str(), o.seed, o.mission_m,
               o.vary_floor && o.vary_marker ? "both cameras at the resolution"
               : o.vary_floor                ? "floor camera at the resolution, marker camera 320x240"
                                             : "marker camera at the resolution, floor camera 160x120");
@@ -324,6 +332,67 @@ std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
   return buf;
 }
 
+// The floor camera's lens: the two ways of removing the distortion, each
+// against its OpenCV reference in this process.
+//  (a) the frame: vision::UndistortMap::apply (what FloorObserver does) vs
+//      cv::remap with cv::initUndistortRectifyMap's CV_16SC2 maps (both built
+//      once, outside the timing); max / mean gray difference printed;
+//  (b) the points: the set pixels of the distorted binary frame (what a fit on
+//      undistorted edge points would take) through coopnav::unproject, the
+//      loop's point undistortion, vs cv::undistortPoints on the same points.
+void time_undistortion(const loop::FloorObserverConfig& fc, const std::vector<cv::Mat>& frames,
+                       const std::vector<cv::Mat>& distorted_binary, std::size_t n_frames, int repeats) {
+  CameraIntrinsics k = fc.lens;
+  k.width_px = fc.width_px;
+  k.height_px = fc.height_px;
+  const vision::UndistortMap map(k, 255);
+  cv::Mat ours(fc.height_px, fc.width_px, CV_8UC1), ref(fc.height_px, fc.width_px, CV_8UC1);
+  const Timing t_ours = time_calls(n_frames, repeats, [&](std::size_t i) { map.apply(frames[i], ours); });
+  const cv::Matx33d K(k.fx, k.skew, k.cx, 0.0, k.fy, k.cy, 0.0, 0.0, 1.0);
+  const std::vector<double> D{k.k1, k.k2, k.p1, k.p2, k.k3};
+  cv::Mat map1, map2;
+  cv::initUndistortRectifyMap(K, D, cv::Mat(), K, cv::Size(fc.width_px, fc.height_px), CV_16SC2, map1, map2);
+  const Timing t_ref = time_calls(n_frames, repeats, [&](std::size_t i) {
+    cv::remap(frames[i], ref, map1, map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(255));
+  });
+  map.apply(frames[0], ours);
+  cv::remap(frames[0], ref, map1, map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(255));
+  cv::Mat diff;
+  cv::absdiff(ours, ref, diff);
+  double max_diff = 0.0;
+  cv::minMaxLoc(diff, nullptr, &max_diff);
+  std::printf("  lens k1 %.3f k2 %.3f p1 %.4f p2 %.4f k3 %.3f: undistortion of the floor frame\n", k.k1, k.k2, k.p1,
+              k.p2, k.k3);
+  print_timing("  (a) our UndistortMap::apply", t_ours,
+               format("vs cv::remap: max diff %.0f, mean %.4f gray", max_diff, cv::mean(diff)[0]));
+  print_timing("      reference cv::remap (16SC2)", t_ref, "");
+  std::printf("         ratio ours / cv::remap (CPU p50, CPU mean): %.2f, %.2f\n", t_ours.cpu.p50_us / t_ref.cpu.p50_us,
+              t_ours.cpu.mean_us / t_ref.cpu.mean_us);
+  std::vector<std::vector<cv::Point2f>> points(n_frames);
+  for (std::size_t i = 0; i < n_frames; ++i) {
+    cv::Mat nz;
+    cv::findNonZero(distorted_binary[i], nz);
+    for (int j = 0; j < nz.rows; ++j) points[i].emplace_back(nz.at<cv::Point>(j));
+  }
+  std::vector<Eigen::Vector2d> out(points[0].size() * 4 + 16);
+  const Timing p_ours = time_calls(n_frames, repeats, [&](std::size_t i) {
+    for (std::size_t j = 0; j < points[i].size() && j < out.size(); ++j) {
+      out[j] = unproject(k, {points[i][j].x, points[i][j].y}).head<2>();
+    }
+  });
+  std::vector<cv::Point2f> cv_out;
+  cv_out.reserve(out.size());
+  const Timing p_ref = time_calls(n_frames, repeats, [&](std::size_t i) {
+    if (!points[i].empty()) cv::undistortPoints(points[i], cv_out, K, D);
+  });
+  std::printf("  (b) point undistortion of the set pixels of the distorted binary frame (%.0f points/frame)\n",
+              static_cast<double>(points[0].size()));
+  print_timing("      our coopnav::unproject per point", p_ours, "");
+  print_timing("      reference cv::undistortPoints", p_ref, "");
+  std::printf("         ratio ours / cv::undistortPoints (CPU p50, CPU mean): %.2f, %.2f\n",
+              p_ours.cpu.p50_us / p_ref.cpu.p50_us, p_ours.cpu.mean_us / p_ref.cpu.mean_us);
+}
+
 void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_config, Resolution r, const Options& o) {
   const sim::WorldScenario ws = scenario_at(base, r, o);
   const loop::HostConfig config = sim::mission_host_config(ws, base_config, 0);
@@ -423,6 +492,7 @@ void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_conf
                       100.0 * static_cast<double>(poses) / n) +
                    format(", yaw rms %.2f deg",
                           poses > 0 ? rad_to_deg(std::sqrt(yaw_err_sum_sq / static_cast<double>(poses))) : 0.0));
+  if (vision::has_lens_distortion(fc.lens)) time_undistortion(fc, floor_frames, binary, kFrames, repeats);
 }
 
 }  // namespace
@@ -430,7 +500,8 @@ void run_steps(const sim::WorldScenario& base, const loop::HostConfig& base_conf
 int main(int argc, char** argv) {
   try {
     const Options o = parse_options(argc, argv);
-    const sim::WorldScenario base = sim::load_world_scenario(std::string(COOPNAV_SCENARIO_DIR) + "/straight5m.yaml");
+    const sim::WorldScenario base =
+        sim::load_world_scenario(std::string(COOPNAV_SCENARIO_DIR) + "/" + o.scenario + ".yaml");
     loop::HostConfig config = loop::load_host_config(std::string(COOPNAV_CONFIG_DIR) + "/sim.yaml");
     config.mission.timeout_ns = static_cast<std::int64_t>((kTimeoutBaseS + kTimeoutPerMetreS * o.mission_m) * 1e9);
 

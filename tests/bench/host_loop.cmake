@@ -4,7 +4,7 @@
 # against cv::HoughLines and the marker step (RhombusDetector + P4P) alone.
 coopnav_add_benchmark(NAME bench_host_loop
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/bench_host_loop.cpp
-  LIBS coopnav_sim coopnav_loop opencv_imgproc)
+  LIBS coopnav_sim coopnav_loop opencv_imgproc opencv_calib3d)
 target_compile_definitions(bench_host_loop PRIVATE
   COOPNAV_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/tools/scenarios"
   COOPNAV_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")

@@ -26,6 +26,10 @@ CaptureStats CaptureThread::stats() const noexcept {
   return s;
 }
 
+std::int64_t frame_stamp_ns(std::int64_t exposure_ns, std::int64_t now_ns) noexcept {
+  return (exposure_ns > 0 && exposure_ns <= now_ns && now_ns - exposure_ns <= kMaxExposureAgeNs) ? exposure_ns : now_ns;
+}
+
 void CaptureThread::run() noexcept {
   const rt::MonotonicClock clock;
   cv::Mat raw;
@@ -41,7 +45,7 @@ void CaptureThread::run() noexcept {
       clock.sleep_until(clock.now_ns() + kReadRetryDelayNs);
       continue;
     }
-    const std::int64_t stamp_ns = clock.now_ns();
+    const std::int64_t stamp_ns = frame_stamp_ns(source_.exposure_ns(), clock.now_ns());
     const ConvertResult r = convert_frame(raw, format_, out_.back().image);
     if (r != ConvertResult::kOk) {
       convert_errors_.fetch_add(1, std::memory_order_relaxed);

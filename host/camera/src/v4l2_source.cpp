@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "coopnav/camera/v4l2_formats.hpp"
+
 namespace coopnav::camera {
 
 namespace {
@@ -51,9 +53,10 @@ V4l2Source::V4l2Source(const V4l2Spec& spec) {
   const int width = static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_WIDTH));
   const int height = static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_HEIGHT));
   if (width != spec.width_px || height != spec.height_px) {
+    capture_.release();  // the listing opens the device itself
     fail(spec, "gives " + size_text(width, height) + ", not the configured " +
-                   size_text(spec.width_px, spec.height_px) + " (width_px, height_px); `v4l2-ctl -d " + spec.device +
-                   " --list-formats-ext` lists its sizes");
+                   size_text(spec.width_px, spec.height_px) + " (width_px, height_px); " +
+                   describe_offered_formats(list_offered_formats(spec.device)));
   }
   cv::Mat first;
   if (!capture_.read(first) || first.empty()) fail(spec, "opened, but delivered no frame");
@@ -63,6 +66,11 @@ V4l2Source::V4l2Source(const V4l2Spec& spec) {
   }
 }
 
-bool V4l2Source::read(cv::Mat& raw) { return capture_.read(raw) && !raw.empty(); }
+bool V4l2Source::read(cv::Mat& raw) {
+  if (!capture_.read(raw) || raw.empty()) return false;
+  const double ms = capture_.get(cv::CAP_PROP_POS_MSEC);
+  exposure_ns_ = ms > 0.0 ? static_cast<std::int64_t>(ms * 1e6) : -1;
+  return true;
+}
 
 }  // namespace coopnav::camera

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "coopnav/loop/odometry_history.hpp"
 #include "coopnav/vision/floor_lines.hpp"
 #include "coopnav/vision/image_line.hpp"
 #include "coopnav/vision/line_refine.hpp"
@@ -29,11 +30,21 @@ FloorObserver::FloorObserver(const FloorObserverConfig& config) : config_(config
     throw std::invalid_argument("floor observer: threshold must be 0..255");
   }
   binary_.create(config.height_px, config.width_px, CV_8UC1);
+  if (vision::has_lens_distortion(config.lens)) {
+    CameraIntrinsics k = config.lens;
+    k.width_px = config.width_px;
+    k.height_px = config.height_px;
+    undistort_.emplace(k, std::uint8_t{255});  // outside the frame: bright, never a dark joint
+    undistorted_.create(config.height_px, config.width_px, CV_8UC1);
+  }
 }
 
-FloorObservation FloorObserver::observe(const cv::Mat& gray, estimation::EkfSlam& filter) noexcept {
+FloorObservation FloorObserver::observe(const cv::Mat& frame, estimation::EkfSlam& filter,
+                                        const coopnav::Pose2D& motion_since_frame) noexcept {
   FloorObservation o;
-  if (gray.type() != CV_8UC1 || gray.cols != config_.width_px || gray.rows != config_.height_px) return o;
+  if (frame.type() != CV_8UC1 || frame.cols != config_.width_px || frame.rows != config_.height_px) return o;
+  if (undistort_ && !undistort_->apply(frame, undistorted_)) return o;
+  const cv::Mat& gray = undistort_ ? undistorted_ : frame;
   vision::ThresholdConfig tc;
   tc.threshold = config_.threshold;
   tc.polarity = vision::Polarity::kDarkIsSet;
@@ -55,9 +66,10 @@ FloorObservation FloorObserver::observe(const cv::Mat& gray, estimation::EkfSlam
       ++o.conversions_rejected;
       continue;
     }
-    const Eigen::Matrix2d Q = vision::floor_line_covariance(config_.H_floor_image, p0, p1, line, config_.noise);
+    Eigen::Matrix2d Q = vision::floor_line_covariance(config_.H_floor_image, p0, p1, line, config_.noise);
+    const estimation::Line2D z = transport_line({line.rho_m, line.alpha_rad}, motion_since_frame, Q);
     ++o.lines_used;
-    switch (filter.process_line({{line.rho_m, line.alpha_rad}, Q})) {  // Eq. 3.21 measurement
+    switch (filter.process_line({z, Q})) {  // Eq. 3.21 measurement
       case estimation::LineOutcome::kUpdated: ++o.updates; break;
       case estimation::LineOutcome::kNewLandmark: ++o.new_landmarks; break;
       default: ++o.rejected; break;

@@ -39,6 +39,7 @@ FloorObserverConfig floor_observer_config(const HostConfig& c) {
   f.height_px = cam.intrinsics.height_px;
   f.threshold = cam.threshold;
   f.hough_votes = cam.hough_votes;
+  f.lens = cam.intrinsics;  // the homography below maps undistorted pixels
   if (cam.has_homography) {
     f.H_floor_image = cam.H_floor_image;
   } else {
@@ -102,6 +103,7 @@ HostLoop::HostLoop(const HostConfig& config, LoopIo io)
       boards_(io.can, config.robot.ticks_per_rev),
       slam_(std::make_unique<estimation::EkfSlam>(ekf_slam_config(config))),
       floor_(std::make_unique<FloorObserver>(floor_observer_config(config))),
+      odometry_(ekf_slam_config(config).geometry),
       detector_(std::make_unique<vision::RhombusDetector>()),
       telemetry_(std::make_unique<TelemetryRing>()),
       pose_setup_(humanoid_pose_setup(config)),
@@ -230,11 +232,18 @@ rt::CycleResult HostLoop::cycle(std::uint64_t index, std::int64_t now_ns) noexce
   humanoid_fresh_ = false;
   floor_lines_ = 0;
 
-  boards_.drain(now_ns);                                        // 1.
-  slam_->predict(boards_.take_increment());                     // 2. Eq. 3.8–3.10
-  if (const rt::CameraFrame* f = io_.floor_frames.acquire()) {  // 3.
+  boards_.drain(now_ns);  // 1.
+  const estimation::WheelIncrement u = boards_.take_increment();
+  slam_->predict(u);  // 2. Eq. 3.8–3.10
+  odometry_.add(now_ns, u);
+  if (const rt::CameraFrame* f = io_.floor_frames.acquire()) {  // 3., from where the robot was at the exposure
     ++counters_.floor_frames;
-    floor_lines_ = floor_->observe(f->image, *slam_).lines_used;
+    coopnav::Pose2D motion;
+    if (odometry_.motion_since(f->stamp_ns, motion)) {
+      floor_lines_ = floor_->observe(f->image, *slam_, motion).lines_used;
+    } else {
+      ++counters_.floor_frames_too_old;
+    }
   }
   if (const rt::CameraFrame* m = io_.marker_frames.acquire()) observe_marker(*m, now_ns);  // 4.
 

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "coopnav/vision/homography.hpp"
+#include "coopnav/vision/undistort_map.hpp"
 
 namespace coopnav::vision {
 
@@ -92,6 +93,15 @@ std::vector<FloorPointPair> chessboard_point_pairs(const cv::Mat& gray, const Ch
     }
   }
   return pairs;
+}
+
+void undistort_pair_pixels(std::vector<FloorPointPair>& pairs, const CameraIntrinsics& k) {
+  if (!has_lens_distortion(k)) return;
+  const CameraIntrinsics pinhole = pinhole_part(k);
+  for (FloorPointPair& p : pairs) {
+    Eigen::Vector2d uv;
+    if (project(pinhole, unproject(k, p.image_px), uv)) p.image_px = uv;
+  }
 }
 
 FloorCalibration calibrate_floor_homography(const std::vector<FloorPointPair>& pairs) {

@@ -86,10 +86,16 @@ std::string robot_yaml_with_calibration_file() {
   return out.str();
 }
 
-// Point pairs (u v x y) on a grid of pixels, mapped to the floor by
-// H_floor_image and then moved 0.05 m forward and 0.02 m left: a floor
-// calibration that differs from what the mount alone gives.
-Eigen::Matrix3d write_pairs(const std::string& path, const Eigen::Matrix3d& H_floor_image, int width, int height) {
+// Point pairs (u v x y) on a grid of undistorted pixels, mapped to the floor
+// by H_floor_image and then moved 0.05 m forward and 0.02 m left: a floor
+// calibration that differs from what the mount alone gives. The file holds
+// each pixel where the lens `k` shows it (distorted), as a user reads it off a
+// raw frame; calibrate-floor undistorts it again.
+Eigen::Matrix3d write_pairs(const std::string& path, const Eigen::Matrix3d& H_floor_image,
+                            const coopnav::CameraIntrinsics& k) {
+  const int width = k.width_px, height = k.height_px;
+  coopnav::CameraIntrinsics pinhole = k;
+  pinhole.k1 = pinhole.k2 = pinhole.p1 = pinhole.p2 = pinhole.k3 = 0.0;
   Eigen::Matrix3d shift = Eigen::Matrix3d::Identity();
   shift(0, 2) = 0.05;
   shift(1, 2) = 0.02;
@@ -99,8 +105,11 @@ Eigen::Matrix3d write_pairs(const std::string& path, const Eigen::Matrix3d& H_fl
   out.precision(17);
   for (int i = 1; i <= 4; ++i) {
     for (int j = 1; j <= 3; ++j) {
-      const Eigen::Vector3d q = truth * Eigen::Vector3d(width * i / 5.0, height * (j + 1) / 5.0, 1.0);
-      out << width * i / 5.0 << " " << height * (j + 1) / 5.0 << " " << q.x() / q.z() << " " << q.y() / q.z() << "\n";
+      const Eigen::Vector2d px(width * i / 5.0, height * (j + 1) / 5.0);
+      const Eigen::Vector3d q = truth * Eigen::Vector3d(px.x(), px.y(), 1.0);
+      Eigen::Vector2d raw;
+      if (!coopnav::project(k, coopnav::unproject(pinhole, px), raw)) throw std::logic_error("pair behind the camera");
+      out << raw.x() << " " << raw.y() << " " << q.x() / q.z() << " " << q.y() / q.z() << "\n";
     }
   }
   return truth / truth(2, 2);
@@ -138,8 +147,7 @@ struct Workspace {
     fs::copy_file(calibrated_once() / "floor_camera.yml", dir / "floor_camera.yml");
     write_text(dir / "robot.yaml", robot_yaml_with_calibration_file());
     const coopnav::loop::HostConfig before = coopnav::loop::load_host_config(dir / "robot.yaml");
-    expected = write_pairs(dir / "pairs.txt", before.camera_floor.H_floor_image,
-                           before.camera_floor.intrinsics.width_px, before.camera_floor.intrinsics.height_px);
+    expected = write_pairs(dir / "pairs.txt", before.camera_floor.H_floor_image, before.camera_floor.intrinsics);
   }
 };
 
@@ -160,6 +168,8 @@ TEST(CalibrationWorkflow, CalibrateThenCalibrateFloorThenRunReadsBoth) {
   const std::string original = read_text(w.dir / "robot.yaml");
   const Run r = run_coopnav(w.dir, "calibrate-floor --config robot.yaml --pairs pairs.txt");
   LONGS_EQUAL_TEXT(0, r.status, r.out.c_str());
+  CHECK(k.k1 != 0.0);  // the calibrated lens is distorted: the raw pixels were undistorted
+  STRCMP_CONTAINS("pixels undistorted (homography in undistorted pixels)", r.out.c_str());
   STRCMP_CONTAINS("wrote camera_floor.homography (image px -> robot floor m) to robot.yaml", r.out.c_str());
 
   // One line added, every other line (comments too) as it was.
@@ -180,8 +190,9 @@ TEST(CalibrationWorkflow, CalibrateThenCalibrateFloorThenRunReadsBoth) {
   // What `coopnav run` reads: the pairs' homography, image -> floor, h33 = 1.
   const coopnav::loop::HostConfig after = coopnav::loop::load_host_config(w.dir / "robot.yaml");
   CHECK_TRUE(after.camera_floor.has_homography);
+  // (to the undistortion's fixed 20 iterations: ~1e-7 px at these pixels)
   const double err = (after.camera_floor.H_floor_image - w.expected).cwiseAbs().maxCoeff();
-  CHECK_TEXT(err < 1e-9 * w.expected.cwiseAbs().maxCoeff(), ("homography off by " + std::to_string(err)).c_str());
+  CHECK_TEXT(err < 1e-6 * w.expected.cwiseAbs().maxCoeff(), ("homography off by " + std::to_string(err)).c_str());
 
   // coopnav run gets past the file: what fails here is the hardware only.
   const Run run = run_coopnav(w.dir, "run --config robot.yaml --quiet");

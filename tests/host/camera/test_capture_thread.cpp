@@ -124,3 +124,11 @@ TEST(CaptureThread, StopWithoutStartAndTwiceIsSafe) {
   CHECK(capture.stats().read_failures >= 1);
   POINTERS_EQUAL(nullptr, exchange.acquire());
 }
+
+TEST(CaptureThread, TheSourcesExposureStampIsUsedWhenPlausible) {
+  const std::int64_t now = 5'000'000'000;
+  LONGS_EQUAL(now - 40'000'000, frame_stamp_ns(now - 40'000'000, now));  // 40 ms old exposure: kept
+  LONGS_EQUAL(now, frame_stamp_ns(-1, now));                             // unknown
+  LONGS_EQUAL(now, frame_stamp_ns(now + 1, now));                        // in the future: another clock
+  LONGS_EQUAL(now, frame_stamp_ns(now - kMaxExposureAgeNs - 1, now));    // too old to be this frame's
+}

@@ -9,7 +9,9 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "coopnav/camera/v4l2_formats.hpp"
 #include "coopnav/camera/v4l2_source.hpp"
 
 using namespace coopnav::camera;
@@ -57,4 +59,16 @@ TEST(V4l2Source, CharacterDeviceThatIsNotACameraIsRefused) {
   check_device_node({"camera_floor.device", "/dev/null", 320, 240});
   const std::string e = open_error({"camera_floor.device", "/dev/null", 320, 240});
   CHECK_TEXT(contains(e, "camera_floor.device '/dev/null': cannot be opened as a V4L2 capture device"), e.c_str());
+}
+
+TEST(V4l2Source, WhatACameraOffersIsDescribedForTheError) {
+  // A character device that is not a camera lists nothing; a missing one too.
+  CHECK_TRUE(list_offered_formats("/dev/null").empty());
+  CHECK_TRUE(list_offered_formats("/dev/nonexistent").empty());
+  STRCMP_EQUAL("it lists no capture formats", describe_offered_formats({}).c_str());
+  const std::vector<OfferedFormat> webcam{{"YUYV", "YUYV 4:2:2", {"640x480", "320x240"}},
+                                          {"MJPG", "Motion-JPEG", {"1280x720", "640x480"}},
+                                          {"GREY", "8-bit Greyscale", {}}};
+  STRCMP_EQUAL("it offers YUYV 640x480 320x240; MJPG 1280x720 640x480; GREY (no sizes listed)",
+               describe_offered_formats(webcam).c_str());
 }

@@ -5,3 +5,8 @@ coopnav_add_test(NAME test_host_config_file
   LIBS coopnav_loop coopnav_sim_scenario coopnav_warnings
   LABELS unit TIMEOUT 60)
 target_compile_definitions(test_host_config_file PRIVATE COOPNAV_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+# The odometry history the floor update uses to work from a frame's exposure.
+coopnav_add_test(NAME test_odometry_history
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_odometry_history.cpp
+  LIBS coopnav_loop coopnav_allocation_counter coopnav_warnings
+  LABELS unit TIMEOUT 60)

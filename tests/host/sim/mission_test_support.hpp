@@ -17,10 +17,19 @@ inline WorldScenario bundled(const std::string& name) {
 
 inline loop::HostConfig sim_config() { return loop::load_host_config(std::string(COOPNAV_CONFIG_DIR) + "/sim.yaml"); }
 
-// straight5m cut to one straight leg of `metres`.
-inline WorldScenario short_straight(double metres) {
-  WorldScenario w = bundled("straight5m");
+// straight5m (or another bundled straight mission, e.g. straight5m-lens) cut to one straight leg of `metres`.
+inline WorldScenario short_straight(double metres, const std::string& name = "straight5m") {
+  WorldScenario w = bundled(name);
   w.world.mission = {{navigation::MissionLeg::Kind::kStraight, metres}};
+  return w;
+}
+
+// Both cameras (camera_floor and camera_marker) at width x height.
+inline WorldScenario at_resolution(WorldScenario w, int width_px, int height_px) {
+  w.scenario.camera_floor.width_px = width_px;
+  w.scenario.camera_floor.height_px = height_px;
+  w.world.camera_marker.width_px = width_px;
+  w.world.camera_marker.height_px = height_px;
   return w;
 }
 

@@ -52,10 +52,11 @@ TEST(MissionRuns, LockStepIsDeterministic) {
 // The loop thread's freedom from allocation: >= 1,000 cycles of the full
 // loop (CAN, SLAM, marker, P4P, navigation, IR ring, telemetry) after warm-up,
 // zero heap calls from the loop thread, Eigen's runtime check on where the
-// build has it.
+// build has it. The lens variant: the floor frames are undistorted too.
 TEST(MissionRuns, TheLoopThreadDoesNotAllocateAfterWarmUp) {
   CHECK_TRUE(coopnav::test::allocation_counting_available());
-  const WorldScenario ws = mission_test::short_straight(1.5);
+  const WorldScenario ws = mission_test::short_straight(1.5, "straight5m-lens");
+  CHECK(ws.scenario.camera_floor.k1 != 0.0);
   constexpr std::uint64_t kWarmUp = 100;
   std::atomic<std::uint64_t> counted_cycles{0}, allocations{0}, frees{0};
   MissionRunOptions o;

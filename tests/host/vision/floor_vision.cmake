@@ -20,3 +20,11 @@ coopnav_add_test(NAME test_floor_calibration
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_floor_calibration.cpp
   LIBS coopnav_vision coopnav_sim_render coopnav_warnings
   LABELS unit TIMEOUT 120)
+coopnav_add_test(NAME test_undistort_map
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_undistort_map.cpp
+  LIBS coopnav_vision coopnav_sim_render coopnav_allocation_counter coopnav_warnings opencv_imgproc opencv_calib3d
+  LABELS unit TIMEOUT 120)
+coopnav_add_test(NAME test_floor_observer_lens
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_floor_observer_lens.cpp
+  LIBS coopnav_loop coopnav_vision coopnav_estimation coopnav_sim_render coopnav_allocation_counter coopnav_warnings
+  LABELS unit TIMEOUT 120)

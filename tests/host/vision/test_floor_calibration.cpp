@@ -5,12 +5,14 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <CppUTest/TestHarness.h>
 
 #include "coopnav/vision/floor_calibration.hpp"
 #include "coopnav/vision/floor_lines.hpp"
 #include "coopnav/vision/homography.hpp"
+#include "coopnav/vision/undistort_map.hpp"
 #include "floor_test_scenes.hpp"
 
 namespace {
@@ -147,4 +149,42 @@ TEST(FloorCalibration, MissingChessboardIsAClearError) {
   }
   board.square_m = 0.0;
   CHECK_THROWS(std::runtime_error, coopnav::vision::chessboard_point_pairs(blank, board));
+}
+
+TEST(FloorCalibration, RawPixelsOfADistortedLensAreUndistortedToThePinholeHomography) {
+  // Floor points seen through a webcam lens (k1 = -0.3): their raw pixels, once
+  // undistorted, give the pinhole camera's analytic homography; taken as they
+  // are, the DLT misses it by pixels.
+  coopnav::CameraIntrinsics k = floor_test::floor_camera(640, 480);
+  k.k1 = -0.30;
+  k.k2 = 0.09;
+  k.p1 = 0.0004;
+  const coopnav::CameraIntrinsics pinhole = coopnav::vision::pinhole_part(k);
+  const Eigen::Isometry3d T = floor_test::T_robot_floor_camera();
+  Eigen::Matrix3d A, H_floor_image;
+  CHECK(coopnav::vision::floor_homography_from_pose(pinhole, T, A, H_floor_image) ==
+        coopnav::vision::FloorHomographyStatus::kOk);
+  std::vector<FloorPointPair> pairs;
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      const Eigen::Vector3d p_floor(0.3 + 0.1 * j, -0.15 + 0.075 * i, 0.0);
+      Eigen::Vector2d raw;
+      CHECK_TRUE(coopnav::project(k, T.inverse() * p_floor, raw));
+      pairs.push_back({raw, p_floor.head<2>()});
+    }
+  }
+  const auto reprojection_px = [&](const Eigen::Matrix3d& H) {
+    double worst = 0.0;
+    for (const FloorPointPair& p : pairs) {
+      const Eigen::Vector3d a = A * Eigen::Vector3d(p.floor_m.x(), p.floor_m.y(), 1.0);
+      const Eigen::Vector3d b = H * Eigen::Vector3d(p.floor_m.x(), p.floor_m.y(), 1.0);
+      worst = std::max(worst, (a.head<2>() / a.z() - b.head<2>() / b.z()).norm());
+    }
+    return worst;
+  };
+  const double raw_error_px = reprojection_px(calibrate_floor_homography(pairs).H_image_floor);
+  coopnav::vision::undistort_pair_pixels(pairs, k);
+  const double undistorted_error_px = reprojection_px(calibrate_floor_homography(pairs).H_image_floor);
+  CHECK(raw_error_px > 2.0);
+  CHECK(undistorted_error_px < 1e-3);
 }

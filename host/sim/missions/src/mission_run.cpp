@@ -79,26 +79,51 @@ class Recorder {
   double run_s_ = 0.0;
 };
 
-// Renders the cameras when their frames are due.
+// Renders the cameras when their frames are due. With an age, a frame is
+// rendered (exposed) when due and handed to the host age_ns later, stamped
+// with its exposure time; age_ns <= both periods, so at most one frame per
+// camera waits.
 struct FrameSchedule {
   std::int64_t floor_period_ns, marker_period_ns;
+  std::int64_t age_ns = 0;
   std::int64_t next_floor_ns = 0, next_marker_ns = 0;
   std::uint64_t floor_rendered = 0, marker_rendered = 0;
+  struct Pending {
+    cv::Mat image;
+    std::int64_t stamp_ns = -1;  // -1: none waiting
+  } floor_pending, marker_pending;
 
   void render_due(SimWorld& world, rt::FrameExchange& floor, rt::FrameExchange& marker) {
     const auto t = static_cast<std::int64_t>(world.time_ns());
+    deliver(floor_pending, floor, t);
+    deliver(marker_pending, marker, t);
     if (t >= next_floor_ns) {
-      world.render_floor(floor.back().image);
-      floor.publish(t);
+      world.render_floor(age_ns > 0 ? floor_pending.image : floor.back().image);
+      expose(floor_pending, floor, t);
       next_floor_ns = t + floor_period_ns;
       ++floor_rendered;
     }
     if (t >= next_marker_ns) {
-      world.render_marker(marker.back().image);
-      marker.publish(t);
+      world.render_marker(age_ns > 0 ? marker_pending.image : marker.back().image);
+      expose(marker_pending, marker, t);
       next_marker_ns = t + marker_period_ns;
       ++marker_rendered;
     }
+  }
+
+ private:
+  void expose(Pending& p, rt::FrameExchange& out, std::int64_t t) {
+    if (age_ns > 0) {
+      p.stamp_ns = t;
+    } else {
+      out.publish(t);
+    }
+  }
+  void deliver(Pending& p, rt::FrameExchange& out, std::int64_t t) {
+    if (p.stamp_ns < 0 || t < p.stamp_ns + age_ns) return;
+    p.image.copyTo(out.back().image);
+    out.publish(p.stamp_ns);
+    p.stamp_ns = -1;
   }
 };
 
@@ -247,6 +272,10 @@ MissionRun run_mission(const WorldScenario& ws, const loop::HostConfig& base, co
                          16);
   Recorder recorder(host.path(), config.camera_marker.frame_period_ns, options.record_every_cycles);
   FrameSchedule frames{config.camera_floor.frame_period_ns, config.camera_marker.frame_period_ns};
+  if (options.frame_age_ns < 0 || options.frame_age_ns > std::min(frames.floor_period_ns, frames.marker_period_ns)) {
+    throw std::invalid_argument("frame age must be in [0, the shorter camera frame period]");
+  }
+  frames.age_ns = options.frame_age_ns;
 
   double next_progress_s = 0.0;
   auto report_progress = [&] {

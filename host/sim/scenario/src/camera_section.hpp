@@ -24,6 +24,16 @@ inline void read_camera_image(const YamlReader& r, const YAML::Node& n, const st
   hfov_rad = deg_to_rad(hfov_deg);
 }
 
+// k1, k2, p1, p2, k3: OpenCV's lens distortion (each optional, default 0; finite).
+inline void read_camera_distortion(const YamlReader& r, const YAML::Node& n, const std::string& key, double& k1,
+                                   double& k2, double& p1, double& p2, double& k3) {
+  k1 = r.number_or(n, key, "k1", 0.0);
+  k2 = r.number_or(n, key, "k2", 0.0);
+  p1 = r.number_or(n, key, "p1", 0.0);
+  p2 = r.number_or(n, key, "p2", 0.0);
+  k3 = r.number_or(n, key, "k3", 0.0);
+}
+
 // noise_sigma_gray in [0, 100] (default 0); supersample in [1, 8] (default: as given).
 inline void read_camera_rendering(const YamlReader& r, const YAML::Node& n, const std::string& key,
                                   double& noise_sigma_gray, int& supersample) {

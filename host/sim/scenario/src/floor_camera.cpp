@@ -26,6 +26,11 @@ CameraIntrinsics floor_camera_intrinsics(const CameraFloorSpec& spec) noexcept {
   k.fx = k.fy = (spec.width_px / 2.0) / std::tan(spec.hfov_rad / 2.0);
   k.cx = (spec.width_px - 1) / 2.0;
   k.cy = (spec.height_px - 1) / 2.0;
+  k.k1 = spec.k1;
+  k.k2 = spec.k2;
+  k.p1 = spec.p1;
+  k.p2 = spec.p2;
+  k.k3 = spec.k3;
   return k;
 }
 
@@ -43,6 +48,8 @@ FloorCamera::FloorCamera(const Scenario& scenario, FloorImageMode mode, const Fl
       area_(area),
       texel_m_(texel_m) {
   if (mode_ != FloorImageMode::kFloorTexture) return;
+  if (k_.k1 != 0.0 || k_.k2 != 0.0 || k_.p1 != 0.0 || k_.p2 != 0.0 || k_.k3 != 0.0)
+    throw std::invalid_argument("floor texture: exact for a pinhole camera only (the scenario's lens is distorted)");
   const double cols = (area.x_max_m - area.x_min_m) / texel_m, rows = (area.y_max_m - area.y_min_m) / texel_m;
   if (!(texel_m > 0.0) || !(cols >= 1.0) || !(rows >= 1.0) || cols * rows > 64e6)
     throw std::invalid_argument("floor texture: empty area or more than 64 M texels");

@@ -126,9 +126,12 @@ RobotSpec parse_robot(const Reader& r, const YAML::Node& n, RobotPathRule path_r
 
 CameraFloorSpec parse_camera(const Reader& r, const YAML::Node& n) {
   const std::string key = "camera_floor";
-  r.check_keys(n, key, {"width_px", "height_px", "hfov_deg", "mount", "noise_sigma_gray", "supersample", "threshold"});
+  r.check_keys(n, key,
+               {"width_px", "height_px", "hfov_deg", "k1", "k2", "p1", "p2", "k3", "mount", "noise_sigma_gray",
+                "supersample", "threshold"});
   CameraFloorSpec c;
   detail::read_camera_image(r, n, key, c.width_px, c.height_px, c.hfov_rad);
+  detail::read_camera_distortion(r, n, key, c.k1, c.k2, c.p1, c.p2, c.k3);
   const YAML::Node m = r.require(n, key, "mount");
   r.check_keys(m, key + ".mount", {"x_m", "y_m", "z_m", "pitch_deg"});
   c.mount.x_m = r.number(m, key + ".mount", "x_m");

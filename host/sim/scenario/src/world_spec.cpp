@@ -79,11 +79,7 @@ CameraMarkerSpec parse_camera_marker(const Reader& r, const YAML::Node& n) {
       {"width_px", "height_px", "hfov_deg", "k1", "k2", "p1", "p2", "k3", "mount", "noise_sigma_gray", "supersample"});
   CameraMarkerSpec c;
   detail::read_camera_image(r, n, key, c.width_px, c.height_px, c.hfov_rad);
-  c.k1 = r.number_or(n, key, "k1", 0.0);
-  c.k2 = r.number_or(n, key, "k2", 0.0);
-  c.p1 = r.number_or(n, key, "p1", 0.0);
-  c.p2 = r.number_or(n, key, "p2", 0.0);
-  c.k3 = r.number_or(n, key, "k3", 0.0);
+  detail::read_camera_distortion(r, n, key, c.k1, c.k2, c.p1, c.p2, c.k3);
   const YAML::Node m = n["mount"];
   if (!m) r.fail(n, "camera_marker.mount", "missing");
   const std::string mkey = key + ".mount";

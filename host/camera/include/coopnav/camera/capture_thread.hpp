@@ -1,8 +1,9 @@
 // coopnav/camera/capture_thread.hpp — one camera's capture thread: reads
 // frames from a FrameSource, converts each in place into the FrameExchange's
-// back() image (gray or BGR, convert_frame()) and publishes it with the
-// CLOCK_MONOTONIC time at which read() returned (the loop's clock; it lags the
-// exposure by the driver's latency, at most about one frame period).
+// back() image (gray or BGR, convert_frame()) and publishes it stamped with
+// its exposure on CLOCK_MONOTONIC (the loop's clock): the source's
+// exposure_ns() (a V4L2 buffer timestamp) when plausible, else the time at
+// which read() returned (which lags the exposure by the driver's latency).
 //
 // A frame of the wrong size or type is counted (stats().convert_errors, and
 // the last error kept) and dropped, never published; a failed read is counted
@@ -29,6 +30,13 @@
 namespace coopnav::camera {
 
 inline constexpr std::int64_t kReadRetryDelayNs = 10'000'000;  // after a failed read
+// A source's exposure stamp is used when it lies in [now - this, now];
+// otherwise (another clock, a driver's bogus stamp) the frame is stamped now.
+inline constexpr std::int64_t kMaxExposureAgeNs = 1'000'000'000;
+
+// The stamp a frame read at `now_ns` gets: the source's exposure time when
+// plausible (see kMaxExposureAgeNs), else now_ns. O(1).
+std::int64_t frame_stamp_ns(std::int64_t exposure_ns, std::int64_t now_ns) noexcept;
 
 struct CaptureStats {
   std::uint64_t frames_published = 0;

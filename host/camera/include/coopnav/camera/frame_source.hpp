@@ -6,6 +6,8 @@
 // capture thread only; not real-time code.
 #pragma once
 
+#include <cstdint>
+
 #include <opencv2/core.hpp>
 
 namespace coopnav::camera {
@@ -15,6 +17,10 @@ class FrameSource {
   virtual ~FrameSource() = default;
   // false: no frame this time (device error or timeout); the caller retries.
   virtual bool read(cv::Mat& raw) = 0;
+  // The exposure time of the frame the last read() returned, on
+  // CLOCK_MONOTONIC (a V4L2 driver's buffer timestamp), or -1 when the source
+  // does not know it.
+  virtual std::int64_t exposure_ns() const { return -1; }
 
  protected:
   FrameSource() = default;

@@ -1,7 +1,7 @@
 // coopnav/loop/floor_observer.hpp — step 3 of the host cycle (docs/mission.md): one
 // floor-camera frame into EKF-SLAM updates.
 //
-//   gray → threshold (dark joints set) → Hough (ρ, θ) → least-squares
+//   gray → [lens distortion removed: UndistortMap] → threshold (dark joints set) → Hough (ρ, θ) → least-squares
 //   refinement of each line → two image points per line → image-to-floor
 //   homography (Eq. 3.28) → (ρM, αM) in the robot frame (§3.4.2) → Q_t from
 //   the segment (floor_line_covariance.hpp) → association and update, or a
@@ -11,20 +11,25 @@
 // pipeline.
 //
 // Memory: the Hough accumulator (HoughDetector) and one binary image of the
-// camera's size, allocated by the constructor. observe() does not allocate,
+// camera's size, allocated by the constructor; with a distorted lens also the
+// undistortion map (6 bytes per pixel) and one undistorted gray image. observe() does not allocate,
 // throw or block: real-time safe. O(pixels · (θ bins + lines)).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "coopnav/common/camera_model.hpp"
+#include "coopnav/common/pose2d.hpp"
 #include "coopnav/estimation/ekf_slam.hpp"
 #include "coopnav/vision/floor_line_covariance.hpp"
 #include "coopnav/vision/hough.hpp"
 #include "coopnav/vision/threshold.hpp"
+#include "coopnav/vision/undistort_map.hpp"
 
 namespace coopnav::loop {
 
@@ -35,7 +40,11 @@ struct FloorObserverConfig {
   int height_px = 120;
   int threshold = 100;                                          // gray level; darker pixels are joints
   int hough_votes = 40;                                         // Hough peak threshold
-  Eigen::Matrix3d H_floor_image = Eigen::Matrix3d::Identity();  // image px -> robot floor (m)
+  Eigen::Matrix3d H_floor_image = Eigen::Matrix3d::Identity();  // undistorted image px -> robot floor (m)
+  // The frames' lens: with distortion coefficients the frame is remapped to
+  // its pinhole part (same fx, fy, cx, cy) before the threshold; width and
+  // height are taken from width_px, height_px. All zero: used as it comes.
+  CameraIntrinsics lens{};
   vision::FloorLineNoise noise{};
 };
 
@@ -63,7 +72,11 @@ class FloorObserver {
   explicit FloorObserver(const FloorObserverConfig& config);
 
   // One frame (CV_8UC1 of the configured size) into `filter`. Real-time safe.
-  FloorObservation observe(const cv::Mat& gray, estimation::EkfSlam& filter) noexcept;
+  // `motion_since_frame`: the robot's motion from the frame's exposure to the
+  // filter's current pose (OdometryHistory::motion_since); each line is carried
+  // into the current robot frame by it (transport_line) before the update.
+  FloorObservation observe(const cv::Mat& gray, estimation::EkfSlam& filter,
+                           const coopnav::Pose2D& motion_since_frame = {}) noexcept;
 
   const FloorObserverConfig& config() const noexcept { return config_; }
 
@@ -72,6 +85,8 @@ class FloorObserver {
   vision::HoughDetector hough_;
   vision::HoughLines lines_{};
   cv::Mat binary_;
+  std::optional<vision::UndistortMap> undistort_;  // a distorted lens only
+  cv::Mat undistorted_;
 };
 
 }  // namespace coopnav::loop

@@ -50,6 +50,7 @@
 #include "coopnav/loop/floor_observer.hpp"
 #include "coopnav/loop/host_config.hpp"
 #include "coopnav/loop/ir_channel.hpp"
+#include "coopnav/loop/odometry_history.hpp"
 #include "coopnav/navigation/follower.hpp"
 #include "coopnav/navigation/humanoid_navigator.hpp"
 #include "coopnav/navigation/mission_path.hpp"
@@ -110,6 +111,7 @@ struct CycleSnapshot {
 struct LoopCounters {
   std::uint64_t cycles = 0;
   std::uint64_t floor_frames = 0;
+  std::uint64_t floor_frames_too_old = 0;  // exposed before the odometry history: no floor update
   std::uint64_t marker_frames = 0;
   std::uint64_t marker_found = 0;
   std::uint64_t pose_failures = 0;
@@ -169,6 +171,7 @@ class HostLoop {
   BoardLink boards_;
   std::unique_ptr<estimation::EkfSlam> slam_;
   std::unique_ptr<FloorObserver> floor_;
+  OdometryHistory odometry_;  // floor frames are used from their exposure's pose
   std::unique_ptr<vision::RhombusDetector> detector_;
   std::unique_ptr<TelemetryRing> telemetry_;
   pose::HumanoidPoseSetup pose_setup_;

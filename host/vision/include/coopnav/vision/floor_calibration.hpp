@@ -15,6 +15,8 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "coopnav/common/camera_model.hpp"
+
 namespace coopnav::vision {
 
 struct FloorPointPair {
@@ -49,6 +51,13 @@ struct ChessboardOnFloor {
 // and pairs each with its floor point. Throws when the board is not found or
 // the description is invalid.
 std::vector<FloorPointPair> chessboard_point_pairs(const cv::Mat& gray, const ChessboardOnFloor& board);
+
+// Moves each pair's pixel from the camera's raw (distorted) frame to its
+// pinhole part (pinhole_part in undistort_map.hpp: same fx, fy, cx, cy), the
+// frame the floor pipeline's homography maps: K · undistort(K^-1 px)
+// (coopnav::unproject, then project without distortion). No-op for a camera
+// without distortion. O(pairs), start-up code.
+void undistort_pair_pixels(std::vector<FloorPointPair>& pairs, const CameraIntrinsics& k);
 
 struct FloorCalibration {
   Eigen::Matrix3d H_image_floor;  // A of Eq. 3.28 (floor -> image), a33 = 1

@@ -74,6 +74,9 @@ struct MissionRunOptions {
   std::function<void(std::uint64_t)> on_loop_thread;
   // Called about once per simulated second.
   std::function<void(const MissionProgress&)> progress;
+  // Camera frames reach the host this long after their exposure (stamped with
+  // the exposure time), as a webcam's do; 0..the shorter frame period.
+  std::int64_t frame_age_ns = 0;
   // Record one sample every N cycles (1 = every cycle).
   int record_every_cycles = 1;
   // Set (e.g. by a signal handler) to stop the mission as the operator would:

@@ -11,8 +11,9 @@
 //    homography of this pinhole camera (vision::floor_homography_from_pose)
 //    at supersample x the resolution and area-averages down (the same NxN
 //    anti-aliasing), then adds the same Gaussian pixel noise. Exact only for
-//    a camera without lens distortion, which is what the scenario builds. A
-//    test compares it with kRayCast image against image.
+//    a camera without lens distortion: the constructor refuses a scenario
+//    whose camera_floor has k1..k3 / p1, p2. A test compares it with kRayCast
+//    image against image.
 //
 // NOT real-time code (allocates at construction; render() uses OpenCV calls on
 // preallocated buffers, and kRayCast allocates inside sim::render).
@@ -32,7 +33,8 @@ namespace coopnav::sim {
 
 enum class FloorImageMode { kRayCast, kFloorTexture };
 
-// Pinhole intrinsics from width, height and horizontal field of view (square pixels, centred).
+// Intrinsics from width, height and horizontal field of view (square pixels,
+// centred) and the scenario's lens distortion (k1, k2, p1, p2, k3).
 CameraIntrinsics floor_camera_intrinsics(const CameraFloorSpec& spec) noexcept;
 
 // Pose of the camera on the robot: at (x, y, z), looking forward and pitched

@@ -81,7 +81,8 @@ struct CameraMount {  // floor camera on the robot (robot frame: x forward, y le
 struct CameraFloorSpec {
   int width_px = 160;
   int height_px = 120;
-  double hfov_rad = 1.0;  // horizontal field of view (pinhole, no distortion)
+  double hfov_rad = 1.0;                                    // horizontal field of view of the pinhole part
+  double k1 = 0.0, k2 = 0.0, p1 = 0.0, p2 = 0.0, k3 = 0.0;  // lens distortion (OpenCV model), optional
   CameraMount mount;
   double noise_sigma_gray = 0.0;  // pixel noise, 0..255 scale
   int supersample = 2;
