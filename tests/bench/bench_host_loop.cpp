@@ -256,7 +256,9 @@ void print_loop_table(const std::vector<LoopRow>& rows, const loop::HostConfig& 
     const std::string outcome =
         row.summary.mission_completed
             ? "completed (" + std::to_string(row.summary.duration_s).substr(0, 5) + " s simulated, final error " +
-                  std::to_string(row.summary.humanoid_final_position_error_m).substr(0, 5) + " m)"
+                  std::to_string(row.summary.humanoid_final_position_error_m).substr(0, 5) + " m, map rho error max " +
+                  std::to_string(row.summary.max_rho_error_m).substr(0, 6) + " m, " +
+                  std::to_string(row.summary.landmarks) + " landmarks)"
             : "NOT completed: " + row.summary.abort_reason + " after " +
                   std::to_string(row.summary.duration_s).substr(0, 5) + " s simulated";
     char ratio[16] = "-";
@@ -377,7 +379,7 @@ void time_undistortion(const loop::FloorObserverConfig& fc, const std::vector<cv
   std::vector<Eigen::Vector2d> out(points[0].size() * 4 + 16);
   const Timing p_ours = time_calls(n_frames, repeats, [&](std::size_t i) {
     for (std::size_t j = 0; j < points[i].size() && j < out.size(); ++j) {
-      out[j] = unproject(k, {points[i][j].x, points[i][j].y}).head<2>();
+      out[j] = unproject(k, {static_cast<double>(points[i][j].x), static_cast<double>(points[i][j].y)}).head<2>();
     }
   });
   std::vector<cv::Point2f> cv_out;

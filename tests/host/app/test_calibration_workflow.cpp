@@ -25,6 +25,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "coopnav/calibration/camera_file.hpp"
+#include "coopnav/common/camera_model.hpp"
 #include "coopnav/loop/host_config_file.hpp"
 
 #include "temp_files.hpp"

@@ -189,3 +189,26 @@ TEST(MissionRuns, MarkerNeverFoundAbortsWithoutMoving) {
   CHECK(moved < 0.01);
   CHECK(r.summary.duration_s > 3.0 && r.summary.duration_s < 4.0);
 }
+
+// The cameras stop delivering for 4 s mid-run: the marker counts as lost
+// (the humanoid is stopped: it walks no further meanwhile), no floor update
+// is made, and when the frames come back the mission resumes and completes.
+TEST(MissionRuns, FramesThatStopArrivingStopTheHumanoidAndTheMissionResumes) {
+  MissionRunOptions o;
+  o.frames_stop_s = 10.0;
+  o.frames_resume_s = 14.0;
+  o.record_every_cycles = 1;
+  const telemetry::MissionRecord r = run_mission(mission_test::short_straight(1.0), mission_test::sim_config(), o);
+  CHECK_TRUE(r.summary.mission_completed);
+  CHECK(r.summary.marker_lost_max_s >= 3.5);  // the gap is seen as a lost marker
+  // The humanoid stands still in the second half of the gap (after the host
+  // gave up on the marker and its stop reached it).
+  double at_12 = -1.0, at_14 = -1.0;
+  for (const telemetry::MissionSample& s : r.samples) {
+    const double t = s.t_s;
+    if (at_12 < 0.0 && t >= 12.0) at_12 = s.humanoid_true.x_m;
+    if (at_14 < 0.0 && t >= 14.0) at_14 = s.humanoid_true.x_m;
+  }
+  CHECK(at_12 > 0.0 && at_14 > 0.0);
+  DOUBLES_EQUAL(at_12, at_14, 0.01);
+}

@@ -4,9 +4,11 @@
 
 #include <cstdio>
 
+#include <stdexcept>
 #include <string>
 
 #include "coopnav/common/angles.hpp"
+#include "coopnav/sim/floor_camera.hpp"
 #include "coopnav/sim/scenario.hpp"
 
 using namespace coopnav;
@@ -254,4 +256,22 @@ TEST(Scenario, LengthsListsAndEchoedValuesAreBounded) {
   const std::string seed = error_of(with("seed: 7", "seed: " + std::string(100000, '9')));
   CHECK_TEXT(contains(seed, "got '9999999999999999999999999999999999999999... (100000 characters)'"), seed.c_str());
   CHECK_TEXT(seed.size() < 300, seed.c_str());
+}
+
+TEST(Scenario, TheFloorCameraLensIsReadAndTheTextureModeRefusesIt) {
+  const Scenario pinhole = parse_scenario(kValid, "test.yaml");
+  DOUBLES_EQUAL(0.0, floor_camera_intrinsics(pinhole.camera_floor).k1, 0.0);
+  const Scenario s = parse_scenario(with("  hfov_deg: 60\n",
+                                         "  hfov_deg: 60\n  k1: -0.3\n  k2: 0.09\n  p1: 0.001\n"
+                                         "  p2: -0.002\n  k3: 0.01\n"),
+                                    "test.yaml");
+  const CameraIntrinsics k = floor_camera_intrinsics(s.camera_floor);
+  DOUBLES_EQUAL(-0.3, k.k1, 0.0);
+  DOUBLES_EQUAL(0.09, k.k2, 0.0);
+  DOUBLES_EQUAL(0.001, k.p1, 0.0);
+  DOUBLES_EQUAL(-0.002, k.p2, 0.0);
+  DOUBLES_EQUAL(0.01, k.k3, 0.0);
+  CHECK_THROWS(std::invalid_argument, FloorCamera(s, FloorImageMode::kFloorTexture, {-1, 1, -1, 1}, 0.01));
+  const std::string e = error_of(with("  hfov_deg: 60\n", "  hfov_deg: 60\n  k1: soft\n"));
+  CHECK_TEXT(contains(e, "camera_floor.k1"), e.c_str());
 }

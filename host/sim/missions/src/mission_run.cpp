@@ -91,10 +91,16 @@ struct FrameSchedule {
   struct Pending {
     cv::Mat image;
     std::int64_t stamp_ns = -1;  // -1: none waiting
-  } floor_pending, marker_pending;
+  } floor_pending{}, marker_pending{};
+
+  std::int64_t stop_ns = -1, resume_ns = -1;  // no frames in [stop_ns, resume_ns)
 
   void render_due(SimWorld& world, rt::FrameExchange& floor, rt::FrameExchange& marker) {
     const auto t = static_cast<std::int64_t>(world.time_ns());
+    if (stop_ns >= 0 && t >= stop_ns && t < resume_ns) {  // the cameras have stopped delivering
+      floor_pending.stamp_ns = marker_pending.stamp_ns = -1;
+      return;
+    }
     deliver(floor_pending, floor, t);
     deliver(marker_pending, marker, t);
     if (t >= next_floor_ns) {
@@ -276,6 +282,10 @@ MissionRun run_mission(const WorldScenario& ws, const loop::HostConfig& base, co
     throw std::invalid_argument("frame age must be in [0, the shorter camera frame period]");
   }
   frames.age_ns = options.frame_age_ns;
+  if (options.frames_stop_s >= 0.0) {
+    frames.stop_ns = static_cast<std::int64_t>(options.frames_stop_s * 1e9);
+    frames.resume_ns = static_cast<std::int64_t>(options.frames_resume_s * 1e9);
+  }
 
   double next_progress_s = 0.0;
   auto report_progress = [&] {

@@ -90,7 +90,8 @@ SlamExperiment::SlamExperiment(const Scenario& scenario, FloorImageMode mode) : 
   oc.height_px = k.height_px;
   oc.threshold = scenario_.camera_floor.threshold;
   oc.hough_votes = loop::default_hough_votes(k.width_px, k.height_px);
-  oc.H_floor_image = H_floor_image_;
+  oc.H_floor_image = H_floor_image_;  // undistorted pixels: the observer removes the lens first
+  oc.lens = k;
   oc.noise = {scenario_.filter.sigma_image_px, scenario_.filter.sigma_rho_m, scenario_.filter.sigma_alpha_rad};
   observer_ = std::make_unique<loop::FloorObserver>(oc);
   filter_ = std::make_unique<estimation::EkfSlam>(filter_config(scenario_));

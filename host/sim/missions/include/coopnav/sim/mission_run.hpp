@@ -77,6 +77,9 @@ struct MissionRunOptions {
   // Camera frames reach the host this long after their exposure (stamped with
   // the exposure time), as a webcam's do; 0..the shorter frame period.
   std::int64_t frame_age_ns = 0;
+  // Both cameras deliver no frame from frames_stop_s until frames_resume_s
+  // (simulated seconds; a camera that stopped mid-run); negative: never.
+  double frames_stop_s = -1.0, frames_resume_s = -1.0;
   // Record one sample every N cycles (1 = every cycle).
   int record_every_cycles = 1;
   // Set (e.g. by a signal handler) to stop the mission as the operator would:
