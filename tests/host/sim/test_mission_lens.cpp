@@ -28,7 +28,7 @@ std::pair<unsigned, unsigned> seed_range() {
   return {first, last};
 }
 
-telemetry::MissionSummary run(const WorldScenario& ws, const std::string& name, unsigned seed) {
+telemetry::MissionSummary run_seed(const WorldScenario& ws, const std::string& name, unsigned seed) {
   MissionRunOptions o;
   o.seed = seed;
   o.scenario_name = name;
@@ -67,15 +67,15 @@ TEST(MissionLens, Straight5mLensAt640x480MeetsTheGoalsForEverySeed) {
   const WorldScenario ws = mission_test::at_resolution(mission_test::bundled("straight5m-lens"), 640, 480);
   const auto [first, last] = seed_range();
   CHECK(first >= 1 && first <= last);
-  for (unsigned seed = first; seed <= last; ++seed) check_straight5m_goals(run(ws, "straight5m-lens", seed));
+  for (unsigned seed = first; seed <= last; ++seed) check_straight5m_goals(run_seed(ws, "straight5m-lens", seed));
 }
 
 TEST(MissionLens, TheLensVariantsMeetTheGoalsAtEachResolution) {
   for (const auto& [w, h] : {std::pair{160, 120}, std::pair{640, 480}, std::pair{1280, 720}}) {
     check_straight5m_goals(
-        run(mission_test::at_resolution(mission_test::bundled("straight5m-lens"), w, h), "straight5m-lens", 1));
+        run_seed(mission_test::at_resolution(mission_test::bundled("straight5m-lens"), w, h), "straight5m-lens", 1));
     check_curve90_goals(
-        run(mission_test::at_resolution(mission_test::bundled("curve90-lens"), w, h), "curve90-lens", 1));
+        run_seed(mission_test::at_resolution(mission_test::bundled("curve90-lens"), w, h), "curve90-lens", 1));
   }
 }
 
@@ -85,9 +85,9 @@ TEST(MissionLens, TheLensMapIsWithinOnePointTwoOfThePinholeMap) {
   // pinhole map from making the ratio meaningless).
   for (const auto& [w, h] : {std::pair{160, 120}, std::pair{640, 480}}) {
     const telemetry::MissionSummary lens =
-        run(mission_test::at_resolution(mission_test::bundled("straight5m-lens"), w, h), "straight5m-lens", 1);
+        run_seed(mission_test::at_resolution(mission_test::bundled("straight5m-lens"), w, h), "straight5m-lens", 1);
     const telemetry::MissionSummary pinhole =
-        run(mission_test::at_resolution(mission_test::bundled("straight5m"), w, h), "straight5m", 1);
+        run_seed(mission_test::at_resolution(mission_test::bundled("straight5m"), w, h), "straight5m", 1);
     CHECK_TRUE(lens.mission_completed && pinhole.mission_completed);
     CHECK(lens.max_rho_error_m <= 1.2 * std::max(pinhole.max_rho_error_m, 0.005));
   }

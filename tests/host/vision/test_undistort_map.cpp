@@ -4,6 +4,7 @@
 #include <CppUTest/TestHarness.h>
 
 #include <cstdint>
+#include <initializer_list>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -58,7 +59,7 @@ TEST(UndistortMap, MatchesCvRemapOnARenderedFloorAndOnNoise) {
     cv::Mat noise(h, w, CV_8UC1);
     cv::randu(noise, 0, 256);
     const vision::UndistortMap map(k, 255);
-    for (const cv::Mat* src : {&floor, &noise}) {
+    for (const cv::Mat* src : std::initializer_list<const cv::Mat*>{&floor, &noise}) {
       cv::Mat ours(h, w, CV_8UC1, cv::Scalar(7));
       CHECK_TRUE(map.apply(*src, ours));
       const cv::Mat ref = remap_reference(*src, k, 255);
