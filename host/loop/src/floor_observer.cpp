@@ -25,17 +25,39 @@ int default_hough_votes(int width_px, int height_px) noexcept {
   return std::max(10, std::min(width_px, height_px) / 3);
 }
 
-FloorObserver::FloorObserver(const FloorObserverConfig& config) : config_(config), hough_(floor_hough_config(config)) {
+int floor_decimation(int width_px) noexcept { return width_px > 640 ? 2 : 1; }
+
+namespace {
+
+// The configuration at the processing size (see FloorObserverConfig::decimation).
+FloorObserverConfig work_config(const FloorObserverConfig& c) {
+  if (c.decimation < 1 || c.decimation > 8 || c.width_px / std::max(1, c.decimation) < 8 ||
+      c.height_px / std::max(1, c.decimation) < 8) {
+    throw std::invalid_argument("floor observer: decimation must be 1..8 and leave at least 8x8 pixels");
+  }
+  FloorObserverConfig w = c;
+  w.width_px = c.width_px / c.decimation;
+  w.height_px = c.height_px / c.decimation;
+  w.hough_votes = std::max(1, c.hough_votes / c.decimation);
+  w.H_floor_image = c.H_floor_image * vision::decimation_matrix(c.decimation);
+  return w;
+}
+
+}  // namespace
+
+FloorObserver::FloorObserver(const FloorObserverConfig& config)
+    : config_(config), work_(work_config(config)), hough_(floor_hough_config(work_)) {
   if (config.threshold < 0 || config.threshold > 255) {
     throw std::invalid_argument("floor observer: threshold must be 0..255");
   }
-  binary_.create(config.height_px, config.width_px, CV_8UC1);
-  if (vision::has_lens_distortion(config.lens)) {
+  binary_.create(work_.height_px, work_.width_px, CV_8UC1);
+  if (vision::has_lens_distortion(config.lens) || config.decimation > 1) {
     CameraIntrinsics k = config.lens;
+    if (!vision::has_lens_distortion(k)) k = {1.0, 1.0, 0.0, 0.0};  // a plain decimation: any pinhole
     k.width_px = config.width_px;
     k.height_px = config.height_px;
-    undistort_.emplace(k, std::uint8_t{255});  // outside the frame: bright, never a dark joint
-    undistorted_.create(config.height_px, config.width_px, CV_8UC1);
+    undistort_.emplace(k, std::uint8_t{255}, config.decimation);  // outside the frame: bright, never a dark joint
+    undistorted_.create(work_.height_px, work_.width_px, CV_8UC1);
   }
 }
 
@@ -61,12 +83,12 @@ FloorObservation FloorObserver::observe(const cv::Mat& frame, estimation::EkfSla
     Eigen::Vector2d p0, p1;
     vision::RobotFloorLine line;
     if (!vision::clip_line_to_image(rho_px, theta_rad, gray.cols, gray.rows, p0, p1) ||
-        vision::image_line_to_robot_floor(config_.H_floor_image, rho_px, theta_rad, gray.cols, gray.rows, line) !=
+        vision::image_line_to_robot_floor(work_.H_floor_image, rho_px, theta_rad, gray.cols, gray.rows, line) !=
             vision::LineConversionStatus::kOk) {
       ++o.conversions_rejected;
       continue;
     }
-    Eigen::Matrix2d Q = vision::floor_line_covariance(config_.H_floor_image, p0, p1, line, config_.noise);
+    Eigen::Matrix2d Q = vision::floor_line_covariance(work_.H_floor_image, p0, p1, line, config_.noise);
     const estimation::Line2D z = transport_line({line.rho_m, line.alpha_rad}, motion_since_frame, Q);
     ++o.lines_used;
     switch (filter.process_line({z, Q})) {  // Eq. 3.21 measurement

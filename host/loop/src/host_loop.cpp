@@ -40,6 +40,7 @@ FloorObserverConfig floor_observer_config(const HostConfig& c) {
   f.threshold = cam.threshold;
   f.hough_votes = cam.hough_votes;
   f.lens = cam.intrinsics;  // the homography below maps undistorted pixels
+  f.decimation = floor_decimation(f.width_px);
   if (cam.has_homography) {
     f.H_floor_image = cam.H_floor_image;
   } else {

@@ -21,11 +21,38 @@ CameraIntrinsics pinhole_part(const CameraIntrinsics& k) noexcept {
   return p;
 }
 
-UndistortMap::UndistortMap(const CameraIntrinsics& k, std::uint8_t fill)
-    : width_(k.width_px), height_(k.height_px), fill_(fill) {
-  if (width_ < 1 || height_ < 1 || width_ > 32767 || height_ > 32767 || !(k.fx > 0.0) || !(k.fy > 0.0)) {
-    throw std::invalid_argument("undistort map: image size must be 1..32767 and fx, fy positive");
+CameraIntrinsics decimated_pinhole(const CameraIntrinsics& k, int decimation) noexcept {
+  CameraIntrinsics p = pinhole_part(k);
+  const double d = decimation, half = 0.5 * (d - 1.0);
+  p.fx = k.fx / d;
+  p.fy = k.fy / d;
+  p.skew = k.skew / d;
+  p.cx = (k.cx - half) / d;
+  p.cy = (k.cy - half) / d;
+  p.width_px = k.width_px / decimation;
+  p.height_px = k.height_px / decimation;
+  return p;
+}
+
+Eigen::Matrix3d decimation_matrix(int decimation) noexcept {
+  const double d = decimation, half = 0.5 * (d - 1.0);
+  Eigen::Matrix3d S;
+  S << d, 0.0, half, 0.0, d, half, 0.0, 0.0, 1.0;
+  return S;
+}
+
+UndistortMap::UndistortMap(const CameraIntrinsics& k, std::uint8_t fill, int decimation)
+    : src_width_(k.width_px),
+      src_height_(k.height_px),
+      width_(decimation >= 1 ? k.width_px / decimation : 0),
+      height_(decimation >= 1 ? k.height_px / decimation : 0),
+      fill_(fill) {
+  if (decimation < 1 || decimation > 8 || width_ < 1 || height_ < 1 || src_width_ > 32767 || src_height_ > 32767 ||
+      !(k.fx > 0.0) || !(k.fy > 0.0)) {
+    throw std::invalid_argument(
+        "undistort map: image size must be 1..32767 (and at least the decimation), decimation 1..8, fx, fy positive");
   }
+  const double d = decimation, half = 0.5 * (d - 1.0);
   for (int b = 0; b < kTab; ++b) {
     for (int a = 0; a < kTab; ++a) {
       auto& w = weights_[static_cast<std::size_t>(b * kTab + a)];
@@ -42,11 +69,12 @@ UndistortMap::UndistortMap(const CameraIntrinsics& k, std::uint8_t fill)
   std::size_t i = 0;
   for (int v = 0; v < height_; ++v) {
     for (int u = 0; u < width_; ++u, ++i) {
-      // Output pixel -> its ray (pinhole, skew as K) -> distorted pixel of the input.
-      const double yn = (v - k.cy) / k.fy;
-      const double xn = (u - k.cx - k.skew * yn) / k.fx;
-      const Eigen::Vector2d d = distort_normalized(k, {xn, yn});
-      const double ud = k.fx * d.x() + k.skew * d.y() + k.cx, vd = k.fy * d.y() + k.cy;
+      // Output pixel -> full-resolution pixel -> its ray (pinhole, skew as K) -> distorted pixel of the input.
+      const double uf = d * u + half, vf = d * v + half;
+      const double yn = (vf - k.cy) / k.fy;
+      const double xn = (uf - k.cx - k.skew * yn) / k.fx;
+      const Eigen::Vector2d dn = distort_normalized(k, {xn, yn});
+      const double ud = k.fx * dn.x() + k.skew * dn.y() + k.cx, vd = k.fy * dn.y() + k.cy;
       // As cv::convertMaps to CV_16SC2: round to 1/32 px, split integer and fraction.
       const double lim = 30000.0;
       const long iu = std::lround(std::clamp(ud, -lim, lim) * kTab);
@@ -59,23 +87,23 @@ UndistortMap::UndistortMap(const CameraIntrinsics& k, std::uint8_t fill)
 }
 
 bool UndistortMap::apply(const cv::Mat& src, cv::Mat& dst, int row_begin, int row_end) const noexcept {
-  if (src.type() != CV_8UC1 || dst.type() != CV_8UC1 || src.cols != width_ || src.rows != height_ ||
+  if (src.type() != CV_8UC1 || dst.type() != CV_8UC1 || src.cols != src_width_ || src.rows != src_height_ ||
       dst.cols != width_ || dst.rows != height_ || src.data == dst.data) {
     return false;
   }
   row_begin = std::clamp(row_begin, 0, height_);
   row_end = std::clamp(row_end, row_begin, height_);
-  const int w = width_, h = height_;
+  const int w = src_width_, h = src_height_;  // the source's bounds
   const auto at = [&](int x, int y) -> int {
     return (x >= 0 && x < w && y >= 0 && y < h) ? src.ptr<std::uint8_t>(y)[x] : fill_;
   };
   for (int v = row_begin; v < row_end; ++v) {
     std::uint8_t* out = dst.ptr<std::uint8_t>(v);
-    const std::size_t base = static_cast<std::size_t>(v) * static_cast<std::size_t>(w);
+    const std::size_t base = static_cast<std::size_t>(v) * static_cast<std::size_t>(width_);
     const std::int16_t* xs = x0_.data() + base;
     const std::int16_t* ys = y0_.data() + base;
     const std::uint16_t* fr = frac_.data() + base;
-    for (int u = 0; u < w; ++u) {
+    for (int u = 0; u < width_; ++u) {
       const int x = xs[u], y = ys[u];
       const auto& wt = weights_[fr[u]];
       int p00, p01, p10, p11;

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "allocation_counter.hpp"
@@ -57,7 +58,7 @@ double worst_landmark_error_m(const estimation::EkfSlam& f, const std::vector<si
   return worst;
 }
 
-loop::FloorObserverConfig observer_config(const CameraIntrinsics& k, bool give_lens) {
+loop::FloorObserverConfig observer_config(const CameraIntrinsics& k, bool give_lens, int decimation = 1) {
   loop::FloorObserverConfig c;
   c.width_px = k.width_px;
   c.height_px = k.height_px;
@@ -67,6 +68,7 @@ loop::FloorObserverConfig observer_config(const CameraIntrinsics& k, bool give_l
   CHECK(vision::floor_homography_from_pose(vision::pinhole_part(k), floor_test::T_robot_floor_camera(), H_image_floor,
                                            c.H_floor_image) == vision::FloorHomographyStatus::kOk);
   if (give_lens) c.lens = k;
+  c.decimation = decimation;
   return c;
 }
 
@@ -106,4 +108,22 @@ TEST(FloorObserverLens, ObserveWithALensDoesNotAllocate) {
   coopnav::test::CountAllocations count;
   for (int i = 0; i < 3; ++i) CHECK_TRUE(observer.observe(frame, filter).frame_ok);
   LONGS_EQUAL(0, count.stop().total());
+}
+
+TEST(FloorObserverLens, ADecimatedFrameGivesTheSameLines) {
+  // 640x480 through the lens, processed at 320x240 (decimation 2): the
+  // landmarks are still within 1 cm of the true lines.
+  const CameraIntrinsics k = webcam(640, 480);
+  const auto truth = floor_test::thesis_floor_lines();
+  const cv::Mat frame = floor_test::render_floor_gray(k, floor_test::T_world_robot(kX, kY, kYawDeg), truth,
+                                                      floor_test::thesis_floor_appearance());
+  loop::FloorObserver observer(observer_config(k, true, 2));
+  estimation::EkfSlam filter(filter_at_pose());
+  CHECK_TRUE(observer.observe(frame, filter).frame_ok);
+  CHECK(filter.landmark_count() >= 2);
+  const double e = worst_landmark_error_m(filter, truth);
+  CHECK_TEXT(e >= 0.0 && e < 0.01, "decimated: a landmark more than 1 cm off its true line");
+  LONGS_EQUAL(1, loop::floor_decimation(640));
+  LONGS_EQUAL(2, loop::floor_decimation(1280));
+  CHECK_THROWS(std::invalid_argument, loop::FloorObserver(observer_config(k, true, 0)));
 }

@@ -134,3 +134,40 @@ TEST(UndistortMap, RefusesADegenerateCamera) {
   k = webcam_lens(0, 120);
   CHECK_THROWS(std::invalid_argument, vision::UndistortMap(k, 255));
 }
+
+TEST(UndistortMap, DecimationByTwoIsTheBlockMeanAndItsCameraIsTheDecimatedPinhole) {
+  // No distortion: the 2x map of a frame is cv::resize(INTER_AREA) by 1/2.
+  CameraIntrinsics pinhole = floor_test::floor_camera(640, 480);
+  cv::Mat src(480, 640, CV_8UC1);
+  cv::randu(src, 0, 256);
+  const vision::UndistortMap half(pinhole, 255, 2);
+  LONGS_EQUAL(320, half.width_px());
+  LONGS_EQUAL(240, half.height_px());
+  cv::Mat ours(240, 320, CV_8UC1), ref;
+  CHECK_TRUE(half.apply(src, ours));
+  cv::resize(src, ref, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
+  cv::Mat d;
+  cv::absdiff(ours, ref, d);
+  double max_d = 0.0;
+  cv::minMaxLoc(d, nullptr, &max_d);
+  CHECK(max_d <= 1.0);
+  // With a lens: the decimated undistorted frame is the decimated pinhole camera's rendering.
+  const CameraIntrinsics k = webcam_lens(640, 480);
+  const CameraIntrinsics small = vision::decimated_pinhole(k, 2);
+  LONGS_EQUAL(320, small.width_px);
+  DOUBLES_EQUAL(k.fx / 2, small.fx, 1e-12);
+  DOUBLES_EQUAL((k.cx - 0.5) / 2, small.cx, 1e-12);
+  const Eigen::Vector3d full = vision::decimation_matrix(2) * Eigen::Vector3d(small.cx, small.cy, 1.0);
+  DOUBLES_EQUAL(k.cx, full.x(), 1e-12);  // the principal points agree
+  const Eigen::Isometry3d T = floor_test::T_world_robot(1.5, 0.7, 30.0);
+  const auto lines = floor_test::thesis_floor_lines();
+  const auto look = floor_test::thesis_floor_appearance();
+  const cv::Mat distorted = floor_test::render_floor_gray(k, T, lines, look, 0.0);
+  const cv::Mat truth = floor_test::render_floor_gray(small, T, lines, look, 0.0);
+  const vision::UndistortMap map(k, 255, 2);
+  cv::Mat undistorted(240, 320, CV_8UC1);
+  CHECK_TRUE(map.apply(distorted, undistorted));
+  CHECK(mean_abs_diff(undistorted, truth) < 2.0);
+  CHECK_THROWS(std::invalid_argument, vision::UndistortMap(k, 255, 0));
+  CHECK_THROWS(std::invalid_argument, vision::UndistortMap(k, 255, 9));
+}

@@ -45,6 +45,11 @@ struct FloorObserverConfig {
   // its pinhole part (same fx, fy, cx, cy) before the threshold; width and
   // height are taken from width_px, height_px. All zero: used as it comes.
   CameraIntrinsics lens{};
+  // Work on a copy decimated by this factor (1 = the frame itself): the map
+  // (UndistortMap) samples each d x d block's centre; H_floor_image stays in
+  // full-resolution undistorted pixels and hough_votes counts full-resolution
+  // pixels (both are scaled inside). floor_decimation() is the loop's choice.
+  int decimation = 1;
   vision::FloorLineNoise noise{};
 };
 
@@ -56,6 +61,10 @@ struct FloorObservation {
   std::size_t hough_dropped = 0;
   bool frame_ok = false;  // false: wrong size/type, nothing done
 };
+
+// The loop's decimation for a floor camera: 2 above 640 px wide (a
+// 1280x720 webcam frame is processed at 640x360), else 1.
+int floor_decimation(int width_px) noexcept;
 
 // A Hough threshold for a camera: a joint crossing a third of the image's smaller side.
 int default_hough_votes(int width_px, int height_px) noexcept;
@@ -82,10 +91,11 @@ class FloorObserver {
 
  private:
   FloorObserverConfig config_;
+  FloorObserverConfig work_;  // at the processing size: decimated size, votes and homography
   vision::HoughDetector hough_;
   vision::HoughLines lines_{};
   cv::Mat binary_;
-  std::optional<vision::UndistortMap> undistort_;  // a distorted lens only
+  std::optional<vision::UndistortMap> undistort_;  // a distorted lens or a decimation only
   cv::Mat undistorted_;
 };
 

@@ -12,6 +12,14 @@
 // `fill` (cv::BORDER_CONSTANT): choose a value the next step ignores (bright
 // for dark joints). A row range limits the work to the rows a pipeline needs.
 //
+// Decimation d (1, 2, 3 ...): the output is (width / d) x (height / d), pixel
+// (u', v') sampling the full-resolution position (d u' + (d - 1) / 2, d v' +
+// (d - 1) / 2), i.e. the centre of its d x d block (for d = 2 the bilinear
+// sample there is the block's mean). Its pinhole camera is decimated_pinhole();
+// decimation_matrix() maps its pixels to full-resolution pixels. Without
+// distortion the map is a plain decimation (a large webcam frame for a
+// pipeline that does not need every pixel).
+//
 // Memory: 6 bytes per pixel (source column and row as int16, the 1/32 fraction
 // pair as uint16) plus a 4 KiB weight table: 1.8 MiB at 640x480, 5.5 MiB at
 // 1280x720. The constructor allocates and throws std::invalid_argument on a
@@ -23,6 +31,7 @@
 #include <cstdint>
 #include <vector>
 
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 
 #include "coopnav/common/camera_model.hpp"
@@ -35,20 +44,29 @@ bool has_lens_distortion(const CameraIntrinsics& k) noexcept;
 // `k` without its distortion: the pinhole camera an undistorted frame comes from.
 CameraIntrinsics pinhole_part(const CameraIntrinsics& k) noexcept;
 
+// The pinhole camera of a frame decimated by d from `k`'s pinhole part:
+// fx / d, fy / d, (cx - (d - 1) / 2) / d, (cy - (d - 1) / 2) / d, size / d.
+CameraIntrinsics decimated_pinhole(const CameraIntrinsics& k, int decimation) noexcept;
+
+// Decimated pixel (u', v', 1) -> full-resolution pixel: [[d, 0, (d-1)/2], [0, d, (d-1)/2], [0, 0, 1]].
+Eigen::Matrix3d decimation_matrix(int decimation) noexcept;
+
 class UndistortMap {
  public:
-  UndistortMap(const CameraIntrinsics& k, std::uint8_t fill);
+  // decimation in [1, 8]; throws std::invalid_argument otherwise.
+  UndistortMap(const CameraIntrinsics& k, std::uint8_t fill, int decimation = 1);
 
   // src: CV_8UC1 distorted frame of the camera's size; dst: CV_8UC1 of the
-  // same size, already allocated, not src. Rows [row_begin, row_end) of dst
+  // output size (the camera's / decimation), already allocated, not src. Rows [row_begin, row_end) of dst
   // are written (clamped to the image). False (nothing written) on a wrong
   // type or size.
   bool apply(const cv::Mat& src, cv::Mat& dst, int row_begin = 0, int row_end = 1 << 30) const noexcept;
 
-  int width_px() const noexcept { return width_; }
+  int width_px() const noexcept { return width_; }  // output
   int height_px() const noexcept { return height_; }
 
  private:
+  int src_width_ = 0, src_height_ = 0;
   int width_ = 0, height_ = 0;
   std::uint8_t fill_ = 0;
   std::vector<std::int16_t> x0_, y0_;                            // top-left source neighbour of each output pixel
