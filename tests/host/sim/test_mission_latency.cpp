@@ -18,14 +18,13 @@ using namespace coopnav::sim;
 
 namespace {
 
-telemetry::MissionSummary run_curve90(std::int64_t frame_age_ns) {
+telemetry::MissionSummary run_aged(const char* name, std::int64_t frame_age_ns) {
   MissionRunOptions o;
   o.seed = 1;
-  o.scenario_name = "curve90";
+  o.scenario_name = name;
   o.record_every_cycles = 10;
   o.frame_age_ns = frame_age_ns;
-  const telemetry::MissionSummary s =
-      run_mission(mission_test::bundled("curve90"), mission_test::sim_config(), o).summary;
+  const telemetry::MissionSummary s = run_mission(mission_test::bundled(name), mission_test::sim_config(), o).summary;
   std::printf(
       "\n%s frame age %.0f ms: completed %d, heading %.2f deg, final %.3f m, marker lost max %.2f s, map "
       "rho error max %.4f m, alpha %.3f deg, overruns %llu",
