@@ -7,6 +7,9 @@
 
 #include <cerrno>
 #include <cstdint>
+#include <utility>
+
+#include "v4l2_ioctl.hpp"
 
 namespace coopnav::camera {
 
@@ -14,20 +17,12 @@ namespace {
 
 constexpr std::uint32_t kMaxEntries = 64;
 
-int xioctl(int fd, unsigned long request, void* arg) {
-  int r = 0;
-  do {
-    r = ::ioctl(fd, request, arg);
-  } while (r < 0 && errno == EINTR);
-  return r;
-}
+using detail::xioctl;
 
-std::string fourcc_text(std::uint32_t f) {
-  std::string s;
-  for (int i = 0; i < 4; ++i) {
-    const char c = static_cast<char>((f >> (8 * i)) & 0xFFU);
-    if (c != ' ') s += (c >= 0x20 && c < 0x7F) ? c : '?';
-  }
+// The fourcc without its padding spaces ("Y8  " -> "Y8").
+std::string fourcc_name(std::uint32_t f) {
+  std::string s = detail::fourcc_text(f);
+  while (!s.empty() && s.back() == ' ') s.pop_back();
   return s;
 }
 
@@ -63,7 +58,7 @@ std::vector<OfferedFormat> list_offered_formats(const std::string& device) {
     d.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
     if (xioctl(fd, VIDIOC_ENUM_FMT, &d) != 0) break;
     OfferedFormat f;
-    f.fourcc = fourcc_text(d.pixelformat);
+    f.fourcc = fourcc_name(d.pixelformat);
     f.description = reinterpret_cast<const char*>(d.description);
     f.sizes = sizes_of(fd, d.pixelformat);
     out.push_back(std::move(f));

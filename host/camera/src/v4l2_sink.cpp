@@ -12,6 +12,7 @@
 #include <string>
 
 #include "coopnav/camera/frame_convert.hpp"
+#include "v4l2_ioctl.hpp"
 
 namespace coopnav::camera {
 
@@ -19,22 +20,8 @@ namespace {
 
 std::string errno_text(int e) { return std::string(" (") + std::strerror(e) + ")"; }
 
-std::string fourcc_text(std::uint32_t f) {
-  std::string s;
-  for (int i = 0; i < 4; ++i) {
-    const char c = static_cast<char>((f >> (8 * i)) & 0xFFU);
-    s += (c >= 0x20 && c < 0x7F) ? c : '?';
-  }
-  return s;
-}
-
-int xioctl(int fd, unsigned long request, void* arg) {
-  int r = 0;
-  do {
-    r = ::ioctl(fd, request, arg);
-  } while (r < 0 && errno == EINTR);
-  return r;
-}
+using detail::fourcc_text;
+using detail::xioctl;
 
 }  // namespace
 
