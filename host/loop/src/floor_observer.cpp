@@ -51,6 +51,8 @@ FloorObserver::FloorObserver(const FloorObserverConfig& config)
     throw std::invalid_argument("floor observer: threshold must be 0..255");
   }
   binary_.create(work_.height_px, work_.width_px, CV_8UC1);
+  // A joint's width in pixels grows with the resolution: the band with it (5 px at 160 px wide).
+  refine_band_px_ = kLineRefineBandPx * std::max(1.0, work_.width_px / 160.0);
   if (vision::has_lens_distortion(config.lens) || config.decimation > 1) {
     CameraIntrinsics k = config.lens;
     if (!vision::has_lens_distortion(k)) k = {1.0, 1.0, 0.0, 0.0};  // a plain decimation: any pinhole
@@ -78,7 +80,7 @@ FloorObservation FloorObserver::observe(const cv::Mat& frame, estimation::EkfSla
   filter.begin_frame();  // footnote 5: one update per line per frame
   for (std::size_t i = 0; i < lines_.lines.size(); ++i) {
     double rho_px = lines_.lines[i].rho_px, theta_rad = lines_.lines[i].theta_rad;
-    vision::refine_line(binary_, kLineRefineBandPx, rho_px, theta_rad);
+    vision::refine_line(binary_, refine_band_px_, rho_px, theta_rad);
     // §3.4.2: two image points of the line -> floor of M -> (ρM, αM).
     Eigen::Vector2d p0, p1;
     vision::RobotFloorLine line;

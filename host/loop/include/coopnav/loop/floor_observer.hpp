@@ -33,7 +33,7 @@
 
 namespace coopnav::loop {
 
-inline constexpr double kLineRefineBandPx = 5.0;  // half-width of the refinement band
+inline constexpr double kLineRefineBandPx = 5.0;  // half-width of the refinement band at 160 px wide
 
 struct FloorObserverConfig {
   int width_px = 160;
@@ -95,6 +95,7 @@ class FloorObserver {
   vision::HoughDetector hough_;
   vision::HoughLines lines_{};
   cv::Mat binary_;
+  double refine_band_px_ = kLineRefineBandPx;      // scaled with the processing width
   std::optional<vision::UndistortMap> undistort_;  // a distorted lens or a decimation only
   cv::Mat undistorted_;
 };
