@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "coopnav/loop/odometry_history.hpp"
 #include "coopnav/vision/floor_lines.hpp"
 #include "coopnav/vision/image_line.hpp"
 #include "coopnav/vision/line_refine.hpp"
@@ -24,16 +25,50 @@ int default_hough_votes(int width_px, int height_px) noexcept {
   return std::max(10, std::min(width_px, height_px) / 3);
 }
 
-FloorObserver::FloorObserver(const FloorObserverConfig& config) : config_(config), hough_(floor_hough_config(config)) {
+int floor_decimation(int width_px) noexcept { return width_px > 640 ? 2 : 1; }
+
+namespace {
+
+// The configuration at the processing size (see FloorObserverConfig::decimation).
+FloorObserverConfig work_config(const FloorObserverConfig& c) {
+  if (c.decimation < 1 || c.decimation > 8 || c.width_px / std::max(1, c.decimation) < 8 ||
+      c.height_px / std::max(1, c.decimation) < 8) {
+    throw std::invalid_argument("floor observer: decimation must be 1..8 and leave at least 8x8 pixels");
+  }
+  FloorObserverConfig w = c;
+  w.width_px = c.width_px / c.decimation;
+  w.height_px = c.height_px / c.decimation;
+  w.hough_votes = std::max(1, c.hough_votes / c.decimation);
+  w.H_floor_image = c.H_floor_image * vision::decimation_matrix(c.decimation);
+  return w;
+}
+
+}  // namespace
+
+FloorObserver::FloorObserver(const FloorObserverConfig& config)
+    : config_(config), work_(work_config(config)), hough_(floor_hough_config(work_)) {
   if (config.threshold < 0 || config.threshold > 255) {
     throw std::invalid_argument("floor observer: threshold must be 0..255");
   }
-  binary_.create(config.height_px, config.width_px, CV_8UC1);
+  binary_.create(work_.height_px, work_.width_px, CV_8UC1);
+  // A joint's width in pixels grows with the resolution: the band with it (5 px at 160 px wide).
+  refine_band_px_ = kLineRefineBandPx * std::max(1.0, work_.width_px / 160.0);
+  if (vision::has_lens_distortion(config.lens) || config.decimation > 1) {
+    CameraIntrinsics k = config.lens;
+    if (!vision::has_lens_distortion(k)) k = {1.0, 1.0, 0.0, 0.0};  // a plain decimation: any pinhole
+    k.width_px = config.width_px;
+    k.height_px = config.height_px;
+    undistort_.emplace(k, std::uint8_t{255}, config.decimation);  // outside the frame: bright, never a dark joint
+    undistorted_.create(work_.height_px, work_.width_px, CV_8UC1);
+  }
 }
 
-FloorObservation FloorObserver::observe(const cv::Mat& gray, estimation::EkfSlam& filter) noexcept {
+FloorObservation FloorObserver::observe(const cv::Mat& frame, estimation::EkfSlam& filter,
+                                        const coopnav::Pose2D& motion_since_frame) noexcept {
   FloorObservation o;
-  if (gray.type() != CV_8UC1 || gray.cols != config_.width_px || gray.rows != config_.height_px) return o;
+  if (frame.type() != CV_8UC1 || frame.cols != config_.width_px || frame.rows != config_.height_px) return o;
+  if (undistort_ && !undistort_->apply(frame, undistorted_)) return o;
+  const cv::Mat& gray = undistort_ ? undistorted_ : frame;
   vision::ThresholdConfig tc;
   tc.threshold = config_.threshold;
   tc.polarity = vision::Polarity::kDarkIsSet;
@@ -45,19 +80,20 @@ FloorObservation FloorObserver::observe(const cv::Mat& gray, estimation::EkfSlam
   filter.begin_frame();  // footnote 5: one update per line per frame
   for (std::size_t i = 0; i < lines_.lines.size(); ++i) {
     double rho_px = lines_.lines[i].rho_px, theta_rad = lines_.lines[i].theta_rad;
-    vision::refine_line(binary_, kLineRefineBandPx, rho_px, theta_rad);
+    vision::refine_line(binary_, refine_band_px_, rho_px, theta_rad);
     // §3.4.2: two image points of the line -> floor of M -> (ρM, αM).
     Eigen::Vector2d p0, p1;
     vision::RobotFloorLine line;
     if (!vision::clip_line_to_image(rho_px, theta_rad, gray.cols, gray.rows, p0, p1) ||
-        vision::image_line_to_robot_floor(config_.H_floor_image, rho_px, theta_rad, gray.cols, gray.rows, line) !=
+        vision::image_line_to_robot_floor(work_.H_floor_image, rho_px, theta_rad, gray.cols, gray.rows, line) !=
             vision::LineConversionStatus::kOk) {
       ++o.conversions_rejected;
       continue;
     }
-    const Eigen::Matrix2d Q = vision::floor_line_covariance(config_.H_floor_image, p0, p1, line, config_.noise);
+    Eigen::Matrix2d Q = vision::floor_line_covariance(work_.H_floor_image, p0, p1, line, config_.noise);
+    const estimation::Line2D z = transport_line({line.rho_m, line.alpha_rad}, motion_since_frame, Q);
     ++o.lines_used;
-    switch (filter.process_line({{line.rho_m, line.alpha_rad}, Q})) {  // Eq. 3.21 measurement
+    switch (filter.process_line({z, Q})) {  // Eq. 3.21 measurement
       case estimation::LineOutcome::kUpdated: ++o.updates; break;
       case estimation::LineOutcome::kNewLandmark: ++o.new_landmarks; break;
       default: ++o.rejected; break;
