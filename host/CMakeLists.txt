@@ -1,5 +1,5 @@
 # Host modules. Each is a library (coopnav_<module>) that registers itself with
 # coopnav_register_host_module(); app/ builds the coopnav executable.
 coopnav_add_present_subdirectories(
-  common can vision estimation pose calibration navigation ir camera rt telemetry loop runner sim
+  common can boot vision estimation pose calibration navigation ir camera rt telemetry loop runner sim
   app)

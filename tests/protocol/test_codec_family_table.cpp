@@ -4,6 +4,7 @@
 #include <cstring>
 #include <set>
 #include <string>
+#include <string_view>
 
 #include "codec_test_support.hpp"
 
@@ -27,7 +28,8 @@ TEST(ProtocolFamilies, IdsFollowTheFunctionNodeScheme) {
       }
     }
   });
-  LONGS_EQUAL(3, families);  // WheelVelocityCmd, WheelOdometry, Heartbeat
+  // WheelVelocityCmd, WheelOdometry, Heartbeat and the bootloader's seven (BootCommand ... BootReadData)
+  LONGS_EQUAL(10, families);
 }
 
 TEST(ProtocolFamilies, NodeConstantsAddressTheirBoards) {
@@ -82,12 +84,17 @@ TEST(ProtocolTable, IdsAreSortedUniqueStandardAndOutsideCanopen) {
   STRCMP_EQUAL("EMERGENCY_STOP", kMessages[0].name);
 }
 
-TEST(ProtocolTable, BootloaderRangeIsFreeOfApplicationMessages) {
+TEST(ProtocolTable, BootloaderRangeHoldsOnlyBootloaderMessages) {
   LONGS_EQUAL(0x680, kBootloaderIdMin);
   LONGS_EQUAL(0x6FF, kBootloaderIdMax);
+  int boot_messages = 0;
   for (const MessageInfo& info : kMessages) {
-    CHECK_TEXT(info.id < kBootloaderIdMin || info.id > kBootloaderIdMax, info.name);
+    const bool inside = info.id >= kBootloaderIdMin && info.id <= kBootloaderIdMax;
+    const bool boot = std::string_view(info.name).substr(0, 5) == "BOOT_";
+    CHECK_TEXT(inside == boot, info.name);
+    boot_messages += boot ? 1 : 0;
   }
+  CHECK(boot_messages > 0);
 }
 
 TEST(ProtocolTable, FindMessageReturnsEachRow) {

@@ -115,6 +115,9 @@ TEST(DbcgenRejects, FlagsThatAreNotSingleBits) { expect_rejected("flags_not_sing
 TEST(DbcgenRejects, ValueTableOfUnknownMessage) { expect_rejected("unknown_message.dbc", 8, "message id 300"); }
 TEST(DbcgenRejects, SemicolonInComment) { expect_rejected("semicolon_in_comment.dbc", 8, "may not contain ';'"); }
 TEST(DbcgenRejects, IdInTheBootloaderRange) { expect_rejected("bootloader_id.dbc", 5, "reserved for the bootloader"); }
+TEST(DbcgenRejects, BootloaderMessageOutsideItsRange) {
+  expect_rejected("bootloader_name_outside.dbc", 5, "needs an id in the bootloader range");
+}
 TEST(DbcgenRejects, MultiplexedSignal) { expect_rejected("multiplexed.dbc", 6, "multiplexed signals"); }
 
 TEST(DbcgenRejects, EveryFileInTheBadFolder) {

@@ -14,6 +14,8 @@ MAX_STANDARD_ID = 0x7FF
 # CANopen keeps these free: NMT (0x000) and NMT error control / heartbeat (0x700-0x77F).
 CANOPEN_RESERVED = ((0x000, 0x000), (0x700, 0x77F))
 MAX_DLC = 8
+# Messages of the bootloader protocol: the only ones allowed in the bootloader id range.
+BOOTLOADER_PREFIX = "BOOT_"
 _EPS = 1e-6
 
 
@@ -196,9 +198,14 @@ def _check_bootloader_range(db: Database) -> None:
         raise DbcError(db.path, db.bootloader_line, f"bootloader id range 0x{low:03X}-0x{high:03X} must be "
                        "a non-empty range of 11-bit ids above 0")
     for msg in db.messages:
-        if low <= msg.frame_id <= high:
+        inside = low <= msg.frame_id <= high
+        if inside and not msg.name.startswith(BOOTLOADER_PREFIX):
             raise DbcError(db.path, msg.line, f"message {msg.name}: id 0x{msg.frame_id:03X} is inside the range "
-                           f"0x{low:03X}-0x{high:03X} reserved for the bootloader (CoopnavBootloaderIdMin/Max)")
+                           f"0x{low:03X}-0x{high:03X} reserved for the bootloader (CoopnavBootloaderIdMin/Max); "
+                           f"only bootloader messages, named {BOOTLOADER_PREFIX}*, may use it")
+        if not inside and msg.name.startswith(BOOTLOADER_PREFIX):
+            raise DbcError(db.path, msg.line, f"message {msg.name}: a bootloader message ({BOOTLOADER_PREFIX}*) "
+                           f"needs an id in the bootloader range 0x{low:03X}-0x{high:03X}, not 0x{msg.frame_id:03X}")
 
 
 def validate(db: Database) -> Database:
