@@ -17,6 +17,9 @@ constexpr std::uint32_t kBootloaderLastId = 0x6FFu;
 constexpr std::uint32_t kSystemRangeId = 0x000u;
 constexpr std::uint32_t kCommandRangeId = 0x100u;
 constexpr std::uint32_t kRangeMask = 0x7E0u;
+// BOOT_DISCOVER (0x680) and BOOT_CMD for nodes 1-3 (0x681-0x683).
+constexpr std::uint32_t kServiceMask = 0x7FCu;
+static_assert((proto::BootCommand::kIds[2] & kServiceMask) == proto::BootDiscover::kId);
 
 RxKind from_status(proto::DecodeStatus status) noexcept {
   switch (status) {
@@ -52,6 +55,10 @@ RxMessage classify_frame(const CanFrame& frame, std::uint8_t node_id) noexcept {
   }
   if (!frame.is_standard_data() || frame.is_remote() || frame.is_error() || frame.is_extended()) {
     message.kind = RxKind::kBadNotClassic;
+    return message;
+  }
+  if (frame.id == proto::BootDiscover::kId || frame.id == proto::BootCommand::id_for_node(node_id)) {
+    message.kind = frame.dlc == proto::find_message(frame.id)->dlc ? RxKind::kService : RxKind::kBadDlc;
     return message;
   }
   switch (frame.id) {
@@ -123,6 +130,7 @@ RxMessage classify_frame(const CanFrame& frame, std::uint8_t node_id) noexcept {
 void rx_filters(CanFilter (&filters)[kRxFilterCount]) noexcept {
   filters[0] = CanFilter{kSystemRangeId, kRangeMask};
   filters[1] = CanFilter{kCommandRangeId, kRangeMask};
+  filters[2] = CanFilter{proto::BootDiscover::kId, kServiceMask};
 }
 
 bool encode_wheel_odometry(std::uint8_t node_id, const WheelOdometry& odometry, CanFrame& out) noexcept {

@@ -28,6 +28,12 @@ BoardRunner::BoardRunner(const BoardOptions& options, CanPort& can) : options_(o
 
 BoardRunner::~BoardRunner() = default;
 
+void BoardRunner::attach_service(ServiceEndpoint* service) noexcept {
+  service_ = service;
+  if (wheel_) wheel_->attach_service(service);
+  if (pantilt_) pantilt_->attach_service(service);
+}
+
 BoardState BoardRunner::state() const noexcept { return wheel_ ? wheel_->state() : pantilt_->state(); }
 
 void BoardRunner::step() noexcept {
@@ -56,6 +62,7 @@ void BoardRunner::run(double duration_s) noexcept {
     if (tick_.wait_next() == hal::TickStatus::kStopped) break;
     if (tick_.last_lateness_ns() > stats_.max_lateness_ns) stats_.max_lateness_ns = tick_.last_lateness_ns();
     step();
+    if (service_ != nullptr && service_->request() != ServiceRequest::kNone) break;
   }
   watchdog_.disarm();
   stats_.missed_deadlines = tick_.missed_ticks();

@@ -26,6 +26,7 @@
 #include "coopnav/firmware/core/periodic.hpp"
 #include "coopnav/firmware/core/protocol_io.hpp"
 #include "coopnav/firmware/core/rx_counters.hpp"
+#include "coopnav/firmware/core/service_endpoint.hpp"
 #include "coopnav/firmware/hal/can.hpp"
 #include "coopnav/firmware/hal/watchdog.hpp"
 
@@ -66,6 +67,8 @@ class BoardBase {
   const RxCounters& rx_counters() const noexcept { return rx_; }
   std::uint64_t ticks() const noexcept { return ticks_; }
   std::uint64_t tx_failures() const noexcept { return tx_failures_; }
+  // The BOOT_* service (identity, enter bootloader, configuration); null: none.
+  void attach_service(ServiceEndpoint* service) noexcept { service_ = service; }
 
  protected:
   BoardBase(hal::CanPort& can, hal::Watchdog& watchdog, std::uint32_t status_period_ticks) noexcept
@@ -106,6 +109,7 @@ class BoardBase {
   std::uint64_t ticks_ = 0;
   std::uint64_t tx_failures_ = 0;
   std::uint64_t bus_off_events_seen_ = 0;
+  ServiceEndpoint* service_ = nullptr;
 
  private:
   Board& self() noexcept { return static_cast<Board&>(*this); }
@@ -116,7 +120,11 @@ class BoardBase {
       if (can_.receive(frame, 0) != CanStatus::kOk) return;
       const RxMessage message = classify_frame(frame, self().node_id());
       rx_.count(message.kind);
-      if (!is_bad(message.kind)) handle(message);
+      if (message.kind == RxKind::kService) {
+        if (service_ != nullptr) service_->handle(frame, ticks_, error_flags_);
+      } else if (!is_bad(message.kind)) {
+        handle(message);
+      }
     }
   }
 

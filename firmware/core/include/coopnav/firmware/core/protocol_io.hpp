@@ -22,6 +22,7 @@ enum class RxKind : std::uint8_t {
   kHostHeartbeat,   // HOST_HEARTBEAT
   kWheelVelocity,   // the velocity command for this wheel node
   kPanTiltCommand,  // PANTILT_CMD (pan-tilt node)
+  kService,         // BOOT_DISCOVER or this node's BOOT_CMD: for the ServiceEndpoint
   kBusError,        // an error frame of the port (SocketCAN CAN_ERR_FLAG): bus status, not a bad frame
   // Bad frames: counted, never acted on.
   kBadNotClassic,  // extended id or remote frame
@@ -47,9 +48,10 @@ struct RxMessage {
 RxMessage classify_frame(const CanFrame& frame, std::uint8_t node_id) noexcept;
 
 // Acceptance filters that pass every frame a board may act on, and the rest
-// of the host-to-board id ranges (so unknown ids there are seen and counted).
+// of the host-to-board id ranges (so unknown ids there are seen and counted),
+// and BOOT_DISCOVER plus the BOOT_CMD family (0x680-0x683).
 // Writes at most kRxFilterCount filters. Ids outside never reach the core.
-inline constexpr std::uint8_t kRxFilterCount = 2;
+inline constexpr std::uint8_t kRxFilterCount = 3;
 void rx_filters(CanFilter (&filters)[kRxFilterCount]) noexcept;
 
 struct WheelOdometry {

@@ -43,6 +43,10 @@ class BoardRunner {
   // Paces step() at 1 kHz; returns after duration_s (0: until request_stop()).
   void run(double duration_s) noexcept;
   void request_stop() noexcept { tick_.request_stop(); }
+  // Hands the board's BOOT_* frames to `service` (which must outlive the
+  // runner); run() then also returns once the service holds a request
+  // (ENTER_BOOTLOADER, RESET): the port's "reset".
+  void attach_service(ServiceEndpoint* service) noexcept;
 
   const TickStats& stats() const noexcept { return stats_; }
   BoardState state() const noexcept;
@@ -60,6 +64,7 @@ class BoardRunner {
   std::unique_ptr<plant::PanTiltPlant> pantilt_plant_;
   std::unique_ptr<WheelBoard> wheel_;
   std::unique_ptr<PanTiltBoard> pantilt_;
+  const ServiceEndpoint* service_ = nullptr;
   TickStats stats_{};
   double sum_ns_ = 0.0;
 };
