@@ -70,8 +70,10 @@ int config_main(int argc, char** argv) {
     return app::kExitFailed;
   }
   if (identity->in_bootloader) {
-    std::fprintf(stderr, "coopnav board-config: error: node %d is in its bootloader; the configuration is served by "
-                         "the application\n", node);
+    std::fprintf(stderr,
+                 "coopnav board-config: error: node %d is in its bootloader; the configuration is served by "
+                 "the application\n",
+                 node);
     return app::kExitFailed;
   }
   auto run = [&](BootOpcode opcode, std::uint8_t key, std::uint32_t value) {

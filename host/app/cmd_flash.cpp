@@ -17,8 +17,8 @@ using namespace coopnav;
 void draw_progress(std::uint32_t done, std::uint32_t total) {
   const int width = 40;
   const int filled = total == 0 ? width : static_cast<int>(static_cast<std::uint64_t>(done) * width / total);
-  std::fprintf(stderr, "\r[%.*s%*s] %5u / %u bytes", filled, "########################################",
-               width - filled, "", done, total);
+  std::fprintf(stderr, "\r[%.*s%*s] %5u / %u bytes", filled, "########################################", width - filled,
+               "", done, total);
   if (done == total) std::fputc('\n', stderr);
 }
 
@@ -87,7 +87,8 @@ int flash_main(int argc, char** argv) {
   try {
     const boot::FlashStats stats = client.flash(n, image, false, draw_progress);
     if (read_back) {
-      const std::uint32_t blocks = (static_cast<std::uint32_t>(image.bytes.size()) + boot::kBlockSize - 1) / boot::kBlockSize;
+      const std::uint32_t blocks =
+          (static_cast<std::uint32_t>(image.bytes.size()) + boot::kBlockSize - 1) / boot::kBlockSize;
       for (std::uint32_t b = 0; b < blocks; ++b) {
         const auto bytes = client.read_block(n, b);
         if (!std::equal(bytes.begin(), bytes.end(), image.bytes.begin() + b * boot::kBlockSize)) {

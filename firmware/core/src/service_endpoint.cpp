@@ -69,9 +69,7 @@ void ServiceEndpoint::handle(const CanFrame& frame, std::uint64_t uptime_ms, std
     case BootOpcode::kConfigSet:
       return respond(code, from_access(config_->set(cmd.param, float_of(cmd.value))), cmd.param, cmd.value);
     case BootOpcode::kConfigSave: return respond(code, from_access(config_->save()), 0, 0);
-    case BootOpcode::kConfigDefaults:
-      config_->restore_defaults();
-      return respond(code, st(BootStatus::kOk), 0, 0);
+    case BootOpcode::kConfigDefaults: config_->restore_defaults(); return respond(code, st(BootStatus::kOk), 0, 0);
     default: return respond(code, st(BootStatus::kNotSupported), 0, 0);
   }
 }

@@ -3,10 +3,12 @@
 
 #include <time.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <stdexcept>
+#include <thread>
 
 #include "coopnav/bootloader/bootloader.hpp"
 #include "coopnav/bootloader/posix/file_config_store.hpp"
@@ -38,10 +40,11 @@ const char* page_state_name(ConfigPageState state) {
 
 const char* posix_boot_usage() noexcept {
   return "usage: coopnav-bootloader --type wheel|pantilt --can IFACE --flash FILE --config FILE\n"
-         "                          [--node N] [--window-ms MS] [--stay] [--duration S]\n"
+         "                          [--node N] [--window-ms MS] [--watchdog-ms MS] [--stay] [--duration S]\n"
          "The board's bootloader on SocketCAN with a file-backed flash (created erased when missing)\n"
          "and configuration page. With a valid application and no host talking to it within\n"
-         "--window-ms (default 500) of a reset it runs the native board core the image names.\n";
+         "--window-ms (default 500) of a reset it runs the native board core the image names\n"
+         "(its emulated IWDG: --watchdog-ms, default 50).\n";
 }
 
 PosixBootOptions parse_posix_boot_options(int argc, char** argv, bool& help) {
@@ -70,6 +73,8 @@ PosixBootOptions parse_posix_boot_options(int argc, char** argv, bool& help) {
       options.config_path = value();
     } else if (arg == "--window-ms") {
       options.window_ms = static_cast<std::uint32_t>(std::atol(value().c_str()));
+    } else if (arg == "--watchdog-ms") {
+      options.watchdog_ms = static_cast<std::uint32_t>(std::atol(value().c_str()));
     } else if (arg == "--stay") {
       options.stay = true;
     } else if (arg == "--duration") {
@@ -87,7 +92,9 @@ PosixBootOptions parse_posix_boot_options(int argc, char** argv, bool& help) {
 int run_posix_bootloader(const PosixBootOptions& options, CanPort& port, std::atomic<bool>& stop) {
   const std::uint8_t board_type = options.type == "wheel" ? boot::kBoardWheel : boot::kBoardPanTilt;
   const std::uint64_t t0 = monotonic_ms();
-  auto expired = [&] { return options.duration_s > 0.0 && static_cast<double>(monotonic_ms() - t0) >= options.duration_s * 1000.0; };
+  auto expired = [&] {
+    return options.duration_s > 0.0 && static_cast<double>(monotonic_ms() - t0) >= options.duration_s * 1000.0;
+  };
   bool ram_flag = options.stay;
   FileConfigStore store(options.config_path);
   while (!stop.load() && !expired()) {
@@ -134,9 +141,10 @@ int run_posix_bootloader(const PosixBootOptions& options, CanPort& port, std::at
       continue;
     }
     firmware::posix::BoardOptions board;
-    board.type = board_type == boot::kBoardWheel ? firmware::posix::BoardType::kWheel
-                                                 : firmware::posix::BoardType::kPanTilt;
+    board.type =
+        board_type == boot::kBoardWheel ? firmware::posix::BoardType::kWheel : firmware::posix::BoardType::kPanTilt;
     board.can = options.can;
+    board.watchdog_ms = options.watchdog_ms;
     board.wheel = wheel_config;
     board.pantilt = pantilt_config;
     if (page != ConfigPageState::kStored) {
@@ -163,10 +171,19 @@ int run_posix_bootloader(const PosixBootOptions& options, CanPort& port, std::at
     {
       firmware::posix::BoardRunner runner(board, port);
       runner.attach_service(&service);
-      while (!stop.load() && !expired() && service.request() == firmware::ServiceRequest::kNone) {
-        runner.run(0.05);  // in slices, so SIGTERM and --duration are seen
-      }
+      // run() returns on a service request; SIGTERM and --duration stop it from here.
+      std::atomic<bool> finished{false};
+      std::thread watcher([&] {
+        while (!finished.load()) {
+          if (stop.load() || expired()) runner.request_stop();
+          std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+      });
+      runner.run(0.0);
+      finished.store(true);
+      watcher.join();
     }
+    if (service.request() == firmware::ServiceRequest::kNone) break;  // stopped
     ram_flag = service.request() == firmware::ServiceRequest::kEnterBootloader;
     std::fprintf(stderr, "coopnav-bootloader: application reset (%s)\n", ram_flag ? "enter bootloader" : "reset");
   }

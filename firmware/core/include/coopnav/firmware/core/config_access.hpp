@@ -42,7 +42,8 @@ enum class ConfigPageState : std::uint8_t { kDefaults = 0, kStored = 1, kCorrupt
 // Start-up: the stored configuration if its record is whole (magic, version,
 // size, CRC) and valid; otherwise the defaults, and the state says which.
 template <typename Config, typename Validate>
-Config load_or_defaults(const hal::ConfigStore& store, std::uint32_t magic, Validate valid, ConfigPageState& state) noexcept {
+Config load_or_defaults(const hal::ConfigStore& store, std::uint32_t magic, Validate valid,
+                        ConfigPageState& state) noexcept {
   Config config{};
   const ConfigLoadStatus status = load_config(store, magic, config);
   if (status == ConfigLoadStatus::kOk && valid(config)) {

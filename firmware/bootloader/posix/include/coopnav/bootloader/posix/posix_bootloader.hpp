@@ -24,8 +24,9 @@ struct PosixBootOptions {
   std::string flash_path;
   std::string config_path;
   std::uint32_t window_ms = 500;
-  bool stay = false;        // start as if the application had set the RAM flag
-  double duration_s = 0.0;  // 0: until SIGTERM
+  std::uint32_t watchdog_ms = 50;  // the application's emulated IWDG
+  bool stay = false;               // start as if the application had set the RAM flag
+  double duration_s = 0.0;         // 0: until SIGTERM
 };
 
 PosixBootOptions parse_posix_boot_options(int argc, char** argv, bool& help);
