@@ -18,12 +18,12 @@ void put16(std::vector<std::uint8_t>& b, std::size_t at, std::uint16_t v) { std:
 std::vector<std::uint8_t> make_elf(const std::vector<std::uint8_t>& payload, std::uint32_t paddr) {
   std::vector<std::uint8_t> elf(52 + 32, 0);
   elf[0] = 0x7F, elf[1] = 'E', elf[2] = 'L', elf[3] = 'F', elf[4] = 1, elf[5] = 1, elf[6] = 1;
-  put16(elf, 16, 2);   // ET_EXEC
-  put16(elf, 18, 40);  // EM_ARM
-  put32(elf, 28, 52);  // e_phoff
-  put16(elf, 42, 32);  // e_phentsize
-  put16(elf, 44, 1);   // e_phnum
-  put32(elf, 52, 1);   // PT_LOAD
+  put16(elf, 16, 2);                                       // ET_EXEC
+  put16(elf, 18, 40);                                      // EM_ARM
+  put32(elf, 28, 52);                                      // e_phoff
+  put16(elf, 42, 32);                                      // e_phentsize
+  put16(elf, 44, 1);                                       // e_phnum
+  put32(elf, 52, 1);                                       // PT_LOAD
   put32(elf, 56, static_cast<std::uint32_t>(elf.size()));  // p_offset
   put32(elf, 60, paddr);                                   // p_vaddr
   put32(elf, 64, paddr);                                   // p_paddr
@@ -56,18 +56,19 @@ TEST(AppImage, ElfIsLoadedByPhysicalAddress) {
 
 TEST(AppImage, WrongBoardTypeIsRefusedWithTheReason) {
   const auto image = boot::parse_image(test::make_test_image(boot::kBoardPanTilt, 1, 0, 3000), "x.bin");
-  STRCMP_CONTAINS("for a pan-tilt board, the node is a wheel board", boot::check_image(image, boot::kBoardWheel).c_str());
+  STRCMP_CONTAINS("for a pan-tilt board, the node is a wheel board",
+                  boot::check_image(image, boot::kBoardWheel).c_str());
 }
 
 TEST(AppImage, TooLargeIsRefused) {
-  const auto image =
-      boot::parse_image(test::make_test_image(boot::kBoardWheel, 1, 0, boot::kAppCapacity + 1), "x.bin");
+  const auto image = boot::parse_image(test::make_test_image(boot::kBoardWheel, 1, 0, boot::kAppCapacity + 1), "x.bin");
   STRCMP_CONTAINS("more than the 55296 bytes", boot::check_image(image, boot::kBoardWheel).c_str());
 }
 
 TEST(AppImage, LinkedAtTheWrongAddressIsRefused) {
   // An ELF linked at the flash start (a bootloader or SWD image).
-  const auto elf = boot::parse_image(make_elf(test::make_test_image(boot::kBoardWheel, 1, 0, 3000), 0x0800'0000u), "x.elf");
+  const auto elf =
+      boot::parse_image(make_elf(test::make_test_image(boot::kBoardWheel, 1, 0, 3000), 0x0800'0000u), "x.elf");
   STRCMP_CONTAINS("linked at 0x08000000", boot::check_image(elf, boot::kBoardWheel).c_str());
   // A binary whose reset vector points outside the application (linked for 0x08000000).
   auto bytes = test::make_test_image(boot::kBoardWheel, 1, 0, 3000);
@@ -78,5 +79,6 @@ TEST(AppImage, LinkedAtTheWrongAddressIsRefused) {
 TEST(AppImage, ImageWithoutIdentityIsRefused) {
   auto bytes = test::make_test_image(boot::kBoardWheel, 1, 0, 3000);
   std::memset(bytes.data() + 0x130, 0, sizeof(boot::AppIdentity));
-  STRCMP_CONTAINS("no coopnav identity", boot::check_image(boot::parse_image(bytes, "x.bin"), boot::kBoardWheel).c_str());
+  STRCMP_CONTAINS("no coopnav identity",
+                  boot::check_image(boot::parse_image(bytes, "x.bin"), boot::kBoardWheel).c_str());
 }

@@ -37,7 +37,7 @@ TEST_GROUP(BoardService) {
   fake::FakeConfigStore store;
   WheelBoard board{WheelBoardHal{can, motor, encoder, watchdog}};
   WheelConfigAccess access{store, WheelConfig{}};
-  ServiceIdentity identity{boot::kBoardWheel, 2, 5, boot::kBootloaderVersion, 0xCAFE'F00Du, 16384,
+  ServiceIdentity identity{boot::kBoardWheel,       2, 5, boot::kBootloaderVersion, 0xCAFE'F00Du, 16384,
                            ConfigPageState::kStored};
   ServiceEndpoint service{can, kNodeWheelLeft, identity, &access};
 

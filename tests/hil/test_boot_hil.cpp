@@ -55,9 +55,10 @@ struct Files {
 struct Board {
   Board(const VcanInterface& vcan, const Files& files) : vcan_(vcan), files_(files) {}
   void power_on() {
-    process = std::make_unique<ChildProcess>(std::vector<std::string>{
-        COOPNAV_BOOTLOADER_EXE, "--type", "wheel", "--can", vcan_.name(), "--node", "1", "--flash",
-        files_.path("flash.bin"), "--config", files_.path("config.bin"), "--window-ms", "1500", "--watchdog-ms", "5000"});
+    process = std::make_unique<ChildProcess>(
+        std::vector<std::string>{COOPNAV_BOOTLOADER_EXE, "--type", "wheel", "--can", vcan_.name(), "--node", "1",
+                                 "--flash", files_.path("flash.bin"), "--config", files_.path("config.bin"),
+                                 "--window-ms", "1500", "--watchdog-ms", "5000"});
     if (!process->wait_for_output("coopnav-bootloader: node", 30s)) FAIL("the bootloader did not start");
   }
   void power_cut() {

@@ -284,7 +284,7 @@ void Bootloader::send_identity(std::uint32_t now_ms) noexcept {
   if (encode(identity, config_.node_id, frame) == proto::EncodeStatus::kOk) send_frame(frame);
   proto::BootIdentityExt ext;
   ext.git_hash = app_.valid ? app_.metadata.identity.git_hash : 0;
-  ext.uptime_s = static_cast<double>(static_cast<std::uint32_t>(now_ms - start_ms_)) / 1000.0;
+  ext.uptime_ms = static_cast<std::uint32_t>(now_ms - start_ms_);
   if (encode(ext, config_.node_id, frame) == proto::EncodeStatus::kOk) send_frame(frame);
 }
 

@@ -90,7 +90,7 @@ void ServiceEndpoint::send_identity(std::uint64_t uptime_ms, std::uint8_t error_
   if (encode(identity, node_id_, frame) == proto::EncodeStatus::kOk) can_.send(frame, 0);
   proto::BootIdentityExt ext;
   ext.git_hash = identity_.git_hash;
-  ext.uptime_s = static_cast<double>(static_cast<std::uint32_t>(uptime_ms)) * 0.001;
+  ext.uptime_ms = static_cast<std::uint32_t>(uptime_ms);
   if (encode(ext, node_id_, frame) == proto::EncodeStatus::kOk) can_.send(frame, 0);
 }
 

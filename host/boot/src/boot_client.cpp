@@ -50,7 +50,7 @@ bool absorb_identity(const CanFrame& frame, std::map<std::uint8_t, NodeIdentity>
     NodeIdentity& n = nodes[node];
     n.node = node;
     n.git_hash = ext.git_hash;
-    n.uptime_s = ext.uptime_s;
+    n.uptime_s = static_cast<double>(ext.uptime_ms) * 1e-3;
     n.has_ext = true;
     return true;
   }

@@ -2,9 +2,11 @@
 // core on bxCAN, TIM2 encoder, TIM3 H-bridge PWM, SysTick 1 kHz and the IWDG.
 //
 // Configuration: the record in the flash CONFIG page; an erased page means
-// the built-in defaults (node 1, WheelConfig{}); a corrupt record latches
-// FAULT with the invalid-configuration flag.
+// the built-in defaults (node 1, WheelConfig{}); a corrupt or invalid record
+// too, reported as such in BOOT_IDENTITY (ConfigState CORRUPT_DEFAULTS).
+#include "app_service.hpp"
 #include "bxcan.hpp"
+#include "coopnav/firmware/core/config_access.hpp"
 #include "coopnav/firmware/core/config_record.hpp"
 #include "coopnav/firmware/core/wheel_board.hpp"
 #include "system_devices.hpp"
@@ -27,23 +29,38 @@ firmware::WheelBoard g_board{firmware::WheelBoardHal{g_can, g_motor, g_encoder, 
 
 }  // namespace
 
+// The image's identity, found by the bootloader and `coopnav flash` (linker
+// section .app_identity, right after the vector table).
+extern "C" __attribute__((section(".app_identity"), used))
+const boot::AppIdentity coopnav_app_identity{boot::AppIdentity::kMagic0,
+                                             boot::kBoardWheel,
+                                             firmware::kFirmwareVersionMajor,
+                                             firmware::kFirmwareVersionMinor,
+                                             0,
+                                             COOPNAV_GIT_HASH32,
+                                             boot::AppIdentity::kMagic1};
+
 extern "C" [[noreturn]] void board_main() {
   g_watchdog.read_reset_cause();
   g_motor.init();
   g_motor.coast();
   g_encoder.init();
   g_can.init();
-  firmware::WheelConfig config;
-  const firmware::ConfigLoadStatus loaded = firmware::load_config(g_config_store, firmware::kWheelConfigMagic, config);
-  if (loaded == firmware::ConfigLoadStatus::kOk || loaded == firmware::ConfigLoadStatus::kEmpty) {
-    g_board.configure(config, g_watchdog.caused_last_reset());
-  } else {
-    g_board.configure_failed(g_watchdog.caused_last_reset());
-  }
+  // A stored record if whole and valid; otherwise the defaults (reported in BOOT_IDENTITY).
+  firmware::ConfigPageState page = firmware::ConfigPageState::kDefaults;
+  const firmware::WheelConfig config = firmware::load_or_defaults<firmware::WheelConfig>(
+      g_config_store, firmware::kWheelConfigMagic,
+      [](const firmware::WheelConfig& c) { return validate(c) == firmware::WheelConfigStatus::kOk; }, page);
+  g_board.configure(config, g_watchdog.caused_last_reset());
+  static firmware::WheelConfigAccess access(g_config_store, config);
+  static firmware::ServiceEndpoint service(g_can, config.node_id, app_service_identity(coopnav_app_identity, page),
+                                           &access);
+  g_board.attach_service(&service);
   g_watchdog.start(kWatchdogTimeoutMs);
   g_tick.init();
   for (;;) {
     g_tick.wait_next();
     g_board.tick();
+    if (service.request() != firmware::ServiceRequest::kNone) reset_for(service.request());
   }
 }

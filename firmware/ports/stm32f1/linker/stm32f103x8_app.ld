@@ -1,10 +1,11 @@
 /* STM32F103x8 application image (64 KiB flash, 20 KiB SRAM), for coopnav.
  *
  * Flash map:
- *   0x0800 0000  8 KiB   BOOTLOADER  reserved for a CAN bootloader (not written yet)
- *   0x0800 2000 55 KiB   FLASH       this application: vector table, code, constants
+ *   0x0800 0000  8 KiB   BOOTLOADER  the CAN bootloader (firmware/bootloader/stm32f1)
+ *   0x0800 2000 54 KiB   FLASH       this application: vector table, identity record, code, constants
+ *   0x0800 F800  1 KiB   METADATA    the bootloader's record of this image (length, CRC-32), written last
  *   0x0800 FC00  1 KiB   CONFIG      the board's configuration record (one erase page)
- * The application area is 56 KiB in all (55 KiB image + its configuration page).
+ * The top 16 bytes of RAM are the bootloader's "enter the bootloader" flag.
  * The build fails when .text + .data do not fit FLASH or .data + .bss + the
  * stack reserve do not fit RAM (the linker's region checks, plus
  * cmake/check_image.cmake for the report). No heap: there is no .heap section
@@ -12,9 +13,10 @@
 MEMORY
 {
   BOOTLOADER (rx) : ORIGIN = 0x08000000, LENGTH = 8K
-  FLASH (rx)      : ORIGIN = 0x08002000, LENGTH = 55K
+  FLASH (rx)      : ORIGIN = 0x08002000, LENGTH = 54K
+  METADATA (r)    : ORIGIN = 0x0800F800, LENGTH = 1K
   CONFIG (r)      : ORIGIN = 0x0800FC00, LENGTH = 1K
-  RAM (rwx)       : ORIGIN = 0x20000000, LENGTH = 20K
+  RAM (rwx)       : ORIGIN = 0x20000000, LENGTH = 20K - 16
 }
 
 _stack_size = 2K;
@@ -30,6 +32,8 @@ SECTIONS
   .isr_vector : ALIGN(512)
   {
     KEEP(*(.isr_vector))
+    . = ALIGN(4);
+    KEEP(*(.app_identity))
   } > FLASH
 
   .text :
