@@ -239,13 +239,12 @@ TEST(BootHil, FlashBootDriveConfigureAndSurvivePowerCuts) {
     CHECK_TEXT(contains(row, "bootloader") && contains(row, "INVALID"), (std::string(cut.where) + ": " + row).c_str());
     ++tried;
     std::printf("  power cut %d (%s): back in the bootloader, no valid application\n", tried, cut.where);
+    // The next update succeeds and boots (and the next cut starts from a running application).
+    r = run_coopnav({"flash", "--can", vcan.name(), "--node", "1", v3});
+    CHECK_TEXT(r.status.success(), r.output.c_str());
+    row = boards(vcan);
+    CHECK_TEXT(contains(row, "app ") && contains(row, "3.1"), (std::string(cut.where) + ": " + row).c_str());
   }
-  std::printf("  never-bricks (HIL): %d SIGKILL cut points tried\n", tried);
-  // The next update succeeds and boots.
-  r = run_coopnav({"flash", "--can", vcan.name(), "--node", "1", v3});
-  std::printf("%s", r.output.c_str());
-  CHECK_TEXT(r.status.success(), r.output.c_str());
-  row = boards(vcan);
-  CHECK_TEXT(contains(row, "app ") && contains(row, "3.1"), row.c_str());
+  std::printf("  never-bricks (HIL): %d SIGKILL cut points tried, each followed by a successful update\n", tried);
   board.power_cut();
 }

@@ -13,7 +13,8 @@ constexpr std::uint32_t kEnterBootloaderMagic = 0xB007'10ADu;  // as firmware/bo
 
 }  // namespace
 
-firmware::ServiceIdentity app_service_identity(const boot::AppIdentity& linked, firmware::ConfigPageState state) noexcept {
+firmware::ServiceIdentity app_service_identity(const boot::AppIdentity& linked,
+                                               firmware::ConfigPageState state) noexcept {
   firmware::ServiceIdentity identity;
   identity.board_type = linked.board_type;
   identity.firmware_major = linked.firmware_major;

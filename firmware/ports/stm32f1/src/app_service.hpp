@@ -9,7 +9,8 @@
 
 namespace coopnav::stm32f1 {
 
-firmware::ServiceIdentity app_service_identity(const boot::AppIdentity& linked, firmware::ConfigPageState state) noexcept;
+firmware::ServiceIdentity app_service_identity(const boot::AppIdentity& linked,
+                                               firmware::ConfigPageState state) noexcept;
 [[noreturn]] void reset_for(firmware::ServiceRequest request) noexcept;
 
 }  // namespace coopnav::stm32f1
