@@ -14,22 +14,24 @@ ConfigAccessStatus io(hal::ConfigStoreStatus status) noexcept {
 
 }  // namespace
 
-ConfigAccessStatus WheelConfigAccess::get(std::uint8_t key, float& value) const noexcept {
+ConfigAccessStatus WheelConfigAccess::do_get(const void* self, std::uint8_t key, float& value) noexcept {
+  const auto& pending = static_cast<const WheelConfigAccess*>(self)->pending_;
   switch (key) {
-    case boot::kKeyWheelKp: value = pending_.kp_duty_per_rad_s; break;
-    case boot::kKeyWheelKi: value = pending_.ki_duty_per_rad; break;
-    case boot::kKeyWheelMaxAccel: value = pending_.max_accel_rad_s2; break;
-    case boot::kKeyWheelDutyLimit: value = pending_.duty_limit; break;
-    case boot::kKeyWheelMaxVelocity: value = pending_.max_velocity_rad_s; break;
-    case boot::kKeyWheelCommandTimeout: value = static_cast<float>(pending_.command_timeout_ms); break;
-    case boot::kKeyWheelNodeId: value = static_cast<float>(pending_.node_id); break;
+    case boot::kKeyWheelKp: value = pending.kp_duty_per_rad_s; break;
+    case boot::kKeyWheelKi: value = pending.ki_duty_per_rad; break;
+    case boot::kKeyWheelMaxAccel: value = pending.max_accel_rad_s2; break;
+    case boot::kKeyWheelDutyLimit: value = pending.duty_limit; break;
+    case boot::kKeyWheelMaxVelocity: value = pending.max_velocity_rad_s; break;
+    case boot::kKeyWheelCommandTimeout: value = static_cast<float>(pending.command_timeout_ms); break;
+    case boot::kKeyWheelNodeId: value = static_cast<float>(pending.node_id); break;
     default: return ConfigAccessStatus::kUnknownKey;
   }
   return ConfigAccessStatus::kOk;
 }
 
-ConfigAccessStatus WheelConfigAccess::set(std::uint8_t key, float value) noexcept {
-  WheelConfig next = pending_;
+ConfigAccessStatus WheelConfigAccess::do_set(void* self, std::uint8_t key, float value) noexcept {
+  auto& pending = static_cast<WheelConfigAccess*>(self)->pending_;
+  WheelConfig next = pending;
   switch (key) {
     case boot::kKeyWheelKp: next.kp_duty_per_rad_s = value; break;
     case boot::kKeyWheelKi: next.ki_duty_per_rad = value; break;
@@ -47,15 +49,23 @@ ConfigAccessStatus WheelConfigAccess::set(std::uint8_t key, float value) noexcep
     default: return ConfigAccessStatus::kUnknownKey;
   }
   if (validate(next) != WheelConfigStatus::kOk) return ConfigAccessStatus::kBadValue;
-  pending_ = next;
+  pending = next;
   return ConfigAccessStatus::kOk;
 }
 
-ConfigAccessStatus WheelConfigAccess::save() noexcept { return io(save_config(store_, kWheelConfigMagic, pending_)); }
+ConfigAccessStatus WheelConfigAccess::do_save(void* self) noexcept {
+  auto* access = static_cast<WheelConfigAccess*>(self);
+  return io(save_config(access->store_, kWheelConfigMagic, access->pending_));
+}
 
-ConfigAccessStatus PanTiltConfigAccess::get(std::uint8_t key, float& value) const noexcept {
-  const ServoCalibration& pan = pending_.servo[PanTiltConfig::kPan];
-  const ServoCalibration& tilt = pending_.servo[PanTiltConfig::kTilt];
+void WheelConfigAccess::do_defaults(void* self) noexcept {
+  static_cast<WheelConfigAccess*>(self)->pending_ = WheelConfig{};
+}
+
+ConfigAccessStatus PanTiltConfigAccess::do_get(const void* self, std::uint8_t key, float& value) noexcept {
+  const auto& pending = static_cast<const PanTiltConfigAccess*>(self)->pending_;
+  const ServoCalibration& pan = pending.servo[PanTiltConfig::kPan];
+  const ServoCalibration& tilt = pending.servo[PanTiltConfig::kTilt];
   switch (key) {
     case boot::kKeyPanMin: value = pan.min_angle_rad; break;
     case boot::kKeyPanMax: value = pan.max_angle_rad; break;
@@ -63,14 +73,15 @@ ConfigAccessStatus PanTiltConfigAccess::get(std::uint8_t key, float& value) cons
     case boot::kKeyTiltMax: value = tilt.max_angle_rad; break;
     case boot::kKeyPanSlew: value = pan.max_slew_rad_s; break;
     case boot::kKeyTiltSlew: value = tilt.max_slew_rad_s; break;
-    case boot::kKeyPanTiltCommandTimeout: value = static_cast<float>(pending_.command_timeout_ms); break;
+    case boot::kKeyPanTiltCommandTimeout: value = static_cast<float>(pending.command_timeout_ms); break;
     default: return ConfigAccessStatus::kUnknownKey;
   }
   return ConfigAccessStatus::kOk;
 }
 
-ConfigAccessStatus PanTiltConfigAccess::set(std::uint8_t key, float value) noexcept {
-  PanTiltConfig next = pending_;
+ConfigAccessStatus PanTiltConfigAccess::do_set(void* self, std::uint8_t key, float value) noexcept {
+  auto& pending = static_cast<PanTiltConfigAccess*>(self)->pending_;
+  PanTiltConfig next = pending;
   ServoCalibration& pan = next.servo[PanTiltConfig::kPan];
   ServoCalibration& tilt = next.servo[PanTiltConfig::kTilt];
   switch (key) {
@@ -87,12 +98,17 @@ ConfigAccessStatus PanTiltConfigAccess::set(std::uint8_t key, float value) noexc
     default: return ConfigAccessStatus::kUnknownKey;
   }
   if (validate(next) != PanTiltConfigStatus::kOk) return ConfigAccessStatus::kBadValue;
-  pending_ = next;
+  pending = next;
   return ConfigAccessStatus::kOk;
 }
 
-ConfigAccessStatus PanTiltConfigAccess::save() noexcept {
-  return io(save_config(store_, kPanTiltConfigMagic, pending_));
+ConfigAccessStatus PanTiltConfigAccess::do_save(void* self) noexcept {
+  auto* access = static_cast<PanTiltConfigAccess*>(self);
+  return io(save_config(access->store_, kPanTiltConfigMagic, access->pending_));
+}
+
+void PanTiltConfigAccess::do_defaults(void* self) noexcept {
+  static_cast<PanTiltConfigAccess*>(self)->pending_ = PanTiltConfig{};
 }
 
 }  // namespace coopnav::firmware

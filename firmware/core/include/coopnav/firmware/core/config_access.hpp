@@ -21,19 +21,32 @@ namespace coopnav::firmware {
 
 enum class ConfigAccessStatus : std::uint8_t { kOk = 0, kUnknownKey, kBadValue, kIoError };
 
+// Dispatch through a table of plain functions, not virtual calls: the core
+// is built without RTTI and the classes are also used from code built with
+// it (the POSIX port, sanitizer builds), which a vtable would not survive.
 class ConfigAccess {
  public:
-  virtual ConfigAccessStatus get(std::uint8_t key, float& value) const noexcept = 0;
+  ConfigAccessStatus get(std::uint8_t key, float& value) const noexcept { return ops_.get(self_, key, value); }
   // Refuses (kBadValue) a value that makes the configuration invalid.
-  virtual ConfigAccessStatus set(std::uint8_t key, float value) noexcept = 0;
-  virtual ConfigAccessStatus save() noexcept = 0;
-  virtual void restore_defaults() noexcept = 0;
+  ConfigAccessStatus set(std::uint8_t key, float value) noexcept { return ops_.set(self_, key, value); }
+  ConfigAccessStatus save() noexcept { return ops_.save(self_); }
+  void restore_defaults() noexcept { ops_.restore_defaults(self_); }
 
  protected:
-  ConfigAccess() = default;
+  struct Ops {
+    ConfigAccessStatus (*get)(const void* self, std::uint8_t key, float& value) noexcept;
+    ConfigAccessStatus (*set)(void* self, std::uint8_t key, float value) noexcept;
+    ConfigAccessStatus (*save)(void* self) noexcept;
+    void (*restore_defaults)(void* self) noexcept;
+  };
+  ConfigAccess(void* self, const Ops& ops) noexcept : self_(self), ops_(ops) {}
   ~ConfigAccess() = default;
-  ConfigAccess(const ConfigAccess&) = default;
-  ConfigAccess& operator=(const ConfigAccess&) = default;
+  ConfigAccess(const ConfigAccess&) = delete;
+  ConfigAccess& operator=(const ConfigAccess&) = delete;
+
+ private:
+  void* self_;
+  Ops ops_;
 };
 
 // How the configuration page was found at start-up (BOOT_IDENTITY ConfigState).
@@ -56,14 +69,17 @@ Config load_or_defaults(const hal::ConfigStore& store, std::uint32_t magic, Vali
 
 class WheelConfigAccess final : public ConfigAccess {
  public:
-  WheelConfigAccess(hal::ConfigStore& store, const WheelConfig& current) noexcept : store_(store), pending_(current) {}
-  ConfigAccessStatus get(std::uint8_t key, float& value) const noexcept override;
-  ConfigAccessStatus set(std::uint8_t key, float value) noexcept override;
-  ConfigAccessStatus save() noexcept override;
-  void restore_defaults() noexcept override { pending_ = WheelConfig{}; }
+  WheelConfigAccess(hal::ConfigStore& store, const WheelConfig& current) noexcept
+      : ConfigAccess(this, kOps), store_(store), pending_(current) {}
   const WheelConfig& pending() const noexcept { return pending_; }
 
  private:
+  static ConfigAccessStatus do_get(const void* self, std::uint8_t key, float& value) noexcept;
+  static ConfigAccessStatus do_set(void* self, std::uint8_t key, float value) noexcept;
+  static ConfigAccessStatus do_save(void* self) noexcept;
+  static void do_defaults(void* self) noexcept;
+  static constexpr Ops kOps{&do_get, &do_set, &do_save, &do_defaults};
+
   hal::ConfigStore& store_;
   WheelConfig pending_;
 };
@@ -71,14 +87,16 @@ class WheelConfigAccess final : public ConfigAccess {
 class PanTiltConfigAccess final : public ConfigAccess {
  public:
   PanTiltConfigAccess(hal::ConfigStore& store, const PanTiltConfig& current) noexcept
-      : store_(store), pending_(current) {}
-  ConfigAccessStatus get(std::uint8_t key, float& value) const noexcept override;
-  ConfigAccessStatus set(std::uint8_t key, float value) noexcept override;
-  ConfigAccessStatus save() noexcept override;
-  void restore_defaults() noexcept override { pending_ = PanTiltConfig{}; }
+      : ConfigAccess(this, kOps), store_(store), pending_(current) {}
   const PanTiltConfig& pending() const noexcept { return pending_; }
 
  private:
+  static ConfigAccessStatus do_get(const void* self, std::uint8_t key, float& value) noexcept;
+  static ConfigAccessStatus do_set(void* self, std::uint8_t key, float value) noexcept;
+  static ConfigAccessStatus do_save(void* self) noexcept;
+  static void do_defaults(void* self) noexcept;
+  static constexpr Ops kOps{&do_get, &do_set, &do_save, &do_defaults};
+
   hal::ConfigStore& store_;
   PanTiltConfig pending_;
 };
