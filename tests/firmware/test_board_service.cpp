@@ -39,7 +39,7 @@ TEST_GROUP(BoardService) {
   WheelConfigAccess access{store, WheelConfig{}};
   ServiceIdentity identity{boot::kBoardWheel,       2, 5, boot::kBootloaderVersion, 0xCAFE'F00Du, 16384,
                            ConfigPageState::kStored};
-  ServiceEndpoint service{can, kNodeWheelLeft, identity, &access};
+  ServiceEndpoint service{can, proto::kNodeWheelL, identity, &access};
 
   void setup() override {
     CHECK(board.configure(WheelConfig{}, false) == WheelConfigStatus::kOk);
@@ -54,7 +54,7 @@ TEST_GROUP(BoardService) {
     cmd.param = param;
     cmd.value = value;
     CanFrame frame;
-    CHECK(encode(cmd, kNodeWheelLeft, frame) == proto::EncodeStatus::kOk);
+    CHECK(encode(cmd, proto::kNodeWheelL, frame) == proto::EncodeStatus::kOk);
     CHECK(can.inject(frame));
     board.tick();
     CanFrame sent;

@@ -110,9 +110,9 @@ TEST(BootHil, FlashBootDriveConfigureAndSurvivePowerCuts) {
   CHECK_TEXT(contains(row, "wheel") && contains(row, "bootloader") && contains(row, "INVALID"), row.c_str());
 
   // 2. Bad input is refused before anything is erased.
-  const std::string pantilt = files.write_image("pantilt.bin", boot::kBoardPanTilt, 9, 9, 3);
+  const std::string pan_tilt = files.write_image("pan_tilt.bin", boot::kBoardPanTilt, 9, 9, 3);
   const std::string big = files.write_image("big.bin", boot::kBoardWheel, 9, 9, 4, boot::kAppCapacity + 2);
-  RunResult r = run_coopnav({"flash", "--can", vcan.name(), "--node", "1", pantilt});
+  RunResult r = run_coopnav({"flash", "--can", vcan.name(), "--node", "1", pan_tilt});
   std::printf("%s", r.output.c_str());
   LONGS_EQUAL(2, r.status.exit_code);
   CHECK(contains(r.output, "refused, nothing erased") && contains(r.output, "for a pan-tilt board"));

@@ -13,7 +13,7 @@ set(COOPNAV_STM32_STACK_BYTES 2048)    # _stack_size in the linker script
 file(GLOB COOPNAV_STM32_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(coopnav_stm32f1 STATIC ${COOPNAV_STM32_SOURCES})
 target_include_directories(coopnav_stm32f1 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(coopnav_stm32f1 PUBLIC coopnav_firmware_core coopnav_shared PRIVATE coopnav_freestanding)
+target_link_libraries(coopnav_stm32f1 PUBLIC coopnav_firmware_core coopnav_firmware_hal coopnav_shared PRIVATE coopnav_freestanding)
 
 execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} rev-parse --short=8 HEAD OUTPUT_VARIABLE COOPNAV_GIT_SHORT
                 RESULT_VARIABLE git_rc OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
@@ -41,4 +41,4 @@ function(coopnav_stm32_image name main_source)
 endfunction()
 
 coopnav_stm32_image(coopnav_wheel_board_stm32 ${CMAKE_CURRENT_SOURCE_DIR}/app/main_wheel.cpp)
-coopnav_stm32_image(coopnav_pantilt_board_stm32 ${CMAKE_CURRENT_SOURCE_DIR}/app/main_pantilt.cpp)
+coopnav_stm32_image(coopnav_pan_tilt_board_stm32 ${CMAKE_CURRENT_SOURCE_DIR}/app/main_pan_tilt.cpp)

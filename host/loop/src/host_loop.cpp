@@ -56,7 +56,7 @@ pose::HumanoidPoseSetup humanoid_pose_setup(const HostConfig& c) {
   pose::HumanoidPoseSetup s;
   s.camera = c.camera_marker.intrinsics;
   s.pan_tilt = c.camera_marker.pan_tilt;
-  s.T_pantilt_camera = pose::T_pantilt_camera_forward(c.camera_marker.p_pantilt_camera_m);
+  s.T_pan_tilt_camera = pose::T_pan_tilt_camera_forward(c.camera_marker.p_pan_tilt_camera_m);
   s.marker_mount = c.camera_marker.marker_mount;
   s.marker = c.camera_marker.marker;
   s.vertex_sigma_px = c.camera_marker.vertex_sigma_px;
@@ -129,7 +129,7 @@ HostLoop::HostLoop(const HostConfig& config, LoopIo io)
       std::max<std::int64_t>(1, std::int64_t{proto::HostHeartbeat::kCycleTimeMs} * 1'000'000 / config.loop.period_ns));
 }
 
-void HostLoop::observe_marker(const CameraFrame& frame, std::int64_t now_ns) noexcept {
+void HostLoop::observe_marker(const rt::CameraFrame& frame, std::int64_t now_ns) noexcept {
   ++counters_.marker_frames;
   vision::RhombusDetection d;
   if (detector_->detect(frame.image, d) != vision::RhombusStatus::kFound) return;
@@ -149,7 +149,7 @@ void HostLoop::observe_marker(const CameraFrame& frame, std::int64_t now_ns) noe
 }
 
 double HostLoop::tilt_towards_marker(double distance_m) const noexcept {
-  const double eye_z = pose_setup_.pan_tilt.pivot_robot_m.z() + config_.camera_marker.p_pantilt_camera_m.z();
+  const double eye_z = pose_setup_.pan_tilt.pivot_robot_m.z() + config_.camera_marker.p_pan_tilt_camera_m.z();
   const double drop = eye_z - config_.camera_marker.marker_mount.centre_height_m;
   return std::clamp(std::atan2(drop, std::max(0.1, distance_m)), -kPanTiltLimitRad, kPanTiltLimitRad);
 }
@@ -230,13 +230,13 @@ rt::CycleResult HostLoop::cycle(std::uint64_t index, std::int64_t now_ns) noexce
   humanoid_fresh_ = false;
   floor_lines_ = 0;
 
-  boards_.drain(now_ns);                                    // 1.
-  slam_->predict(boards_.take_increment());                 // 2. Eq. 3.8–3.10
-  if (const CameraFrame* f = io_.floor_frames.acquire()) {  // 3.
+  boards_.drain(now_ns);                                        // 1.
+  slam_->predict(boards_.take_increment());                     // 2. Eq. 3.8–3.10
+  if (const rt::CameraFrame* f = io_.floor_frames.acquire()) {  // 3.
     ++counters_.floor_frames;
     floor_lines_ = floor_->observe(f->image, *slam_).lines_used;
   }
-  if (const CameraFrame* m = io_.marker_frames.acquire()) observe_marker(*m, now_ns);  // 4.
+  if (const rt::CameraFrame* m = io_.marker_frames.acquire()) observe_marker(*m, now_ns);  // 4.
 
   // Safety before navigation.
   const std::int64_t hb_timeout = config_.can.heartbeat_timeout_ns;
@@ -273,7 +273,7 @@ rt::CycleResult HostLoop::cycle(std::uint64_t index, std::int64_t now_ns) noexce
 
   // 6. Send.
   boards_.send_wheels(left_cmd_, right_cmd_);
-  boards_.send_pantilt(pan_cmd_rad_, tilt_cmd_rad_);
+  boards_.send_pan_tilt(pan_cmd_rad_, tilt_cmd_rad_);
   if (index % heartbeat_every_cycles_ == 0) {
     boards_.send_host_heartbeat(outcome_ == MissionOutcome::kRunning ? proto::HostState::kRunning
                                                                      : proto::HostState::kStopping);

@@ -21,15 +21,15 @@ execute_process(
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "configuring the ARM build failed")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build ${BUILD_DIR} --target coopnav_wheel_board_stm32 coopnav_pantilt_board_stm32
-                        coopnav_bootloader_wheel_l_stm32 coopnav_bootloader_wheel_r_stm32 coopnav_bootloader_pantilt_stm32
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${BUILD_DIR} --target coopnav_wheel_board_stm32 coopnav_pan_tilt_board_stm32
+                        coopnav_bootloader_wheel_l_stm32 coopnav_bootloader_wheel_r_stm32 coopnav_bootloader_pan_tilt_stm32
                 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "building the ARM images failed (or an image does not fit / links a heap)")
 endif()
 
 set(dir ${BUILD_DIR}/firmware/ports/stm32f1)
-foreach(board wheel pantilt)
+foreach(board wheel pan_tilt)
   set(image ${dir}/coopnav_${board}_board_stm32)
   foreach(ext elf bin hex map)
     if(NOT EXISTS ${image}.${ext})
@@ -54,7 +54,7 @@ endforeach()
 
 # The bootloaders: 8 KiB at 0x08000000 (the build's image check fails above that).
 set(dir ${BUILD_DIR}/firmware/bootloader/stm32f1)
-foreach(node wheel_l wheel_r pantilt)
+foreach(node wheel_l wheel_r pan_tilt)
   set(image ${dir}/coopnav_bootloader_${node}_stm32)
   execute_process(COMMAND arm-none-eabi-nm ${image}.elf OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)

@@ -39,7 +39,7 @@ const char* page_state_name(ConfigPageState state) {
 }  // namespace
 
 const char* posix_boot_usage() noexcept {
-  return "usage: coopnav-bootloader --type wheel|pantilt --can IFACE --flash FILE --config FILE\n"
+  return "usage: coopnav-bootloader --type wheel|pan_tilt --can IFACE --flash FILE --config FILE\n"
          "                          [--node N] [--window-ms MS] [--watchdog-ms MS] [--stay] [--duration S]\n"
          "The board's bootloader on SocketCAN with a file-backed flash (created erased when missing)\n"
          "and configuration page. With a valid application and no host talking to it within\n"
@@ -60,7 +60,7 @@ PosixBootOptions parse_posix_boot_options(int argc, char** argv, bool& help) {
       help = true;
     } else if (arg == "--type") {
       options.type = value();
-      if (options.type != "wheel" && options.type != "pantilt") throw std::runtime_error("--type: wheel or pantilt");
+      if (options.type != "wheel" && options.type != "pan_tilt") throw std::runtime_error("--type: wheel or pan_tilt");
     } else if (arg == "--can") {
       options.can = value();
     } else if (arg == "--node") {
@@ -105,12 +105,12 @@ int run_posix_bootloader(const PosixBootOptions& options, CanPort& port, std::at
     const firmware::WheelConfig wheel_config = firmware::load_or_defaults<firmware::WheelConfig>(
         store, firmware::kWheelConfigMagic,
         [](const firmware::WheelConfig& c) { return validate(c) == firmware::WheelConfigStatus::kOk; }, page);
-    ConfigPageState pantilt_page = ConfigPageState::kDefaults;
-    const firmware::PanTiltConfig pantilt_config = firmware::load_or_defaults<firmware::PanTiltConfig>(
+    ConfigPageState pan_tilt_page = ConfigPageState::kDefaults;
+    const firmware::PanTiltConfig pan_tilt_config = firmware::load_or_defaults<firmware::PanTiltConfig>(
         store, firmware::kPanTiltConfigMagic,
         [](const firmware::PanTiltConfig& c) { return validate(c) == firmware::PanTiltConfigStatus::kOk; },
-        pantilt_page);
-    if (board_type == boot::kBoardPanTilt) page = pantilt_page;
+        pan_tilt_page);
+    if (board_type == boot::kBoardPanTilt) page = pan_tilt_page;
     std::uint8_t node = options.node;
     if (page == ConfigPageState::kStored && board_type == boot::kBoardWheel) node = wheel_config.node_id;
     BootloaderConfig config;
@@ -146,16 +146,16 @@ int run_posix_bootloader(const PosixBootOptions& options, CanPort& port, std::at
     board.can = options.can;
     board.watchdog_ms = options.watchdog_ms;
     board.wheel = wheel_config;
-    board.pantilt = pantilt_config;
+    board.pan_tilt = pan_tilt_config;
     if (page != ConfigPageState::kStored) {
       board.wheel.node_id = node;
-      board.pantilt.node_id = node;
+      board.pan_tilt.node_id = node;
     }
     firmware::WheelConfigAccess wheel_access(store, wheel_config);
-    firmware::PanTiltConfigAccess pantilt_access(store, pantilt_config);
+    firmware::PanTiltConfigAccess pan_tilt_access(store, pan_tilt_config);
     firmware::ConfigAccess* access = board_type == boot::kBoardWheel
                                          ? static_cast<firmware::ConfigAccess*>(&wheel_access)
-                                         : static_cast<firmware::ConfigAccess*>(&pantilt_access);
+                                         : static_cast<firmware::ConfigAccess*>(&pan_tilt_access);
     firmware::ServiceIdentity identity;
     identity.board_type = board_type;
     identity.firmware_major = meta.identity.firmware_major;

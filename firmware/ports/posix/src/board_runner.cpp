@@ -18,9 +18,9 @@ BoardRunner::BoardRunner(const BoardOptions& options, CanPort& can) : options_(o
       throw std::runtime_error("the wheel board refused its configuration");
     }
   } else {
-    pantilt_plant_ = std::make_unique<plant::PanTiltPlant>(options.servo);
-    pantilt_ = std::make_unique<PanTiltBoard>(PanTiltBoardHal{can, *pantilt_plant_, watchdog_});
-    if (pantilt_->configure(options.pantilt, watchdog_.caused_last_reset()) != PanTiltConfigStatus::kOk) {
+    pan_tilt_plant_ = std::make_unique<plant::PanTiltPlant>(options.servo);
+    pan_tilt_ = std::make_unique<PanTiltBoard>(PanTiltBoardHal{can, *pan_tilt_plant_, watchdog_});
+    if (pan_tilt_->configure(options.pan_tilt, watchdog_.caused_last_reset()) != PanTiltConfigStatus::kOk) {
       throw std::runtime_error("the pan-tilt board refused its configuration");
     }
   }
@@ -31,21 +31,21 @@ BoardRunner::~BoardRunner() = default;
 void BoardRunner::attach_service(ServiceEndpoint* service) noexcept {
   service_ = service;
   if (wheel_) wheel_->attach_service(service);
-  if (pantilt_) pantilt_->attach_service(service);
+  if (pan_tilt_) pan_tilt_->attach_service(service);
 }
 
-BoardState BoardRunner::state() const noexcept { return wheel_ ? wheel_->state() : pantilt_->state(); }
+BoardState BoardRunner::state() const noexcept { return wheel_ ? wheel_->state() : pan_tilt_->state(); }
 
 void BoardRunner::step() noexcept {
   const std::int64_t start = monotonic_ns();
   if (wheel_) {
     wheel_->tick();
   } else {
-    pantilt_->tick();
+    pan_tilt_->tick();
   }
   const std::int64_t elapsed = monotonic_ns() - start;
   if (wheel_plant_) wheel_plant_->step(kPeriodS);
-  if (pantilt_plant_) pantilt_plant_->step(kPeriodS);
+  if (pan_tilt_plant_) pan_tilt_plant_->step(kPeriodS);
   if (stats_.ticks == 0 || elapsed < stats_.min_ns) stats_.min_ns = elapsed;
   if (elapsed > stats_.max_ns) stats_.max_ns = elapsed;
   ++stats_.ticks;

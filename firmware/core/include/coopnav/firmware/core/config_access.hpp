@@ -12,7 +12,7 @@
 #include <cstdint>
 
 #include "coopnav/firmware/core/config_record.hpp"
-#include "coopnav/firmware/core/pantilt_config.hpp"
+#include "coopnav/firmware/core/pan_tilt_config.hpp"
 #include "coopnav/firmware/core/wheel_config.hpp"
 #include "coopnav/firmware/hal/config_store.hpp"
 #include "coopnav/shared/board_config_keys.hpp"

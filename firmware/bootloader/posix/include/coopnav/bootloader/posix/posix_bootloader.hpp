@@ -18,7 +18,7 @@
 namespace coopnav::bootloader::posix {
 
 struct PosixBootOptions {
-  std::string type = "wheel";  // the hardware: wheel | pantilt
+  std::string type = "wheel";  // the hardware: wheel | pan_tilt
   std::string can = "vcan0";
   std::uint8_t node = 1;  // used until a stored configuration names another
   std::string flash_path;

@@ -1,0 +1,295 @@
+#include "coopnav/sim/mission_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <thread>
+
+#include "coopnav/can/socketcan_open.hpp"
+#include "coopnav/common/angles.hpp"
+#include "coopnav/ir/ir_link.hpp"
+#include "coopnav/rt/frame_exchange.hpp"
+#include "coopnav/rt/periodic_loop.hpp"
+#include "coopnav/runner/run_summary.hpp"
+#include "coopnav/sim/can_bridge.hpp"
+#include "coopnav/sim/locked_can_port.hpp"
+#include "coopnav/sim/mission_config.hpp"
+#include "coopnav/sim/slam_experiment.hpp"
+
+namespace coopnav::sim {
+
+namespace {
+
+using telemetry::MissionRecord;
+using telemetry::MissionSample;
+
+constexpr int kIrWaitTimeoutMs = 2000;  // a command is acknowledged in well under 1 ms on loopback
+
+// What the world thread keeps from the loop's snapshots, besides the samples.
+class Recorder {
+ public:
+  Recorder(const navigation::MissionPath& path, std::int64_t marker_period_ns, int every)
+      : path_(path), lost_after_ns_(2 * marker_period_ns), every_(std::max(1, every)) {}
+
+  void add(const loop::CycleSnapshot& s, const SimWorld& world, MissionRecord& record) {
+    const double t_s = static_cast<double>(s.t_ns) * 1e-9;
+    // Marker loss, outside P_D repositioning (the follower not following).
+    if (s.humanoid_valid) {
+      last_valid_ns_ = s.t_ns;
+      run_s_ = 0.0;
+    } else if (s.follower != navigation::FollowerMode::kFollowing) {
+      run_s_ = 0.0;
+      last_valid_ns_ = s.t_ns;
+    } else if (s.t_ns - last_valid_ns_ > lost_after_ns_) {
+      const double dt = prev_ns_ >= 0 ? static_cast<double>(s.t_ns - prev_ns_) * 1e-9 : 0.0;
+      run_s_ += dt;
+      record.summary.marker_lost_total_s += dt;
+      record.summary.marker_lost_max_s = std::max(record.summary.marker_lost_max_s, run_s_);
+    }
+    prev_ns_ = s.t_ns;
+    const coopnav::Pose2D H = world.T_world_humanoid();
+    if (s.outcome == loop::MissionOutcome::kRunning) {
+      record.summary.humanoid_max_lateral_deviation_m =
+          std::max(record.summary.humanoid_max_lateral_deviation_m, path_.project(H.x_m, H.y_m).distance_m);
+    }
+    if (count_++ % static_cast<std::uint64_t>(every_) != 0) return;
+    MissionSample m;
+    m.t_s = t_s;
+    m.robot_true = world.T_world_robot();
+    m.robot_estimate = s.robot;
+    m.humanoid_true = H;
+    m.humanoid_estimate = s.humanoid;
+    m.humanoid_estimate_valid = s.humanoid_valid;
+    m.pan_rad = s.pan_rad;
+    m.humanoid_command = static_cast<int>(s.command);
+    m.follower_mode = static_cast<int>(s.follower);
+    m.mission_phase = static_cast<int>(s.phase);
+    m.landmarks = s.landmarks;
+    record.samples.push_back(m);
+  }
+
+ private:
+  const navigation::MissionPath& path_;
+  std::int64_t lost_after_ns_;
+  int every_;
+  std::uint64_t count_ = 0;
+  std::int64_t last_valid_ns_ = 0;
+  std::int64_t prev_ns_ = -1;
+  double run_s_ = 0.0;
+};
+
+// Renders the cameras when their frames are due.
+struct FrameSchedule {
+  std::int64_t floor_period_ns, marker_period_ns;
+  std::int64_t next_floor_ns = 0, next_marker_ns = 0;
+  std::uint64_t floor_rendered = 0, marker_rendered = 0;
+
+  void render_due(SimWorld& world, rt::FrameExchange& floor, rt::FrameExchange& marker) {
+    const auto t = static_cast<std::int64_t>(world.time_ns());
+    if (t >= next_floor_ns) {
+      world.render_floor(floor.back().image);
+      floor.publish(t);
+      next_floor_ns = t + floor_period_ns;
+      ++floor_rendered;
+    }
+    if (t >= next_marker_ns) {
+      world.render_marker(marker.back().image);
+      marker.publish(t);
+      next_marker_ns = t + marker_period_ns;
+      ++marker_rendered;
+    }
+  }
+};
+
+// The world beside the loop: stepped to the loop's deadlines (lock-step) or
+// kept up with the wall clock (real time), its cameras rendered when due.
+class WorldEnvironment final : public runner::Environment {
+ public:
+  WorldEnvironment(SimWorld& world, CanBridge* bridge, SpinLock& bus_lock, FrameSchedule& frames,
+                   rt::FrameExchange& floor, rt::FrameExchange& marker, const MissionRunOptions& options,
+                   std::function<void()> progress)
+      : world_(world),
+        bridge_(bridge),
+        bus_lock_(bus_lock),
+        frames_(frames),
+        floor_(floor),
+        marker_(marker),
+        options_(options),
+        progress_(std::move(progress)) {}
+
+  std::int64_t now_ns() const override { return static_cast<std::int64_t>(world_.time_ns()); }
+  bool serve_ir_until(const std::function<bool()>& done, int timeout_ms) override {
+    return world_.serve_ir_until(done, timeout_ms);
+  }
+  void advance_to(std::int64_t deadline_ns) override {
+    if (bridge_ != nullptr) bridge_->pump_to_bus();
+    world_.step_ticks(static_cast<std::uint64_t>(deadline_ns - now_ns()) / SimWorld::kTickNs);
+    if (bridge_ != nullptr) bridge_->pump_from_bus();
+    if (options_.on_cycle) options_.on_cycle(world_, world_.time_s());
+    frames_.render_due(world_, floor_, marker_);
+    progress_();
+  }
+  void keep_pace(std::int64_t elapsed_ns) override {
+    while (now_ns() + static_cast<std::int64_t>(SimWorld::kTickNs) <= elapsed_ns) {
+      if (bridge_ != nullptr) bridge_->pump_to_bus();
+      {
+        SpinLockGuard g(bus_lock_);
+        world_.step_ticks(1);
+      }
+      if (bridge_ != nullptr) bridge_->pump_from_bus();
+    }
+    if (options_.on_cycle) options_.on_cycle(world_, world_.time_s());
+    {
+      SpinLockGuard g(bus_lock_);
+      frames_.render_due(world_, floor_, marker_);
+    }
+    progress_();
+    // Until the next tick is due.
+    const std::int64_t wait_ns = now_ns() + static_cast<std::int64_t>(SimWorld::kTickNs) - elapsed_ns;
+    if (wait_ns > 0) std::this_thread::sleep_for(std::chrono::nanoseconds(wait_ns));
+  }
+
+ private:
+  SimWorld& world_;
+  CanBridge* bridge_;
+  SpinLock& bus_lock_;
+  FrameSchedule& frames_;
+  rt::FrameExchange& floor_;
+  rt::FrameExchange& marker_;
+  const MissionRunOptions& options_;
+  std::function<void()> progress_;
+};
+
+void fill_map_figures(const loop::HostLoop& host, const WorldScenario& ws, MissionRecord& record) {
+  // The filter works in the world frame (it starts at the known start pose).
+  std::vector<estimation::Line2D> estimated;
+  for (int i = 0; i < host.slam().landmark_count(); ++i) estimated.push_back(host.slam().landmark(i));
+  ExperimentResult r;
+  evaluate_map(estimated, {0.0, 0.0, 0.0}, ws.scenario.floor.lines, r);
+  record.summary.max_rho_error_m = 0.0;
+  record.summary.max_alpha_error_deg = 0.0;
+  for (const LandmarkResult& l : r.landmarks) {
+    telemetry::LineComparison c;
+    c.true_rho_m = l.truth_world.rho_m;
+    c.true_alpha_rad = l.truth_world.alpha_rad;
+    c.found = l.found;
+    if (l.found) {
+      c.estimate_rho_m = l.estimate_world.rho_m;
+      c.estimate_alpha_rad = l.estimate_world.alpha_rad;
+      record.summary.max_rho_error_m = std::max(record.summary.max_rho_error_m, l.rho_error_m);
+      record.summary.max_alpha_error_deg = std::max(record.summary.max_alpha_error_deg, rad_to_deg(l.alpha_error_rad));
+    }
+    record.lines.push_back(c);
+  }
+  record.summary.landmarks = host.slam().landmark_count();
+}
+
+}  // namespace
+
+MissionRun run_mission(const WorldScenario& ws, const loop::HostConfig& base, const MissionRunOptions& options) {
+  SimWorld world(ws, options.seed);
+  const std::uint16_t ir_port = options.ir_port_override != 0 ? options.ir_port_override : world.irtrans_port();
+  const loop::HostConfig config = mission_host_config(ws, base, ir_port);
+
+  // CAN: the world's in-process bus, or SocketCAN with a bridge in the world.
+  std::unique_ptr<can::SocketCanPort> host_socket;
+  std::unique_ptr<CanBridge> bridge;
+  SpinLock bus_lock;
+  LockedCanPort locked_host(world.host_bus_node(), bus_lock);
+  CanPort* host_port = &world.host_bus_node();
+  if (!options.can_interface.empty()) {
+    host_socket = can::open_socketcan(options.can_interface);
+    bridge = std::make_unique<CanBridge>(options.can_interface, world.host_bus_node());
+    host_port = host_socket.get();
+  } else if (options.realtime) {
+    host_port = &locked_host;
+  }
+
+  const CameraIntrinsics& kf = config.camera_floor.intrinsics;
+  const CameraIntrinsics& km = config.camera_marker.intrinsics;
+  rt::FrameExchange floor_frames(kf.height_px, kf.width_px, CV_8UC1);
+  rt::FrameExchange marker_frames(km.height_px, km.width_px, CV_8UC3);
+
+  // The real IR client; in lock-step it runs stepped: repeats, backoff and
+  // reconnects on the loop's clock (service_at between cycles).
+  ir::IrLinkConfig ir_config;
+  ir_config.host = config.ir.host;
+  ir_config.port = config.ir.port;
+  ir_config.repeat_period_ns = config.ir.repeat_period_ns;
+  ir_config.stepped = !options.realtime;
+  ir::IrLink ir_link(ir_config);
+  {
+    // start() waits for the server's answer to its first `stop`: serve meanwhile.
+    std::exception_ptr failure;
+    std::thread starter([&] {
+      try {
+        ir_link.start();
+      } catch (...) {
+        failure = std::current_exception();
+      }
+    });
+    world.wait_ir_commands(1, kIrWaitTimeoutMs);
+    starter.join();
+    if (failure) std::rethrow_exception(failure);
+  }
+
+  runner::MissionRunner mission(config, {*host_port, floor_frames, marker_frames, ir_link});
+  const loop::HostLoop& host = mission.host();
+  MissionRun result;
+  MissionRecord& record = result;
+  record.summary.scenario = options.scenario_name;
+  record.summary.seed = options.seed;
+  for (std::size_t i = 0; i <= host.path().leg_count(); ++i)
+    record.ideal_path.push_back(host.path().pose_at_leg_start(i));
+  const std::int64_t period_ns = config.loop.period_ns;
+  record.samples.reserve(static_cast<std::size_t>(config.mission.timeout_ns / period_ns / options.record_every_cycles) +
+                         16);
+  Recorder recorder(host.path(), config.camera_marker.frame_period_ns, options.record_every_cycles);
+  FrameSchedule frames{config.camera_floor.frame_period_ns, config.camera_marker.frame_period_ns};
+
+  double next_progress_s = 0.0;
+  auto report_progress = [&] {
+    if (!options.progress || world.time_s() < next_progress_s) return;
+    next_progress_s = world.time_s() + 1.0;
+    const coopnav::Pose2D H = world.T_world_humanoid();
+    options.progress({world.time_s(), host.path().project(H.x_m, H.y_m).progress_m, host.path().length_m(),
+                      navigation::phase_name(mission.last_snapshot().phase)});
+  };
+  WorldEnvironment environment(world, bridge.get(), bus_lock, frames, floor_frames, marker_frames, options,
+                               report_progress);
+  runner::RunOptions run_options;
+  run_options.lock_step = !options.realtime;
+  run_options.stop_requested = options.stop_requested;
+  run_options.trajectory = options.trajectory;
+  if (options.trajectory != nullptr) {
+    run_options.truth = [&world] { return runner::CycleTruth{world.T_world_robot(), world.T_world_humanoid()}; };
+  }
+  run_options.on_snapshot = [&](const loop::CycleSnapshot& s) { recorder.add(s, world, record); };
+  run_options.on_loop_thread = options.on_loop_thread;
+  result.report = mission.run(environment, run_options);
+
+  telemetry::MissionSummary& s = record.summary;
+  const runner::RunReport& r = result.report;
+  s.mission_completed = r.outcome == loop::MissionOutcome::kCompleted;
+  s.abort_reason = r.outcome == loop::MissionOutcome::kAborted ? loop::to_string(r.abort) : "";
+  const coopnav::Pose2D H = world.T_world_humanoid();
+  const coopnav::Pose2D end = host.path().end_pose();
+  s.humanoid_final_position_error_m = std::hypot(H.x_m - end.x_m, H.y_m - end.y_m);
+  s.humanoid_final_heading_error_deg = std::abs(rad_to_deg(wrap_angle(H.yaw_rad - end.yaw_rad)));
+  s.ir_commands_sent = r.ir.commands_sent;
+  s.duration_s = world.time_s();
+  fill_map_figures(host, ws, record);
+  s.loop = r.timing;
+
+  runner::CameraReport floor_report, marker_report;
+  floor_report.capture.frames_published = frames.floor_rendered;
+  floor_report.frames_overwritten = floor_frames.frames_overwritten();
+  marker_report.capture.frames_published = frames.marker_rendered;
+  marker_report.frames_overwritten = marker_frames.frames_overwritten();
+  result.summary_json = runner::summary_json({"sim", options.config_name, r, host, floor_report, marker_report,
+                                              options.trajectory != nullptr ? options.trajectory->rows() : 0, &s});
+  return result;
+}
+
+}  // namespace coopnav::sim
