@@ -8,7 +8,7 @@ add_library(coopnav_bootloader_posix STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/src/posix_bootloader.cpp)
 target_include_directories(coopnav_bootloader_posix PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(coopnav_bootloader_posix
-  PUBLIC coopnav_bootloader_core coopnav_board_posix coopnav_can
+  PUBLIC coopnav_bootloader_core coopnav_board_posix coopnav_firmware_core coopnav_firmware_hal coopnav_shared coopnav_can
   PRIVATE coopnav_warnings)
 add_executable(coopnav-bootloader ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 target_link_libraries(coopnav-bootloader PRIVATE coopnav_bootloader_posix coopnav_warnings)
