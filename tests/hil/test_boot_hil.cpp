@@ -236,7 +236,11 @@ TEST(BootHil, FlashBootDriveConfigureAndSurvivePowerCuts) {
     flash.stop(5s);
     board.power_on();
     row = boards(vcan);
-    CHECK_TEXT(contains(row, "bootloader") && contains(row, "INVALID"), (std::string(cut.where) + ": " + row).c_str());
+    // A kill that lands before the board erased its first byte (possible for the cut at the ERASE
+    // command: the watcher sees the frame when the board does) leaves the old application whole and valid.
+    const bool old_intact = cut.id_function == 0x68 && contains(row, "app ") && contains(row, "2.5");
+    CHECK_TEXT(old_intact || (contains(row, "bootloader") && contains(row, "INVALID")),
+               (std::string(cut.where) + ": " + row).c_str());
     ++tried;
     std::printf("  power cut %d (%s): back in the bootloader, no valid application\n", tried, cut.where);
     // The next update succeeds and boots (and the next cut starts from a running application).
