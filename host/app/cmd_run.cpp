@@ -272,6 +272,7 @@ int run(int argc, char** argv) {
 
   // 8. Report.
   coopnav::runner::print_run_report(report, stdout);
+  coopnav::runner::print_path_figures(report.path, "estimate", stdout);
   const camera::CaptureStats fs = floor_capture.stats(), ms = marker_capture.stats();
   std::printf("  cameras: floor %llu frames (%llu read failures, %llu bad frames), marker %llu frames (%llu, %llu)\n",
               static_cast<unsigned long long>(fs.frames_published), static_cast<unsigned long long>(fs.read_failures),

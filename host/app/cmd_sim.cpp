@@ -4,6 +4,7 @@
 // then writes summary.json, trajectory.csv and the plots.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
@@ -140,6 +141,9 @@ int run_sim(int argc, char** argv) {
               s.humanoid_final_heading_error_deg);
   std::printf("  marker lost: longest %.2f s, total %.2f s; IR commands sent %llu\n", s.marker_lost_max_s,
               s.marker_lost_total_s, static_cast<unsigned long long>(s.ir_commands_sent));
+  coopnav::runner::print_path_figures(s.path, "true", stdout);
+  if (std::isfinite(s.robot_min_obstacle_clearance_m))
+    std::printf("  obstacles: smallest clearance of the robot's footprint %.3f m\n", s.robot_min_obstacle_clearance_m);
   std::printf("  SLAM: %d landmarks, max rho error %.4f m, max alpha error %.3f deg\n", s.landmarks, s.max_rho_error_m,
               s.max_alpha_error_deg);
   std::printf("  wrote: %s %s", summary_path.c_str(), trajectory_path.c_str());

@@ -565,7 +565,7 @@ class Parser {
   void parse_mission(const YAML::Node& root, MissionSection& s) const {
     const YAML::Node m = section(root, "", "mission", kReq);
     const std::string k = "mission";
-    keys(m, k, {"humanoid_start", "legs", "marker_search_timeout_ms", "timeout_s"});
+    keys(m, k, {"humanoid_start", "legs", "marker_search_timeout_ms", "reposition_timeout_ms", "timeout_s"});
     s.humanoid_start = pose(m, k, "humanoid_start");
 
     const YAML::Node legs = r_.require(m, k, "legs");
@@ -595,6 +595,7 @@ class Parser {
       s.legs.push_back(l);
     }
     duration(m, k, "marker_search_timeout_ms", 1e-3, kOpt, s.marker_search_timeout_ns);
+    duration(m, k, "reposition_timeout_ms", 1e-3, kOpt, s.reposition_timeout_ns);
     duration(m, k, "timeout_s", 1.0, kOpt, s.timeout_ns);
   }
 

@@ -92,6 +92,9 @@ const char* to_string(AbortReason reason) noexcept {
     case AbortReason::kMissionTimeout: return "the mission did not end within mission.timeout_s";
     case AbortReason::kBadMission: return "the mission path could not be built";
     case AbortReason::kOperatorStop: return "stopped by the operator (SIGINT/SIGTERM)";
+    case AbortReason::kNoReachablePose:
+      return "no collision-free pose that sees the marker could be reached within mission.reposition_timeout_ms "
+             "(the robot held still, the humanoid stood)";
   }
   return "unknown";
 }
@@ -178,6 +181,7 @@ void HostLoop::navigate(std::int64_t now_ns, double dt_s, bool ir_up) noexcept {
     pan_cmd_rad_ = kSearchPanAmplitudeRad * std::sin(2.0 * kPi * seconds(since_start) / kSearchPanPeriodS);
     tilt_cmd_rad_ = tilt_towards_marker(config_.navigation.follower.distance_m);
     command_humanoid(navigator_.stop().command);
+    position_.stop();
     if (since_start > config_.mission.marker_search_timeout_ns)
       end(MissionOutcome::kAborted, AbortReason::kMarkerNeverFound, now_ns);
     return;
@@ -190,9 +194,18 @@ void HostLoop::navigate(std::int64_t now_ns, double dt_s, bool ir_up) noexcept {
   directive.humanoid = navigation::HumanoidAction::kStop;
   if (ir_up && tracking) {
     directive = sequencer_->update(dt_s, humanoid_, robot_ready);
-    if (directive.reposition_robot) follower_.begin_reposition(humanoid_);
+    if (directive.reposition_robot) {
+      follower_.begin_curve_reposition(R, humanoid_, directive.next_step_rad, directive.remaining_rad,
+                                       directive.final_yaw_rad);
+    }
   }
-  const navigation::FollowerOutput fo = follower_.update(R, humanoid_);
+  navigation::FollowerOutput fo = follower_.update(R, humanoid_);
+  // A plan that should see the marker from where the robot is, and does not:
+  // the motion ends at once (it resumes from following when the marker is back).
+  if (fo.mode == navigation::FollowerMode::kRepositioning && fo.marker_expected && !tracking) {
+    follower_.cancel();
+    fo.mode = navigation::FollowerMode::kFollowing;
+  }
   follower_mode_ = fo.mode;
   pan_cmd_rad_ = std::clamp(fo.pan_rad, -kPanTiltLimitRad, kPanTiltLimitRad);
   tilt_cmd_rad_ = tilt_towards_marker(std::hypot(humanoid_.x_m - R.x_m, humanoid_.y_m - R.y_m));
@@ -207,15 +220,24 @@ void HostLoop::navigate(std::int64_t now_ns, double dt_s, bool ir_up) noexcept {
   }
   command_humanoid(decision.command);
 
-  // Following needs a fresh humanoid pose; the P_D manoeuvre does not (the
-  // humanoid stands still and the robot drives on its own SLAM pose, and may
-  // lose the marker from view on the way).
-  if (tracking || fo.mode != navigation::FollowerMode::kFollowing) {
-    const navigation::WheelCommand w = position_.update(R, fo.robot_target, dt_s);
-    left_cmd_ = w.left_rad_s;
-    right_cmd_ = w.right_rad_s;
+  // Following needs a fresh humanoid pose; the plan does not (the humanoid
+  // stands still and the robot drives on its own SLAM pose, and may lose the
+  // marker from view on the way). Blocked: the robot holds still.
+  if (fo.mode == navigation::FollowerMode::kBlocked) {
+    if (blocked_since_ns_ < 0) blocked_since_ns_ = now_ns;
+    position_.stop();
+    if (now_ns - blocked_since_ns_ > config_.mission.reposition_timeout_ns)
+      end(MissionOutcome::kAborted, AbortReason::kNoReachablePose, now_ns);
   } else {
-    position_.reset();  // never drive on a stale humanoid pose
+    blocked_since_ns_ = -1;
+    if (tracking || fo.mode == navigation::FollowerMode::kRepositioning) {
+      if (fo.new_segment) position_.reset();
+      const navigation::WheelCommand w = position_.update(R, fo.robot_target, dt_s);
+      left_cmd_ = w.left_rad_s;
+      right_cmd_ = w.right_rad_s;
+    } else {
+      position_.stop();  // never drive on a stale humanoid pose
+    }
   }
   if (sequencer_->done()) end(MissionOutcome::kCompleted, AbortReason::kNone, now_ns);
 }
@@ -267,7 +289,7 @@ rt::CycleResult HostLoop::cycle(std::uint64_t index, std::int64_t now_ns) noexce
   }
   if (outcome_ != MissionOutcome::kRunning) {
     left_cmd_ = right_cmd_ = 0.0;
-    position_.reset();
+    position_.stop();
     command_humanoid(navigator_.stop().command);
   }
 

@@ -7,6 +7,16 @@
 
 namespace coopnav::navigation {
 
+namespace {
+
+constexpr double kLeadToleranceRad = 0.02;  // ~1°: a pose this close to the lead limit needs no repositioning
+
+double bearing_of(const coopnav::Pose2D& R, const coopnav::Pose2D& H) noexcept {
+  return wrap_angle(std::atan2(H.y_m - R.y_m, H.x_m - R.x_m) - R.yaw_rad);
+}
+
+}  // namespace
+
 double viewing_angle(const coopnav::Pose2D& T_world_humanoid, double camera_x_m, double camera_y_m) noexcept {
   // Line of sight: from the camera to the humanoid. Lateral axis: yaw + 90°.
   const double sight = std::atan2(T_world_humanoid.y_m - camera_y_m, T_world_humanoid.x_m - camera_x_m);
@@ -16,113 +26,121 @@ double viewing_angle(const coopnav::Pose2D& T_world_humanoid, double camera_x_m,
   return folded;
 }
 
-bool Follower::add_obstacle(const Box& box) noexcept { return obstacles_.push_back(box); }
+Follower::Follower(const FollowerParams& params) noexcept : p_(params), map_(params.robot_radius_m) {
+  planner_.view_limit_rad = std::max(0.0, p_.pan_limit_rad - p_.view_margin_rad);
+}
 
-bool Follower::collides(double x, double y) const noexcept {
-  for (const Box& b : obstacles_) {
-    const double cx = std::clamp(x, b.x_min_m, b.x_max_m);
-    const double cy = std::clamp(y, b.y_min_m, b.y_max_m);
-    if (std::hypot(x - cx, y - cy) < p_.robot_radius_m) return true;
+bool Follower::plan_to_circle(const coopnav::Pose2D& R, const coopnav::Pose2D& H, double lead_rad,
+                              double preferred_yaw_rad, RepositionPlan& plan) const noexcept {
+  // Candidates on the circle of radius d, starting at the lead angle from
+  // straight behind the humanoid (θ = 90° at lead 0, the thesis's P_D) and
+  // moving away from it on both sides.
+  const double centre = H.yaw_rad + kPi + lead_rad;
+  const double step = kPi / static_cast<double>(std::max(1, p_.candidate_steps));
+  for (int k = 0; k <= p_.candidate_steps; ++k) {
+    for (int side : {1, -1}) {
+      if (k == 0 && side < 0) continue;
+      const double a = centre + side * k * step;
+      const double x = H.x_m + p_.distance_m * std::cos(a);
+      const double y = H.y_m + p_.distance_m * std::sin(a);
+      if (map_.collides(x, y)) continue;
+      if (!map_.line_of_sight(x, y, H.x_m, H.y_m) || viewing_angle(H, x, y) < p_.critical_angle_rad) continue;
+      const RepositionPlan candidate = plan_reposition(R, x, y, H.x_m, H.y_m, preferred_yaw_rad, map_, planner_);
+      if (candidate.feasible) {
+        plan = candidate;
+        return true;
+      }
+    }
   }
   return false;
 }
 
-bool Follower::line_of_sight(double x0, double y0, double x1, double y1) const noexcept {
-  // Slab test of the segment against each box.
-  for (const Box& b : obstacles_) {
-    double t0 = 0.0, t1 = 1.0;
-    const double d[2] = {x1 - x0, y1 - y0};
-    const double o[2] = {x0, y0};
-    const double lo[2] = {b.x_min_m, b.y_min_m};
-    const double hi[2] = {b.x_max_m, b.y_max_m};
-    bool hit = true;
-    for (int k = 0; k < 2 && hit; ++k) {
-      if (std::abs(d[k]) < 1e-12) {
-        if (o[k] < lo[k] || o[k] > hi[k]) hit = false;
-      } else {
-        double ta = (lo[k] - o[k]) / d[k], tb = (hi[k] - o[k]) / d[k];
-        if (ta > tb) std::swap(ta, tb);
-        t0 = std::max(t0, ta);
-        t1 = std::min(t1, tb);
-        if (t0 > t1) hit = false;
-      }
-    }
-    if (hit) return false;
+void Follower::start_plan(const coopnav::Pose2D& R, const coopnav::Pose2D& H, double lead_rad,
+                          double preferred_yaw) noexcept {
+  RepositionPlan plan;
+  if (plan_to_circle(R, H, lead_rad, preferred_yaw, plan)) {
+    plan_ = plan;
+    segment_ = 0;
+    mode_ = plan_.count > 0 ? FollowerMode::kRepositioning : FollowerMode::kFollowing;
+    return;
   }
-  return true;
+  mode_ = FollowerMode::kBlocked;
+  blocked_lead_rad_ = lead_rad;
+  blocked_preferred_yaw_ = preferred_yaw;
+  blocked_cycles_ = 0;
 }
 
-PolarTarget Follower::reposition_target(const coopnav::Pose2D& H, bool& sees_marker) const noexcept {
-  // Candidates on the circle of radius d, starting straight behind the humanoid
-  // (θ = 90°, the thesis's P_D) and moving away from it on both sides.
-  const double behind = H.yaw_rad + kPi;
-  const double step = kPi / static_cast<double>(std::max(1, p_.candidate_steps));
-  PolarTarget fallback{};
-  bool have_fallback = false;
-  for (int k = 0; k <= p_.candidate_steps; ++k) {
-    for (int side : {1, -1}) {
-      if (k == 0 && side < 0) continue;
-      const double a = behind + side * k * step;
-      const double x = H.x_m + p_.distance_m * std::cos(a);
-      const double y = H.y_m + p_.distance_m * std::sin(a);
-      if (collides(x, y)) continue;
-      PolarTarget t{x, y, wrap_angle(a + kPi)};  // facing the humanoid
-      if (line_of_sight(x, y, H.x_m, H.y_m) && viewing_angle(H, x, y) >= p_.critical_angle_rad) {
-        sees_marker = true;
-        return t;
-      }
-      if (!have_fallback) {
-        fallback = t;
-        have_fallback = true;
-      }
-    }
-  }
-  sees_marker = false;
-  if (have_fallback) return fallback;
-  // Boxed in on every side: stay where P_D is and let the mission logic abort.
-  return {H.x_m + p_.distance_m * std::cos(behind), H.y_m + p_.distance_m * std::sin(behind), H.yaw_rad};
+void Follower::begin_curve_reposition(const coopnav::Pose2D& R, const coopnav::Pose2D& H, double next_step_rad,
+                                      double remaining_rad, double final_yaw_rad) noexcept {
+  const double lead_limit = std::max(0.0, kPi / 2 - p_.critical_angle_rad - p_.view_margin_rad);
+  // φ: where the robot stands around the humanoid, from straight behind it
+  // (CCW positive); a CCW step of the humanoid decreases it by the step.
+  const double phi = wrap_angle(std::atan2(R.y_m - H.y_m, R.x_m - H.x_m) - (H.yaw_rad + kPi));
+  const bool in_view = std::abs(bearing_of(R, H)) <= p_.pan_limit_rad;
+  if (in_view && std::abs(phi - next_step_rad) <= lead_limit + kLeadToleranceRad) return;  // stays: it still sees well
+  const double remaining = std::abs(remaining_rad);
+  const double lead = remaining_rad >= 0.0 ? std::min(lead_limit, remaining) : -std::min(lead_limit, remaining);
+  start_plan(R, H, lead, final_yaw_rad);
 }
 
-void Follower::begin_reposition(const coopnav::Pose2D& H) noexcept {
-  reposition_ = reposition_target(H, reposition_sees_marker_);
-  mode_ = FollowerMode::kRepositioning;
+void Follower::follow(const coopnav::Pose2D& R, const coopnav::Pose2D& H, FollowerOutput& out) const noexcept {
+  // Stay on the line of sight at distance d; face the humanoid only when the
+  // pan could no longer centre it comfortably.
+  const double dist = std::hypot(H.x_m - R.x_m, H.y_m - R.y_m);
+  const double k = dist > 1e-9 ? (dist - p_.distance_m) / dist : 0.0;
+  out.robot_target = {R.x_m + k * (H.x_m - R.x_m), R.y_m + k * (H.y_m - R.y_m), std::nullopt};
+  if (std::abs(bearing_of(R, H)) > planner_.view_limit_rad)
+    out.robot_target.yaw_rad = std::atan2(H.y_m - R.y_m, H.x_m - R.x_m);
+}
+
+void Follower::track(const coopnav::Pose2D& R, FollowerOutput& out) noexcept {
+  while (segment_ < plan_.count) {
+    const PlanSegment& s = plan_.segments[segment_];
+    if (s.kind == SegmentKind::kRotate) {
+      if (std::abs(wrap_angle(s.yaw_rad - R.yaw_rad)) >= p_.centred_tolerance_rad) {
+        out.robot_target = {R.x_m, R.y_m, s.yaw_rad};  // on the spot
+        return;
+      }
+    } else {
+      const double dx = s.x_m - R.x_m, dy = s.y_m - R.y_m;
+      const double travel = s.reverse ? s.yaw_rad + kPi : s.yaw_rad;
+      const bool passed = dx * std::cos(travel) + dy * std::sin(travel) < 0.0;
+      if (std::hypot(dx, dy) >= p_.reposition_tolerance_m && !passed) {
+        out.robot_target = {s.x_m, s.y_m, std::nullopt, s.reverse ? Drive::kBackward : Drive::kForward};
+        return;
+      }
+    }
+    ++segment_;
+    out.new_segment = true;
+  }
+  mode_ = FollowerMode::kFollowing;
 }
 
 FollowerOutput Follower::update(const coopnav::Pose2D& R, const coopnav::Pose2D& H) noexcept {
   FollowerOutput out;
   out.viewing_angle_rad = viewing_angle(H, R.x_m, R.y_m);
-  const double to_h = std::atan2(H.y_m - R.y_m, H.x_m - R.x_m);
-  const double bearing = wrap_angle(to_h - R.yaw_rad);
+  const double bearing = bearing_of(R, H);
   out.pan_rad = std::clamp(bearing, -p_.pan_limit_rad, p_.pan_limit_rad);
+  out.marker_expected = std::abs(bearing) <= p_.pan_limit_rad && out.viewing_angle_rad >= p_.critical_angle_rad &&
+                        map_.line_of_sight(R.x_m, R.y_m, H.x_m, H.y_m);
 
   if (mode_ == FollowerMode::kFollowing && out.viewing_angle_rad < p_.critical_angle_rad) {
-    reposition_ = reposition_target(H, reposition_sees_marker_);
-    mode_ = FollowerMode::kRepositioning;
+    start_plan(R, H, 0.0, H.yaw_rad);  // P_D, straight behind; heading on along the humanoid's
+    out.new_segment = true;
   }
+  if (mode_ == FollowerMode::kBlocked && ++blocked_cycles_ >= kBlockedRetryCycles) {
+    start_plan(R, H, blocked_lead_rad_, blocked_preferred_yaw_);
+    out.new_segment = true;
+  }
+  if (mode_ == FollowerMode::kRepositioning) track(R, out);
   switch (mode_) {
-    case FollowerMode::kFollowing: {
-      // Stay on the line of sight at distance d, facing the humanoid.
-      const double dist = std::hypot(H.x_m - R.x_m, H.y_m - R.y_m);
-      const double k = dist > 1e-9 ? (dist - p_.distance_m) / dist : 0.0;
-      out.robot_target = {R.x_m + k * (H.x_m - R.x_m), R.y_m + k * (H.y_m - R.y_m), to_h};
-      break;
-    }
-    case FollowerMode::kRepositioning: {
-      out.robot_target = reposition_;
+    case FollowerMode::kFollowing: follow(R, H, out); break;
+    case FollowerMode::kRepositioning: out.stop_humanoid = true; break;
+    case FollowerMode::kBlocked:
+      out.robot_target = {R.x_m, R.y_m, std::nullopt};
+      out.hold = true;
       out.stop_humanoid = true;
-      out.marker_visible_expected = reposition_sees_marker_;
-      if (std::hypot(reposition_.x_m - R.x_m, reposition_.y_m - R.y_m) < p_.reposition_tolerance_m) {
-        mode_ = FollowerMode::kCentering;
-      }
       break;
-    }
-    case FollowerMode::kCentering: {
-      // Turn in place until the humanoid is straight ahead, then resume.
-      out.robot_target = {R.x_m, R.y_m, to_h};
-      out.stop_humanoid = true;
-      if (std::abs(bearing) < p_.centred_tolerance_rad) mode_ = FollowerMode::kFollowing;
-      break;
-    }
   }
   out.mode = mode_;
   return out;

@@ -65,8 +65,11 @@ MissionDirective MissionSequencer::update(double dt_s, const coopnav::Pose2D& H,
       d.target_yaw_rad = step_yaw_;
       if (std::abs(wrap_angle(step_yaw_ - H.yaw_rad)) < p_.heading_done_rad) {
         phase_ = MissionPhase::kCurveReposition;
-        d.reposition_robot = true;  // §4.5: the robot to a pose ≥ 90° to the marker
+        d.reposition_robot = true;  // §4.5: the robot to a pose that sees the marker well
         d.humanoid = HumanoidAction::kStop;
+        d.remaining_rad = wrap_angle(curve_target_yaw_ - step_yaw_);
+        d.next_step_rad = std::clamp(d.remaining_rad, -p_.curve_step_rad, p_.curve_step_rad);
+        d.final_yaw_rad = curve_target_yaw_;
       }
       break;
     }

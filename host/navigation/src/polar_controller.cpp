@@ -38,7 +38,8 @@ WheelCommand PolarController::update(const coopnav::Pose2D& T_world_robot, const
   double heading_error = 0.0;
   if (s >= p_.arrive_radius_m) {
     heading_error = wrap_angle(std::atan2(dy, dx) - T_world_robot.yaw_rad);
-    const bool reverse = std::abs(heading_error) > kPi / 2 && s < p_.reverse_max_m;
+    const bool reverse = target.drive == Drive::kBackward ||
+                         (target.drive == Drive::kAuto && std::abs(heading_error) > kPi / 2 && s < p_.reverse_max_m);
     if (reverse) heading_error = wrap_angle(heading_error + kPi);  // θ from the robot's rear
     if (std::abs(heading_error) < p_.drive_heading_limit_rad) {
       // Drive: the speed falls with the heading error so the robot does not swing wide.
@@ -59,6 +60,20 @@ WheelCommand PolarController::update(const coopnav::Pose2D& T_world_robot, const
     int_heading_ += heading_error * dt_s;
   }
   if (s < p_.arrive_radius_m) int_distance_ = 0.0;
+  if (p_.max_wheel_accel_rad_s2 > 0.0 && dt_s > 0.0) {
+    // Both wheels' changes scaled by one factor: the largest is within the limit.
+    const double max_step = p_.max_wheel_accel_rad_s2 * dt_s;
+    const double dl = w.left_rad_s - last_left_, dr = w.right_rad_s - last_right_;
+    const double peak = std::max(std::abs(dl), std::abs(dr));
+    if (peak > max_step) {
+      const double k = max_step / peak;
+      w.left_rad_s = last_left_ + k * dl;
+      w.right_rad_s = last_right_ + k * dr;
+      w.saturated = true;  // the integrators wait while the wheels catch up
+    }
+  }
+  last_left_ = w.left_rad_s;
+  last_right_ = w.right_rad_s;
   return w;
 }
 

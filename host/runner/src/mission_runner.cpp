@@ -72,6 +72,18 @@ telemetry::LoopTiming timing_of(const CycleTimes& t, std::int64_t period_ns) {
 
 }  // namespace
 
+bool manoeuvring(const loop::CycleSnapshot& s) noexcept {
+  using navigation::MissionPhase;
+  return s.outcome == loop::MissionOutcome::kRunning &&
+         (s.phase == MissionPhase::kCurveTurn || s.phase == MissionPhase::kCurveReposition ||
+          s.follower != navigation::FollowerMode::kFollowing);
+}
+
+bool humanoid_waiting(const loop::CycleSnapshot& s) noexcept {
+  return s.outcome == loop::MissionOutcome::kRunning && s.command == ir::HumanoidCommand::kStop &&
+         (s.phase == navigation::MissionPhase::kCurveReposition || s.follower != navigation::FollowerMode::kFollowing);
+}
+
 MissionRunner::MissionRunner(const loop::HostConfig& config, Devices devices)
     : config_(config),
       devices_(devices),
@@ -91,6 +103,7 @@ void MissionRunner::drain(const RunOptions& options) {
       }
     }
     if (options.on_snapshot) options.on_snapshot(s);
+    path_.add(s.t_ns, s.robot, manoeuvring(s), humanoid_waiting(s));
     last_ = s;
   }
 }
@@ -171,6 +184,7 @@ RunReport MissionRunner::run(Environment& environment, const RunOptions& options
   report.timing = timing_of(times, period_ns);
   report.ir = devices_.ir.status();
   report.can = devices_.can.counters();
+  report.path = path_.figures();
   return report;
 }
 

@@ -73,6 +73,13 @@ std::string summary_json(const SummaryInputs& in) {
   j.end_object();
   j.key("landmarks").value(in.host.slam().landmark_count());
   j.key("trajectory_rows").value(integer(in.trajectory_rows));
+  // The path figures: of the true robot in the simulator, of the estimate on the robot.
+  const telemetry::PathFigures& path = in.truth != nullptr ? in.truth->path : r.path;
+  j.key("robot_rotation_total_deg").value(path.robot_rotation_total_deg);
+  j.key("robot_distance_m").value(path.robot_distance_m);
+  j.key("robot_reversing_distance_m").value(path.robot_reversing_distance_m);
+  j.key("manoeuvre_time_s").value(path.manoeuvre_time_s);
+  j.key("humanoid_wait_time_s").value(path.humanoid_wait_time_s);
   if (const telemetry::MissionSummary* s = in.truth; s != nullptr) {
     j.key("humanoid_max_lateral_deviation_m").value(s->humanoid_max_lateral_deviation_m);
     j.key("humanoid_final_position_error_m").value(s->humanoid_final_position_error_m);
@@ -82,6 +89,7 @@ std::string summary_json(const SummaryInputs& in) {
     j.key("marker_lost_total_s").value(s->marker_lost_total_s);
     j.key("max_rho_error_m").value(s->max_rho_error_m);
     j.key("max_alpha_error_deg").value(s->max_alpha_error_deg);
+    j.key("robot_min_obstacle_clearance_m").value(s->robot_min_obstacle_clearance_m);
   }
   j.key("loop").begin_object();
   j.key("period_ms").value(t.period_ms);
@@ -148,6 +156,14 @@ std::string summary_json(const SummaryInputs& in) {
 }
 
 void write_summary(const std::string& path, const SummaryInputs& in) { replace_file_contents(path, summary_json(in)); }
+
+void print_path_figures(const telemetry::PathFigures& p, const char* of, std::FILE* out) {
+  std::fprintf(out,
+               "  robot path (%s): rotation %.0f deg in all, %.2f m driven (%.2f m backwards); manoeuvres %.1f s, "
+               "humanoid waiting %.1f s\n",
+               of, p.robot_rotation_total_deg, p.robot_distance_m, p.robot_reversing_distance_m, p.manoeuvre_time_s,
+               p.humanoid_wait_time_s);
+}
 
 void print_run_report(const RunReport& r, std::FILE* out) {
   const telemetry::LoopTiming& t = r.timing;

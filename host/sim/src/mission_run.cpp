@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <thread>
@@ -26,11 +27,24 @@ using telemetry::MissionSample;
 
 constexpr int kIrWaitTimeoutMs = 2000;  // a command is acknowledged in well under 1 ms on loopback
 
+// Distance from (x, y) to a box's footprint (0 inside it).
+double box_distance_m(const BoxObstacle& b, double x_m, double y_m) {
+  const double c = std::cos(b.yaw_rad), sn = std::sin(b.yaw_rad);
+  const double lx = c * (x_m - b.x_m) + sn * (y_m - b.y_m), ly = -sn * (x_m - b.x_m) + c * (y_m - b.y_m);
+  const double ex = std::max(0.0, std::abs(lx) - 0.5 * b.length_m), ey = std::max(0.0, std::abs(ly) - 0.5 * b.width_m);
+  return std::hypot(ex, ey);
+}
+
 // What the world thread keeps from the loop's snapshots, besides the samples.
 class Recorder {
  public:
-  Recorder(const navigation::MissionPath& path, std::int64_t marker_period_ns, int every)
-      : path_(path), lost_after_ns_(2 * marker_period_ns), every_(std::max(1, every)) {}
+  Recorder(const navigation::MissionPath& path, std::int64_t marker_period_ns, int every,
+           const std::vector<BoxObstacle>& obstacles, double robot_radius_m)
+      : path_(path),
+        lost_after_ns_(2 * marker_period_ns),
+        every_(std::max(1, every)),
+        obstacles_(obstacles),
+        robot_radius_m_(robot_radius_m) {}
 
   void add(const loop::CycleSnapshot& s, const SimWorld& world, MissionRecord& record) {
     const double t_s = static_cast<double>(s.t_ns) * 1e-9;
@@ -48,6 +62,13 @@ class Recorder {
       record.summary.marker_lost_max_s = std::max(record.summary.marker_lost_max_s, run_s_);
     }
     prev_ns_ = s.t_ns;
+    const coopnav::Pose2D R = world.T_world_robot();
+    path_meter_.add(s.t_ns, R, runner::manoeuvring(s), runner::humanoid_waiting(s));
+    record.summary.path = path_meter_.figures();
+    for (const BoxObstacle& b : obstacles_) {
+      record.summary.robot_min_obstacle_clearance_m =
+          std::min(record.summary.robot_min_obstacle_clearance_m, box_distance_m(b, R.x_m, R.y_m) - robot_radius_m_);
+    }
     const coopnav::Pose2D H = world.T_world_humanoid();
     if (s.outcome == loop::MissionOutcome::kRunning) {
       record.summary.humanoid_max_lateral_deviation_m =
@@ -77,6 +98,9 @@ class Recorder {
   std::int64_t last_valid_ns_ = 0;
   std::int64_t prev_ns_ = -1;
   double run_s_ = 0.0;
+  telemetry::PathFigureMeter path_meter_;
+  const std::vector<BoxObstacle>& obstacles_;
+  double robot_radius_m_;
 };
 
 // Renders the cameras when their frames are due.
@@ -245,7 +269,9 @@ MissionRun run_mission(const WorldScenario& ws, const loop::HostConfig& base, co
   const std::int64_t period_ns = config.loop.period_ns;
   record.samples.reserve(static_cast<std::size_t>(config.mission.timeout_ns / period_ns / options.record_every_cycles) +
                          16);
-  Recorder recorder(host.path(), config.camera_marker.frame_period_ns, options.record_every_cycles);
+  record.summary.robot_min_obstacle_clearance_m = std::numeric_limits<double>::infinity();
+  Recorder recorder(host.path(), config.camera_marker.frame_period_ns, options.record_every_cycles, ws.world.obstacles,
+                    config.navigation.follower.robot_radius_m);
   FrameSchedule frames{config.camera_floor.frame_period_ns, config.camera_marker.frame_period_ns};
 
   double next_progress_s = 0.0;

@@ -60,6 +60,7 @@ TEST(PolarController, TargetBehindTurnsOnTheSpotFirst) {
 }
 
 TEST(PolarController, TurnRateIsLimited) {
+  params.max_wheel_accel_rad_s2 = 0.0;  // the turn-rate limit alone
   PolarController c(params);
   const WheelCommand w = c.update({0, 0, 0}, {0.0, 0.0, coopnav::kPi / 2}, 0.02);  // turn in place by 90°
   const double omega = params.wheel_radius_m * (w.right_rad_s - w.left_rad_s) / params.wheel_base_m;
@@ -96,4 +97,42 @@ TEST(PolarController, ReachesAPoseWithinTheWheelLimits) {
   CHECK(peak <= params.max_wheel_rad_s + 1e-9);
   DOUBLES_EQUAL(1.0, pose.x_m, params.arrive_radius_m);
   DOUBLES_EQUAL(0.8, pose.y_m, params.arrive_radius_m);
+}
+
+TEST(PolarController, WheelAccelerationIsLimitedFromRest) {
+  PolarController c(params);
+  const WheelCommand first = c.update({0, 0, 0}, {1.0, 0.0, {}}, 0.02);
+  const double max_step = params.max_wheel_accel_rad_s2 * 0.02;
+  DOUBLES_EQUAL(max_step, first.left_rad_s, 1e-9);
+  DOUBLES_EQUAL(max_step, first.right_rad_s, 1e-9);
+  const WheelCommand second = c.update({0, 0, 0}, {1.0, 0.0, {}}, 0.02);
+  DOUBLES_EQUAL(2 * max_step, second.left_rad_s, 1e-9);
+}
+
+TEST(PolarController, StopZeroesAtOnceAndTheRampStartsAgainFromRest) {
+  PolarController c(params);
+  for (int i = 0; i < 100; ++i) c.update({0, 0, 0}, {1.0, 0.0, {}}, 0.02);
+  c.stop();
+  const WheelCommand w = c.update({0, 0, 0}, {1.0, 0.0, {}}, 0.02);
+  DOUBLES_EQUAL(params.max_wheel_accel_rad_s2 * 0.02, w.left_rad_s, 1e-9);
+}
+
+TEST(PolarController, APlannedStraightBackwardsIsDrivenBackwardsHoweverFar) {
+  PolarController c(params);
+  Pose2D pose{0, 0, 0};
+  const PolarTarget target{-1.0, 0.0, {}, Drive::kBackward};  // far beyond reverse_max_m
+  for (int i = 0; i < 1500 && std::abs(pose.x_m + 1.0) > params.arrive_radius_m; ++i) {
+    const WheelCommand w = c.update(pose, target, 0.02);
+    CHECK(w.left_rad_s <= 1e-12);
+    drive(pose, w, params, 0.02);
+  }
+  DOUBLES_EQUAL(-1.0, pose.x_m, params.arrive_radius_m);
+  DOUBLES_EQUAL(0.0, pose.yaw_rad, 0.01);
+}
+
+TEST(PolarController, APlannedStraightForwardsTurnsRatherThanReversing) {
+  PolarController c(params);
+  const WheelCommand w = c.update({0, 0, 0}, {-0.1, 0.0, {}, Drive::kForward}, 0.02);  // behind and near
+  CHECK(w.right_rad_s > 0.0);
+  CHECK(w.left_rad_s < 0.0);  // turning on the spot, not backing off
 }

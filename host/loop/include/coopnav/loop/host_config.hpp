@@ -120,11 +120,12 @@ struct IrSection {
 };
 
 // mission: {humanoid_start: {x_m, y_m, yaw_deg}, legs: [{straight_m} | {turn_deg}...],
-//           marker_search_timeout_ms, timeout_s}
+//           marker_search_timeout_ms, reposition_timeout_ms, timeout_s}
 struct MissionSection {
   coopnav::Pose2D humanoid_start{1.2, 0.0, 0.0};
   std::vector<navigation::MissionLeg> legs;
   std::int64_t marker_search_timeout_ns = 5'000'000'000;  // never found: abort
+  std::int64_t reposition_timeout_ns = 15'000'000'000;    // no reachable pose that sees the marker: abort
   std::int64_t timeout_ns = 600'000'000'000;              // whole mission
 };
 

@@ -36,7 +36,7 @@
 //   ir:            required {host, port; optional: repeat_period_ms,
 //                  lost_stop_ms, server_lost_abort_ms}
 //   mission:       required {humanoid_start: {x_m, y_m, yaw_deg}, legs;
-//                  optional: marker_search_timeout_ms, timeout_s}
+//                  optional: marker_search_timeout_ms, reposition_timeout_ms, timeout_s}
 // An optional key that is absent keeps the default of host_config.hpp (or of
 // the navigation/slam parameter structs it embeds). navigation.position's
 // wheel_radius_m, wheel_base_m and max_wheel_rad_s are not keys: they are

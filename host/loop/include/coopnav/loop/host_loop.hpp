@@ -22,7 +22,11 @@
 // marker never seen within mission.marker_search_timeout → abort (the robot
 // stands still and the head sweeps while it searches); marker unseen for
 // ir.tracking_lost_stop → humanoid stop and the robot stands (unless it is on
-// its way to P_D, which needs no marker); IR server
+// its way to P_D, which needs no marker — unless the marker was in view
+// from where the robot is: then the plan ends at once, wheels zero that
+// cycle); no collision-free pose that sees the marker reachable (the
+// follower blocked) → the robot holds still, the humanoid stands, abort
+// after mission.reposition_timeout; IR server
 // unreachable → the humanoid is treated as stopped (it keeps its last command,
 // so nothing is steered while it is away), abort after ir.server_lost_abort.
 // After the end (completed or aborted) every cycle commands zero wheel
@@ -77,6 +81,7 @@ enum class AbortReason : std::uint8_t {
   kMissionTimeout,    // mission.timeout passed
   kBadMission,        // the mission path could not be built (checked at construction)
   kOperatorStop,      // request_stop() (coopnav run: SIGINT/SIGTERM)
+  kNoReachablePose,   // the follower was blocked for mission.reposition_timeout (follower.hpp)
 };
 const char* to_string(AbortReason reason) noexcept;
 
@@ -188,6 +193,7 @@ class HostLoop {
   std::int64_t humanoid_seen_ns_ = 0;
   coopnav::Pose2D humanoid_{};
   std::int64_t ir_lost_since_ns_ = -1;
+  std::int64_t blocked_since_ns_ = -1;
   // The IR link sends `stop` when it starts: that is the command in force.
   ir::HumanoidCommand last_command_ = ir::HumanoidCommand::kStop;
   double pan_cmd_rad_ = 0.0, tilt_cmd_rad_ = 0.0;

@@ -1,61 +1,75 @@
 // coopnav/navigation/follower.hpp — the wheeled robot follows the humanoid
-// (thesis §4.7, Fig. 4.8).
+// (thesis §4.7, Fig. 4.8) and repositions itself (P_D, and the curve's steps
+// of §4.5) along a planned path (reposition_planner.hpp).
 //
-// Each period the robot is given a reference at distance d from the humanoid,
-// facing it, and the pan axis turns the marker camera so the marker stays
-// centred (the thesis turned the whole robot; the pan axis makes that
-// immediate). The viewing angle θ is the angle between the humanoid's lateral
-// axis and the camera's optical axis: 90° when the camera looks straight at
-// the marker on the humanoid's back. When θ falls below the critical angle
-// θc the humanoid is stopped and the robot drives to P_D — distance d straight
-// behind the humanoid, where θ = 90° — then turns until the marker is centred,
-// and following resumes.
+// Each period the robot is given a reference at distance d from the humanoid
+// on the line of sight, and the pan axis turns the marker camera so the
+// marker stays centred (the thesis turned the whole robot; the pan axis makes
+// that immediate). The robot turns to face the humanoid only when the marker
+// would leave the pan's comfortable range (pan limit − view margin): a robot
+// that sees the marker need not pirouette to face it. The viewing angle θ is
+// the angle between the humanoid's lateral axis and the camera's optical
+// axis: 90° when the camera looks straight at the marker on the humanoid's
+// back. When θ falls below the critical angle θc the humanoid is stopped and
+// the robot drives to P_D — distance d straight behind the humanoid, where
+// θ = 90° — along a rotate–straight–rotate plan, and following resumes once
+// the plan is done.
 //
-// Special case (§4.7): when P_D collides with an obstacle, the nearest
-// collision-free pose on the circle of radius d that still sees the marker
-// (line of sight clear, θ ≥ θc) is used; if there is none, the nearest
-// collision-free one.
+// The curve (§4.5): after each of the humanoid's steps the robot is asked to
+// reposition (begin_curve_reposition). It stays where it is when the next
+// step still leaves θ ≥ θc + view margin; otherwise it goes to a pose on the
+// circle of radius d that LEADS the turn by up to 90° − θc − margin, so that
+// the humanoid's next steps sweep the robot's viewing angle across the
+// marker's best side instead of away from it (a 90° curve needs one
+// repositioning instead of three).
 //
-// Memory: a fixed array of at most kMaxObstacles boxes. update() is O(candidates ×
-// obstacles), bounded, noexcept, no allocation: real-time safe.
+// Special case (§4.7): when the pose collides with an obstacle, or the path
+// to it does, the nearest collision-free pose on the circle of radius d that
+// still sees the marker (line of sight clear, θ ≥ θc) with a collision-free
+// path is used. When there is none the follower is kBlocked: the robot holds
+// still (wheels zero) and the humanoid stays stopped; the loop aborts the
+// mission after mission.reposition_timeout_ms. It never drives into a box.
+//
+// Memory: the obstacle map (kMaxObstacles boxes) and one RepositionPlan.
+// update() is O(1) while following or tracking a plan; starting a plan is
+// O(candidates × plan_reposition), bounded. noexcept, no allocation:
+// real-time safe.
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 
 #include "coopnav/estimation/pose2d.hpp"
+#include "coopnav/navigation/obstacle_map.hpp"
 #include "coopnav/navigation/polar_controller.hpp"
-#include "coopnav/shared/fixed_vector.hpp"
+#include "coopnav/navigation/reposition_planner.hpp"
 
 namespace coopnav::navigation {
-
-inline constexpr std::size_t kMaxObstacles = 16;
-
-// An axis-aligned box on the floor.
-struct Box {
-  double x_min_m = 0, y_min_m = 0, x_max_m = 0, y_max_m = 0;
-};
 
 struct FollowerParams {
   double distance_m = 1.2;               // d
   double critical_angle_rad = 0.87;      // θc: 50°
   double robot_radius_m = 0.25;          // footprint for collision checks
   double pan_limit_rad = 1.4;            // the pan axis' range
-  double reposition_tolerance_m = 0.05;  // P_D reached
-  double centred_tolerance_rad = 0.05;   // marker centred (bearing error)
+  double reposition_tolerance_m = 0.05;  // a straight of the plan is done this close to its end
+  double centred_tolerance_rad = 0.05;   // a rotation of the plan is done within this
   int candidate_steps = 36;              // poses tried on the circle around the humanoid (each side)
+  // The curve keeps θ ≥ θc + view_margin; a plan leaves the marker at least
+  // this far inside the pan's range.
+  double view_margin_rad = 0.17;  // 10°
 };
 
-enum class FollowerMode : std::uint8_t { kFollowing, kRepositioning, kCentering };
+enum class FollowerMode : std::uint8_t { kFollowing, kRepositioning, kBlocked };
 
 struct FollowerOutput {
   FollowerMode mode = FollowerMode::kFollowing;
-  PolarTarget robot_target;             // where the wheeled robot should go
-  double pan_rad = 0.0;                 // pan angle that centres the humanoid
-  double viewing_angle_rad = 0.0;       // θ
-  bool stop_humanoid = false;           // the humanoid must stand while the robot repositions
-  bool marker_visible_expected = true;  // false when an obstacle forced a pose without line of sight
+  PolarTarget robot_target;        // where the wheeled robot should go
+  bool hold = false;               // wheels zero (kBlocked)
+  bool new_segment = false;        // the reference jumped to a new plan segment: restart the controller's integrators
+  bool marker_expected = true;     // from where the robot is, the marker is in the pan's range and θ ≥ θc
+  double pan_rad = 0.0;            // pan angle that centres the humanoid
+  double viewing_angle_rad = 0.0;  // θ
+  bool stop_humanoid = false;      // the humanoid must stand while the robot repositions
 };
 
 // θ: angle in [0, π/2] between the humanoid's lateral axis and the line of sight.
@@ -63,28 +77,54 @@ double viewing_angle(const coopnav::Pose2D& T_world_humanoid, double camera_x_m,
 
 class Follower {
  public:
-  explicit Follower(const FollowerParams& params) noexcept : p_(params) {}
+  explicit Follower(const FollowerParams& params) noexcept;
 
-  bool add_obstacle(const Box& box) noexcept;  // false when kMaxObstacles are already set
+  bool add_obstacle(const Box& box) noexcept { return map_.add(box); }  // false when kMaxObstacles are already set
 
   // One period, from the robot's and the humanoid's estimated poses.
   FollowerOutput update(const coopnav::Pose2D& T_world_robot, const coopnav::Pose2D& T_world_humanoid) noexcept;
 
   FollowerMode mode() const noexcept { return mode_; }
-  // The curve manoeuvre (§4.5): send the robot to P_D now (the humanoid is
-  // stopped until the robot is there and centred), whatever θ is.
-  void begin_reposition(const coopnav::Pose2D& T_world_humanoid) noexcept;
-  // The reposition pose P_D (or its obstacle-free substitute) for a humanoid pose.
-  PolarTarget reposition_target(const coopnav::Pose2D& T_world_humanoid, bool& sees_marker) const noexcept;
-  bool collides(double x_m, double y_m) const noexcept;
-  bool line_of_sight(double x0, double y0, double x1, double y1) const noexcept;
+
+  // The curve manoeuvre (§4.5), after a step of the humanoid: `next_step_rad`
+  // is the humanoid's next step (signed, 0 after the last), `remaining_rad`
+  // what is left of the turn after that step's start (signed), `final_yaw_rad`
+  // the curve's final heading. Plans a repositioning to the lead pose when the
+  // next step needs one (mode kRepositioning, or kBlocked), else keeps following.
+  void begin_curve_reposition(const coopnav::Pose2D& T_world_robot, const coopnav::Pose2D& T_world_humanoid,
+                              double next_step_rad, double remaining_rad, double final_yaw_rad) noexcept;
+  // Abandons the plan at once (the marker was lost where it was expected):
+  // following resumes, which holds the robot until the marker is back.
+  void cancel() noexcept { mode_ = FollowerMode::kFollowing; }
+
+  // The reachable pose: the nearest to `lead_rad` (around the humanoid, from
+  // straight behind it, CCW positive) on the circle of radius d that is
+  // collision-free, sees the marker and has a collision-free plan from
+  // T_world_robot. False when there is none.
+  bool plan_to_circle(const coopnav::Pose2D& T_world_robot, const coopnav::Pose2D& T_world_humanoid, double lead_rad,
+                      double preferred_yaw_rad, RepositionPlan& plan) const noexcept;
+
+  const RepositionPlan& plan() const noexcept { return plan_; }
+  std::size_t plan_segment() const noexcept { return segment_; }
+  const ObstacleMap& obstacles() const noexcept { return map_; }
+  const FollowerParams& params() const noexcept { return p_; }
 
  private:
+  void start_plan(const coopnav::Pose2D& R, const coopnav::Pose2D& H, double lead_rad, double preferred_yaw) noexcept;
+  void follow(const coopnav::Pose2D& R, const coopnav::Pose2D& H, FollowerOutput& out) const noexcept;
+  void track(const coopnav::Pose2D& R, FollowerOutput& out) noexcept;
+
   FollowerParams p_;
-  FixedVector<Box, kMaxObstacles> obstacles_;
+  PlannerParams planner_;
+  ObstacleMap map_;
   FollowerMode mode_ = FollowerMode::kFollowing;
-  PolarTarget reposition_{};
-  bool reposition_sees_marker_ = true;
+  RepositionPlan plan_{};
+  std::size_t segment_ = 0;
+  // kBlocked: what is retried every kBlockedRetryCycles updates.
+  double blocked_lead_rad_ = 0.0, blocked_preferred_yaw_ = 0.0;
+  int blocked_cycles_ = 0;
 };
+
+inline constexpr int kBlockedRetryCycles = 25;
 
 }  // namespace coopnav::navigation

@@ -8,9 +8,9 @@
 // Turn legs, the curve manoeuvre of thesis §4.5: the humanoid stands; an
 // intermediate heading, at most one step beyond the previous one towards the
 // final heading, becomes its reference; when it is reached the wheeled robot
-// is sent to a pose ≥ 90° to the marker (the follower's P_D), and when the
-// robot is there and sees the marker again, the next step follows, until the
-// final heading. At the end the humanoid turns to the path's final heading.
+// is asked to reposition (the follower decides where: it may stay, or lead
+// the turn; follower.hpp), and when the robot is ready and sees the marker,
+// the next step follows, until the final heading. At the end the humanoid turns to the path's final heading.
 //
 // Memory: a pointer to the MissionPath and a few scalars. update() is O(legs)
 // at most, noexcept, no allocation: real-time safe.
@@ -48,6 +48,12 @@ struct MissionDirective {
   PathReference reference;        // kFollowReference
   double target_yaw_rad = 0.0;    // kTurnTo
   bool reposition_robot = false;  // true in the one period the robot is to be sent to P_D
+  // With reposition_robot, the curve's state for the follower's plan
+  // (Follower::begin_curve_reposition): the humanoid's next step (signed, 0
+  // after the last), what is left of the turn (signed), the final heading.
+  double next_step_rad = 0.0;
+  double remaining_rad = 0.0;
+  double final_yaw_rad = 0.0;
 };
 
 class MissionSequencer {

@@ -6,13 +6,19 @@
 //
 // Near the reference (s < arrive_radius) the robot turns to the reference
 // heading, if one is given, instead of driving. A reference behind the robot
-// and nearer than reverse_max_m is reached backwards (v < 0). When a wheel command would
-// exceed the limit both wheels are scaled by the same factor (the path's
-// curvature is kept) and the integrators stop (clamping anti-windup).
+// and nearer than reverse_max_m is reached backwards (v < 0), unless the
+// reference says which way to drive (a planned straight: Drive::kForward or
+// kBackward). When a wheel command would exceed the limit both wheels are
+// scaled by the same factor (the path's curvature is kept) and the
+// integrators stop (clamping anti-windup). Each wheel's command changes by at
+// most max_wheel_accel_rad_s2 × dt per period (both wheels' changes scaled by
+// one factor), so the boards are never asked for a step; stop() is the
+// exception: it zeroes at once (a stop is a stop).
 //
 // Memory: a few doubles. update() is O(1), noexcept, no allocation: real-time safe.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 
 #include "coopnav/estimation/pose2d.hpp"
@@ -38,6 +44,9 @@ struct PolarControllerParams {
   // (θ measured from the robot's rear): a follower that is a few centimetres
   // too close backs off instead of turning round. 0: never reverse.
   double reverse_max_m = 0.3;
+  // Wheel acceleration the controller commands at most (the boards' own
+  // setpoint limit is 200 rad/s²); 0: unlimited.
+  double max_wheel_accel_rad_s2 = 25.0;
 };
 
 struct WheelCommand {
@@ -46,9 +55,14 @@ struct WheelCommand {
   bool saturated = false;
 };
 
+// Which way to drive to the reference: kAuto reverses only for a near
+// reference behind (reverse_max_m).
+enum class Drive : std::uint8_t { kAuto, kForward, kBackward };
+
 struct PolarTarget {
   double x_m = 0.0, y_m = 0.0;
   std::optional<double> yaw_rad;  // final heading, if it matters
+  Drive drive = Drive::kAuto;
 };
 
 class PolarController {
@@ -57,8 +71,15 @@ class PolarController {
 
   // One control period of dt_s: from the robot's pose to wheel commands.
   WheelCommand update(const coopnav::Pose2D& T_world_robot, const PolarTarget& target, double dt_s) noexcept;
-  // Zeroes the integrators (a new reference).
+  // Zeroes the integrators (a new reference); the acceleration limit goes on
+  // from the last command.
   void reset() noexcept { int_distance_ = int_heading_ = 0.0; }
+  // The wheels were commanded zero outside update(): integrators and the
+  // acceleration limit's last command to zero.
+  void stop() noexcept {
+    reset();
+    last_left_ = last_right_ = 0.0;
+  }
   bool arrived(const coopnav::Pose2D& T_world_robot, const PolarTarget& target,
                double yaw_tolerance_rad) const noexcept;
 
@@ -68,6 +89,7 @@ class PolarController {
   PolarControllerParams p_;
   double int_distance_ = 0.0;
   double int_heading_ = 0.0;
+  double last_left_ = 0.0, last_right_ = 0.0;
 };
 
 // Unicycle (v, ω) -> wheel angular velocities (differential drive), scaled

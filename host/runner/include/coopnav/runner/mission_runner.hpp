@@ -54,6 +54,7 @@
 #include "coopnav/runner/trajectory_file.hpp"
 #include "coopnav/shared/can_port.hpp"
 #include "coopnav/telemetry/mission_record.hpp"
+#include "coopnav/telemetry/path_figures.hpp"
 
 namespace coopnav::runner {
 
@@ -109,10 +110,16 @@ struct RunReport {
   telemetry::LoopTiming timing;
   bool rt_applied = false;  // real time: the set-up below was tried
   rt::RtSetupReport rt;
-  ir::IrLinkStatus ir;      // after stop()
-  CanCounters can;          // the CAN port's, after the loop ended
-  bool ir_stalled = false;  // lock-step: the IR server did not answer in time (the run went on without IR)
+  ir::IrLinkStatus ir;          // after stop()
+  CanCounters can;              // the CAN port's, after the loop ended
+  bool ir_stalled = false;      // lock-step: the IR server did not answer in time (the run went on without IR)
+  telemetry::PathFigures path;  // of the EKF estimate, from every drained snapshot (the simulator adds the truth's)
 };
+
+// What a snapshot says about the manoeuvre (path_figures.hpp): a curve step
+// or a P_D repositioning under way; the humanoid standing for it.
+bool manoeuvring(const loop::CycleSnapshot& s) noexcept;
+bool humanoid_waiting(const loop::CycleSnapshot& s) noexcept;
 
 class MissionRunner {
  public:
@@ -135,6 +142,7 @@ class MissionRunner {
   loop::IrLinkChannel ir_channel_;
   std::unique_ptr<loop::HostLoop> host_;
   loop::CycleSnapshot last_{};
+  telemetry::PathFigureMeter path_;
 };
 
 }  // namespace coopnav::runner

@@ -4,7 +4,9 @@
 //
 // Keys: command, config, outcome, mission_completed, abort_reason,
 // duration_s, robot_final_estimate {x_m, y_m, yaw_deg}, landmarks,
-// trajectory_rows, loop {period_ms, cycles, overruns, missed_cycles,
+// trajectory_rows, robot_rotation_total_deg, robot_distance_m,
+// robot_reversing_distance_m, manoeuvre_time_s, humanoid_wait_time_s (the
+// true robot's with `truth`, else the estimate's: path_figures.hpp), loop {period_ms, cycles, overruns, missed_cycles,
 // wall_cycles_over_period, exec_p50_us, exec_p99_us, exec_p999_us,
 // exec_max_us, exec_mean_us, exec_cpu_p50_us, exec_cpu_p99_us,
 // exec_cpu_max_us, wakeup_p99_us, wakeup_max_us, rt (null in lock-step)},
@@ -19,7 +21,8 @@
 // scenario, seed, humanoid_max_lateral_deviation_m,
 // humanoid_final_position_error_m, humanoid_final_heading_error_deg,
 // humanoid_open_loop_drift_hint_m, marker_lost_max_s, marker_lost_total_s,
-// max_rho_error_m, max_alpha_error_deg. A non-finite number is written as
+// max_rho_error_m, max_alpha_error_deg, robot_min_obstacle_clearance_m
+// (null without obstacles). A non-finite number is written as
 // null, so the file is always valid JSON.
 //
 // Not real-time code: allocates, does file I/O (replace_file_contents: the
@@ -54,6 +57,10 @@ struct SummaryInputs {
 
 std::string summary_json(const SummaryInputs& in);
 void write_summary(const std::string& path, const SummaryInputs& in);
+
+// "robot path (of): rotation ... deg in all, ... m driven ..." to `out`;
+// `of` names whose pose it is ("true", "estimate").
+void print_path_figures(const telemetry::PathFigures& path, const char* of, std::FILE* out);
 
 // "mission completed after 12.3 s" / "mission ABORTED after ...: reason", the
 // loop line (period, cycles, overruns) and the execution time, to `out`.

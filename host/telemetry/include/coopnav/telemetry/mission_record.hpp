@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "coopnav/estimation/pose2d.hpp"
+#include "coopnav/telemetry/path_figures.hpp"
 
 namespace coopnav::telemetry {
 
@@ -67,6 +68,10 @@ struct MissionSummary {
   double max_alpha_error_deg = 0.0;
   int landmarks = 0;
   double duration_s = 0.0;  // simulated time of the run
+  PathFigures path;         // of the true robot
+  // Smallest distance from the true robot's footprint (a disc of the
+  // follower's robot_radius_m) to any obstacle box; +inf without obstacles.
+  double robot_min_obstacle_clearance_m = 0.0;
   LoopTiming loop;
 };
 
