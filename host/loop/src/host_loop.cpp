@@ -195,11 +195,11 @@ void HostLoop::navigate(std::int64_t now_ns, double dt_s, bool ir_up) noexcept {
   if (ir_up && tracking) {
     directive = sequencer_->update(dt_s, humanoid_, robot_ready);
     if (directive.reposition_robot) {
-      follower_.begin_curve_reposition(R, humanoid_, directive.next_step_rad, directive.remaining_rad,
-                                       directive.final_yaw_rad);
+      follower_.begin_curve_reposition(R, humanoid_, directive.next_step_yaw_rad, directive.final_yaw_rad);
     }
   }
-  navigation::FollowerOutput fo = follower_.update(R, humanoid_);
+  navigation::FollowerOutput fo =
+      follower_.update(R, humanoid_, directive.humanoid == navigation::HumanoidAction::kFollowReference);
   // A plan that should see the marker from where the robot is, and does not:
   // the motion ends at once (it resumes from following when the marker is back).
   if (fo.mode == navigation::FollowerMode::kRepositioning && fo.marker_expected && !tracking) {

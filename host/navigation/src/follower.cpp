@@ -9,7 +9,10 @@ namespace coopnav::navigation {
 
 namespace {
 
-constexpr double kLeadToleranceRad = 0.02;  // ~1°: a pose this close to the lead limit needs no repositioning
+constexpr double kLastStepRad = 0.2;          // ~11°: a rest this small is what the last step left
+constexpr double kRegionToleranceRad = 0.09;  // ~5°: the region's φ range is widened by this
+constexpr double kRegionNearFraction = 0.75;  // the region's distances: 0.75 d .. 1.4 d
+constexpr double kRegionFarFraction = 1.4;
 
 double bearing_of(const coopnav::Pose2D& R, const coopnav::Pose2D& H) noexcept {
   return wrap_angle(std::atan2(H.y_m - R.y_m, H.x_m - R.x_m) - R.yaw_rad);
@@ -24,6 +27,10 @@ double viewing_angle(const coopnav::Pose2D& T_world_humanoid, double camera_x_m,
   // Angle between two lines (not rays): fold into [0, π/2].
   const double folded = between > kPi / 2 ? kPi - between : between;
   return folded;
+}
+
+double Follower::lead_limit() const noexcept {
+  return std::max(0.0, kPi / 2 - p_.critical_angle_rad - p_.view_margin_rad);
 }
 
 Follower::Follower(const FollowerParams& params) noexcept : p_(params), map_(params.robot_radius_m) {
@@ -55,39 +62,64 @@ bool Follower::plan_to_circle(const coopnav::Pose2D& R, const coopnav::Pose2D& H
   return false;
 }
 
-void Follower::start_plan(const coopnav::Pose2D& R, const coopnav::Pose2D& H, double lead_rad,
+void Follower::start_plan(const coopnav::Pose2D& R, const coopnav::Pose2D& H, double phi_min, double phi_max,
                           double preferred_yaw) noexcept {
-  RepositionPlan plan;
-  if (plan_to_circle(R, H, lead_rad, preferred_yaw, plan)) {
+  GoalRegion region;
+  region.humanoid = H;
+  region.phi_min_rad = phi_min;
+  region.phi_max_rad = phi_max;
+  region.dist_ideal_m = p_.distance_m;
+  region.dist_min_m = kRegionNearFraction * p_.distance_m;
+  region.dist_max_m = kRegionFarFraction * p_.distance_m;
+  RepositionPlan plan = plan_into_region(R, region, preferred_yaw, map_, planner_);
+  if (plan.feasible || plan_to_circle(R, H, 0.5 * (phi_min + phi_max), preferred_yaw, plan)) {
     plan_ = plan;
     segment_ = 0;
     mode_ = plan_.count > 0 ? FollowerMode::kRepositioning : FollowerMode::kFollowing;
     return;
   }
   mode_ = FollowerMode::kBlocked;
-  blocked_lead_rad_ = lead_rad;
+  blocked_phi_min_ = phi_min;
+  blocked_phi_max_ = phi_max;
   blocked_preferred_yaw_ = preferred_yaw;
   blocked_cycles_ = 0;
 }
 
-void Follower::begin_curve_reposition(const coopnav::Pose2D& R, const coopnav::Pose2D& H, double next_step_rad,
-                                      double remaining_rad, double final_yaw_rad) noexcept {
-  const double lead_limit = std::max(0.0, kPi / 2 - p_.critical_angle_rad - p_.view_margin_rad);
+void Follower::begin_curve_reposition(const coopnav::Pose2D& R, const coopnav::Pose2D& H, double next_step_yaw_rad,
+                                      double final_yaw_rad) noexcept {
+  const double L = lead_limit();
+  const double end_lead = std::min(L, kEndLeadRad);
   // φ: where the robot stands around the humanoid, from straight behind it
-  // (CCW positive); a CCW step of the humanoid decreases it by the step.
+  // (CCW positive); a CCW turn of the humanoid decreases it by the turn.
   const double phi = wrap_angle(std::atan2(R.y_m - H.y_m, R.x_m - H.x_m) - (H.yaw_rad + kPi));
+  const double rest = wrap_angle(final_yaw_rad - H.yaw_rad);
+  const double next = wrap_angle(next_step_yaw_rad - H.yaw_rad);
+  const bool last = std::abs(rest) <= kLastStepRad;  // the curve's last step is done
   const bool in_view = std::abs(bearing_of(R, H)) <= p_.pan_limit_rad;
-  if (in_view && std::abs(phi - next_step_rad) <= lead_limit + kLeadToleranceRad) return;  // stays: it still sees well
-  const double remaining = std::abs(remaining_rad);
-  const double lead = remaining_rad >= 0.0 ? std::min(lead_limit, remaining) : -std::min(lead_limit, remaining);
-  start_plan(R, H, lead, final_yaw_rad);
+  // Stays when it still sees well: through the next step, or at the end near straight behind.
+  if (in_view && (last ? std::abs(phi - rest) <= end_lead : std::abs(phi - next) <= L + kRegionToleranceRad)) return;
+  // Leads that keep |φ| ≤ L now and end within end_lead of straight behind
+  // after the rest of the turn; when the rest is too long for that, the
+  // largest lead. Mirrored for a clockwise turn.
+  const double r = std::abs(rest);
+  double lo = std::max(-L, r - end_lead), hi = std::min(L, r + end_lead);
+  if (lo > hi) lo = hi = L;
+  lo -= kRegionToleranceRad;
+  hi += kRegionToleranceRad;
+  if (rest >= 0.0) {
+    start_plan(R, H, lo, hi, final_yaw_rad);
+  } else {
+    start_plan(R, H, -hi, -lo, final_yaw_rad);
+  }
 }
 
-void Follower::follow(const coopnav::Pose2D& R, const coopnav::Pose2D& H, FollowerOutput& out) const noexcept {
-  // Stay on the line of sight at distance d; face the humanoid only when the
-  // pan could no longer centre it comfortably.
+void Follower::follow(const coopnav::Pose2D& R, const coopnav::Pose2D& H, bool walks,
+                      FollowerOutput& out) const noexcept {
+  // Stay on the line of sight at distance d (where the robot is while the
+  // humanoid does not walk); face the humanoid only when the pan could no
+  // longer centre it comfortably.
   const double dist = std::hypot(H.x_m - R.x_m, H.y_m - R.y_m);
-  const double k = dist > 1e-9 ? (dist - p_.distance_m) / dist : 0.0;
+  const double k = dist > 1e-9 && walks ? (dist - p_.distance_m) / dist : 0.0;
   out.robot_target = {R.x_m + k * (H.x_m - R.x_m), R.y_m + k * (H.y_m - R.y_m), std::nullopt};
   if (std::abs(bearing_of(R, H)) > planner_.view_limit_rad)
     out.robot_target.yaw_rad = std::atan2(H.y_m - R.y_m, H.x_m - R.x_m);
@@ -116,7 +148,7 @@ void Follower::track(const coopnav::Pose2D& R, FollowerOutput& out) noexcept {
   mode_ = FollowerMode::kFollowing;
 }
 
-FollowerOutput Follower::update(const coopnav::Pose2D& R, const coopnav::Pose2D& H) noexcept {
+FollowerOutput Follower::update(const coopnav::Pose2D& R, const coopnav::Pose2D& H, bool walks) noexcept {
   FollowerOutput out;
   out.viewing_angle_rad = viewing_angle(H, R.x_m, R.y_m);
   const double bearing = bearing_of(R, H);
@@ -125,16 +157,16 @@ FollowerOutput Follower::update(const coopnav::Pose2D& R, const coopnav::Pose2D&
                         map_.line_of_sight(R.x_m, R.y_m, H.x_m, H.y_m);
 
   if (mode_ == FollowerMode::kFollowing && out.viewing_angle_rad < p_.critical_angle_rad) {
-    start_plan(R, H, 0.0, H.yaw_rad);  // P_D, straight behind; heading on along the humanoid's
+    start_plan(R, H, -lead_limit(), lead_limit(), H.yaw_rad);  // round P_D; heading on along the humanoid's
     out.new_segment = true;
   }
   if (mode_ == FollowerMode::kBlocked && ++blocked_cycles_ >= kBlockedRetryCycles) {
-    start_plan(R, H, blocked_lead_rad_, blocked_preferred_yaw_);
+    start_plan(R, H, blocked_phi_min_, blocked_phi_max_, blocked_preferred_yaw_);
     out.new_segment = true;
   }
   if (mode_ == FollowerMode::kRepositioning) track(R, out);
   switch (mode_) {
-    case FollowerMode::kFollowing: follow(R, H, out); break;
+    case FollowerMode::kFollowing: follow(R, H, walks, out); break;
     case FollowerMode::kRepositioning: out.stop_humanoid = true; break;
     case FollowerMode::kBlocked:
       out.robot_target = {R.x_m, R.y_m, std::nullopt};

@@ -67,8 +67,8 @@ MissionDirective MissionSequencer::update(double dt_s, const coopnav::Pose2D& H,
         phase_ = MissionPhase::kCurveReposition;
         d.reposition_robot = true;  // §4.5: the robot to a pose that sees the marker well
         d.humanoid = HumanoidAction::kStop;
-        d.remaining_rad = wrap_angle(curve_target_yaw_ - step_yaw_);
-        d.next_step_rad = std::clamp(d.remaining_rad, -p_.curve_step_rad, p_.curve_step_rad);
+        d.next_step_yaw_rad = wrap_angle(
+            step_yaw_ + std::clamp(wrap_angle(curve_target_yaw_ - step_yaw_), -p_.curve_step_rad, p_.curve_step_rad));
         d.final_yaw_rad = curve_target_yaw_;
       }
       break;

@@ -1,6 +1,8 @@
 #include "coopnav/navigation/reposition_planner.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "coopnav/common/angles.hpp"
 
@@ -44,6 +46,9 @@ class PlanBuilder {
     push({SegmentKind::kStraight, x_, y_, yaw_, reverse});
   }
 
+  double x() const { return x_; }
+  double y() const { return y_; }
+
   RepositionPlan finish(double look_x, double look_y, double preferred_yaw) {
     rotate_to(heading_in_view(yaw_, x_, y_, look_x, look_y, p_.view_limit_rad));
     plan_.final_yaw_rad = yaw_;
@@ -67,6 +72,14 @@ class PlanBuilder {
   double x_, y_, yaw_;
 };
 
+// Distance from (px, py) to the segment (x0, y0)–(x1, y1).
+double segment_distance(double x0, double y0, double x1, double y1, double px, double py) {
+  const double dx = x1 - x0, dy = y1 - y0;
+  const double l2 = dx * dx + dy * dy;
+  const double t = l2 > 0.0 ? std::clamp(((px - x0) * dx + (py - y0) * dy) / l2, 0.0, 1.0) : 0.0;
+  return std::hypot(x0 + t * dx - px, y0 + t * dy - py);
+}
+
 bool better(const RepositionPlan& a, const RepositionPlan& b) {
   if (a.feasible != b.feasible) return a.feasible;
   return a.cost < b.cost;
@@ -85,7 +98,7 @@ double heading_in_view(double yaw, double x, double y, double look_x, double loo
 RepositionPlan plan_reposition(const coopnav::Pose2D& start, double gx, double gy, double lx, double ly,
                                double preferred_yaw, const ObstacleMap& map, const PlannerParams& p) noexcept {
   RepositionPlan best;
-  best.cost = INFINITY;
+  best.cost = std::numeric_limits<double>::infinity();
   const Point goal{gx, gy};
   // The direct straight, forwards or backwards.
   for (bool reverse : {false, true}) {
@@ -114,6 +127,52 @@ RepositionPlan plan_reposition(const coopnav::Pose2D& start, double gx, double g
       if (better(plan, best)) best = plan;
     }
   }
+  return best;
+}
+
+}  // namespace coopnav::navigation
+
+namespace coopnav::navigation {
+
+RepositionPlan plan_into_region(const coopnav::Pose2D& start, const GoalRegion& g, double preferred_yaw,
+                                const ObstacleMap& map, const PlannerParams& p) noexcept {
+  RepositionPlan best;
+  best.cost = std::numeric_limits<double>::infinity();
+  const coopnav::Pose2D& H = g.humanoid;
+  const double rear = H.yaw_rad + kPi;
+  const double c0 = std::cos(start.yaw_rad), s0 = std::sin(start.yaw_rad);
+  for (int i = 0; i < kCuspFirst; ++i) {
+    const double s1 = -1.0 + 0.1 * i;
+    const double x1 = start.x_m + s1 * c0, y1 = start.y_m + s1 * s0;
+    if (segment_distance(start.x_m, start.y_m, x1, y1, H.x_m, H.y_m) < g.humanoid_clearance_m) continue;
+    for (int k = 0; k <= kCuspHeadings; ++k) {
+      const double h2 = k < kCuspHeadings ? start.yaw_rad + k * (2.0 * kPi / kCuspHeadings) : preferred_yaw;
+      const double c2 = std::cos(h2), s2 = std::sin(h2);
+      for (int j = 0; j < kCuspSecond; ++j) {
+        const double len2 = -2.0 + 0.1 * j;
+        const double x2 = x1 + len2 * c2, y2 = y1 + len2 * s2;
+        const double dist = std::hypot(x2 - H.x_m, y2 - H.y_m);
+        if (dist < g.dist_min_m || dist > g.dist_max_m) continue;
+        const double phi = wrap_angle(std::atan2(y2 - H.y_m, x2 - H.x_m) - rear);
+        if (phi < g.phi_min_rad || phi > g.phi_max_rad) continue;
+        // Cost before the final rotation and the boxes: skip what cannot win.
+        const double rot_lower = std::abs(wrap_angle(h2 - start.yaw_rad));
+        const double length = std::abs(s1) + std::abs(len2);
+        const double lower =
+            rot_lower + p.length_cost_rad_per_m * length + p.distance_cost_rad_per_m * std::abs(dist - g.dist_ideal_m);
+        if (lower >= best.cost) continue;
+        if (segment_distance(x1, y1, x2, y2, H.x_m, H.y_m) < g.humanoid_clearance_m) continue;
+        PlanBuilder b(start, map, p);
+        if (std::abs(s1) > 1e-9) b.straight_to({x1, y1}, s1 < 0.0);
+        if (std::abs(len2) > 1e-9) b.straight_to({x2, y2}, len2 < 0.0);  // along h2, forwards or backwards
+        RepositionPlan plan = b.finish(H.x_m, H.y_m, preferred_yaw);
+        plan.cost += p.length_cost_rad_per_m * length + p.distance_cost_rad_per_m * std::abs(dist - g.dist_ideal_m);
+        if (plan.feasible && map.size() > 0 && !map.line_of_sight(x2, y2, H.x_m, H.y_m)) plan.feasible = false;
+        if (plan.feasible && plan.cost < best.cost) best = plan;
+      }
+    }
+  }
+  if (!(best.cost < std::numeric_limits<double>::infinity())) best.feasible = false;
   return best;
 }
 

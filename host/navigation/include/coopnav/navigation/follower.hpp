@@ -17,11 +17,14 @@
 //
 // The curve (§4.5): after each of the humanoid's steps the robot is asked to
 // reposition (begin_curve_reposition). It stays where it is when the next
-// step still leaves θ ≥ θc + view margin; otherwise it goes to a pose on the
-// circle of radius d that LEADS the turn by up to 90° − θc − margin, so that
+// step still leaves θ ≥ θc + view margin; otherwise it goes to a pose that
+// LEADS the turn by up to L = 90° − θc − margin around the humanoid, so that
 // the humanoid's next steps sweep the robot's viewing angle across the
 // marker's best side instead of away from it (a 90° curve needs one
-// repositioning instead of three).
+// repositioning instead of three). Where exactly: the cheapest plan into the
+// region of leads that keep |φ| ≤ L through the rest of the turn, at a
+// distance near d (plan_into_region); only if there is none, a pose on the
+// circle of radius d (plan_to_circle).
 //
 // Special case (§4.7): when the pose collides with an obstacle, or the path
 // to it does, the nearest collision-free pose on the circle of radius d that
@@ -82,17 +85,23 @@ class Follower {
   bool add_obstacle(const Box& box) noexcept { return map_.add(box); }  // false when kMaxObstacles are already set
 
   // One period, from the robot's and the humanoid's estimated poses.
-  FollowerOutput update(const coopnav::Pose2D& T_world_robot, const coopnav::Pose2D& T_world_humanoid) noexcept;
+  // `humanoid_walks`: false while it stands or turns on the spot (a curve):
+  // following then holds the robot's position (turning only to keep the
+  // marker within the pan's range), so a turning humanoid is not chased.
+  FollowerOutput update(const coopnav::Pose2D& T_world_robot, const coopnav::Pose2D& T_world_humanoid,
+                        bool humanoid_walks = true) noexcept;
 
   FollowerMode mode() const noexcept { return mode_; }
 
-  // The curve manoeuvre (§4.5), after a step of the humanoid: `next_step_rad`
-  // is the humanoid's next step (signed, 0 after the last), `remaining_rad`
-  // what is left of the turn after that step's start (signed), `final_yaw_rad`
-  // the curve's final heading. Plans a repositioning to the lead pose when the
-  // next step needs one (mode kRepositioning, or kBlocked), else keeps following.
+  // The curve manoeuvre (§4.5), after a step of the humanoid: the heading its
+  // next step is to reach (= final_yaw_rad after the last step) and the
+  // curve's final heading, both taken from the humanoid's measured heading.
+  // Plans a repositioning to a leading pose when the next step needs one
+  // (mode kRepositioning, or kBlocked), else keeps following. After the last
+  // step the robot is to stand within kEndLeadRad of straight behind, so
+  // that the walk that follows does not start near θc.
   void begin_curve_reposition(const coopnav::Pose2D& T_world_robot, const coopnav::Pose2D& T_world_humanoid,
-                              double next_step_rad, double remaining_rad, double final_yaw_rad) noexcept;
+                              double next_step_yaw_rad, double final_yaw_rad) noexcept;
   // Abandons the plan at once (the marker was lost where it was expected):
   // following resumes, which holds the robot until the marker is back.
   void cancel() noexcept { mode_ = FollowerMode::kFollowing; }
@@ -108,10 +117,16 @@ class Follower {
   std::size_t plan_segment() const noexcept { return segment_; }
   const ObstacleMap& obstacles() const noexcept { return map_; }
   const FollowerParams& params() const noexcept { return p_; }
+  // L = 90° − θc − view margin: how far from straight behind the robot may stand.
+  double lead_limit() const noexcept;
 
  private:
-  void start_plan(const coopnav::Pose2D& R, const coopnav::Pose2D& H, double lead_rad, double preferred_yaw) noexcept;
-  void follow(const coopnav::Pose2D& R, const coopnav::Pose2D& H, FollowerOutput& out) const noexcept;
+  // To where the robot stands at φ ∈ [phi_min, phi_max] around the humanoid
+  // (plan_into_region), else to the circle of radius d nearest the middle
+  // of that range (plan_to_circle), else kBlocked.
+  void start_plan(const coopnav::Pose2D& R, const coopnav::Pose2D& H, double phi_min_rad, double phi_max_rad,
+                  double preferred_yaw) noexcept;
+  void follow(const coopnav::Pose2D& R, const coopnav::Pose2D& H, bool walks, FollowerOutput& out) const noexcept;
   void track(const coopnav::Pose2D& R, FollowerOutput& out) noexcept;
 
   FollowerParams p_;
@@ -121,10 +136,11 @@ class Follower {
   RepositionPlan plan_{};
   std::size_t segment_ = 0;
   // kBlocked: what is retried every kBlockedRetryCycles updates.
-  double blocked_lead_rad_ = 0.0, blocked_preferred_yaw_ = 0.0;
+  double blocked_phi_min_ = 0.0, blocked_phi_max_ = 0.0, blocked_preferred_yaw_ = 0.0;
   int blocked_cycles_ = 0;
 };
 
 inline constexpr int kBlockedRetryCycles = 25;
+inline constexpr double kEndLeadRad = 0.52;  // 30°
 
 }  // namespace coopnav::navigation

@@ -49,10 +49,10 @@ struct MissionDirective {
   double target_yaw_rad = 0.0;    // kTurnTo
   bool reposition_robot = false;  // true in the one period the robot is to be sent to P_D
   // With reposition_robot, the curve's state for the follower's plan
-  // (Follower::begin_curve_reposition): the humanoid's next step (signed, 0
-  // after the last), what is left of the turn (signed), the final heading.
-  double next_step_rad = 0.0;
-  double remaining_rad = 0.0;
+  // (Follower::begin_curve_reposition): the heading the humanoid's next step
+  // is to reach (the final heading after the last step) and the curve's
+  // final heading.
+  double next_step_yaw_rad = 0.0;
   double final_yaw_rad = 0.0;
 };
 

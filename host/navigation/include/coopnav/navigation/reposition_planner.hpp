@@ -43,6 +43,8 @@ struct PlannerParams {
   double reverse_cost_rad_per_m = 0.05;  // tie-break: forwards when it costs the same
   double path_check_step_m = 0.05;       // collision samples along a straight
   double via_clearance_m = 0.45;         // via points this far beyond the goal's distance from the look point
+  double length_cost_rad_per_m = 0.3;    // plan_into_region: time spent driving
+  double distance_cost_rad_per_m = 0.5;  // plan_into_region: ending away from dist_ideal
 };
 
 enum class SegmentKind : std::uint8_t { kRotate, kStraight };
@@ -64,6 +66,32 @@ struct RepositionPlan {
   double final_yaw_rad = 0.0;
   double cost = 0.0;
 };
+
+// Where a repositioning may end: around the standing humanoid (the look
+// point) at an angle φ from straight behind it (CCW positive) in
+// [phi_min, phi_max] and a distance in [dist_min, dist_max].
+struct GoalRegion {
+  coopnav::Pose2D humanoid;
+  double phi_min_rad = 0.0, phi_max_rad = 0.0;
+  double dist_min_m = 0.9, dist_ideal_m = 1.2, dist_max_m = 1.7;
+  double humanoid_clearance_m = 0.6;  // no straight passes nearer the humanoid's centre than this
+};
+
+// The cheapest plan of the form straight – rotate – straight – rotate (each
+// straight forwards or backwards, the first along the current heading) that
+// ends in `region` with the humanoid in view, the rotation still owed to
+// preferred_yaw_rad, the length driven and the distance from dist_ideal all
+// counted in its cost: the cusp paths of Reeds–Shepp's family that a robot
+// turning on the spot can drive. Searched on a grid (kCuspFirst ×
+// kCuspHeadings × kCuspSecond candidates, O(1) each; the straights of a
+// candidate are checked against the boxes only when it is the best so far).
+// feasible is false when no candidate is collision-free.
+RepositionPlan plan_into_region(const coopnav::Pose2D& start, const GoalRegion& region, double preferred_yaw_rad,
+                                const ObstacleMap& map, const PlannerParams& params) noexcept;
+
+inline constexpr int kCuspFirst = 21;     // first straight: -1.0 .. 1.0 m every 0.1 m
+inline constexpr int kCuspHeadings = 24;  // second heading: every 15° (and the preferred one)
+inline constexpr int kCuspSecond = 41;    // second straight: -2.0 .. 2.0 m every 0.1 m
 
 // The plan from `start` to (goal_x, goal_y), ending with (look_x, look_y) in view.
 RepositionPlan plan_reposition(const coopnav::Pose2D& start, double goal_x_m, double goal_y_m, double look_x_m,
