@@ -499,7 +499,7 @@ class Parser {
       auto& p = s.position;
       keys(c, k,
            {"kp_distance_1_s", "ki_distance_1_s2", "kp_heading_1_s", "ki_heading_1_s2", "max_speed_m_s",
-            "max_turn_rate_deg_s", "arrive_radius_m", "drive_heading_limit_deg"});
+            "max_turn_rate_deg_s", "arrive_radius_m", "drive_heading_limit_deg", "max_wheel_accel_rad_s2"});
       number(c, k, "kp_distance_1_s", kNonNegative, kOpt, p.kp_distance_1_s);
       number(c, k, "ki_distance_1_s2", kNonNegative, kOpt, p.ki_distance_1_s2);
       number(c, k, "kp_heading_1_s", kNonNegative, kOpt, p.kp_heading_1_s);
@@ -508,6 +508,7 @@ class Parser {
       angle(c, k, "max_turn_rate_deg_s", open_closed(0.0, 1080.0), kOpt, p.max_turn_rate_rad_s);
       number(c, k, "arrive_radius_m", kPositive, kOpt, p.arrive_radius_m);
       angle(c, k, "drive_heading_limit_deg", open_closed(0.0, 180.0), kOpt, p.drive_heading_limit_rad);
+      number(c, k, "max_wheel_accel_rad_s2", kNonNegative, kOpt, p.max_wheel_accel_rad_s2);
     }
 
     if (const YAML::Node obs = m["obstacles"]) {

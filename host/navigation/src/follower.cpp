@@ -9,7 +9,10 @@ namespace coopnav::navigation {
 
 namespace {
 
-constexpr double kLastStepRad = 0.2;          // ~11°: a rest this small is what the last step left
+constexpr double kLastStepRad = 0.2;  // ~11°: a rest this small is what the last step left
+constexpr double kPlanClearanceMarginM = 0.05;
+constexpr double kFollowCheckAheadM = 0.05;   // sample step of the following reference's straight  // plans keep this
+                                              // much beyond the footprint from every box
 constexpr double kRegionToleranceRad = 0.09;  // ~5°: the region's φ range is widened by this
 constexpr double kRegionNearFraction = 0.75;  // the region's distances: 0.75 d .. 1.4 d
 constexpr double kRegionFarFraction = 1.4;
@@ -33,7 +36,8 @@ double Follower::lead_limit() const noexcept {
   return std::max(0.0, kPi / 2 - p_.critical_angle_rad - p_.view_margin_rad);
 }
 
-Follower::Follower(const FollowerParams& params) noexcept : p_(params), map_(params.robot_radius_m) {
+Follower::Follower(const FollowerParams& params) noexcept
+    : p_(params), map_(params.robot_radius_m + kPlanClearanceMarginM) {
   planner_.view_limit_rad = std::max(0.0, p_.pan_limit_rad - p_.view_margin_rad);
 }
 
@@ -159,6 +163,16 @@ FollowerOutput Follower::update(const coopnav::Pose2D& R, const coopnav::Pose2D&
   if (mode_ == FollowerMode::kFollowing && out.viewing_angle_rad < p_.critical_angle_rad) {
     start_plan(R, H, -lead_limit(), lead_limit(), H.yaw_rad);  // round P_D; heading on along the humanoid's
     out.new_segment = true;
+  }
+  if (mode_ == FollowerMode::kFollowing && map_.size() > 0) {
+    // Following never drives into a box: a reference whose straight is not
+    // free becomes a plan round it (the humanoid stops meanwhile).
+    FollowerOutput probe;
+    follow(R, H, walks, probe);
+    if (!map_.segment_free(R.x_m, R.y_m, probe.robot_target.x_m, probe.robot_target.y_m, kFollowCheckAheadM)) {
+      start_plan(R, H, -lead_limit(), lead_limit(), H.yaw_rad);
+      out.new_segment = true;
+    }
   }
   if (mode_ == FollowerMode::kBlocked && ++blocked_cycles_ >= kBlockedRetryCycles) {
     start_plan(R, H, blocked_phi_min_, blocked_phi_max_, blocked_preferred_yaw_);

@@ -43,7 +43,11 @@ WheelCommand PolarController::update(const coopnav::Pose2D& T_world_robot, const
     if (reverse) heading_error = wrap_angle(heading_error + kPi);  // θ from the robot's rear
     if (std::abs(heading_error) < p_.drive_heading_limit_rad) {
       // Drive: the speed falls with the heading error so the robot does not swing wide.
-      v = (p_.kp_distance_1_s * s + p_.ki_distance_1_s2 * int_distance_) * std::cos(heading_error);
+      // A planned straight brakes on a constant deceleration to its end (no
+      // slow exponential tail); a free reference uses the distance PI.
+      const double speed = target.drive == Drive::kAuto ? p_.kp_distance_1_s * s + p_.ki_distance_1_s2 * int_distance_
+                                                        : std::sqrt(2.0 * p_.plan_decel_m_s2 * s);
+      v = speed * std::cos(heading_error);
       v = std::clamp(v, 0.0, p_.max_speed_m_s);
       if (reverse) v = -v;
     }

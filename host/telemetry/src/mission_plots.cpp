@@ -25,7 +25,7 @@ constexpr double kMinMarginM = 0.3, kMarginFraction = 0.08;
 constexpr double kEstimateReach_m = 5.0;  // how far estimates may widen the view beyond the ground truth
 constexpr double kDrawBound_m = 1.0e5;    // |coordinate| bound of drawn points (≤ 1.5e8 px at the largest scale)
 
-// Time panels: three of these stacked make one image.
+// Time panels: four of these stacked make one image (x, y, θ unwrapped, θ wrapped).
 constexpr int kPanelWidthPx = 1000, kPanelHeightPx = 250;
 
 struct Extent {
@@ -147,8 +147,9 @@ void write_xy_theta_png(const std::vector<MissionSample>& samples, TrackedRobot 
   const auto estimate_pose = wheeled ? &MissionSample::robot_estimate : &MissionSample::humanoid_estimate;
   constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
-  std::vector<double> t_s, true_x, true_y, true_yaw, est_x, est_y, est_yaw;
-  for (std::vector<double>* v : {&t_s, &true_x, &true_y, &true_yaw, &est_x, &est_y, &est_yaw})
+  std::vector<double> t_s, true_x, true_y, true_yaw, est_x, est_y, est_yaw, true_wrapped, est_wrapped;
+  for (std::vector<double>* v :
+       {&t_s, &true_x, &true_y, &true_yaw, &est_x, &est_y, &est_yaw, &true_wrapped, &est_wrapped})
     v->reserve(samples.size());
   double unwrapped_deg = 0.0;
   for (std::size_t i = 0; i < samples.size(); ++i) {
@@ -166,6 +167,11 @@ void write_xy_theta_png(const std::vector<MissionSample>& samples, TrackedRobot 
     est_x.push_back(valid ? estimate.x_m : kNan);
     est_y.push_back(valid ? estimate.y_m : kNan);
     est_yaw.push_back(valid ? unwrapped_deg + wrap_deg(rad_to_deg(estimate.yaw_rad) - unwrapped_deg) : kNan);
+    // Wrapped to (−180°, 180°]: a jump across ±180° is a gap, not a line across the panel.
+    true_wrapped.push_back(wrap_deg(yaw_deg));
+    est_wrapped.push_back(valid ? wrap_deg(rad_to_deg(estimate.yaw_rad)) : kNan);
+    if (i > 0 && std::abs(true_wrapped[i] - true_wrapped[i - 1]) > 180.0) true_wrapped[i - 1] = kNan;
+    if (i > 0 && std::abs(est_wrapped[i] - est_wrapped[i - 1]) > 180.0) est_wrapped[i - 1] = kNan;
   }
 
   const std::string name = wheeled ? "robot" : "humanoid";
@@ -173,19 +179,22 @@ void write_xy_theta_png(const std::vector<MissionSample>& samples, TrackedRobot 
   const cv::Scalar est_bgr = wheeled ? colours::kRobotEstimate : colours::kHumanoidEstimate;
   const std::string est_label = wheeled ? "robot estimate" : "humanoid (marker)";
   TimePlot x_panel("x (m)", kPanelWidthPx, kPanelHeightPx), y_panel("y (m)", kPanelWidthPx, kPanelHeightPx),
-      yaw_panel("theta (deg)", kPanelWidthPx, kPanelHeightPx);
+      yaw_panel("theta unwrapped (deg)", kPanelWidthPx, kPanelHeightPx),
+      wrapped_panel("theta (deg, -180..180]", kPanelWidthPx, kPanelHeightPx);
   x_panel.set_title((wheeled ? "wheeled robot" : "humanoid") +
                     std::string(": x, y, theta over time, true vs estimated"));
   const bool timed = samples.size() >= 2 && samples.back().t_s > samples.front().t_s;
-  for (TimePlot* panel : {&x_panel, &y_panel, &yaw_panel})
+  for (TimePlot* panel : {&x_panel, &y_panel, &yaw_panel, &wrapped_panel})
     if (timed) panel->set_time_range(samples.front().t_s, samples.back().t_s);
   x_panel.add_series(name + " true", t_s, std::move(true_x), true_bgr, 2);
   x_panel.add_series(est_label, t_s, std::move(est_x), est_bgr, 1);
   y_panel.add_series(name + " true", t_s, std::move(true_y), true_bgr, 2);
   y_panel.add_series(est_label, t_s, std::move(est_y), est_bgr, 1);
   yaw_panel.add_series(name + " true", t_s, std::move(true_yaw), true_bgr, 2);
-  yaw_panel.add_series(est_label, std::move(t_s), std::move(est_yaw), est_bgr, 1);
-  write_png(path, stack_panels({x_panel.render(), y_panel.render(), yaw_panel.render()}));
+  yaw_panel.add_series(est_label, t_s, std::move(est_yaw), est_bgr, 1);
+  wrapped_panel.add_series(name + " true", t_s, std::move(true_wrapped), true_bgr, 2);
+  wrapped_panel.add_series(est_label, std::move(t_s), std::move(est_wrapped), est_bgr, 1);
+  write_png(path, stack_panels({x_panel.render(), y_panel.render(), yaw_panel.render(), wrapped_panel.render()}));
 }
 
 void write_slam_map_png(const MissionRecord& record, const std::string& path) {

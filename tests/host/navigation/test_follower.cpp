@@ -79,20 +79,25 @@ TEST(Follower, PanCentresAHumanoidOffToTheSide) {
   DOUBLES_EQUAL(deg_to_rad(45), out.pan_rad, 1e-12);
 }
 
-TEST(Follower, BelowTheCriticalAngleStopsTheHumanoidAndPlansAPathToPD) {
+TEST(Follower, BelowTheCriticalAngleStopsTheHumanoidAndPlansAPathRoundPD) {
   // Humanoid at (1.2, 0) turned to face +y: the robot at the origin sees its side.
   const Pose2D h{1.2, 0.0, kPi / 2};
   const FollowerOutput out = follower.update({0, 0, 0}, h);
   CHECK(out.mode == FollowerMode::kRepositioning);
   CHECK_TRUE(out.stop_humanoid);
-  // P_D: distance d straight behind the humanoid.
+  // Round P_D (straight behind, at d): within the lead limit of it, near d.
   double x = 0, y = 0;
   plan_end(follower.plan(), x, y);
-  DOUBLES_EQUAL(1.2, x, 1e-9);
-  DOUBLES_EQUAL(-params.distance_m, y, 1e-9);
+  const double phi = wrap_angle(std::atan2(y - h.y_m, x - h.x_m) - (h.yaw_rad + kPi));
+  CHECK(std::abs(phi) <= follower.lead_limit() + deg_to_rad(5) + 1e-9);
+  CHECK(viewing_angle(h, x, y) >= params.critical_angle_rad);
+  const double dist = std::hypot(x - h.x_m, y - h.y_m);
+  CHECK(dist >= 0.75 * params.distance_m - 1e-9 && dist <= 1.4 * params.distance_m + 1e-9);
   // Where it ends, the pan centres the marker.
   const double bearing = wrap_angle(std::atan2(h.y_m - y, h.x_m - x) - follower.plan().final_yaw_rad);
   CHECK(std::abs(bearing) <= params.pan_limit_rad - params.view_margin_rad + 1e-9);
+  // It never turns more than half a turn at once, and less than a full turn in all.
+  CHECK(follower.plan().rotation_rad < 2 * kPi);
 }
 
 TEST(Follower, ThePlanIsTrackedSegmentBySegmentThenFollowingResumes) {
@@ -114,7 +119,7 @@ TEST(Follower, ThePlanIsTrackedSegmentBySegmentThenFollowingResumes) {
 
 TEST(Follower, ACurveStepThatStillSeesTheMarkerWellNeedsNoRepositioning) {
   const Pose2D h{0, 0, 0};
-  follower.begin_curve_reposition(behind(0.0), h, deg_to_rad(30), deg_to_rad(90), kPi / 2);
+  follower.begin_curve_reposition(behind(0.0), h, deg_to_rad(30), kPi / 2);
   CHECK(follower.mode() == FollowerMode::kFollowing);
 }
 
@@ -122,20 +127,34 @@ TEST(Follower, ACurveStepThatWouldLoseTheMarkerSendsTheRobotAheadOfTheTurn) {
   // The humanoid has turned its first 30° step of a 90° curve; the robot is still where it was.
   const Pose2D h{0, 0, deg_to_rad(30)};
   const Pose2D r = behind(0.0);
-  follower.begin_curve_reposition(r, h, deg_to_rad(30), deg_to_rad(60), kPi / 2);
+  follower.begin_curve_reposition(r, h, deg_to_rad(60), kPi / 2);
   CHECK(follower.mode() == FollowerMode::kRepositioning);
   double x = 0, y = 0;
   plan_end(follower.plan(), x, y);
-  DOUBLES_EQUAL(params.distance_m, std::hypot(x, y), 1e-9);
-  // Lead: 90° − θc − margin = 30° beyond straight behind, on the side the humanoid turns to.
+  // Lead: L = 90° − θc − margin beyond straight behind, on the side the
+  // humanoid turns to (the rest, 60°, is more than L + the end lead).
   const double lead = wrap_angle(std::atan2(y, x) - (h.yaw_rad + kPi));
-  DOUBLES_EQUAL(kPi / 2 - params.critical_angle_rad - params.view_margin_rad, lead, 1e-9);
+  DOUBLES_EQUAL(follower.lead_limit(), lead, deg_to_rad(5) + 1e-9);
   // No rotation over 180°, and the whole plan turns less than a half turn.
-  for (std::size_t i = 1; i < follower.plan().count; ++i) {
-    const double turn = wrap_angle(follower.plan().segments[i].yaw_rad - follower.plan().segments[i - 1].yaw_rad);
-    CHECK(std::abs(turn) <= kPi);
+  double yaw = r.yaw_rad;
+  for (std::size_t i = 0; i < follower.plan().count; ++i) {
+    CHECK(std::abs(wrap_angle(follower.plan().segments[i].yaw_rad - yaw)) <= kPi);
+    yaw = follower.plan().segments[i].yaw_rad;
   }
   CHECK(follower.plan().rotation_rad < kPi);
+}
+
+TEST(Follower, AfterTheLastStepItStaysWhenNearStraightBehind) {
+  const Pose2D h{0, 0, kPi / 2};
+  follower.begin_curve_reposition(behind(kPi / 2 - deg_to_rad(20)), h, kPi / 2, kPi / 2);  // φ = −20°
+  CHECK(follower.mode() == FollowerMode::kFollowing);
+}
+
+TEST(Follower, WhileTheHumanoidTurnsFollowingHoldsThePosition) {
+  const Pose2D r = behind(0.0);
+  const FollowerOutput out = follower.update({r.x_m - 0.3, r.y_m, 0.0}, {0, 0, deg_to_rad(20)}, false);
+  DOUBLES_EQUAL(r.x_m - 0.3, out.robot_target.x_m, 1e-12);  // 0.3 m too far, and it waits
+  DOUBLES_EQUAL(r.y_m, out.robot_target.y_m, 1e-12);
 }
 
 TEST(Follower, AnObstacleAtThePoseGivesTheNearestFreeOneThatStillSeesTheMarker) {

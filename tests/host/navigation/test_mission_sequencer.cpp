@@ -87,9 +87,8 @@ TEST(MissionSequencer, CurveWaitsForTheRobotBeforeTheNextStep) {
   seq.update(kDt, {0, 0, 0}, false);
   const MissionDirective step_reached = seq.update(kDt, {0, 0, params.curve_step_rad}, false);
   CHECK_TRUE(step_reached.reposition_robot);
-  // What the follower plans with: 60° left after this step, the next step 30°, the curve ending at 90°.
-  DOUBLES_EQUAL(kPi / 2 - params.curve_step_rad, step_reached.remaining_rad, 1e-12);
-  DOUBLES_EQUAL(params.curve_step_rad, step_reached.next_step_rad, 1e-12);
+  // What the follower plans with: the next step to 60°, the curve ending at 90°.
+  DOUBLES_EQUAL(2 * params.curve_step_rad, step_reached.next_step_yaw_rad, 1e-12);
   DOUBLES_EQUAL(kPi / 2, step_reached.final_yaw_rad, 1e-12);
   for (int i = 0; i < 20; ++i) {
     const MissionDirective d = seq.update(kDt, {0, 0, params.curve_step_rad}, false);

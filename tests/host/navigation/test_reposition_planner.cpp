@@ -123,3 +123,37 @@ TEST(ObstacleMap, TheFootprintCollidesWithinItsRadiusOfABox) {
   CHECK_FALSE(map.segment_free(0.0, 0.0, 3.0, 0.0, 0.05));
   CHECK_TRUE(map.segment_free(0.0, 1.0, 3.0, 1.0, 0.05));
 }
+
+TEST(RepositionPlanner, ACuspPathIntoTheRegionCostsLessThanRotateStraightRotate) {
+  // The humanoid at the origin has turned to 30°; the robot stands where it
+  // was, 1.2 m behind its old heading, facing it. The region: 0..30° of lead.
+  const Pose2D humanoid{0, 0, deg_to_rad(30)};
+  const Pose2D robot{-1.2, 0.0, 0.0};
+  GoalRegion region;
+  region.humanoid = humanoid;
+  region.phi_min_rad = 0.0;
+  region.phi_max_rad = deg_to_rad(30);
+  const RepositionPlan cusp = plan_into_region(robot, region, deg_to_rad(60), empty, params);
+  CHECK_TRUE(cusp.feasible);
+  // The end is in the region.
+  double x = robot.x_m, y = robot.y_m;
+  for (std::size_t i = 0; i < cusp.count; ++i) {
+    if (cusp.segments[i].kind == SegmentKind::kStraight) {
+      x = cusp.segments[i].x_m;
+      y = cusp.segments[i].y_m;
+    }
+  }
+  const double phi = wrap_angle(std::atan2(y, x) - (humanoid.yaw_rad + kPi));
+  CHECK(phi >= region.phi_min_rad - 1e-9 && phi <= region.phi_max_rad + 1e-9);
+  const double dist = std::hypot(x, y);
+  CHECK(dist >= region.dist_min_m && dist <= region.dist_max_m);
+  // Against the straight to the circle at the middle of the region, both
+  // charged the rotation still owed to 60°.
+  const double mid = humanoid.yaw_rad + kPi + deg_to_rad(15);
+  const RepositionPlan rtr =
+      plan_reposition(robot, 1.2 * std::cos(mid), 1.2 * std::sin(mid), 0.0, 0.0, deg_to_rad(60), empty, params);
+  const double owed_cusp = std::abs(wrap_angle(deg_to_rad(60) - cusp.final_yaw_rad));
+  const double owed_rtr = std::abs(wrap_angle(deg_to_rad(60) - rtr.final_yaw_rad));
+  CHECK(cusp.rotation_rad + owed_cusp < rtr.rotation_rad + owed_rtr);
+  CHECK(largest_rotation(cusp, robot.yaw_rad) <= kPi);
+}

@@ -1,6 +1,7 @@
 # The main job in simulation: goals over seeds (label goal: tools/check runs
 # them in the release build), determinism, the loop thread's allocation proof,
-# failure behaviour.
+# failure behaviour. Each mission's ten seeds run as two tests (seeds 1-5 and
+# 6-10, COOPNAV_SEEDS) so that CTest runs them in parallel.
 coopnav_add_test(NAME test_mission_goals
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_mission_goals.cpp
   LIBS coopnav_sim coopnav_warnings
@@ -10,8 +11,16 @@ target_compile_definitions(test_mission_goals PRIVATE COOPNAV_SCENARIO_DIR="${CM
 set_tests_properties(test_mission_goals PROPERTIES ENVIRONMENT "COOPNAV_SEEDS=1-5")
 add_test(NAME test_mission_goals_seeds_6_10 COMMAND test_mission_goals -v -n Straight5m)
 set_tests_properties(test_mission_goals_seeds_6_10 PROPERTIES ENVIRONMENT "COOPNAV_SEEDS=6-10" LABELS goal TIMEOUT 900)
-add_test(NAME test_mission_goals_curve90 COMMAND test_mission_goals -v -n Curve90)
-set_tests_properties(test_mission_goals_curve90 PROPERTIES LABELS goal TIMEOUT 600)
+foreach(mission Curve90MeetsTheGoals Uturn180 Square Scurve Curve90Obstacle)
+  string(TOLOWER ${mission} lower)
+  string(REPLACE "meetsthegoals" "" lower ${lower})
+  foreach(seeds 1-5 6-10)
+    string(REPLACE "-" "_" suffix ${seeds})
+    add_test(NAME test_mission_goals_${lower}_seeds_${suffix} COMMAND test_mission_goals -v -n ${mission})
+    set_tests_properties(test_mission_goals_${lower}_seeds_${suffix} PROPERTIES ENVIRONMENT "COOPNAV_SEEDS=${seeds}"
+                         LABELS goal TIMEOUT 900)
+  endforeach()
+endforeach()
 coopnav_add_test(NAME test_mission_runs
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_mission_runs.cpp
   LIBS coopnav_sim coopnav_allocation_counter coopnav_warnings

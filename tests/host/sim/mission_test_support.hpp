@@ -24,4 +24,13 @@ inline WorldScenario short_straight(double metres) {
   return w;
 }
 
+// curve90 cut short: 0.3 m, the 90° curve, 0.3 m (the first repositioning
+// plan comes after the curve's first step, about 20 s in).
+inline WorldScenario short_curve() {
+  WorldScenario ws = bundled("curve90");
+  using Kind = navigation::MissionLeg::Kind;
+  ws.world.mission = {{Kind::kStraight, 0.3}, {Kind::kTurn, 1.5707963267948966}, {Kind::kStraight, 0.3}};
+  return ws;
+}
+
 }  // namespace coopnav::sim::mission_test

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 
 #include "mission_test_support.hpp"
 
@@ -40,9 +41,10 @@ TEST(MissionGoals, Straight5mStaysWithinTenCentimetresForEverySeed) {
     const telemetry::MissionSummary s = run_mission(ws, base, o).summary;
     std::printf(
         "\nstraight5m seed %u: completed %d, lateral %.3f m, final %.3f m, heading %.2f deg, marker lost max "
-        "%.2f s, IR %llu, overruns %llu, exec p99 %.0f us",
+        "%.2f s, IR %llu, rotation %.0f deg, SLAM %.4f m %.2f deg, overruns %llu, exec p99 %.0f us",
         seed, s.mission_completed ? 1 : 0, s.humanoid_max_lateral_deviation_m, s.humanoid_final_position_error_m,
         s.humanoid_final_heading_error_deg, s.marker_lost_max_s, static_cast<unsigned long long>(s.ir_commands_sent),
+        s.path.robot_rotation_total_deg, s.max_rho_error_m, s.max_alpha_error_deg,
         static_cast<unsigned long long>(s.loop.overruns), s.loop.exec_p99_us);
     CHECK_TRUE(s.mission_completed);
     CHECK(s.humanoid_max_lateral_deviation_m <= 0.10);
@@ -50,21 +52,73 @@ TEST(MissionGoals, Straight5mStaysWithinTenCentimetresForEverySeed) {
     LONGS_EQUAL(0, s.loop.overruns);  // lock-step at the default period
     CHECK(s.ir_commands_sent > 2);    // it was steered over IR
     CHECK(s.max_rho_error_m < 0.10);  // the map it navigated on is sound
+    CHECK(s.humanoid_final_heading_error_deg <= 5.0);
+    CHECK(s.marker_lost_max_s <= 2.0);
+    CHECK(s.path.robot_rotation_total_deg <= 60.0);  // no turn in the mission: the robot turns little
   }
 }
 
-TEST(MissionGoals, Curve90CompletesWithinFiveDegreesAndKeepsTheMarker) {
-  const WorldScenario ws = mission_test::bundled("curve90");
-  MissionRunOptions o;
-  o.seed = 1;
-  o.scenario_name = "curve90";
-  o.record_every_cycles = 10;
-  const telemetry::MissionSummary s = run_mission(ws, mission_test::sim_config(), o).summary;
-  std::printf("\ncurve90 seed 1: completed %d, heading %.2f deg, final %.3f m, marker lost max %.2f s total %.2f s\n",
-              s.mission_completed ? 1 : 0, s.humanoid_final_heading_error_deg, s.humanoid_final_position_error_m,
-              s.marker_lost_max_s, s.marker_lost_total_s);
-  CHECK_TRUE(s.mission_completed);
-  CHECK(s.humanoid_final_heading_error_deg <= 5.0);
-  CHECK(s.marker_lost_max_s <= 2.0);  // outside P_D repositioning
-  LONGS_EQUAL(0, s.loop.overruns);
+namespace {
+
+// The goals every bundled mission meets on every seed (docs/mission.md, "Goals").
+struct Goals {
+  double rotation_budget_deg = 0.0;  // 2 × Σ|turn| + 90°, or less
+  double manoeuvre_time_max_s = 1e9;
+  bool has_obstacles = false;
+};
+
+void check_mission_goals(const char* name, const Goals& goals) {
+  const WorldScenario ws = mission_test::bundled(name);
+  const loop::HostConfig base = mission_test::sim_config();
+  std::string failures;
+  for (unsigned seed = g_first_seed; seed <= g_last_seed; ++seed) {
+    MissionRunOptions o;
+    o.seed = seed;
+    o.scenario_name = name;
+    o.record_every_cycles = 10;
+    const telemetry::MissionSummary s = run_mission(ws, base, o).summary;
+    std::printf(
+        "\n%s seed %u: completed %d, lateral %.3f m, final %.3f m / %.2f deg, marker lost max %.2f s; rotation %.0f "
+        "deg, %.2f m (%.2f m backwards), manoeuvres %.1f s, humanoid waiting %.1f s, clearance %.3f m; SLAM %.4f m "
+        "%.2f deg; %.1f s, overruns %llu",
+        name, seed, s.mission_completed ? 1 : 0, s.humanoid_max_lateral_deviation_m, s.humanoid_final_position_error_m,
+        s.humanoid_final_heading_error_deg, s.marker_lost_max_s, s.path.robot_rotation_total_deg,
+        s.path.robot_distance_m, s.path.robot_reversing_distance_m, s.path.manoeuvre_time_s,
+        s.path.humanoid_wait_time_s, s.robot_min_obstacle_clearance_m, s.max_rho_error_m, s.max_alpha_error_deg,
+        s.duration_s, static_cast<unsigned long long>(s.loop.overruns));
+    // Every seed runs and prints; the failures are named together at the end.
+    const auto expect = [&](bool ok, const char* what) {
+      if (!ok) failures += std::string(name) + " seed " + std::to_string(seed) + ": " + what + "\n";
+    };
+    expect(s.mission_completed, "not completed");
+    expect(s.humanoid_max_lateral_deviation_m <= 0.10, "lateral deviation > 0.10 m");
+    expect(s.humanoid_final_position_error_m <= 0.10, "final position error > 0.10 m");
+    expect(s.humanoid_final_heading_error_deg <= 5.0, "final heading error > 5 deg");
+    expect(s.marker_lost_max_s <= 2.0, "marker lost > 2 s outside repositioning");
+    expect(s.path.robot_rotation_total_deg <= goals.rotation_budget_deg, "rotation over the budget");
+    expect(s.path.manoeuvre_time_s <= goals.manoeuvre_time_max_s, "manoeuvre time over the goal");
+    if (goals.has_obstacles) expect(s.robot_min_obstacle_clearance_m > 0.0, "the footprint touched a box");
+    expect(s.loop.overruns == 0, "overruns");  // lock-step at the default period
+  }
+  CHECK_TEXT(failures.empty(), failures.c_str());
+}
+
+}  // namespace
+
+// curve90: ≤ 2 × 90 + 90 = 270° of rotation (1029° before the planner) and
+// at most half the 35.3 s of manoeuvres measured before it (seed 1).
+TEST(MissionGoals, Curve90MeetsTheGoals) { check_mission_goals("curve90", {270.0, 17.6}); }
+
+// uturn180: ≤ 2 × 180 + 90 = 450°.
+TEST(MissionGoals, Uturn180MeetsTheGoals) { check_mission_goals("uturn180", {450.0}); }
+
+// square: four +90° turns, ≤ 2 × 360 + 90 = 810°.
+TEST(MissionGoals, SquareMeetsTheGoals) { check_mission_goals("square", {810.0}); }
+
+// scurve: +60° and −60°, ≤ 2 × 120 + 90 = 330°.
+TEST(MissionGoals, ScurveMeetsTheGoals) { check_mission_goals("scurve", {330.0}); }
+
+// curve90-obstacle: curve90's budget, and the footprint never touches the box.
+TEST(MissionGoals, Curve90ObstacleMeetsTheGoalsWithoutTouchingTheBox) {
+  check_mission_goals("curve90-obstacle", {270.0, 1e9, true});
 }

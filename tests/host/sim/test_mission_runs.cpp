@@ -50,12 +50,12 @@ TEST(MissionRuns, LockStepIsDeterministic) {
 }
 
 // The loop thread's freedom from allocation: >= 1,000 cycles of the full
-// loop (CAN, SLAM, marker, P4P, navigation, IR ring, telemetry) after warm-up,
-// zero heap calls from the loop thread, Eigen's runtime check on where the
-// build has it.
+// loop (CAN, SLAM, marker, P4P, navigation with a curve and its repositioning
+// plan, IR ring, telemetry) after warm-up, zero heap calls from the loop
+// thread, Eigen's runtime check on where the build has it.
 TEST(MissionRuns, TheLoopThreadDoesNotAllocateAfterWarmUp) {
   CHECK_TRUE(coopnav::test::allocation_counting_available());
-  const WorldScenario ws = mission_test::short_straight(1.5);
+  const WorldScenario ws = mission_test::short_curve();
   constexpr std::uint64_t kWarmUp = 100;
   std::atomic<std::uint64_t> counted_cycles{0}, allocations{0}, frees{0};
   MissionRunOptions o;
@@ -83,6 +83,11 @@ TEST(MissionRuns, TheLoopThreadDoesNotAllocateAfterWarmUp) {
   LONGS_EQUAL(0, frees.load());
   CHECK(r.summary.landmarks > 0);  // the SLAM part ran
   CHECK(r.summary.ir_commands_sent > 1);
+  bool planned = false;  // a repositioning plan was made and driven inside the counted span
+  for (const telemetry::MissionSample& s : r.samples)
+    planned = planned || s.follower_mode == static_cast<int>(navigation::FollowerMode::kRepositioning);
+  CHECK_TRUE(planned);
+  CHECK(r.summary.path.robot_reversing_distance_m + r.summary.path.robot_distance_m > 0.5);
 }
 
 // A closed local port: the start-up fails with the address in the message.
@@ -187,4 +192,81 @@ TEST(MissionRuns, MarkerNeverFoundAbortsWithoutMoving) {
     moved = std::max(moved, std::hypot(s.robot_true.x_m, s.robot_true.y_m));
   CHECK(moved < 0.01);
   CHECK(r.summary.duration_s > 3.0 && r.summary.duration_s < 4.0);
+}
+
+namespace {
+
+// The robot is on a planned path: off the start line and its wheels commanded.
+bool on_a_plan(SimWorld& w) {
+  return std::abs(w.T_world_robot().y_m) > 0.05 && std::abs(w.wheel_left().core().target_rad_s()) > 1.0F;
+}
+
+}  // namespace
+
+// The operator stops the mission while the robot drives its plan: the
+// wheels are commanded zero by the next cycle, whatever the plan wanted.
+TEST(MissionRuns, AnOperatorStopEndsAPlanAtOnce) {
+  std::atomic<bool> stop{false};
+  int calls_since_stop = -1;
+  float left_after = 1.0F, right_after = 1.0F;
+  MissionRunOptions o;
+  o.stop_requested = &stop;
+  o.on_cycle = [&](SimWorld& w, double) {
+    if (calls_since_stop < 0 && on_a_plan(w)) {
+      stop.store(true);
+      calls_since_stop = 0;
+    } else if (calls_since_stop >= 0 && ++calls_since_stop == 2) {
+      // The loop saw the stop in the cycle after it was set, and sent zero then.
+      left_after = w.wheel_left().core().target_rad_s();
+      right_after = w.wheel_right().core().target_rad_s();
+    }
+  };
+  const telemetry::MissionRecord r = run_mission(mission_test::short_curve(), mission_test::sim_config(), o);
+  CHECK(calls_since_stop >= 2);  // a plan was under way and was stopped
+  STRCMP_EQUAL(loop::to_string(loop::AbortReason::kOperatorStop), r.summary.abort_reason.c_str());
+  DOUBLES_EQUAL(0.0, left_after, 1e-9);
+  DOUBLES_EQUAL(0.0, right_after, 1e-9);
+}
+
+// A wheel board dies while the robot drives its plan: emergency stop, and
+// the other wheel is commanded zero within the heartbeat timeout.
+TEST(MissionRuns, AnEmergencyStopEndsAPlanAtOnce) {
+  double off_at_s = -1.0, zero_at_s = -1.0;
+  MissionRunOptions o;
+  o.on_cycle = [&](SimWorld& w, double t) {
+    if (off_at_s < 0 && on_a_plan(w)) {
+      w.wheel_left().set_powered(false);
+      off_at_s = t;
+    }
+    if (off_at_s >= 0 && zero_at_s < 0 && w.wheel_right().core().target_rad_s() == 0.0F) zero_at_s = t;
+  };
+  const telemetry::MissionRecord r = run_mission(mission_test::short_curve(), mission_test::sim_config(), o);
+  CHECK(off_at_s > 0.0);
+  STRCMP_EQUAL(loop::to_string(loop::AbortReason::kWheelBoardSilent), r.summary.abort_reason.c_str());
+  CHECK(zero_at_s > 0.0);
+  CHECK(zero_at_s - off_at_s < 0.5);  // heartbeat timeout 0.3 s + heartbeat period 0.1 s + a cycle
+}
+
+// No pose that sees the marker can be reached without touching a box (a
+// flat box covering the floor all round the humanoid, just clear of the
+// robot): the humanoid stays stopped, the robot stays put, and after
+// mission.reposition_timeout the mission aborts saying so.
+TEST(MissionRuns, AnUnreachablePoseHoldsStillThenAbortsWithAMessage) {
+  WorldScenario ws = mission_test::short_straight(1.0);
+  ws.world.obstacles = {{1.975, 0.0, 0.0, 3.25, 4.0, 0.01, 0.6}};  // x 0.35 .. 3.6, y -2 .. 2, 1 cm high
+  loop::HostConfig base = mission_test::sim_config();
+  base.mission.reposition_timeout_ns = 3'000'000'000;
+  const telemetry::MissionRecord r = run_mission(ws, base, MissionRunOptions{});
+  CHECK_FALSE(r.summary.mission_completed);
+  STRCMP_EQUAL(loop::to_string(loop::AbortReason::kNoReachablePose), r.summary.abort_reason.c_str());
+  CHECK(std::strstr(r.summary.abort_reason.c_str(), "reposition_timeout") != nullptr);
+  double moved = 0.0, humanoid_moved = 0.0;
+  for (const telemetry::MissionSample& s : r.samples) {
+    moved = std::max(moved, std::hypot(s.robot_true.x_m, s.robot_true.y_m));
+    humanoid_moved = std::max(humanoid_moved, std::hypot(s.humanoid_true.x_m - 1.2, s.humanoid_true.y_m));
+  }
+  CHECK(moved < 0.08);  // it never drove into the box (its first 5 cm were clear)
+  CHECK(r.summary.robot_min_obstacle_clearance_m > 0.0);
+  CHECK(humanoid_moved < 0.20);  // it stood (a first step may have begun)
+  CHECK(r.samples.back().humanoid_command == static_cast<int>(ir::HumanoidCommand::kStop));
 }

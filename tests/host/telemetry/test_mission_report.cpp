@@ -152,14 +152,14 @@ TEST(MissionReport, TopViewFollowsTheDataAndShowsBothTruePaths) {
   CHECK(count_colour(img, mission_colours::kFloorLine, 40) > 200);
 }
 
-TEST(MissionReport, TimePlotsStackThreePanelsWithTrueAndEstimatedSeries) {
+TEST(MissionReport, TimePlotsStackFourPanelsWithTrueAndEstimatedSeries) {
   write_mission_plots(synthetic_record(), dir.string());
   for (const char* name : {"robot_xy_theta.png", "humanoid_xy_theta.png"}) {
     const cv::Mat img = cv::imread((dir / name).string());
     LONGS_EQUAL_TEXT(1000, img.cols, name);
-    LONGS_EQUAL_TEXT(750, img.rows, name);
+    LONGS_EQUAL_TEXT(1000, img.rows, name);  // x, y, θ unwrapped, θ wrapped to (−180°, 180°]
     const bool robot = std::string(name) == "robot_xy_theta.png";
-    for (int panel = 0; panel < 3; ++panel) {
+    for (int panel = 0; panel < 4; ++panel) {
       const cv::Mat third = img(cv::Rect(0, 250 * panel, img.cols, 250));
       CHECK_TEXT(count_colour(third, robot ? mission_colours::kRobotTrue : mission_colours::kHumanoidTrue) > 300, name);
       CHECK_TEXT(

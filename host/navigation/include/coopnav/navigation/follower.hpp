@@ -141,6 +141,6 @@ class Follower {
 };
 
 inline constexpr int kBlockedRetryCycles = 25;
-inline constexpr double kEndLeadRad = 0.52;  // 30°
+inline constexpr double kEndLeadRad = 0.35;  // 20°
 
 }  // namespace coopnav::navigation

@@ -8,7 +8,8 @@
 // heading, if one is given, instead of driving. A reference behind the robot
 // and nearer than reverse_max_m is reached backwards (v < 0), unless the
 // reference says which way to drive (a planned straight: Drive::kForward or
-// kBackward). When a wheel command would exceed the limit both wheels are
+// kBackward; its speed then brakes on plan_decel_m_s2 instead of following
+// the distance PI). When a wheel command would exceed the limit both wheels are
 // scaled by the same factor (the path's curvature is kept) and the
 // integrators stop (clamping anti-windup). Each wheel's command changes by at
 // most max_wheel_accel_rad_s2 × dt per period (both wheels' changes scaled by
@@ -47,6 +48,9 @@ struct PolarControllerParams {
   // Wheel acceleration the controller commands at most (the boards' own
   // setpoint limit is 200 rad/s²); 0: unlimited.
   double max_wheel_accel_rad_s2 = 25.0;
+  // A planned straight (Drive::kForward/kBackward) is driven at
+  // min(max_speed, √(2 a s)): braking at this deceleration to its end.
+  double plan_decel_m_s2 = 0.3;
 };
 
 struct WheelCommand {

@@ -43,7 +43,7 @@ struct PlannerParams {
   double reverse_cost_rad_per_m = 0.05;  // tie-break: forwards when it costs the same
   double path_check_step_m = 0.05;       // collision samples along a straight
   double via_clearance_m = 0.45;         // via points this far beyond the goal's distance from the look point
-  double length_cost_rad_per_m = 0.3;    // plan_into_region: time spent driving
+  double length_cost_rad_per_m = 0.6;    // plan_into_region: time spent driving
   double distance_cost_rad_per_m = 0.5;  // plan_into_region: ending away from dist_ideal
 };
 

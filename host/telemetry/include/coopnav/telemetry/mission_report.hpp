@@ -8,7 +8,8 @@
 //                       to the data's extent with a margin: the ground truth's extent, widened by the
 //                       estimates by at most 5 m (a diverged estimate is drawn clipped).
 //   robot_xy_theta.png, humanoid_xy_theta.png
-//                       three stacked panels x, y, θ over a shared time axis, true vs estimated
+//                       four stacked panels x, y, θ unwrapped, θ wrapped to (−180°, 180°]
+//                       over a shared time axis, true vs estimated
 //                       (Figs. 4.16–4.21). θ is unwrapped for the plot (no ±180° jumps).
 //   slam_map.png        the true floor lines vs the SLAM landmarks (world frame) of record.lines.
 //
