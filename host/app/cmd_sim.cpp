@@ -34,7 +34,8 @@ constexpr const char* kHelp =
     "machine allows.\n"
     "\n"
     "  SCENARIO       a scenario file with a `mission` and `humanoid.start`, or the name of a\n"
-    "                 bundled one: straight5m, curve90 (tools/scenarios/NAME.yaml)\n"
+    "                 bundled one: straight5m, curve90, uturn180, square, scurve,\n"
+    "                 curve90-obstacle (tools/scenarios/NAME.yaml)\n"
     "  --out DIR      output folder (created): summary.json, trajectory.csv, top_view.png,\n"
     "                 robot_xy_theta.png, humanoid_xy_theta.png, slam_map.png\n"
     "  --seed N       seed of every random stream: slip, foot slip, pixel noise (default: the\n"
@@ -165,5 +166,8 @@ int sim_main(int argc, char** argv) {
 
 namespace {
 const coopnav::app::CommandRegistration kRegistration{
-    {"sim", "run the main job (a mission) in the world simulator: straight5m, curve90", &sim_main}};
+    {"sim",
+     "run the main job (a mission) in the world simulator: straight5m, curve90, uturn180, square, scurve, "
+     "curve90-obstacle",
+     &sim_main}};
 }  // namespace

@@ -135,6 +135,11 @@ TEST(MissionRunner, NoWheelBoardOnTheBusAbortsWithEveryCycleRecordedAndTheHumano
                                           "robot_final_estimate",
                                           "landmarks",
                                           "trajectory_rows",
+                                          "robot_rotation_total_deg",
+                                          "robot_distance_m",
+                                          "robot_reversing_distance_m",
+                                          "manoeuvre_time_s",
+                                          "humanoid_wait_time_s",
                                           "loop",
                                           "counters",
                                           "cameras",
@@ -155,12 +160,18 @@ TEST(MissionRunner, NoWheelBoardOnTheBusAbortsWithEveryCycleRecordedAndTheHumano
   truth.scenario = "straight5m";
   truth.seed = 9;
   truth.humanoid_final_position_error_m = 0.125;
+  truth.path.robot_rotation_total_deg = 42.5;  // the path figures are the truth's when it is given
   const JsonValue t =
       parse_json(runner::summary_json({"sim", "sim.yaml", r, mission.host(), {}, {}, trajectory.rows(), &truth}));
-  for (const char* k : {"scenario", "seed", "humanoid_max_lateral_deviation_m", "humanoid_final_position_error_m",
-                        "humanoid_final_heading_error_deg", "marker_lost_max_s", "max_rho_error_m"})
+  for (const char* k :
+       {"scenario", "seed", "humanoid_max_lateral_deviation_m", "humanoid_final_position_error_m",
+        "humanoid_final_heading_error_deg", "marker_lost_max_s", "max_rho_error_m", "robot_min_obstacle_clearance_m"})
     CHECK_TEXT(keys(t).count(k) == 1, k);
   DOUBLES_EQUAL(0.125, t.at("humanoid_final_position_error_m").number, 0.0);
+  DOUBLES_EQUAL(42.5, t.at("robot_rotation_total_deg").number, 0.0);
+  // On the robot: the estimate's figures (it stood: nothing turned or driven).
+  DOUBLES_EQUAL(r.path.robot_rotation_total_deg, s.at("robot_rotation_total_deg").number, 1e-12);
+  CHECK(r.path.robot_distance_m < 0.01);
   for (const std::string& k : expected) CHECK_TEXT(keys(t).count(k) == 1, k.c_str());
 }
 

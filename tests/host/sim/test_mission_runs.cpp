@@ -12,8 +12,10 @@
 #include <Eigen/Core>
 
 #include "allocation_counter.hpp"
+#include "coopnav/common/angles.hpp"
 #include "coopnav/ir/tcp.hpp"
 #include "coopnav/loop/host_loop.hpp"
+#include "coopnav/navigation/follower.hpp"
 #include "mission_test_support.hpp"
 
 using namespace coopnav;
@@ -238,7 +240,10 @@ TEST(MissionRuns, AnEmergencyStopEndsAPlanAtOnce) {
       w.wheel_left().set_powered(false);
       off_at_s = t;
     }
-    if (off_at_s >= 0 && zero_at_s < 0 && w.wheel_right().core().target_rad_s() == 0.0F) zero_at_s = t;
+    // The other wheel stops: its board in EMERGENCY_STOP, or commanded zero.
+    const firmware::WheelBoard& right = w.wheel_right().core();
+    if (off_at_s >= 0 && zero_at_s < 0 && (right.state() == proto::BoardState::kEstop || right.target_rad_s() == 0.0F))
+      zero_at_s = t;
   };
   const telemetry::MissionRecord r = run_mission(mission_test::short_curve(), mission_test::sim_config(), o);
   CHECK(off_at_s > 0.0);
@@ -269,4 +274,36 @@ TEST(MissionRuns, AnUnreachablePoseHoldsStillThenAbortsWithAMessage) {
   CHECK(r.summary.robot_min_obstacle_clearance_m > 0.0);
   CHECK(humanoid_moved < 0.20);  // it stood (a first step may have begun)
   CHECK(r.samples.back().humanoid_command == static_cast<int>(ir::HumanoidCommand::kStop));
+}
+
+// The marker vanishes (the head is turned away behind the loop's back) while
+// the robot drives a plan from where the marker should be in view: once the
+// loop has gone ir.tracking_lost_stop without a marker, the plan ends in
+// that cycle and the wheels stay commanded zero; nothing else aborts.
+TEST(MissionRuns, AMarkerLostWhereItShouldBeSeenEndsThePlanAtOnce) {
+  std::atomic<bool> stop{false};
+  double hidden_at_s = -1.0, zero_at_s = -1.0;
+  bool moved_after_zero = false;
+  MissionRunOptions o;
+  o.stop_requested = &stop;
+  o.on_cycle = [&](SimWorld& w, double t) {
+    const coopnav::Pose2D R = w.T_world_robot(), H = w.T_world_humanoid();
+    const double bearing = wrap_angle(std::atan2(H.y_m - R.y_m, H.x_m - R.x_m) - R.yaw_rad);
+    const double theta = navigation::viewing_angle(H, R.x_m, R.y_m);
+    if (hidden_at_s < 0 && on_a_plan(w) && theta >= deg_to_rad(60) && std::abs(bearing) <= deg_to_rad(70)) {
+      w.set_head_angles(bearing + kPi, 0.3);  // looking the other way from now on
+      hidden_at_s = t;
+    }
+    const bool zero = w.wheel_left().core().target_rad_s() == 0.0F && w.wheel_right().core().target_rad_s() == 0.0F;
+    if (hidden_at_s >= 0 && zero_at_s < 0 && zero) zero_at_s = t;
+    if (zero_at_s >= 0 && !zero) moved_after_zero = true;
+    if (zero_at_s >= 0 && t > zero_at_s + 3.0) stop.store(true);
+  };
+  const telemetry::MissionRecord r = run_mission(mission_test::short_curve(), mission_test::sim_config(), o);
+  CHECK(hidden_at_s > 0.0);  // it happened during a plan
+  CHECK(zero_at_s > 0.0);
+  // ir.tracking_lost_stop (0.5 s) after the last frame with the marker, and the cycle that sees it.
+  CHECK(zero_at_s - hidden_at_s <= 0.5 + 0.1);
+  CHECK_FALSE(moved_after_zero);  // and it did not drive on
+  STRCMP_EQUAL(loop::to_string(loop::AbortReason::kOperatorStop), r.summary.abort_reason.c_str());
 }
