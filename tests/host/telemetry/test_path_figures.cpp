@@ -25,7 +25,7 @@ TEST(PathFigures, RotationIsTheSumOfAbsoluteTurnsTheShortWayAcrossPlusMinus180) 
 
 TEST(PathFigures, DistanceCountsBackwardsDrivingApart) {
   meter.add(0, {0, 0, 0}, false, false);
-  meter.add(kCycleNs, {0.5, 0, 0}, false, false);     // forwards
+  meter.add(kCycleNs, {0.5, 0, 0}, false, false);      // forwards
   meter.add(2 * kCycleNs, {0.2, 0, 0}, false, false);  // backwards, still facing +x
   DOUBLES_EQUAL(0.8, meter.figures().robot_distance_m, 1e-12);
   DOUBLES_EQUAL(0.3, meter.figures().robot_reversing_distance_m, 1e-12);
