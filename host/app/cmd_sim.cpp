@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <memory>
@@ -38,8 +39,8 @@ constexpr const char* kHelp =
     "machine allows.\n"
     "\n"
     "  SCENARIO       a scenario file with a `mission` and `humanoid.start`, or the name of a\n"
-    "                 bundled one: straight5m, curve90, straight5m-lens, curve90-lens\n"
-    "                 (tools/scenarios/NAME.yaml)\n"
+    "                 bundled one: straight5m, curve90, uturn180, square, scurve,\n"
+    "                 curve90-obstacle, straight5m-lens, curve90-lens (tools/scenarios/NAME.yaml)\n"
     "  --out DIR      output folder (created): summary.json, trajectory.csv, top_view.png,\n"
     "                 robot_xy_theta.png, humanoid_xy_theta.png, slam_map.png\n"
     "  --seed N       seed of every random stream: slip, foot slip, pixel noise (default: the\n"
@@ -171,6 +172,9 @@ int run_sim(int argc, char** argv) {
               s.humanoid_final_heading_error_deg);
   std::printf("  marker lost: longest %.2f s, total %.2f s; IR commands sent %llu\n", s.marker_lost_max_s,
               s.marker_lost_total_s, static_cast<unsigned long long>(s.ir_commands_sent));
+  coopnav::runner::print_path_figures(s.path, "true", stdout);
+  if (std::isfinite(s.robot_min_obstacle_clearance_m))
+    std::printf("  obstacles: smallest clearance of the robot's footprint %.3f m\n", s.robot_min_obstacle_clearance_m);
   std::printf("  SLAM: %d landmarks, max rho error %.4f m, max alpha error %.3f deg\n", s.landmarks, s.max_rho_error_m,
               s.max_alpha_error_deg);
   std::printf("  wrote: %s %s", summary_path.c_str(), trajectory_path.c_str());
@@ -192,5 +196,8 @@ int sim_main(int argc, char** argv) {
 
 namespace {
 const coopnav::app::CommandRegistration kRegistration{
-    {"sim", "run the main job (a mission) in the world simulator: straight5m, curve90", &sim_main}};
+    {"sim",
+     "run the main job (a mission) in the world simulator: straight5m, curve90, uturn180, square, scurve, "
+     "curve90-obstacle",
+     &sim_main}};
 }  // namespace

@@ -33,4 +33,13 @@ inline WorldScenario at_resolution(WorldScenario w, int width_px, int height_px)
   return w;
 }
 
+// curve90 (or curve90-lens) cut short: 0.3 m, the 90° curve, 0.3 m (the
+// first repositioning plan comes after the curve's first step, about 20 s in).
+inline WorldScenario short_curve(const std::string& name = "curve90") {
+  WorldScenario ws = bundled(name);
+  using Kind = navigation::MissionLeg::Kind;
+  ws.world.mission = {{Kind::kStraight, 0.3}, {Kind::kTurn, 1.5707963267948966}, {Kind::kStraight, 0.3}};
+  return ws;
+}
+
 }  // namespace coopnav::sim::mission_test
