@@ -4,8 +4,8 @@
 // then writes summary.json, trajectory.csv and the plots.
 #include <unistd.h>
 
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <memory>
