@@ -11,7 +11,7 @@
 //    and in the DBC range, same raw bits, within one LSB);
 //  - receive_protocol_frame() returns exactly the accepted frames, in order,
 //    then the port's own status (kTimeout / kInterfaceDown / kIoError);
-//  - kernel_filters() passes every protocol id and no other 11-bit id.
+//  - the loop gate's kernel_filters() pass every operating id and no other 11-bit id.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -82,16 +82,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(got == accepted.size(), "receive_protocol_frame lost accepted frames");
   FUZZ_CHECK(port.delivered == frames.size(), "receive_protocol_frame left frames in the port");
 
-  // Kernel filters: every protocol id passes, a standard id outside the table does not.
+  // Kernel filters of the loop's gate (the operating messages): every one of
+  // their ids passes, any other standard id does not.
+  const can::ProtocolRxFilter operating(can::operating_messages());
   CanFilter filters[CanPort::kMaxFilters];
-  const std::size_t n = filter.kernel_filters(filters, CanPort::kMaxFilters);
-  FUZZ_CHECK(n == proto::kMessageCount, "kernel_filters wrote " + std::to_string(n));
+  const std::size_t n = operating.kernel_filters(filters, CanPort::kMaxFilters);
+  FUZZ_CHECK(n == can::operating_messages().size(), "kernel_filters wrote " + std::to_string(n));
   for (const CanFrame& f : frames) {
     // An 11-bit frame (ids above 0x7FF cannot reach a port as standard frames).
     if (f.is_error() || f.is_extended() || f.is_remote() || f.id > CanFrame::kMaxStandardId) continue;
     bool passes = false;
     for (std::size_t i = 0; i < n; ++i) passes = passes || filters[i].matches(f);
-    FUZZ_CHECK(passes == (proto::find_message(f.id) != nullptr), "kernel filters disagree: " + fuzz::describe(f));
+    FUZZ_CHECK(passes == (operating.find(f.id) != nullptr), "kernel filters disagree: " + fuzz::describe(f));
   }
   return 0;
 }

@@ -34,7 +34,7 @@ std::string frame_text(std::uint32_t id, std::size_t dlc) {
 TEST_GROUP(ProtocolGateHil) {
   VcanInterface vcan;
   SocketCanPort port;
-  ProtocolRxFilter gate;
+  ProtocolRxFilter gate{coopnav::can::operating_messages()};  // the loop's gate: fits the kernel filters
   const coopnav::proto::MessageInfo& odom = *coopnav::proto::find_message(0x181);
   void setup() override { CHECK(port.open(vcan.c_name()) == CanStatus::kOk); }
 };

@@ -7,6 +7,14 @@
 
 namespace coopnav::can {
 
+std::span<const proto::MessageInfo> operating_messages() noexcept {
+  const std::span<const proto::MessageInfo> all(proto::kMessages);
+  const auto boot = std::lower_bound(all.begin(), all.end(), proto::kBootloaderIdMin,
+                                     [](const proto::MessageInfo& m, std::uint32_t key) { return m.id < key; });
+  // The bootloader's messages are the top of the table (test_protocol_rx_filter checks it).
+  return all.first(static_cast<std::size_t>(boot - all.begin()));
+}
+
 ProtocolRxFilter::ProtocolRxFilter(std::span<const proto::MessageInfo> table) noexcept : table_(table) {
   valid_ = std::adjacent_find(table_.begin(), table_.end(),
                               [](const proto::MessageInfo& a, const proto::MessageInfo& b) { return a.id >= b.id; }) ==

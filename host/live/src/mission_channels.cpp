@@ -38,7 +38,7 @@ constexpr std::string_view kLog =
 constexpr std::string_view kState =
     R"({"title":"coopnav.State","description":"The host loop's state after one cycle, docs/telemetry.md","type":"object",)"
     R"("properties":{"timestamp":)" COOPNAV_TIME R"(,"cycle":{"type":"integer","minimum":0},)"
-    R"("phase":{"type":"string"},"follower":{"type":"string","enum":["following","repositioning","centering"]},)"
+    R"("phase":{"type":"string"},"follower":{"type":"string","enum":["following","repositioning","blocked"]},)"
     R"("ir_command":{"type":"string"},"ir_connected":{"type":"boolean"},"marker_seen_recently":{"type":"boolean"},)"
     R"("landmarks":{"type":"integer","minimum":0},"floor_lines":{"type":"integer","minimum":0},)"
     R"("wheel_cmd_rad_s":{"type":"object","properties":{"left":{"type":"number"},"right":{"type":"number"}}},)"
@@ -84,7 +84,7 @@ const char* follower_name(navigation::FollowerMode m) noexcept {
   switch (m) {
     case navigation::FollowerMode::kFollowing: return "following";
     case navigation::FollowerMode::kRepositioning: return "repositioning";
-    case navigation::FollowerMode::kCentering: return "centering";
+    case navigation::FollowerMode::kBlocked: return "blocked";
   }
   return "following";
 }

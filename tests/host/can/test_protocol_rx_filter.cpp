@@ -84,10 +84,24 @@ TEST(ProtocolRxFilter, ExtendedFrameWithAKnownIdValueIsRejected) {
   UNSIGNED_LONGS_EQUAL(1, filter.counters().extended_ids);
 }
 
+// The bootloader's messages are the top of the table, so the operating ones
+// are a prefix of it: everything below proto::kBootloaderIdMin.
+TEST(ProtocolRxFilter, TheOperatingMessagesAreTheTableBelowTheBootloaderRange) {
+  const auto ops = coopnav::can::operating_messages();
+  CHECK(ops.size() > 0 && ops.size() < proto::kMessageCount);
+  for (const proto::MessageInfo& m : ops) CHECK(m.id < proto::kBootloaderIdMin);
+  for (std::size_t i = ops.size(); i < proto::kMessageCount; ++i) {
+    CHECK(proto::kMessages[i].id >= proto::kBootloaderIdMin && proto::kMessages[i].id <= proto::kBootloaderIdMax);
+  }
+}
+
+// The loop's gate (the operating messages) fits the ports' kernel filters:
+// one exact filter per message.
 TEST(ProtocolRxFilter, KernelFiltersAreOneExactFilterPerMessage) {
+  const coopnav::can::ProtocolRxFilter operating(coopnav::can::operating_messages());
   CanFilter filters[coopnav::CanPort::kMaxFilters] = {};
-  const std::size_t n = filter.kernel_filters(filters, coopnav::CanPort::kMaxFilters);
-  UNSIGNED_LONGS_EQUAL(proto::kMessageCount, n);
+  const std::size_t n = operating.kernel_filters(filters, coopnav::CanPort::kMaxFilters);
+  UNSIGNED_LONGS_EQUAL(coopnav::can::operating_messages().size(), n);
   for (std::size_t i = 0; i < n; ++i) {
     UNSIGNED_LONGS_EQUAL(proto::kMessages[i].id, filters[i].id);
     UNSIGNED_LONGS_EQUAL(0x7FF, filters[i].mask);

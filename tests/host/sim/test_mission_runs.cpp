@@ -218,115 +218,116 @@ TEST(MissionRuns, FramesThatStopArrivingStopTheHumanoidAndTheMissionResumes) {
   }
   CHECK(at_12 > 0.0 && at_14 > 0.0);
   DOUBLES_EQUAL(at_12, at_14, 0.01);
-  namespace {
+}
 
-  // The robot is on a planned path: off the start line and its wheels commanded.
-  bool on_a_plan(SimWorld& w) {
-    return std::abs(w.T_world_robot().y_m) > 0.05 && std::abs(w.wheel_left().core().target_rad_s()) > 1.0F;
-  }
+namespace {
 
-  }  // namespace
+// The robot is on a planned path: off the start line and its wheels commanded.
+bool on_a_plan(SimWorld& w) {
+  return std::abs(w.T_world_robot().y_m) > 0.05 && std::abs(w.wheel_left().core().target_rad_s()) > 1.0F;
+}
 
-  // The operator stops the mission while the robot drives its plan: the
-  // wheels are commanded zero by the next cycle, whatever the plan wanted.
-  TEST(MissionRuns, AnOperatorStopEndsAPlanAtOnce) {
-    std::atomic<bool> stop{false};
-    int calls_since_stop = -1;
-    float left_after = 1.0F, right_after = 1.0F;
-    MissionRunOptions o;
-    o.stop_requested = &stop;
-    o.on_cycle = [&](SimWorld& w, double) {
-      if (calls_since_stop < 0 && on_a_plan(w)) {
-        stop.store(true);
-        calls_since_stop = 0;
-      } else if (calls_since_stop >= 0 && ++calls_since_stop == 2) {
-        // The loop saw the stop in the cycle after it was set, and sent zero then.
-        left_after = w.wheel_left().core().target_rad_s();
-        right_after = w.wheel_right().core().target_rad_s();
-      }
-    };
-    const telemetry::MissionRecord r = run_mission(mission_test::short_curve(), mission_test::sim_config(), o);
-    CHECK(calls_since_stop >= 2);  // a plan was under way and was stopped
-    STRCMP_EQUAL(loop::to_string(loop::AbortReason::kOperatorStop), r.summary.abort_reason.c_str());
-    DOUBLES_EQUAL(0.0, left_after, 1e-9);
-    DOUBLES_EQUAL(0.0, right_after, 1e-9);
-  }
+}  // namespace
 
-  // A wheel board dies while the robot drives its plan: emergency stop, and
-  // the other wheel is commanded zero within the heartbeat timeout.
-  TEST(MissionRuns, AnEmergencyStopEndsAPlanAtOnce) {
-    double off_at_s = -1.0, zero_at_s = -1.0;
-    MissionRunOptions o;
-    o.on_cycle = [&](SimWorld& w, double t) {
-      if (off_at_s < 0 && on_a_plan(w)) {
-        w.wheel_left().set_powered(false);
-        off_at_s = t;
-      }
-      // The other wheel stops: its board in EMERGENCY_STOP, or commanded zero.
-      const firmware::WheelBoard& right = w.wheel_right().core();
-      if (off_at_s >= 0 && zero_at_s < 0 &&
-          (right.state() == proto::BoardState::kEstop || right.target_rad_s() == 0.0F))
-        zero_at_s = t;
-    };
-    const telemetry::MissionRecord r = run_mission(mission_test::short_curve(), mission_test::sim_config(), o);
-    CHECK(off_at_s > 0.0);
-    STRCMP_EQUAL(loop::to_string(loop::AbortReason::kWheelBoardSilent), r.summary.abort_reason.c_str());
-    CHECK(zero_at_s > 0.0);
-    CHECK(zero_at_s - off_at_s < 0.5);  // heartbeat timeout 0.3 s + heartbeat period 0.1 s + a cycle
-  }
-
-  // No pose that sees the marker can be reached without touching a box (a
-  // flat box covering the floor all round the humanoid, just clear of the
-  // robot): the humanoid stays stopped, the robot stays put, and after
-  // mission.reposition_timeout the mission aborts saying so.
-  TEST(MissionRuns, AnUnreachablePoseHoldsStillThenAbortsWithAMessage) {
-    WorldScenario ws = mission_test::short_straight(1.0);
-    ws.world.obstacles = {{1.975, 0.0, 0.0, 3.25, 4.0, 0.01, 0.6}};  // x 0.35 .. 3.6, y -2 .. 2, 1 cm high
-    loop::HostConfig base = mission_test::sim_config();
-    base.mission.reposition_timeout_ns = 3'000'000'000;
-    const telemetry::MissionRecord r = run_mission(ws, base, MissionRunOptions{});
-    CHECK_FALSE(r.summary.mission_completed);
-    STRCMP_EQUAL(loop::to_string(loop::AbortReason::kNoReachablePose), r.summary.abort_reason.c_str());
-    CHECK(std::strstr(r.summary.abort_reason.c_str(), "reposition_timeout") != nullptr);
-    double moved = 0.0, humanoid_moved = 0.0;
-    for (const telemetry::MissionSample& s : r.samples) {
-      moved = std::max(moved, std::hypot(s.robot_true.x_m, s.robot_true.y_m));
-      humanoid_moved = std::max(humanoid_moved, std::hypot(s.humanoid_true.x_m - 1.2, s.humanoid_true.y_m));
+// The operator stops the mission while the robot drives its plan: the
+// wheels are commanded zero by the next cycle, whatever the plan wanted.
+TEST(MissionRuns, AnOperatorStopEndsAPlanAtOnce) {
+  std::atomic<bool> stop{false};
+  int calls_since_stop = -1;
+  float left_after = 1.0F, right_after = 1.0F;
+  MissionRunOptions o;
+  o.stop_requested = &stop;
+  o.on_cycle = [&](SimWorld& w, double) {
+    if (calls_since_stop < 0 && on_a_plan(w)) {
+      stop.store(true);
+      calls_since_stop = 0;
+    } else if (calls_since_stop >= 0 && ++calls_since_stop == 2) {
+      // The loop saw the stop in the cycle after it was set, and sent zero then.
+      left_after = w.wheel_left().core().target_rad_s();
+      right_after = w.wheel_right().core().target_rad_s();
     }
-    CHECK(moved < 0.08);  // it never drove into the box (its first 5 cm were clear)
-    CHECK(r.summary.robot_min_obstacle_clearance_m > 0.0);
-    CHECK(humanoid_moved < 0.20);  // it stood (a first step may have begun)
-    CHECK(r.samples.back().humanoid_command == static_cast<int>(ir::HumanoidCommand::kStop));
-  }
+  };
+  const telemetry::MissionRecord r = run_mission(mission_test::short_curve(), mission_test::sim_config(), o);
+  CHECK(calls_since_stop >= 2);  // a plan was under way and was stopped
+  STRCMP_EQUAL(loop::to_string(loop::AbortReason::kOperatorStop), r.summary.abort_reason.c_str());
+  DOUBLES_EQUAL(0.0, left_after, 1e-9);
+  DOUBLES_EQUAL(0.0, right_after, 1e-9);
+}
 
-  // The marker vanishes (the head is turned away behind the loop's back) while
-  // the robot drives a plan from where the marker should be in view: once the
-  // loop has gone ir.tracking_lost_stop without a marker, the plan ends in
-  // that cycle and the wheels stay commanded zero; nothing else aborts.
-  TEST(MissionRuns, AMarkerLostWhereItShouldBeSeenEndsThePlanAtOnce) {
-    std::atomic<bool> stop{false};
-    double hidden_at_s = -1.0, zero_at_s = -1.0;
-    bool moved_after_zero = false;
-    MissionRunOptions o;
-    o.stop_requested = &stop;
-    o.on_cycle = [&](SimWorld& w, double t) {
-      const coopnav::Pose2D R = w.T_world_robot(), H = w.T_world_humanoid();
-      const double bearing = wrap_angle(std::atan2(H.y_m - R.y_m, H.x_m - R.x_m) - R.yaw_rad);
-      const double theta = navigation::viewing_angle(H, R.x_m, R.y_m);
-      if (hidden_at_s < 0 && on_a_plan(w) && theta >= deg_to_rad(60) && std::abs(bearing) <= deg_to_rad(70)) {
-        w.set_head_angles(bearing + kPi, 0.3);  // looking the other way from now on
-        hidden_at_s = t;
-      }
-      const bool zero = w.wheel_left().core().target_rad_s() == 0.0F && w.wheel_right().core().target_rad_s() == 0.0F;
-      if (hidden_at_s >= 0 && zero_at_s < 0 && zero) zero_at_s = t;
-      if (zero_at_s >= 0 && !zero) moved_after_zero = true;
-      if (zero_at_s >= 0 && t > zero_at_s + 3.0) stop.store(true);
-    };
-    const telemetry::MissionRecord r = run_mission(mission_test::short_curve(), mission_test::sim_config(), o);
-    CHECK(hidden_at_s > 0.0);  // it happened during a plan
-    CHECK(zero_at_s > 0.0);
-    // ir.tracking_lost_stop (0.5 s) after the last frame with the marker, and the cycle that sees it.
-    CHECK(zero_at_s - hidden_at_s <= 0.5 + 0.1);
-    CHECK_FALSE(moved_after_zero);  // and it did not drive on
-    STRCMP_EQUAL(loop::to_string(loop::AbortReason::kOperatorStop), r.summary.abort_reason.c_str());
+// A wheel board dies while the robot drives its plan: emergency stop, and
+// the other wheel is commanded zero within the heartbeat timeout.
+TEST(MissionRuns, AnEmergencyStopEndsAPlanAtOnce) {
+  double off_at_s = -1.0, zero_at_s = -1.0;
+  MissionRunOptions o;
+  o.on_cycle = [&](SimWorld& w, double t) {
+    if (off_at_s < 0 && on_a_plan(w)) {
+      w.wheel_left().set_powered(false);
+      off_at_s = t;
+    }
+    // The other wheel stops: its board in EMERGENCY_STOP, or commanded zero.
+    const firmware::WheelBoard& right = w.wheel_right().core();
+    if (off_at_s >= 0 && zero_at_s < 0 && (right.state() == proto::BoardState::kEstop || right.target_rad_s() == 0.0F))
+      zero_at_s = t;
+  };
+  const telemetry::MissionRecord r = run_mission(mission_test::short_curve(), mission_test::sim_config(), o);
+  CHECK(off_at_s > 0.0);
+  STRCMP_EQUAL(loop::to_string(loop::AbortReason::kWheelBoardSilent), r.summary.abort_reason.c_str());
+  CHECK(zero_at_s > 0.0);
+  CHECK(zero_at_s - off_at_s < 0.5);  // heartbeat timeout 0.3 s + heartbeat period 0.1 s + a cycle
+}
+
+// No pose that sees the marker can be reached without touching a box (a
+// flat box covering the floor all round the humanoid, just clear of the
+// robot): the humanoid stays stopped, the robot stays put, and after
+// mission.reposition_timeout the mission aborts saying so.
+TEST(MissionRuns, AnUnreachablePoseHoldsStillThenAbortsWithAMessage) {
+  WorldScenario ws = mission_test::short_straight(1.0);
+  ws.world.obstacles = {{1.975, 0.0, 0.0, 3.25, 4.0, 0.01, 0.6}};  // x 0.35 .. 3.6, y -2 .. 2, 1 cm high
+  loop::HostConfig base = mission_test::sim_config();
+  base.mission.reposition_timeout_ns = 3'000'000'000;
+  const telemetry::MissionRecord r = run_mission(ws, base, MissionRunOptions{});
+  CHECK_FALSE(r.summary.mission_completed);
+  STRCMP_EQUAL(loop::to_string(loop::AbortReason::kNoReachablePose), r.summary.abort_reason.c_str());
+  CHECK(std::strstr(r.summary.abort_reason.c_str(), "reposition_timeout") != nullptr);
+  double moved = 0.0, humanoid_moved = 0.0;
+  for (const telemetry::MissionSample& s : r.samples) {
+    moved = std::max(moved, std::hypot(s.robot_true.x_m, s.robot_true.y_m));
+    humanoid_moved = std::max(humanoid_moved, std::hypot(s.humanoid_true.x_m - 1.2, s.humanoid_true.y_m));
   }
+  CHECK(moved < 0.08);  // it never drove into the box (its first 5 cm were clear)
+  CHECK(r.summary.robot_min_obstacle_clearance_m > 0.0);
+  CHECK(humanoid_moved < 0.20);  // it stood (a first step may have begun)
+  CHECK(r.samples.back().humanoid_command == static_cast<int>(ir::HumanoidCommand::kStop));
+}
+
+// The marker vanishes (the head is turned away behind the loop's back) while
+// the robot drives a plan from where the marker should be in view: once the
+// loop has gone ir.tracking_lost_stop without a marker, the plan ends in
+// that cycle and the wheels stay commanded zero; nothing else aborts.
+TEST(MissionRuns, AMarkerLostWhereItShouldBeSeenEndsThePlanAtOnce) {
+  std::atomic<bool> stop{false};
+  double hidden_at_s = -1.0, zero_at_s = -1.0;
+  bool moved_after_zero = false;
+  MissionRunOptions o;
+  o.stop_requested = &stop;
+  o.on_cycle = [&](SimWorld& w, double t) {
+    const coopnav::Pose2D R = w.T_world_robot(), H = w.T_world_humanoid();
+    const double bearing = wrap_angle(std::atan2(H.y_m - R.y_m, H.x_m - R.x_m) - R.yaw_rad);
+    const double theta = navigation::viewing_angle(H, R.x_m, R.y_m);
+    if (hidden_at_s < 0 && on_a_plan(w) && theta >= deg_to_rad(60) && std::abs(bearing) <= deg_to_rad(70)) {
+      w.set_head_angles(bearing + kPi, 0.3);  // looking the other way from now on
+      hidden_at_s = t;
+    }
+    const bool zero = w.wheel_left().core().target_rad_s() == 0.0F && w.wheel_right().core().target_rad_s() == 0.0F;
+    if (hidden_at_s >= 0 && zero_at_s < 0 && zero) zero_at_s = t;
+    if (zero_at_s >= 0 && !zero) moved_after_zero = true;
+    if (zero_at_s >= 0 && t > zero_at_s + 3.0) stop.store(true);
+  };
+  const telemetry::MissionRecord r = run_mission(mission_test::short_curve(), mission_test::sim_config(), o);
+  CHECK(hidden_at_s > 0.0);  // it happened during a plan
+  CHECK(zero_at_s > 0.0);
+  // ir.tracking_lost_stop (0.5 s) after the last frame with the marker, and the cycle that sees it.
+  CHECK(zero_at_s - hidden_at_s <= 0.5 + 0.1);
+  CHECK_FALSE(moved_after_zero);  // and it did not drive on
+  STRCMP_EQUAL(loop::to_string(loop::AbortReason::kOperatorStop), r.summary.abort_reason.c_str());
+}

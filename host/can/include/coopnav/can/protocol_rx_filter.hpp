@@ -44,6 +44,13 @@ struct RxRejectCounters {
   }
 };
 
+// The messages of the running system: the protocol's table without the
+// bootloader's range (proto::kBootloaderIdMin..kBootloaderIdMax), which only
+// the bootloaders and `coopnav boards|flash|board-config` use. The loop's gate
+// (BoardLink) takes these: a bootloader frame during a mission is counted as
+// unknown. O(log kMessageCount), allocation free.
+std::span<const proto::MessageInfo> operating_messages() noexcept;
+
 class ProtocolRxFilter {
  public:
   // The project's protocol (coopnav/protocol.hpp).

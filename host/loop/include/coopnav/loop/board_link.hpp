@@ -94,7 +94,7 @@ class BoardLink {
 
   CanPort& port_;
   double rad_per_count_;
-  can::ProtocolRxFilter rx_filter_;
+  can::ProtocolRxFilter rx_filter_{can::operating_messages()};  // the bootloader range is not the loop's
   std::array<BoardHealth, 3> health_{};
   std::array<WheelTrack, 2> wheels_{};  // left, right
   bool have_pan_tilt_ = false;
