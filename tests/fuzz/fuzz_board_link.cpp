@@ -52,7 +52,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const double rad_per_count = 2.0 * kPi / ticks_per_rev;
   fuzz::ScriptedCanPort port;
   loop::BoardLink link(port, ticks_per_rev);
-  can::ProtocolRxFilter gate;
+  can::ProtocolRxFilter gate{can::operating_messages()};  // the loop's gate, as BoardLink's
   WheelModel wheels[2];
   std::uint64_t received = 0, rejected = 0, odometry = 0;
   std::int64_t now_ns = 0;

@@ -49,8 +49,10 @@ void check_classification(const CanFrame& f, std::uint8_t node) {
       break;
     default: break;
   }
-  // What a board acts on, the codec decodes (and round-trips).
-  if (!is_bad(m.kind) && m.kind != RxKind::kIgnored && m.kind != RxKind::kBusError) {
+  // What a board acts on, the codec decodes (and round-trips). A bootloader
+  // service frame (kService) is only handed on: the service endpoint decodes
+  // it with the codec and ignores what does not decode (service_endpoint.cpp).
+  if (!is_bad(m.kind) && m.kind != RxKind::kIgnored && m.kind != RxKind::kBusError && m.kind != RxKind::kService) {
     FUZZ_CHECK(fuzz::check_codec_round_trip(f) == 1, "acted on a frame the codec refuses: " + fuzz::describe(f));
   }
   if (f.is_error()) FUZZ_CHECK(m.kind == RxKind::kBusError, "an error frame was not kBusError");
