@@ -239,10 +239,17 @@ TEST(BootHil, FlashBootDriveConfigureAndSurvivePowerCuts) {
     // A kill that lands before the board erased its first byte (possible for the cut at the ERASE
     // command: the watcher sees the frame when the board does) leaves the old application whole and valid.
     const bool old_intact = cut.id_function == 0x68 && contains(row, "app ") && contains(row, "2.5");
-    CHECK_TEXT(old_intact || (contains(row, "bootloader") && contains(row, "INVALID")),
+    // A kill that lands late at a cut near the end (the watcher sees the frame; the emulated VM
+    // delivers the signal tens of ms later) can find the update finished: the last block, the
+    // whole-image CRC and the metadata written. Then the new application is whole and valid.
+    const bool new_whole = cut.block >= 72 && contains(row, "app ") && contains(row, "3.1") && contains(row, "valid");
+    CHECK_TEXT(old_intact || new_whole || (contains(row, "bootloader") && contains(row, "INVALID")),
                (std::string(cut.where) + ": " + row).c_str());
     ++tried;
-    std::printf("  power cut %d (%s): back in the bootloader, no valid application\n", tried, cut.where);
+    std::printf("  power cut %d (%s): %s\n", tried, cut.where,
+                new_whole ? "the update had finished: the new application, whole and valid"
+                          : (old_intact ? "before the erase: the old application, whole and valid"
+                                        : "back in the bootloader, no valid application"));
     // The next update succeeds and boots (and the next cut starts from a running application).
     r = run_coopnav({"flash", "--can", vcan.name(), "--node", "1", v3});
     CHECK_TEXT(r.status.success(), r.output.c_str());
