@@ -7,7 +7,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+
 #include "coopnav/common/angles.hpp"
+#include "coopnav/common/camera_model.hpp"
 #include "coopnav/common/yaml_reader.hpp"
 
 namespace coopnav::sim::detail {
@@ -41,6 +44,25 @@ inline void read_camera_rendering(const YamlReader& r, const YAML::Node& n, cons
   r.in_range(n, key, "noise_sigma_gray", noise_sigma_gray, 0.0, 100.0);
   supersample = r.integer_or(n, key, "supersample", supersample);
   r.in_range(n, key, "supersample", supersample, 1, 8);
+}
+
+// The intrinsics a camera section describes (floor or marker camera: both
+// have width_px, height_px, hfov_rad and k1, k2, p1, p2, k3): a centred
+// pinhole of that horizontal field of view, square pixels, and the lens.
+template <typename CameraSpec>
+CameraIntrinsics centred_intrinsics(const CameraSpec& spec) noexcept {
+  CameraIntrinsics k;
+  k.width_px = spec.width_px;
+  k.height_px = spec.height_px;
+  k.fx = k.fy = (spec.width_px / 2.0) / std::tan(spec.hfov_rad / 2.0);
+  k.cx = (spec.width_px - 1) / 2.0;
+  k.cy = (spec.height_px - 1) / 2.0;
+  k.k1 = spec.k1;
+  k.k2 = spec.k2;
+  k.p1 = spec.p1;
+  k.p2 = spec.p2;
+  k.k3 = spec.k3;
+  return k;
 }
 
 }  // namespace coopnav::sim::detail
