@@ -143,6 +143,61 @@ TEST(CameraFile, AFileWhoseTopLevelIsNotAMappingIsRefusedWithItsPath) {
   std::remove(path.c_str());
 }
 
+namespace {
+// The reason read_camera_file gives for `text`, or "" when it reads it.
+std::string refusal(const char* name, const std::string& text) {
+  const std::string path = tempPath(name);
+  {
+    std::ofstream f(path, std::ios::binary);
+    f << text;
+  }
+  std::string why;
+  try {
+    read_camera_file(path);
+  } catch (const std::runtime_error& e) {
+    why = e.what();
+    CHECK(why.find(path) != std::string::npos);
+  }
+  std::remove(path.c_str());
+  return why;
+}
+}  // namespace
+
+// OpenCV 4.6's parser never returns on this text (found by fuzz_camera_file):
+// the reader refuses it before OpenCV sees it, naming the line.
+TEST(CameraFile, AFlowCollectionNotClosedIsRefusedBeforeOpenCvsParserSeesIt) {
+  const std::string why = refusal("unclosed.yml", "%YAML:1.3\n YM:1\n.[\n-[");
+  CHECK_TEXT(why.find(":4: a flow collection") != std::string::npos, why.c_str());
+}
+
+TEST(CameraFile, FlowCollectionsNestedDeepOrUnmatchedAreRefusedWithTheirLine) {
+  std::string why = refusal("deep.yml", "%YAML:1.0\n---\na: [[[1]]]\n");
+  CHECK_TEXT(why.find(":3: flow collections nested deeper than 2") != std::string::npos, why.c_str());
+  why = refusal("unmatched.yml", "%YAML:1.0\n---\na: [1}\n");
+  CHECK_TEXT(why.find(":3: an unmatched '}'") != std::string::npos, why.c_str());
+}
+
+TEST(CameraFile, AFileOver64KiBIsRefusedUnread) {
+  const std::string why = refusal("big.yml", "%YAML:1.0\n---\n" + std::string(70000, '#') + "\n");
+  CHECK_TEXT(why.find("larger than 65536 bytes") != std::string::npos, why.c_str());
+}
+
+// Brackets and quotes in comments and in plain scalars are not flow
+// collections: a written file with such a comment still reads.
+TEST(CameraFile, BracketsInCommentsAndQuotesDoNotCount) {
+  const std::string path = tempPath("comment.yml");
+  write_camera_file(path, calib_test::truthCamera(), 0.25);
+  {
+    std::ofstream f(path, std::ios::app);
+    f << "# lab's note: [unclosed {\nnote: \"a [ b\"\n";
+  }
+  double rms = 0.0;
+  const auto back = read_camera_file(path, &rms);
+  DOUBLES_EQUAL(calib_test::truthCamera().fx, back.fx, 1e-9);
+  DOUBLES_EQUAL(0.25, rms, 1e-12);
+  std::remove(path.c_str());
+}
+
 TEST(CameraFile, NamesAnUnwritablePath) {
   try {
     write_camera_file("/nonexistent-dir/camera.yml", calib_test::truthCamera(), 0.0);
