@@ -25,8 +25,6 @@ std::uint32_t bits_of(float value) {
   return bits;
 }
 
-bool valid_wheel(const WheelConfig& c) { return validate(c) == WheelConfigStatus::kOk; }
-
 }  // namespace
 
 TEST_GROUP(BoardService) {
@@ -113,7 +111,7 @@ TEST(BoardService, SetSaveAndLoadAParameter) {
   LONGS_EQUAL(bits_of(0.2F), got.value);
   CHECK(command(proto::BootOpcode::kConfigSave).status == proto::BootStatus::kOk);
   ConfigPageState state = ConfigPageState::kDefaults;
-  const WheelConfig loaded = load_or_defaults<WheelConfig>(store, kWheelConfigMagic, valid_wheel, state);
+  const WheelConfig loaded = load_or_defaults<WheelConfig>(store, state);
   CHECK(state == ConfigPageState::kStored);
   CHECK_EQUAL(0.2F, loaded.kp_duty_per_rad_s);
 }
@@ -133,10 +131,10 @@ TEST(BoardService, CorruptPageFallsBackToTheDefaultsAndSaysSo) {
   CHECK(save_config(store, kWheelConfigMagic, stored) == hal::ConfigStoreStatus::kOk);
   store.corrupt(sizeof(ConfigRecordHeader) + 4);  // a payload byte: the CRC no longer matches
   ConfigPageState state = ConfigPageState::kStored;
-  const WheelConfig loaded = load_or_defaults<WheelConfig>(store, kWheelConfigMagic, valid_wheel, state);
+  const WheelConfig loaded = load_or_defaults<WheelConfig>(store, state);
   CHECK(state == ConfigPageState::kCorruptDefaults);
   CHECK_EQUAL(WheelConfig{}.kp_duty_per_rad_s, loaded.kp_duty_per_rad_s);
   store.erase();
-  load_or_defaults<WheelConfig>(store, kWheelConfigMagic, valid_wheel, state);
+  load_or_defaults<WheelConfig>(store, state);
   CHECK(state == ConfigPageState::kDefaults);
 }

@@ -144,8 +144,8 @@ void Bootloader::on_data(const CanFrame& frame, std::uint32_t now_ms) noexcept {
     block_broken_ = true;  // lost, repeated or reordered frame
     return;
   }
-  const std::uint8_t bytes[boot::kBytesPerFrame] = {data.byte0, data.byte1, data.byte2, data.byte3,
-                                                    data.byte4, data.byte5, data.byte6};
+  std::uint8_t bytes[boot::kBytesPerFrame];
+  boot::get_frame_bytes(data, bytes);
   std::memcpy(block_ + block_frames_ * boot::kBytesPerFrame, bytes, sizeof(bytes));
   ++block_frames_;
 }
@@ -246,22 +246,18 @@ void Bootloader::do_read_block(std::uint32_t block) noexcept {
   if (block > 0xFFFFu || offset >= limit) return respond(code, st(BootStatus::kBadBlock), 0, 0);
   const std::uint32_t rest = limit - offset;
   const std::uint32_t length = rest < boot::kBlockSize ? rest : boot::kBlockSize;
+  // Whole frames: the last one's bytes past `length` are zero.
   std::uint8_t bytes[boot::kBlockSize] = {};
   if (flash_.read(offset, bytes, length) != FlashStatus::kOk) {
     return respond(code, st(BootStatus::kFlashError), static_cast<std::uint16_t>(block), 0);
   }
   const std::uint32_t frames = (length + boot::kBytesPerFrame - 1) / boot::kBytesPerFrame;
   for (std::uint32_t i = 0; i < frames; ++i) {
-    const std::uint8_t* p = bytes + i * boot::kBytesPerFrame;
+    std::uint8_t chunk[boot::kBytesPerFrame];
+    std::memcpy(chunk, bytes + i * boot::kBytesPerFrame, sizeof(chunk));
     proto::BootReadData data;
     data.sequence = static_cast<std::uint8_t>(i);
-    data.byte0 = p[0];
-    data.byte1 = p[1];
-    data.byte2 = p[2];
-    data.byte3 = p[3];
-    data.byte4 = p[4];
-    data.byte5 = p[5];
-    data.byte6 = p[6];
+    boot::set_frame_bytes(data, chunk);
     CanFrame frame;
     if (encode(data, config_.node_id, frame) == proto::EncodeStatus::kOk) send_frame(frame);
   }

@@ -1,4 +1,5 @@
-// Board configuration over CAN; see config_access.hpp.
+// Board configuration over CAN: each board's parameter table; the rest is
+// config_access.hpp.
 #include "coopnav/firmware/core/config_access.hpp"
 
 namespace coopnav::firmware {
@@ -8,14 +9,11 @@ bool whole(float value, float lo, float hi) noexcept {
   return std::isfinite(value) && value >= lo && value <= hi && value == std::floor(value);
 }
 
-ConfigAccessStatus io(hal::ConfigStoreStatus status) noexcept {
-  return status == hal::ConfigStoreStatus::kOk ? ConfigAccessStatus::kOk : ConfigAccessStatus::kIoError;
-}
-
 }  // namespace
 
-ConfigAccessStatus WheelConfigAccess::do_get(const void* self, std::uint8_t key, float& value) noexcept {
-  const auto& pending = static_cast<const WheelConfigAccess*>(self)->pending_;
+template <>
+ConfigAccessStatus BoardConfigAccess<WheelConfig>::read_key(const WheelConfig& pending, std::uint8_t key,
+                                                            float& value) noexcept {
   switch (key) {
     case boot::kKeyWheelKp: value = pending.kp_duty_per_rad_s; break;
     case boot::kKeyWheelKi: value = pending.ki_duty_per_rad; break;
@@ -29,9 +27,9 @@ ConfigAccessStatus WheelConfigAccess::do_get(const void* self, std::uint8_t key,
   return ConfigAccessStatus::kOk;
 }
 
-ConfigAccessStatus WheelConfigAccess::do_set(void* self, std::uint8_t key, float value) noexcept {
-  auto& pending = static_cast<WheelConfigAccess*>(self)->pending_;
-  WheelConfig next = pending;
+template <>
+ConfigAccessStatus BoardConfigAccess<WheelConfig>::write_key(WheelConfig& next, std::uint8_t key,
+                                                             float value) noexcept {
   switch (key) {
     case boot::kKeyWheelKp: next.kp_duty_per_rad_s = value; break;
     case boot::kKeyWheelKi: next.ki_duty_per_rad = value; break;
@@ -48,22 +46,12 @@ ConfigAccessStatus WheelConfigAccess::do_set(void* self, std::uint8_t key, float
       break;
     default: return ConfigAccessStatus::kUnknownKey;
   }
-  if (validate(next) != WheelConfigStatus::kOk) return ConfigAccessStatus::kBadValue;
-  pending = next;
   return ConfigAccessStatus::kOk;
 }
 
-ConfigAccessStatus WheelConfigAccess::do_save(void* self) noexcept {
-  auto* access = static_cast<WheelConfigAccess*>(self);
-  return io(save_config(access->store_, kWheelConfigMagic, access->pending_));
-}
-
-void WheelConfigAccess::do_defaults(void* self) noexcept {
-  static_cast<WheelConfigAccess*>(self)->pending_ = WheelConfig{};
-}
-
-ConfigAccessStatus PanTiltConfigAccess::do_get(const void* self, std::uint8_t key, float& value) noexcept {
-  const auto& pending = static_cast<const PanTiltConfigAccess*>(self)->pending_;
+template <>
+ConfigAccessStatus BoardConfigAccess<PanTiltConfig>::read_key(const PanTiltConfig& pending, std::uint8_t key,
+                                                              float& value) noexcept {
   const ServoCalibration& pan = pending.servo[PanTiltConfig::kPan];
   const ServoCalibration& tilt = pending.servo[PanTiltConfig::kTilt];
   switch (key) {
@@ -79,9 +67,9 @@ ConfigAccessStatus PanTiltConfigAccess::do_get(const void* self, std::uint8_t ke
   return ConfigAccessStatus::kOk;
 }
 
-ConfigAccessStatus PanTiltConfigAccess::do_set(void* self, std::uint8_t key, float value) noexcept {
-  auto& pending = static_cast<PanTiltConfigAccess*>(self)->pending_;
-  PanTiltConfig next = pending;
+template <>
+ConfigAccessStatus BoardConfigAccess<PanTiltConfig>::write_key(PanTiltConfig& next, std::uint8_t key,
+                                                               float value) noexcept {
   ServoCalibration& pan = next.servo[PanTiltConfig::kPan];
   ServoCalibration& tilt = next.servo[PanTiltConfig::kTilt];
   switch (key) {
@@ -97,18 +85,7 @@ ConfigAccessStatus PanTiltConfigAccess::do_set(void* self, std::uint8_t key, flo
       break;
     default: return ConfigAccessStatus::kUnknownKey;
   }
-  if (validate(next) != PanTiltConfigStatus::kOk) return ConfigAccessStatus::kBadValue;
-  pending = next;
   return ConfigAccessStatus::kOk;
-}
-
-ConfigAccessStatus PanTiltConfigAccess::do_save(void* self) noexcept {
-  auto* access = static_cast<PanTiltConfigAccess*>(self);
-  return io(save_config(access->store_, kPanTiltConfigMagic, access->pending_));
-}
-
-void PanTiltConfigAccess::do_defaults(void* self) noexcept {
-  static_cast<PanTiltConfigAccess*>(self)->pending_ = PanTiltConfig{};
 }
 
 }  // namespace coopnav::firmware

@@ -201,13 +201,7 @@ void BootClient::send_block(std::uint8_t node, const AppImage& image, std::uint3
     }
     proto::BootData data;
     data.sequence = static_cast<std::uint8_t>(i);
-    data.byte0 = bytes[0];
-    data.byte1 = bytes[1];
-    data.byte2 = bytes[2];
-    data.byte3 = bytes[3];
-    data.byte4 = bytes[4];
-    data.byte5 = bytes[5];
-    data.byte6 = bytes[6];
+    boot::set_frame_bytes(data, bytes);
     CanFrame frame;
     encode(data, node, frame);
     send(frame);
@@ -317,7 +311,8 @@ std::vector<std::uint8_t> BootClient::read_block(std::uint8_t node, std::uint32_
     if (decode(frame, data, from) == proto::DecodeStatus::kOk && from == node) {
       if (data.sequence != expected) throw std::runtime_error("read back: frame " + std::to_string(expected) + " lost");
       ++expected;
-      const std::uint8_t b[] = {data.byte0, data.byte1, data.byte2, data.byte3, data.byte4, data.byte5, data.byte6};
+      std::uint8_t b[kBytesPerFrame];
+      boot::get_frame_bytes(data, b);
       bytes.insert(bytes.end(), b, b + kBytesPerFrame);
       continue;
     }

@@ -17,6 +17,25 @@ namespace {
 std::string tempPath(const char* name) {
   return std::string("/tmp/coopnav_calib_") + std::to_string(::getpid()) + "_" + name;
 }
+
+// The reason read_camera_file gives for `text` (checked to name the file),
+// or "" when it reads it.
+std::string refusal(const char* name, const std::string& text) {
+  const std::string path = tempPath(name);
+  {
+    std::ofstream f(path, std::ios::binary);
+    f << text;
+  }
+  std::string why;
+  try {
+    read_camera_file(path);
+  } catch (const std::runtime_error& e) {
+    why = e.what();
+    CHECK(why.find(path) != std::string::npos);
+  }
+  std::remove(path.c_str());
+  return why;
+}
 }  // namespace
 
 TEST_GROUP(CameraFile){};
@@ -57,111 +76,46 @@ TEST(CameraFile, ReadsBackWhatItWrote) {
 }
 
 TEST(CameraFile, NamesTheMissingKey) {
-  const std::string path = tempPath("partial.yml");
-  {
-    std::ofstream f(path);
-    f << "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n";
-  }
-  try {
-    read_camera_file(path);
-    FAIL("no exception");
-  } catch (const std::runtime_error& e) {
-    CHECK(std::string(e.what()).find("camera_matrix") != std::string::npos);
-  }
-  std::remove(path.c_str());
+  const std::string why = refusal("partial.yml", "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n");
+  CHECK_TEXT(why.find("camera_matrix") != std::string::npos, why.c_str());
 }
 
 // Found by tests/fuzz fuzz_camera_file (inputs in tests/fuzz/corpus/camera_file/regress-*).
 TEST(CameraFile, AKeyThatIsNotAMatrixIsRefusedWithTheFileNotAnOpenCvException) {
-  const std::string path = tempPath("not_a_matrix.yml");
-  {
-    std::ofstream f(path);
-    f << "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
-         "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 1., 0., 0., 0., 1., 0., 0., 0., "
-         "1. ]\n"
-         "distortion_coefficients: !!opencv-matrix\n   ro: 1\n";
-  }
-  try {
-    read_camera_file(path);
-    FAIL("no exception");
-  } catch (const std::runtime_error& e) {
-    CHECK(std::string(e.what()).find(path) != std::string::npos);
-    CHECK(std::string(e.what()).find("distortion_coefficients") != std::string::npos);
-  }
-  std::remove(path.c_str());
+  const std::string why =
+      refusal("not_a_matrix.yml",
+              "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
+              "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 1., 0., "
+              "0., 0., 1., 0., 0., 0., 1. ]\n"
+              "distortion_coefficients: !!opencv-matrix\n   ro: 1\n");
+  CHECK_TEXT(why.find("distortion_coefficients") != std::string::npos, why.c_str());
 }
 
 TEST(CameraFile, RowsThatAreNotASmallIntegerAreRefusedBeforeOpenCvAllocates) {
-  const std::string path = tempPath("huge_rows.yml");
   for (const char* rows : {"turn_done_deg4", "1000000", "-1", "2.5"}) {
-    {
-      std::ofstream f(path);
-      f << "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
-           "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 1., 0., 0., 0., 1., 0., 0., "
-           "0., 1. ]\n"
-           "distortion_coefficients: !!opencv-matrix\n   rows: "
-        << rows << "\n   cols: 1\n   dt: d\n   data: [ 0.1, -0.05, 0., 0. ]\n";
-    }
-    try {
-      read_camera_file(path);
-      FAIL("no exception");
-    } catch (const std::runtime_error& e) {
-      CHECK(std::string(e.what()).find("distortion_coefficients is not a matrix") != std::string::npos);
-    }
+    const std::string why =
+        refusal("huge_rows.yml", std::string("%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
+                                             "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   "
+                                             "data: [ 1., 0., 0., 0., 1., 0., 0., 0., 1. ]\n"
+                                             "distortion_coefficients: !!opencv-matrix\n   rows: ") +
+                                     rows + "\n   cols: 1\n   dt: d\n   data: [ 0.1, -0.05, 0., 0. ]\n");
+    CHECK_TEXT(why.find("distortion_coefficients is not a matrix") != std::string::npos, why.c_str());
   }
-  std::remove(path.c_str());
 }
 
-TEST(CameraFile, AFileOpenCvsParserThrowsLengthErrorOnIsRefusedAsUnreadable) {
-  const std::string path = tempPath("length_error.yml");
-  {
-    std::ofstream f(path);
-    f << "%YAML:1.0\n---\nimage_width: 160\nk: !!opencv-matrix\n   rows: 3\n   : adat[ 1.3%YAML:1.0\n---\n"
-         "image_width: 160\n";
-  }
-  try {
-    read_camera_file(path);
-    FAIL("no exception");
-  } catch (const std::runtime_error& e) {
-    CHECK(std::string(e.what()).find(path) != std::string::npos);
-  }
-  std::remove(path.c_str());
+// OpenCV's parser throws std::length_error on this text (found by
+// fuzz_camera_file); its unclosed '[' is now refused before OpenCV reads it.
+TEST(CameraFile, AFileOpenCvsParserThrowsLengthErrorOnIsRefusedWithItsPath) {
+  const std::string why = refusal("length_error.yml",
+                                  "%YAML:1.0\n---\nimage_width: 160\nk: !!opencv-matrix\n   rows: 3\n   : adat[ "
+                                  "1.3%YAML:1.0\n---\nimage_width: 160\n");
+  CHECK(!why.empty());
 }
 
 TEST(CameraFile, AFileWhoseTopLevelIsNotAMappingIsRefusedWithItsPath) {
-  const std::string path = tempPath("sequence.yml");
-  {
-    std::ofstream f(path);
-    f << "%YAML:1.0\n---\n- 1\n- 2\n";
-  }
-  try {
-    read_camera_file(path);
-    FAIL("no exception");
-  } catch (const std::runtime_error& e) {
-    CHECK(std::string(e.what()).find(path) != std::string::npos);
-  }
-  std::remove(path.c_str());
+  const std::string why = refusal("sequence.yml", "%YAML:1.0\n---\n- 1\n- 2\n");
+  CHECK_TEXT(why.find("not a mapping") != std::string::npos, why.c_str());
 }
-
-namespace {
-// The reason read_camera_file gives for `text`, or "" when it reads it.
-std::string refusal(const char* name, const std::string& text) {
-  const std::string path = tempPath(name);
-  {
-    std::ofstream f(path, std::ios::binary);
-    f << text;
-  }
-  std::string why;
-  try {
-    read_camera_file(path);
-  } catch (const std::runtime_error& e) {
-    why = e.what();
-    CHECK(why.find(path) != std::string::npos);
-  }
-  std::remove(path.c_str());
-  return why;
-}
-}  // namespace
 
 // OpenCV 4.6's parser never returns on this text (found by fuzz_camera_file):
 // the reader refuses it before OpenCV sees it, naming the line.

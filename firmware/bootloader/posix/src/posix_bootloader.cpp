@@ -102,14 +102,10 @@ int run_posix_bootloader(const PosixBootOptions& options, CanPort& port, std::at
     FileFlash flash;
     if (!flash.open(options.flash_path)) throw std::runtime_error("cannot open the flash file " + options.flash_path);
     ConfigPageState page = ConfigPageState::kDefaults;
-    const firmware::WheelConfig wheel_config = firmware::load_or_defaults<firmware::WheelConfig>(
-        store, firmware::kWheelConfigMagic,
-        [](const firmware::WheelConfig& c) { return validate(c) == firmware::WheelConfigStatus::kOk; }, page);
+    const firmware::WheelConfig wheel_config = firmware::load_or_defaults<firmware::WheelConfig>(store, page);
     ConfigPageState pan_tilt_page = ConfigPageState::kDefaults;
-    const firmware::PanTiltConfig pan_tilt_config = firmware::load_or_defaults<firmware::PanTiltConfig>(
-        store, firmware::kPanTiltConfigMagic,
-        [](const firmware::PanTiltConfig& c) { return validate(c) == firmware::PanTiltConfigStatus::kOk; },
-        pan_tilt_page);
+    const firmware::PanTiltConfig pan_tilt_config =
+        firmware::load_or_defaults<firmware::PanTiltConfig>(store, pan_tilt_page);
     if (board_type == boot::kBoardPanTilt) page = pan_tilt_page;
     std::uint8_t node = options.node;
     if (page == ConfigPageState::kStored && board_type == boot::kBoardWheel) node = wheel_config.node_id;

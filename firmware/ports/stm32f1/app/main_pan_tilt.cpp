@@ -3,10 +3,8 @@
 //
 // Configuration as the wheel image: flash CONFIG page, erased = defaults
 // (PanTiltConfig{}), corrupt = defaults too, reported in BOOT_IDENTITY.
-#include "app_service.hpp"
+#include "board_app.hpp"
 #include "bxcan.hpp"
-#include "coopnav/firmware/core/config_access.hpp"
-#include "coopnav/firmware/core/config_record.hpp"
 #include "coopnav/firmware/core/pan_tilt_board.hpp"
 #include "system_devices.hpp"
 #include "timers.hpp"
@@ -42,21 +40,6 @@ extern "C" [[noreturn]] void board_main() {
   g_watchdog.read_reset_cause();
   g_servos.init();
   g_can.init();
-  // A stored record if whole and valid; otherwise the defaults (reported in BOOT_IDENTITY).
-  firmware::ConfigPageState page = firmware::ConfigPageState::kDefaults;
-  const firmware::PanTiltConfig config = firmware::load_or_defaults<firmware::PanTiltConfig>(
-      g_config_store, firmware::kPanTiltConfigMagic,
-      [](const firmware::PanTiltConfig& c) { return validate(c) == firmware::PanTiltConfigStatus::kOk; }, page);
-  g_board.configure(config, g_watchdog.caused_last_reset());
-  static firmware::PanTiltConfigAccess access(g_config_store, config);
-  static firmware::ServiceEndpoint service(g_can, config.node_id, app_service_identity(coopnav_app_identity, page),
-                                           &access);
-  g_board.attach_service(&service);
-  g_watchdog.start(kWatchdogTimeoutMs);
-  g_tick.init();
-  for (;;) {
-    g_tick.wait_next();
-    g_board.tick();
-    if (service.request() != firmware::ServiceRequest::kNone) reset_for(service.request());
-  }
+  run_board_app<firmware::PanTiltConfig>(g_board, BoardAppDevices{g_can, g_watchdog, g_tick, g_config_store},
+                                         coopnav_app_identity, kWatchdogTimeoutMs);
 }

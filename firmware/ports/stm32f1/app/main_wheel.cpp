@@ -4,10 +4,8 @@
 // Configuration: the record in the flash CONFIG page; an erased page means
 // the built-in defaults (node 1, WheelConfig{}); a corrupt or invalid record
 // too, reported as such in BOOT_IDENTITY (ConfigState CORRUPT_DEFAULTS).
-#include "app_service.hpp"
+#include "board_app.hpp"
 #include "bxcan.hpp"
-#include "coopnav/firmware/core/config_access.hpp"
-#include "coopnav/firmware/core/config_record.hpp"
 #include "coopnav/firmware/core/wheel_board.hpp"
 #include "system_devices.hpp"
 #include "timers.hpp"
@@ -46,21 +44,6 @@ extern "C" [[noreturn]] void board_main() {
   g_motor.coast();
   g_encoder.init();
   g_can.init();
-  // A stored record if whole and valid; otherwise the defaults (reported in BOOT_IDENTITY).
-  firmware::ConfigPageState page = firmware::ConfigPageState::kDefaults;
-  const firmware::WheelConfig config = firmware::load_or_defaults<firmware::WheelConfig>(
-      g_config_store, firmware::kWheelConfigMagic,
-      [](const firmware::WheelConfig& c) { return validate(c) == firmware::WheelConfigStatus::kOk; }, page);
-  g_board.configure(config, g_watchdog.caused_last_reset());
-  static firmware::WheelConfigAccess access(g_config_store, config);
-  static firmware::ServiceEndpoint service(g_can, config.node_id, app_service_identity(coopnav_app_identity, page),
-                                           &access);
-  g_board.attach_service(&service);
-  g_watchdog.start(kWatchdogTimeoutMs);
-  g_tick.init();
-  for (;;) {
-    g_tick.wait_next();
-    g_board.tick();
-    if (service.request() != firmware::ServiceRequest::kNone) reset_for(service.request());
-  }
+  run_board_app<firmware::WheelConfig>(g_board, BoardAppDevices{g_can, g_watchdog, g_tick, g_config_store},
+                                       coopnav_app_identity, kWatchdogTimeoutMs);
 }

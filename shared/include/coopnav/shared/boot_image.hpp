@@ -34,6 +34,29 @@ inline constexpr std::uint32_t kBytesPerFrame = 7;
 inline constexpr std::uint32_t kFramesPerBlock = 32;
 inline constexpr std::uint32_t kBlockSize = kBytesPerFrame * kFramesPerBlock;  // 224 B
 
+// The image bytes of one transfer frame: the generated codec's byte0..byte6
+// fields of BOOT_DATA (host to board) and BOOT_READ_DATA (board to host).
+template <typename FrameMsg>
+void set_frame_bytes(FrameMsg& msg, const std::uint8_t (&bytes)[kBytesPerFrame]) noexcept {
+  msg.byte0 = bytes[0];
+  msg.byte1 = bytes[1];
+  msg.byte2 = bytes[2];
+  msg.byte3 = bytes[3];
+  msg.byte4 = bytes[4];
+  msg.byte5 = bytes[5];
+  msg.byte6 = bytes[6];
+}
+template <typename FrameMsg>
+void get_frame_bytes(const FrameMsg& msg, std::uint8_t (&bytes)[kBytesPerFrame]) noexcept {
+  bytes[0] = msg.byte0;
+  bytes[1] = msg.byte1;
+  bytes[2] = msg.byte2;
+  bytes[3] = msg.byte3;
+  bytes[4] = msg.byte4;
+  bytes[5] = msg.byte5;
+  bytes[6] = msg.byte6;
+}
+
 // The bootloader protocol version reported in BOOT_IDENTITY.
 inline constexpr std::uint8_t kBootloaderVersion = 1;
 

@@ -52,14 +52,30 @@ class ConfigAccess {
 // How the configuration page was found at start-up (BOOT_IDENTITY ConfigState).
 enum class ConfigPageState : std::uint8_t { kDefaults = 0, kStored = 1, kCorruptDefaults = 2 };
 
+// Each board configuration's record magic and validity, in one place for the
+// loaders, the savers and the CAN access below.
+template <typename Config>
+struct ConfigTraits;
+
+template <>
+struct ConfigTraits<WheelConfig> {
+  static constexpr std::uint32_t kMagic = kWheelConfigMagic;
+  static bool valid(const WheelConfig& c) noexcept { return validate(c) == WheelConfigStatus::kOk; }
+};
+
+template <>
+struct ConfigTraits<PanTiltConfig> {
+  static constexpr std::uint32_t kMagic = kPanTiltConfigMagic;
+  static bool valid(const PanTiltConfig& c) noexcept { return validate(c) == PanTiltConfigStatus::kOk; }
+};
+
 // Start-up: the stored configuration if its record is whole (magic, version,
 // size, CRC) and valid; otherwise the defaults, and the state says which.
-template <typename Config, typename Validate>
-Config load_or_defaults(const hal::ConfigStore& store, std::uint32_t magic, Validate valid,
-                        ConfigPageState& state) noexcept {
+template <typename Config>
+Config load_or_defaults(const hal::ConfigStore& store, ConfigPageState& state) noexcept {
   Config config{};
-  const ConfigLoadStatus status = load_config(store, magic, config);
-  if (status == ConfigLoadStatus::kOk && valid(config)) {
+  const ConfigLoadStatus status = load_config(store, ConfigTraits<Config>::kMagic, config);
+  if (status == ConfigLoadStatus::kOk && ConfigTraits<Config>::valid(config)) {
     state = ConfigPageState::kStored;
     return config;
   }
@@ -67,38 +83,57 @@ Config load_or_defaults(const hal::ConfigStore& store, std::uint32_t magic, Vali
   return Config{};
 }
 
-class WheelConfigAccess final : public ConfigAccess {
+// The numbered parameters of one board's configuration: a pending copy that
+// set() changes only to another valid configuration, saved as one record.
+// The parameter table (read_key/write_key) is the board's, in
+// config_access.cpp; the rest is common.
+template <typename Config>
+class BoardConfigAccess final : public ConfigAccess {
  public:
-  WheelConfigAccess(hal::ConfigStore& store, const WheelConfig& current) noexcept
+  BoardConfigAccess(hal::ConfigStore& store, const Config& current) noexcept
       : ConfigAccess(this, kOps), store_(store), pending_(current) {}
-  const WheelConfig& pending() const noexcept { return pending_; }
+  const Config& pending() const noexcept { return pending_; }
 
  private:
-  static ConfigAccessStatus do_get(const void* self, std::uint8_t key, float& value) noexcept;
-  static ConfigAccessStatus do_set(void* self, std::uint8_t key, float value) noexcept;
-  static ConfigAccessStatus do_save(void* self) noexcept;
-  static void do_defaults(void* self) noexcept;
+  static ConfigAccessStatus read_key(const Config& config, std::uint8_t key, float& value) noexcept;
+  // Changes `next` (a copy) or says why not; validity is checked after.
+  static ConfigAccessStatus write_key(Config& next, std::uint8_t key, float value) noexcept;
+
+  static ConfigAccessStatus do_get(const void* self, std::uint8_t key, float& value) noexcept {
+    return read_key(static_cast<const BoardConfigAccess*>(self)->pending_, key, value);
+  }
+  static ConfigAccessStatus do_set(void* self, std::uint8_t key, float value) noexcept {
+    Config& pending = static_cast<BoardConfigAccess*>(self)->pending_;
+    Config next = pending;
+    const ConfigAccessStatus status = write_key(next, key, value);
+    if (status != ConfigAccessStatus::kOk) return status;
+    if (!ConfigTraits<Config>::valid(next)) return ConfigAccessStatus::kBadValue;
+    pending = next;
+    return ConfigAccessStatus::kOk;
+  }
+  static ConfigAccessStatus do_save(void* self) noexcept {
+    auto* access = static_cast<BoardConfigAccess*>(self);
+    return save_config(access->store_, ConfigTraits<Config>::kMagic, access->pending_) == hal::ConfigStoreStatus::kOk
+               ? ConfigAccessStatus::kOk
+               : ConfigAccessStatus::kIoError;
+  }
+  static void do_defaults(void* self) noexcept { static_cast<BoardConfigAccess*>(self)->pending_ = Config{}; }
   static constexpr Ops kOps{&do_get, &do_set, &do_save, &do_defaults};
 
   hal::ConfigStore& store_;
-  WheelConfig pending_;
+  Config pending_;
 };
 
-class PanTiltConfigAccess final : public ConfigAccess {
- public:
-  PanTiltConfigAccess(hal::ConfigStore& store, const PanTiltConfig& current) noexcept
-      : ConfigAccess(this, kOps), store_(store), pending_(current) {}
-  const PanTiltConfig& pending() const noexcept { return pending_; }
+template <>
+ConfigAccessStatus BoardConfigAccess<WheelConfig>::read_key(const WheelConfig&, std::uint8_t, float&) noexcept;
+template <>
+ConfigAccessStatus BoardConfigAccess<WheelConfig>::write_key(WheelConfig&, std::uint8_t, float) noexcept;
+template <>
+ConfigAccessStatus BoardConfigAccess<PanTiltConfig>::read_key(const PanTiltConfig&, std::uint8_t, float&) noexcept;
+template <>
+ConfigAccessStatus BoardConfigAccess<PanTiltConfig>::write_key(PanTiltConfig&, std::uint8_t, float) noexcept;
 
- private:
-  static ConfigAccessStatus do_get(const void* self, std::uint8_t key, float& value) noexcept;
-  static ConfigAccessStatus do_set(void* self, std::uint8_t key, float value) noexcept;
-  static ConfigAccessStatus do_save(void* self) noexcept;
-  static void do_defaults(void* self) noexcept;
-  static constexpr Ops kOps{&do_get, &do_set, &do_save, &do_defaults};
-
-  hal::ConfigStore& store_;
-  PanTiltConfig pending_;
-};
+using WheelConfigAccess = BoardConfigAccess<WheelConfig>;
+using PanTiltConfigAccess = BoardConfigAccess<PanTiltConfig>;
 
 }  // namespace coopnav::firmware
