@@ -51,6 +51,11 @@ FloorObserver::FloorObserver(const FloorObserverConfig& config)
     throw std::invalid_argument("floor observer: threshold must be 0..255");
   }
   binary_.create(work_.height_px, work_.width_px, CV_8UC1);
+  if (config.local_threshold.enabled()) {
+    const int block = std::max(3, (config.local_threshold.block_px / config.decimation) | 1);
+    local_.emplace(work_.width_px, work_.height_px, block, config.local_threshold.percent,
+                   vision::Polarity::kDarkIsSet);
+  }
   // A joint's width in pixels grows with the resolution: the band with it (5 px at 160 px wide).
   refine_band_px_ = kLineRefineBandPx * std::max(1.0, work_.width_px / 160.0);
   if (vision::has_lens_distortion(config.lens) || config.decimation > 1) {
@@ -69,10 +74,14 @@ FloorObservation FloorObserver::observe(const cv::Mat& frame, estimation::EkfSla
   if (frame.type() != CV_8UC1 || frame.cols != config_.width_px || frame.rows != config_.height_px) return o;
   if (undistort_ && !undistort_->apply(frame, undistorted_)) return o;
   const cv::Mat& gray = undistort_ ? undistorted_ : frame;
-  vision::ThresholdConfig tc;
-  tc.threshold = config_.threshold;
-  tc.polarity = vision::Polarity::kDarkIsSet;
-  if (vision::binarize(gray, tc, binary_) != vision::ThresholdStatus::kOk) return o;
+  if (local_) {
+    if (local_->apply(gray, binary_) != vision::ThresholdStatus::kOk) return o;
+  } else {
+    vision::ThresholdConfig tc;
+    tc.threshold = config_.threshold;
+    tc.polarity = vision::Polarity::kDarkIsSet;
+    if (vision::binarize(gray, tc, binary_) != vision::ThresholdStatus::kOk) return o;
+  }
   if (hough_.detect(binary_, lines_) != vision::HoughStatus::kOk) return o;
   o.frame_ok = true;
   o.hough_dropped = lines_.dropped;

@@ -330,6 +330,7 @@ class Parser {
           "mount",
           "homography",
           "threshold",
+          "local_threshold",
           "hough_votes",
           "frame_period_ms",
           "sigma_image_px",
@@ -373,6 +374,14 @@ class Parser {
     }
 
     integer(m, k, "threshold", 0, 255, kOpt, s.threshold);
+    const YAML::Node lt = section(m, k, "local_threshold", kOpt);
+    if (lt) {
+      const std::string kl = "camera_floor.local_threshold";
+      keys(lt, kl, {"block_px", "percent"});
+      integer(lt, kl, "block_px", 3, 255, kReq, s.local_threshold.block_px);
+      if (s.local_threshold.block_px % 2 == 0) r_.fail(lt["block_px"], join(kl, "block_px"), "must be odd");
+      integer(lt, kl, "percent", 1, 100, kOpt, s.local_threshold.percent);
+    }
     integer(m, k, "hough_votes", 1, std::numeric_limits<int>::max(), kOpt, s.hough_votes);
     duration(m, k, "frame_period_ms", 1e-3, kOpt, s.frame_period_ns);
     number(m, k, "sigma_image_px", kPositive, kOpt, s.sigma_image_px);

@@ -38,6 +38,7 @@ FloorObserverConfig floor_observer_config(const HostConfig& c) {
   f.width_px = cam.intrinsics.width_px;
   f.height_px = cam.intrinsics.height_px;
   f.threshold = cam.threshold;
+  f.local_threshold = cam.local_threshold;
   f.hough_votes = cam.hough_votes;
   f.lens = cam.intrinsics;  // the homography below maps undistorted pixels
   f.decimation = floor_decimation(f.width_px);

@@ -15,6 +15,7 @@
 #include "coopnav/common/angles.hpp"
 #include "coopnav/common/camera_model.hpp"
 #include "coopnav/loop/host_config_file.hpp"
+#include "coopnav/loop/host_loop.hpp"
 #include "coopnav/sim/floor_camera.hpp"
 
 using namespace coopnav;
@@ -332,10 +333,30 @@ TEST(HostConfigFile, PixelSizesPositiveAndPrincipalPointInsideTheImage) {
   expect_rejected("vertex_sigma_px: 0.5", "vertex_sigma_px: 0", "camera_marker.vertex_sigma_px", "must be > 0");
 }
 
+TEST(HostConfigFile, TheLocalThresholdIsReadAndReachesTheFloorPipeline) {
+  std::string text = read_text(kSimPath);
+  const std::size_t pos = text.find("threshold: 110");
+  CHECK(pos != std::string::npos);
+  text.replace(pos, 14, "threshold: 110\n  local_threshold: {block_px: 41, percent: 55}");
+  const HostConfig c = parse_host_config(text, "sim.yaml");
+  LONGS_EQUAL(41, c.camera_floor.local_threshold.block_px);
+  LONGS_EQUAL(55, c.camera_floor.local_threshold.percent);
+  const FloorObserverConfig f = floor_observer_config(c);
+  LONGS_EQUAL(41, f.local_threshold.block_px);
+  LONGS_EQUAL(55, f.local_threshold.percent);
+  CHECK_FALSE(parse_host_config(read_text(kSimPath), "sim.yaml").camera_floor.local_threshold.enabled());
+}
+
 TEST(HostConfigFile, ThresholdsAndCountsAreRanged) {
   expect_rejected("threshold: 110", "threshold: 256", "camera_floor.threshold", "[0, 255], got 256");
   expect_rejected("threshold: 110", "threshold: -1", "camera_floor.threshold", "[0, 255]");
   expect_rejected("hough_votes: 40", "hough_votes: 0", "camera_floor.hough_votes", "[1, ");
+  expect_rejected("threshold: 110", "threshold: 110\n  local_threshold: {block_px: 30}",
+                  "camera_floor.local_threshold.block_px", "must be odd", "block_px");
+  expect_rejected("threshold: 110", "threshold: 110\n  local_threshold: {block_px: 31, percent: 0}",
+                  "camera_floor.local_threshold.percent", "[1, 100]", "percent");
+  expect_rejected("threshold: 110", "threshold: 110\n  local_threshold: {percent: 60}",
+                  "camera_floor.local_threshold.block_px", "missing");
   expect_rejected("max_landmarks: 48", "max_landmarks: 49", "slam.max_landmarks", "[1, 48]");
   expect_rejected("candidate_steps: 36", "candidate_steps: 0", "navigation.follower.candidate_steps", "[1, 360]");
 }

@@ -63,3 +63,11 @@ coopnav_add_test(NAME test_mission_latency
   LABELS goal-full TIMEOUT 1800)
 target_compile_definitions(test_mission_latency PRIVATE COOPNAV_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/tools/scenarios"
                                                         COOPNAV_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+# Uneven light (straight5m-gradient, straight5m-shadow; the local threshold):
+# the goals and the map against the evenly lit floor and the global threshold.
+coopnav_add_test(NAME test_mission_lighting
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_mission_lighting.cpp
+  LIBS coopnav_sim coopnav_warnings
+  LABELS goal TIMEOUT 900)
+target_compile_definitions(test_mission_lighting PRIVATE COOPNAV_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/tools/scenarios"
+                                                         COOPNAV_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")

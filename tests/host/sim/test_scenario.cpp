@@ -91,6 +91,29 @@ TEST(Scenario, ParsesEveryKeyOfTheIssue) {
   DOUBLES_EQUAL(0.01, s.odometry.baseline_error, 1e-12);
 }
 
+TEST(Scenario, FloorLightingAndTheLocalThresholdAreRead) {
+  const Scenario s = parse_scenario(with("floor:\n",
+                                         "floor:\n  lighting: {gradient_per_m: 0.2, gradient_deg: 90, min_light: 0.3,\n"
+                                         "             shadow: {rho_m: 2.0, alpha_deg: 0, light: 0.5}}\n") +
+                                        "",
+                                    "test.yaml");
+  const FloorLighting& l = s.floor.appearance.lighting;
+  CHECK_FALSE(l.even());
+  DOUBLES_EQUAL(1.0, l.at(5.0, -1.0), 1e-12);       // behind the gradient's origin: never above 1
+  DOUBLES_EQUAL(0.8, l.at(1.0, 1.0), 1e-12);        // 1 - 0.2 * 1 m along +y
+  DOUBLES_EQUAL(0.5 * 0.8, l.at(3.0, 1.0), 1e-12);  // in the shadow (x > 2)
+  DOUBLES_EQUAL(0.3, l.at(0.0, 10.0), 1e-12);       // floored at min_light
+  const Scenario t = parse_scenario(
+      with("  mount: {x_m: 0.1", "  local_threshold: {block_px: 21, percent: 70}\n  mount: {x_m: 0.1"), "test.yaml");
+  LONGS_EQUAL(21, t.camera_floor.local_threshold.block_px);
+  LONGS_EQUAL(70, t.camera_floor.local_threshold.percent);
+  CHECK(parse_scenario(kValid, "test.yaml").floor.appearance.lighting.even());
+  CHECK(contains(error_of(with("floor:\n", "floor:\n  lighting: {shadow: {rho_m: 1, alpha_deg: 0, light: 0}}\n")),
+                 "floor.lighting.shadow"));
+  CHECK(contains(error_of(with("  mount: {x_m: 0.1", "  local_threshold: {block_px: 20}\n  mount: {x_m: 0.1")),
+                 "must be odd"));
+}
+
 TEST(Scenario, GridExpandsIntoLines) {
   const Scenario s =
       parse_scenario(with("  lines:\n    - {rho_m: 1.0, alpha_deg: 0}\n    - {rho_m: 2.0, alpha_deg: 90}\n",

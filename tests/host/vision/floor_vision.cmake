@@ -2,7 +2,7 @@
 # Images are rendered with the scene renderer (coopnav_sim_render).
 coopnav_add_test(NAME test_floor_threshold
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_floor_threshold.cpp
-  LIBS coopnav_vision coopnav_sim_render coopnav_warnings opencv_imgproc
+  LIBS coopnav_vision coopnav_sim_render coopnav_allocation_counter coopnav_warnings opencv_imgproc
   LABELS unit TIMEOUT 120)
 coopnav_add_test(NAME test_floor_hough
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_floor_hough.cpp

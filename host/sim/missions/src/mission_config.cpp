@@ -28,6 +28,7 @@ loop::HostConfig mission_host_config(const WorldScenario& ws, const loop::HostCo
   c.camera_floor.T_robot_camera = floor_camera_mount(s.camera_floor.mount);
   c.camera_floor.has_homography = false;
   c.camera_floor.threshold = s.camera_floor.threshold;
+  c.camera_floor.local_threshold = s.camera_floor.local_threshold;
   c.camera_floor.hough_votes = loop::default_hough_votes(s.camera_floor.width_px, s.camera_floor.height_px);
   c.camera_floor.sigma_image_px = s.filter.sigma_image_px;
   c.camera_floor.sigma_rho_m = s.filter.sigma_rho_m;

@@ -89,6 +89,7 @@ SlamExperiment::SlamExperiment(const Scenario& scenario, FloorImageMode mode) : 
   oc.width_px = k.width_px;
   oc.height_px = k.height_px;
   oc.threshold = scenario_.camera_floor.threshold;
+  oc.local_threshold = scenario_.camera_floor.local_threshold;
   oc.hough_votes = loop::default_hough_votes(k.width_px, k.height_px);
   oc.H_floor_image = H_floor_image_;  // undistorted pixels: the observer removes the lens first
   oc.lens = k;

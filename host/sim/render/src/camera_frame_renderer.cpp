@@ -90,7 +90,8 @@ CameraFrameRenderer::CameraFrameRenderer(const CameraIntrinsics& k, const Camera
       options_(options),
       half_width_m_(0.5 * appearance.line_width_m),
       tile_bgr_(appearance.tile_bgr),
-      joint_bgr_(appearance.line_bgr) {
+      joint_bgr_(appearance.line_bgr),
+      lighting_(appearance.lighting) {
   lines_.reserve(lines.size());
   for (const FloorLine& l : lines) lines_.push_back({std::cos(l.alpha_rad), std::sin(l.alpha_rad), l.rho_m});
   const cv::Size samples(rays_.sample_cols(), rays_.sample_rows());
@@ -191,6 +192,26 @@ void CameraFrameRenderer::render_floor(const Eigen::Isometry3d& T_world_camera) 
   }
   cv::bitwise_and(joint_, floor_, joint_);
   colour_.setTo(as_scalar(joint_bgr_, gray), joint_);
+  if (!lighting_.even()) light_floor(hW, hX, hY, first_row, last_row);
+}
+
+// Each floor sample's colour times the light where its ray meets the floor
+// (x = X / W, y = Y / W, as above). O(samples seeing the floor), no allocation.
+void CameraFrameRenderer::light_floor(const Eigen::RowVector3d& hW, const Eigen::RowVector3d& hX,
+                                      const Eigen::RowVector3d& hY, int first_row, int last_row) {
+  const int channels = colour_.channels();
+  for (int r = first_row; r <= last_row; ++r) {
+    const std::uint8_t* on_floor = floor_.ptr<std::uint8_t>(r);
+    const cv::Vec2d* ray = rays_.rays64().ptr<cv::Vec2d>(r);
+    float* colour = colour_.ptr<float>(r);
+    for (int c = 0; c < colour_.cols; ++c) {
+      if (on_floor[c] == 0) continue;
+      const Eigen::Vector3d v(ray[c][0], ray[c][1], 1.0);
+      const double W = hW.dot(v);
+      const auto light = static_cast<float>(lighting_.at(hX.dot(v) / W, hY.dot(v) / W));
+      for (int k = 0; k < channels; ++k) colour[c * channels + k] *= light;
+    }
+  }
 }
 
 void CameraFrameRenderer::render_patch(const Eigen::Isometry3d& T_camera_world, const FlatPatch& patch) {

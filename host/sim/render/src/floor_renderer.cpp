@@ -37,6 +37,15 @@ std::vector<FloorLine> grid_lines(const FloorGrid& grid) {
   return lines;
 }
 
+double FloorLighting::at(double x_m, double y_m) const noexcept {
+  const double along = x_m * std::cos(gradient_rad) + y_m * std::sin(gradient_rad);
+  double light = std::clamp(1.0 - gradient_per_m * along, min_light, 1.0);
+  if (shadow && x_m * std::cos(shadow_alpha_rad) + y_m * std::sin(shadow_alpha_rad) > shadow_rho_m) {
+    light *= shadow_light;
+  }
+  return light;
+}
+
 ShadeFn make_floor_shade(std::vector<FloorLine> lines, const FloorAppearance& appearance) {
   struct Normal {
     double cos_a, sin_a, rho_m;
@@ -47,13 +56,14 @@ ShadeFn make_floor_shade(std::vector<FloorLine> lines, const FloorAppearance& ap
     normals.push_back({std::cos(l.alpha_rad), std::sin(l.alpha_rad), l.rho_m});
   }
   const double half_width_m = 0.5 * appearance.line_width_m;
-  return [normals = std::move(normals), half_width_m, tile = appearance.tile_bgr, joint = appearance.line_bgr](
-             double x_m, double y_m) -> cv::Vec3f {
+  return [normals = std::move(normals), half_width_m, tile = appearance.tile_bgr, joint = appearance.line_bgr,
+          lighting = appearance.lighting](double x_m, double y_m) -> cv::Vec3f {
+    const float light = lighting.even() ? 1.0F : static_cast<float>(lighting.at(x_m, y_m));
     for (const Normal& n : normals) {
       // Eq. 2.9: signed distance of (x, y) from the line.
-      if (std::abs(x_m * n.cos_a + y_m * n.sin_a - n.rho_m) <= half_width_m) return joint;
+      if (std::abs(x_m * n.cos_a + y_m * n.sin_a - n.rho_m) <= half_width_m) return joint * light;
     }
-    return tile;
+    return tile * light;
   };
 }
 

@@ -58,8 +58,32 @@ FloorGrid parse_grid(const Reader& r, const YAML::Node& g) {
   return grid;
 }
 
+FloorLighting parse_lighting(const Reader& r, const YAML::Node& n) {
+  const std::string key = "floor.lighting";
+  r.check_keys(n, key, {"gradient_per_m", "gradient_deg", "min_light", "shadow"});
+  FloorLighting l;
+  l.gradient_per_m = r.number_or(n, key, "gradient_per_m", 0.0);
+  r.in_range(n, key, "gradient_per_m", l.gradient_per_m, 0.0, 10.0);
+  l.gradient_rad = deg_to_rad(r.number_or(n, key, "gradient_deg", 0.0));
+  r.in_range(n, key, "gradient_deg", rad_to_deg(l.gradient_rad), -360.0, 360.0);
+  l.min_light = r.number_or(n, key, "min_light", l.min_light);
+  r.in_range(n, key, "min_light", l.min_light, 0.01, 1.0);
+  if (const YAML::Node s = n["shadow"]) {
+    const std::string ks = key + ".shadow";
+    r.check_keys(s, ks, {"rho_m", "alpha_deg", "light"});
+    l.shadow = true;
+    l.shadow_rho_m = r.number(s, ks, "rho_m");
+    r.in_range(s, ks, "rho_m", l.shadow_rho_m, -1000.0, 1000.0);  // a floor within a kilometre
+    l.shadow_alpha_rad = deg_to_rad(r.number(s, ks, "alpha_deg"));
+    r.in_range(s, ks, "alpha_deg", rad_to_deg(l.shadow_alpha_rad), -360.0, 360.0);
+    l.shadow_light = r.number(s, ks, "light");
+    r.in_range(s, ks, "light", l.shadow_light, 0.01, 1.0);
+  }
+  return l;
+}
+
 FloorSpec parse_floor(const Reader& r, const YAML::Node& f) {
-  r.check_keys(f, "floor", {"lines", "grid", "line_width_m", "tile_gray", "line_gray"});
+  r.check_keys(f, "floor", {"lines", "grid", "line_width_m", "tile_gray", "line_gray", "lighting"});
   FloorSpec spec;
   const bool has_lines = static_cast<bool>(f["lines"]), has_grid = static_cast<bool>(f["grid"]);
   if (has_lines == has_grid) r.fail(f, "floor.lines", "give exactly one of 'floor.lines' and 'floor.grid'");
@@ -71,6 +95,7 @@ FloorSpec parse_floor(const Reader& r, const YAML::Node& f) {
   r.in_range(f, "floor", "line_gray", line, 0.0, 1.0);
   spec.appearance.tile_bgr = cv::Vec3f::all(static_cast<float>(tile));
   spec.appearance.line_bgr = cv::Vec3f::all(static_cast<float>(line));
+  if (const YAML::Node l = f["lighting"]) spec.appearance.lighting = parse_lighting(r, l);
   return spec;
 }
 
@@ -128,7 +153,7 @@ CameraFloorSpec parse_camera(const Reader& r, const YAML::Node& n) {
   const std::string key = "camera_floor";
   r.check_keys(n, key,
                {"width_px", "height_px", "hfov_deg", "k1", "k2", "p1", "p2", "k3", "mount", "noise_sigma_gray",
-                "supersample", "threshold"});
+                "supersample", "threshold", "local_threshold"});
   CameraFloorSpec c;
   detail::read_camera_image(r, n, key, c.width_px, c.height_px, c.hfov_rad);
   detail::read_camera_distortion(r, n, key, c.k1, c.k2, c.p1, c.p2, c.k3);
@@ -144,6 +169,15 @@ CameraFloorSpec parse_camera(const Reader& r, const YAML::Node& n) {
   detail::read_camera_rendering(r, n, key, c.noise_sigma_gray, c.supersample);
   c.threshold = r.integer_or(n, key, "threshold", c.threshold);
   r.in_range(n, key, "threshold", c.threshold, 0, 255);
+  if (const YAML::Node lt = n["local_threshold"]) {
+    const std::string kl = key + ".local_threshold";
+    r.check_keys(lt, kl, {"block_px", "percent"});
+    c.local_threshold.block_px = r.integer(lt, kl, "block_px");
+    r.in_range(lt, kl, "block_px", c.local_threshold.block_px, 3, 255);
+    if (c.local_threshold.block_px % 2 == 0) r.fail(lt, kl + ".block_px", "must be odd");
+    c.local_threshold.percent = r.integer_or(lt, kl, "percent", c.local_threshold.percent);
+    r.in_range(lt, kl, "percent", c.local_threshold.percent, 1, 100);
+  }
   return c;
 }
 

@@ -28,6 +28,7 @@
 #include "coopnav/estimation/ekf_slam.hpp"
 #include "coopnav/vision/floor_line_covariance.hpp"
 #include "coopnav/vision/hough.hpp"
+#include "coopnav/vision/local_threshold.hpp"
 #include "coopnav/vision/threshold.hpp"
 #include "coopnav/vision/undistort_map.hpp"
 
@@ -38,7 +39,11 @@ inline constexpr double kLineRefineBandPx = 5.0;  // half-width of the refinemen
 struct FloorObserverConfig {
   int width_px = 160;
   int height_px = 120;
-  int threshold = 100;                                          // gray level; darker pixels are joints
+  int threshold = 100;  // gray level; darker pixels are joints
+  // When enabled, instead of `threshold`: darker than percent % of the local
+  // mean (uneven light). The block is in full-resolution pixels (scaled to
+  // the processing size inside, kept odd and at least 3).
+  vision::LocalThresholdConfig local_threshold{};
   int hough_votes = 40;                                         // Hough peak threshold
   Eigen::Matrix3d H_floor_image = Eigen::Matrix3d::Identity();  // undistorted image px -> robot floor (m)
   // The frames' lens: with distortion coefficients the frame is remapped to
@@ -95,8 +100,9 @@ class FloorObserver {
   vision::HoughDetector hough_;
   vision::HoughLines lines_{};
   cv::Mat binary_;
-  double refine_band_px_ = kLineRefineBandPx;      // scaled with the processing width
-  std::optional<vision::UndistortMap> undistort_;  // a distorted lens or a decimation only
+  std::optional<vision::LocalMeanThreshold> local_;  // local_threshold enabled
+  double refine_band_px_ = kLineRefineBandPx;        // scaled with the processing width
+  std::optional<vision::UndistortMap> undistort_;    // a distorted lens or a decimation only
   cv::Mat undistorted_;
 };
 

@@ -26,6 +26,7 @@
 #include "coopnav/pose/humanoid_pose.hpp"
 #include "coopnav/pose/rhombus_marker_model.hpp"
 #include "coopnav/rt/rt_setup.hpp"
+#include "coopnav/vision/local_threshold.hpp"
 
 namespace coopnav::loop {
 
@@ -50,7 +51,8 @@ struct RobotSection {
 
 // camera_floor: {device, width_px, height_px, fx, fy, cx, cy, k1, k2, p1, p2, k3,
 //   mount: {x_m, y_m, z_m, pitch_deg}, homography: [9 numbers, image -> robot floor] (optional:
-//   from the mount when absent), threshold, hough_votes, frame_period_ms,
+//   from the mount when absent), threshold, local_threshold: {block_px, percent}
+//   (optional: instead of threshold, darker than percent % of the local mean), hough_votes, frame_period_ms,
 //   sigma_image_px, sigma_rho_m, sigma_alpha_deg}
 struct FloorCameraSection {
   std::string device;  // V4L2 device ("/dev/video0") for `coopnav run`; unused in sim
@@ -60,6 +62,7 @@ struct FloorCameraSection {
                                 // from the intrinsics and the mount (vision::floor_homography_from_pose)
   Eigen::Matrix3d H_floor_image = Eigen::Matrix3d::Identity();  // image px -> robot floor (m), h33 = 1
   int threshold = 100;                                          // gray level: darker is a joint
+  vision::LocalThresholdConfig local_threshold{};               // enabled: instead of threshold
   int hough_votes = 40;                                         // Hough peak threshold
   std::int64_t frame_period_ns = 100'000'000;
   double sigma_image_px = 0.7;

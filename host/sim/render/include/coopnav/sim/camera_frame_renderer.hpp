@@ -104,6 +104,8 @@ class CameraFrameRenderer {
   void render_floor(const Eigen::Isometry3d& T_world_camera);
   // Rectangle of samples that can lie in {e1 . r <= 0 and e2 . r <= 0}, r = (x/z, y/z, 1).
   bool band_box(const Eigen::RowVector3d& e1, const Eigen::RowVector3d& e2, cv::Rect& box) const;
+  void light_floor(const Eigen::RowVector3d& hW, const Eigen::RowVector3d& hX, const Eigen::RowVector3d& hY,
+                   int first_row, int last_row);
   void render_patch(const Eigen::Isometry3d& T_camera_world, const FlatPatch& patch);
 
   CameraRayCache rays_;
@@ -111,6 +113,7 @@ class CameraFrameRenderer {
   std::vector<Line> lines_;
   double half_width_m_;
   cv::Vec3f tile_bgr_, joint_bgr_;
+  FloorLighting lighting_;
   double camera_height_m_ = 0.0;  // |camera z| of the frame being drawn
   std::size_t lines_tested_ = 0;
   std::size_t line_samples_ = 0;

@@ -19,10 +19,29 @@ struct FloorLine {
   double alpha_rad = 0.0;
 };
 
+// The light on the floor, a factor on the appearance's colours (1 = as
+// given; the default lights the floor evenly): falling off by
+// gradient_per_m per metre along gradient_rad (from the world origin, never
+// above 1 or below min_light), and a shadow over the half-plane
+// x cos(shadow_alpha) + y sin(shadow_alpha) > shadow_rho_m (a floor line's
+// form, Eq. 2.9) where the light is shadow_light times that. O(1).
+struct FloorLighting {
+  double gradient_per_m = 0.0;
+  double gradient_rad = 0.0;
+  double min_light = 0.1;
+  bool shadow = false;
+  double shadow_rho_m = 0.0;
+  double shadow_alpha_rad = 0.0;
+  double shadow_light = 1.0;
+  bool even() const noexcept { return gradient_per_m == 0.0 && (!shadow || shadow_light == 1.0); }
+  double at(double x_m, double y_m) const noexcept;
+};
+
 struct FloorAppearance {
   double line_width_m = 0.01;               // full width of a joint, centred on the line
   cv::Vec3f tile_bgr{0.85f, 0.85f, 0.85f};  // tile colour, BGR in [0, 1]
   cv::Vec3f line_bgr{0.15f, 0.15f, 0.15f};  // joint colour, BGR in [0, 1]
+  FloorLighting lighting{};
 };
 
 // A regular grid of lines, the `floor.grid` of the scenario file. The grid

@@ -9,13 +9,16 @@
 //   floor: lines: [{rho_m, alpha_deg}...]  or  grid: {spacing_x_m, spacing_y_m,
 //          count_x, count_y, origin_x_m, origin_y_m, rotation_deg}
 //          line_width_m, tile_gray, line_gray (optional appearance)
+//          lighting: {gradient_per_m, gradient_deg, min_light,
+//                     shadow: {rho_m, alpha_deg, light}} (optional, FloorLighting)
 //   robot: start: {x_m, y_m, yaw_deg}
 //          path: [{forward_m: d} | {rotate_deg: a} | {arc: {radius_m, angle_deg}}]
 //                (required by the SLAM experiment; optional in a file with a
 //                `mission`, where the host drives the robot)
 //          step_m, step_deg (optional: largest motion per iteration)
 //   camera_floor: {width_px, height_px, hfov_deg, mount: {x_m, y_m, z_m, pitch_deg},
-//          noise_sigma_gray, supersample, threshold (optional)}
+//          noise_sigma_gray, supersample, threshold (optional),
+//          local_threshold: {block_px, percent} (optional: instead of threshold)}
 //   odometry: {wheel_radius_m, baseline_m, ticks_per_rev, wheel_radius_right_error,
 //          wheel_radius_left_error, baseline_error, slip_sigma, noise_gain (optional)}
 //   filter: (optional) {sigma_image_px, sigma_rho_m, sigma_alpha_deg, initial_sigma_xy_m,
@@ -42,6 +45,7 @@
 #include "coopnav/common/yaml_reader.hpp"
 #include "coopnav/estimation/pose2d.hpp"
 #include "coopnav/sim/floor_renderer.hpp"
+#include "coopnav/vision/local_threshold.hpp"
 
 namespace coopnav::sim {
 
@@ -86,7 +90,8 @@ struct CameraFloorSpec {
   CameraMount mount;
   double noise_sigma_gray = 0.0;  // pixel noise, 0..255 scale
   int supersample = 2;
-  int threshold = 128;  // off-line binarisation threshold (thesis §3.4.1)
+  int threshold = 128;                             // off-line binarisation threshold (thesis §3.4.1)
+  vision::LocalThresholdConfig local_threshold{};  // enabled: instead of threshold (uneven light)
 };
 
 struct OdometrySpec {
