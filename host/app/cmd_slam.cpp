@@ -1,4 +1,5 @@
 // coopnav slam SCENARIO --out DIR [--seed N] [--camera raycast|texture]
+// coopnav slam --sweep [--seeds N]
 // The thesis's SLAM experiment (§3.5) in simulation; prints Table 3.2 side by
 // side and writes DIR/summary.json, DIR/trajectory.csv and two PNG plots.
 #include <unistd.h>
@@ -10,14 +11,17 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "command.hpp"
 #include "coopnav/common/angles.hpp"
 #include "coopnav/sim/scenario.hpp"
 #include "coopnav/sim/slam_experiment.hpp"
+#include "coopnav/sim/slam_sweep.hpp"
 #include "coopnav/telemetry/csv_writer.hpp"
 #include "coopnav/telemetry/json_writer.hpp"
 #include "coopnav/telemetry/path_plot.hpp"
+#include "coopnav/telemetry/slam_map_figures.hpp"
 #include "operator_stop.hpp"
 #include "resources.hpp"
 
@@ -29,6 +33,7 @@ namespace fs = std::filesystem;
 
 constexpr const char* kUsage =
     "usage: coopnav slam SCENARIO --out DIR [--seed N] [--camera raycast|texture]\n"
+    "       coopnav slam --sweep [--seeds N]\n"
     "\n"
     "Runs the EKF-SLAM experiment of the thesis (§3.5) on a simulated floor: the robot\n"
     "follows the scenario's path, the filter (starting at 0,0,0) uses encoder odometry and\n"
@@ -41,6 +46,11 @@ constexpr const char* kUsage =
     "  --seed N         seed of slip and pixel noise (default: the scenario's seed)\n"
     "  --camera MODE    raycast: the scene renderer (default; slow in debug builds),\n"
     "                   texture: pre-sampled floor warped by the camera's homography (fast)\n"
+    "\n"
+    "  --sweep          instead of one scenario: the consistency and accuracy sweep over\n"
+    "                   generated floors (grid rotation, tile size, camera size, pitch and\n"
+    "                   height, odometry errors, three paths; docs/slam.md); prints its table\n"
+    "  --seeds N        runs per sweep point, seeds 1..N (default 3)\n"
     "\n"
     "Prints Table 3.2 (real; filter frame; corrected with the true start pose; error).\n"
     "Ctrl-C (or SIGTERM) ends the run after the iteration in progress; the outputs of what ran\n"
@@ -59,9 +69,11 @@ void print_table(const coopnav::sim::ExperimentResult& r) {
   std::printf("  %7s %7s | %8s %8s | %8s %8s | %7s %7s\n", "rho m", "alpha", "rho m", "alpha", "rho m", "alpha",
               "rho m", "alpha");
   for (const auto& l : r.landmarks) {
+    if (!l.found && !l.in_view && r.landmarks.size() > 12)
+      continue;  // a large floor: the lines never seen are counted below
     if (!l.found) {
       std::printf("  %7.2f %7.1f | %17s | %17s | %15s\n", l.truth_world.rho_m, rad_to_deg(l.truth_world.alpha_rad),
-                  "not found", "-", "-");
+                  l.in_view ? "not found" : "never in view", "-", "-");
       continue;
     }
     std::printf("  %7.2f %7.1f | %8.3f %8.2f | %8.3f %8.2f | %7.4f %7.2f\n", l.truth_world.rho_m,
@@ -90,12 +102,19 @@ void print_table(const coopnav::sim::ExperimentResult& r) {
   std::printf("  robot position RMSE: SLAM %.4f m, odometry only %.4f m (ratio %.2f; goal <= 0.5)\n",
               r.robot_position_rmse_m, r.odometry_only_position_rmse_m,
               r.robot_position_rmse_m / std::max(1e-12, r.odometry_only_position_rmse_m));
-  std::printf("  robot pose NEES mean: %.2f (3 dof)\n", r.nees_mean);
-  std::printf("  landmarks: %d in the map, %d spurious, %llu rejected (state full), %llu ambiguous, %llu updates\n",
-              r.steps.empty() ? 0 : r.steps.back().landmarks, r.spurious_landmarks,
-              static_cast<unsigned long long>(r.counters.landmarks_rejected),
-              static_cast<unsigned long long>(r.counters.ambiguous_rejected),
-              static_cast<unsigned long long>(r.counters.updates));
+  std::printf("  robot pose NEES mean: %.2f (3 dof; 95 %% band of one run %.2f-%.2f)\n", r.nees_mean,
+              r.nees_band_95.low, r.nees_band_95.high);
+  std::printf("  lines: %zu true, %d never in view, %d in view but not mapped\n", r.landmarks.size(),
+              r.lines_unobserved, r.lines_missed);
+  const auto& c = r.counters;
+  std::printf(
+      "  landmarks: %d in the map, %d spurious; association: %llu updates, %llu new, %llu ambiguous, %llu "
+      "rejected (%llu state full, %llu duplicate, %llu invalid)\n",
+      r.steps.empty() ? 0 : r.steps.back().landmarks, r.spurious_landmarks, static_cast<unsigned long long>(c.updates),
+      static_cast<unsigned long long>(c.landmarks_added), static_cast<unsigned long long>(c.ambiguous_rejected),
+      static_cast<unsigned long long>(c.landmarks_rejected + c.duplicates_rejected + c.invalid_measurements),
+      static_cast<unsigned long long>(c.landmarks_rejected), static_cast<unsigned long long>(c.duplicates_rejected),
+      static_cast<unsigned long long>(c.invalid_measurements));
 }
 
 void write_summary(const fs::path& dir, const coopnav::sim::ExperimentResult& r) {
@@ -115,12 +134,9 @@ void write_summary(const fs::path& dir, const coopnav::sim::ExperimentResult& r)
     j.end_object();
   }
   j.end_array();
-  j.key("max_rho_error_m").value(r.max_rho_error_m);
-  j.key("max_alpha_error_deg").value(rad_to_deg(r.max_alpha_error_rad));
   j.key("robot_position_rmse_m").value(r.robot_position_rmse_m);
   j.key("odometry_only_position_rmse_m").value(r.odometry_only_position_rmse_m);
-  j.key("nees_mean").value(r.nees_mean);
-  j.key("landmarks_rejected").value(static_cast<long long>(r.counters.landmarks_rejected));
+  coopnav::telemetry::write_slam_map_keys(j, coopnav::sim::map_figures(r));
   j.key("iterations").value(static_cast<long long>(r.steps.size()));
   j.key("iterations_planned").value(static_cast<long long>(r.iterations_planned));
   j.key("stopped_by_operator").value(r.stopped_early);
@@ -194,17 +210,68 @@ void write_plots(const fs::path& dir, const coopnav::sim::ExperimentResult& r, c
   filter.save_png((dir / "map_filter_frame.png").string());
 }
 
+std::string ok_or_fail(bool ok) { return ok ? "" : " !"; }
+
+int sweep_main(int seeds) {
+  const std::vector<coopnav::sim::SweepPoint> points = coopnav::sim::default_sweep_points();
+  std::vector<coopnav::sim::SweepRow> rows;
+  const std::atomic<bool>& stop = coopnav::app::install_operator_stop();
+  for (std::size_t i = 0; i < points.size() && !stop.load(); ++i) {
+    const auto& p = points[i];
+    std::fprintf(stderr, "sweep: point %zu / %zu (%s, %.0f deg, %.2f m, %dx%d, pitch %.0f, h %.2f), %d seeds\n", i + 1,
+                 points.size(), to_string(p.path), p.grid_rotation_deg, p.spacing_m, p.width_px, p.height_px,
+                 p.pitch_deg, p.height_m, seeds);
+    rows.push_back(coopnav::sim::run_sweep_point(p, seeds));
+  }
+  std::printf(
+      "\nSLAM sweep: %d seeds per point; goal: worst rho <= 0.02 m, alpha <= 1.0 deg, 0 spurious,\n"
+      "NEES mean inside chi2_{3R}(0.025, 0.975) / R (R = runs); '!' marks a miss\n\n",
+      seeds);
+  std::printf(
+      "| # | path | grid deg | tile m | camera | pitch deg | height m | e_R %% | e_L %% | e_b %% | worst rho m | "
+      "worst alpha deg | NEES | NEES band | NIS | lines | unobs. | missed | spurious | updates | new | "
+      "ambiguous | rejected |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  int misses = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    const auto& p = r.point;
+    const bool rho_ok = std::isfinite(r.worst_rho_error_m) && r.worst_rho_error_m <= 0.02;
+    const bool alpha_ok = std::isfinite(r.worst_alpha_error_deg) && r.worst_alpha_error_deg <= 1.0;
+    const bool nees_ok = r.nees_band_95.contains(r.nees_mean);
+    misses += (rho_ok ? 0 : 1) + (alpha_ok ? 0 : 1) + (nees_ok ? 0 : 1) + (r.spurious_total == 0 ? 0 : 1);
+    std::printf(
+        "| %zu | %s | %.0f | %.2f | %dx%d | %.0f | %.2f | %+.2f | %+.2f | %+.1f | %.4f%s | %.2f%s | %.2f%s | "
+        "%.2f-%.2f | %.2f | %d | %d | %d | %d%s | %llu | %llu | %llu | %llu |\n",
+        i + 1, to_string(p.path), p.grid_rotation_deg, p.spacing_m, p.width_px, p.height_px, p.pitch_deg, p.height_m,
+        100 * p.radius_right_error, 100 * p.radius_left_error, 100 * p.baseline_error, r.worst_rho_error_m,
+        ok_or_fail(rho_ok).c_str(), r.worst_alpha_error_deg, ok_or_fail(alpha_ok).c_str(), r.nees_mean,
+        ok_or_fail(nees_ok).c_str(), r.nees_band_95.low, r.nees_band_95.high, r.nis_mean, r.lines_total,
+        r.lines_unobserved_max, r.lines_missed_max, r.spurious_total, ok_or_fail(r.spurious_total == 0).c_str(),
+        static_cast<unsigned long long>(r.updates), static_cast<unsigned long long>(r.new_landmarks),
+        static_cast<unsigned long long>(r.ambiguous), static_cast<unsigned long long>(r.rejected));
+  }
+  std::printf("\n%d goal misses over %zu points ('unobs.' and 'missed': the largest count of one run)\n", misses,
+              rows.size());
+  return rows.size() < points.size() ? coopnav::app::kExitFailed : coopnav::app::kExitDone;
+}
+
 int slam_main(int argc, char** argv) {
-  std::string scenario_arg, out_dir, seed_arg, camera = "raycast";
+  std::string scenario_arg, out_dir, seed_arg, camera = "raycast", seeds_arg;
+  bool sweep = false;
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
+    if (a == "--sweep") {
+      sweep = true;
+      continue;
+    }
     if (a == "--help" || a == "-h") {
       std::fputs(kUsage, stdout);
       return 0;
     }
-    if (a == "--out" || a == "--seed" || a == "--camera") {
+    if (a == "--out" || a == "--seed" || a == "--camera" || a == "--seeds") {
       if (i + 1 >= argc) throw std::runtime_error(std::string(a) + " needs a value (see 'coopnav slam --help')");
-      (a == "--out" ? out_dir : a == "--seed" ? seed_arg : camera) = argv[++i];
+      (a == "--out" ? out_dir : a == "--seed" ? seed_arg : a == "--seeds" ? seeds_arg : camera) = argv[++i];
     } else if (!a.empty() && a[0] == '-') {
       throw std::runtime_error("unknown option '" + std::string(a) + "' (see 'coopnav slam --help')");
     } else if (scenario_arg.empty()) {
@@ -212,6 +279,12 @@ int slam_main(int argc, char** argv) {
     } else {
       throw std::runtime_error("more than one SCENARIO given (see 'coopnav slam --help')");
     }
+  }
+  if (sweep) {
+    if (!scenario_arg.empty()) throw std::runtime_error("--sweep takes no SCENARIO (see 'coopnav slam --help')");
+    const std::uint32_t n = seeds_arg.empty() ? 3u : coopnav::app::parse_u32(seeds_arg, "--seeds");
+    if (n < 1 || n > 100) throw std::runtime_error("--seeds must be 1..100");
+    return sweep_main(static_cast<int>(n));
   }
   if (scenario_arg.empty() || out_dir.empty()) {
     std::fputs(kUsage, stderr);

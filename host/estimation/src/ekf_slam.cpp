@@ -162,6 +162,7 @@ LineOutcome EkfSlam::process_line(const LineMeasurement& z) noexcept {
     update(a.landmark, nu, H, S, z.covariance);
     updated_this_frame_[static_cast<std::size_t>(a.landmark)] = true;
     ++counters_.updates;
+    counters_.nis_sum += a.mahalanobis_sq;
     return LineOutcome::kUpdated;
   }
   if (a.any_candidate) {

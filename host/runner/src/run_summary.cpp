@@ -5,6 +5,7 @@
 #include "coopnav/common/angles.hpp"
 #include "coopnav/common/file_replace.hpp"
 #include "coopnav/telemetry/json_writer.hpp"
+#include "coopnav/telemetry/slam_map_figures.hpp"
 
 namespace coopnav::runner {
 
@@ -87,8 +88,8 @@ std::string summary_json(const SummaryInputs& in) {
     j.key("humanoid_open_loop_drift_hint_m").value(s->humanoid_open_loop_drift_hint_m);
     j.key("marker_lost_max_s").value(s->marker_lost_max_s);
     j.key("marker_lost_total_s").value(s->marker_lost_total_s);
-    j.key("max_rho_error_m").value(s->max_rho_error_m);
-    j.key("max_alpha_error_deg").value(s->max_alpha_error_deg);
+    // The SLAM map against the true lines (slam_map_figures.hpp): one block.
+    telemetry::write_slam_map_keys(j, s->map);
     j.key("robot_min_obstacle_clearance_m").value(s->robot_min_obstacle_clearance_m);
   }
   j.key("loop").begin_object();

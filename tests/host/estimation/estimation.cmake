@@ -1,6 +1,7 @@
-# Estimation: motion model, line sensor model, EKF-SLAM.
+# Estimation: motion model, line sensor model, the NEES band, EKF-SLAM.
 coopnav_add_test(NAME test_estimation_models
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_odometry_model.cpp ${CMAKE_CURRENT_LIST_DIR}/test_line_model.cpp
+          ${CMAKE_CURRENT_LIST_DIR}/test_consistency.cpp
   LIBS coopnav_estimation
   LABELS unit TIMEOUT 60)
 coopnav_add_test(NAME test_ekf_slam

@@ -140,6 +140,17 @@ TEST(EkfSlam, ReobservationUpdatesTheLandmarkAndShrinksItsCovariance) {
   CHECK(f->landmark_covariance(0)(0, 0) < var_before);
   LONGS_EQUAL(1, f->landmark_count());
   LONGS_EQUAL(1, f->counters().updates);
+  // The update's NIS is counted (a perfect measurement: small, inside the gate).
+  CHECK(f->counters().nis_sum >= 0.0);
+  CHECK(f->counters().nis_sum < kChi2Gate2Dof99);
+  // A measurement 2 σ off in ρ adds about 4 / (1 + prior share) to the NIS sum.
+  const double before = f->counters().nis_sum;
+  f->predict(forward(0.0));
+  f->begin_frame();
+  LineMeasurement z = perfect_measurement({0.10, 0.0, 0.0}, world);
+  z.line.rho_m += 2.0 * 0.005;
+  CHECK(f->process_line(z) == LineOutcome::kUpdated);
+  CHECK(f->counters().nis_sum - before > 1.5);
 }
 
 TEST(EkfSlam, AssociationPicksTheMatchingLineOfAGrid) {

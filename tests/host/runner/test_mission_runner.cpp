@@ -161,6 +161,12 @@ TEST(MissionRunner, NoWheelBoardOnTheBusAbortsWithEveryCycleRecordedAndTheHumano
   truth.seed = 9;
   truth.humanoid_final_position_error_m = 0.125;
   truth.path.robot_rotation_total_deg = 42.5;  // the path figures are the truth's when it is given
+  truth.map.max_rho_error_m = 0.0125;
+  truth.map.lines_unobserved = 4;
+  truth.map.spurious_landmarks = 1;
+  truth.map.ambiguous = 7;
+  truth.map.rejected_duplicate = 2;
+  truth.map.rejected_state_full = 3;  // nees_mean stays NaN: written as null
   const JsonValue t =
       parse_json(runner::summary_json({"sim", "sim.yaml", r, mission.host(), {}, {}, trajectory.rows(), &truth}));
   for (const char* k :
@@ -168,6 +174,17 @@ TEST(MissionRunner, NoWheelBoardOnTheBusAbortsWithEveryCycleRecordedAndTheHumano
         "humanoid_final_heading_error_deg", "marker_lost_max_s", "max_rho_error_m", "robot_min_obstacle_clearance_m"})
     CHECK_TEXT(keys(t).count(k) == 1, k);
   DOUBLES_EQUAL(0.125, t.at("humanoid_final_position_error_m").number, 0.0);
+  // The SLAM map's block (slam_map_figures.hpp).
+  for (const char* k : {"max_alpha_error_deg", "lines_total", "lines_unobserved", "lines_missed", "spurious_landmarks",
+                        "nees_mean", "nees_band_95", "association"})
+    CHECK_TEXT(keys(t).count(k) == 1, k);
+  DOUBLES_EQUAL(0.0125, t.at("max_rho_error_m").number, 0.0);
+  DOUBLES_EQUAL(4.0, t.at("lines_unobserved").number, 0.0);
+  DOUBLES_EQUAL(1.0, t.at("spurious_landmarks").number, 0.0);
+  CHECK(t.at("nees_mean").kind == JsonValue::Kind::kNull);
+  CHECK(t.at("nees_band_95").kind == JsonValue::Kind::kNull);
+  DOUBLES_EQUAL(7.0, t.at("association").at("ambiguous").number, 0.0);
+  DOUBLES_EQUAL(5.0, t.at("association").at("rejected").number, 0.0);  // state full + duplicate
   DOUBLES_EQUAL(42.5, t.at("robot_rotation_total_deg").number, 0.0);
   // On the robot: the estimate's figures (it stood: nothing turned or driven).
   DOUBLES_EQUAL(r.path.robot_rotation_total_deg, s.at("robot_rotation_total_deg").number, 1e-12);

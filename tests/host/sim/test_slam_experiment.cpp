@@ -11,6 +11,7 @@
 #include <opencv2/core.hpp>
 
 #include "coopnav/common/angles.hpp"
+#include "coopnav/sim/line_visibility.hpp"
 #include "coopnav/sim/slam_experiment.hpp"
 
 using namespace coopnav;
@@ -78,7 +79,9 @@ TEST(SlamExperiment, BadFramesYieldNoLandmarkAndNoNan) {
 TEST(SlamExperiment, EverySeedMeetsTheMapGoalsAt160x120) {
   int failures = 0;
   for (const ExperimentResult& r : twenty_runs()) {
-    const bool ok = r.max_rho_error_m <= 0.02 && rad_to_deg(r.max_alpha_error_rad) <= 1.0;
+    // The errors are over the lines found: every line must also be found (none missed, none out of view).
+    const bool ok = r.max_rho_error_m <= 0.02 && rad_to_deg(r.max_alpha_error_rad) <= 1.0 && r.lines_missed == 0 &&
+                    r.lines_unobserved == 0 && r.spurious_landmarks == 0;
     std::printf("\n  seed %2u: max rho error %.4f m, max alpha error %.3f deg, found %zu lines, spurious %d %s", r.seed,
                 r.max_rho_error_m, rad_to_deg(r.max_alpha_error_rad),
                 static_cast<std::size_t>(std::count_if(r.landmarks.begin(), r.landmarks.end(),
@@ -121,4 +124,63 @@ TEST(SlamExperiment, TimeAveragedNeesIsInsideThe95PercentInterval) {
               100.0 * static_cast<double>(inside) / static_cast<double>(steps));
   CHECK(time_avg >= lo);
   CHECK(time_avg <= hi);
+}
+
+TEST(SlamExperiment, MapEvaluationCountsSpuriousLandmarksAndSplitsTheLinesNotFound) {
+  const std::vector<FloorLine> truth = {{1.0, 0.0}, {2.0, kPi / 2}, {3.0, 0.0}};
+  const std::vector<estimation::Line2D> map = {
+      {1.0, 0.0},             // line 0, exact
+      {2.03, kPi / 2},        // line 1, 0.03 m off: found, within 0.05 m, not spurious
+      {1.10, 0.0},            // 0.10 m from line 0 (its closest is the exact one): spurious
+      {-2.0, -kPi / 2 + 0.1}  // line 1's (-ρ, α + π) twin rotated by 5.7°: spurious (> 3°)
+  };
+  ExperimentResult r;
+  evaluate_map(map, {0.0, 0.0, 0.0}, truth, r);
+  LONGS_EQUAL(2, r.spurious_landmarks);
+  DOUBLES_EQUAL(0.03, r.max_rho_error_m, 1e-9);  // over the lines found (line 2 is not)
+  CHECK(std::isfinite(r.max_alpha_error_rad));
+  count_observed_lines({true, true, false}, r);
+  LONGS_EQUAL(1, r.lines_unobserved);
+  LONGS_EQUAL(0, r.lines_missed);
+  count_observed_lines({true, true, true}, r);
+  LONGS_EQUAL(0, r.lines_unobserved);
+  LONGS_EQUAL(1, r.lines_missed);
+  // No line found at all: no error to report (null in summary.json), every line counted.
+  evaluate_map({}, {0.0, 0.0, 0.0}, truth, r);
+  CHECK(std::isnan(r.max_rho_error_m));
+  const telemetry::SlamMapFigures f = map_figures(r, estimation::EkfSlamCounters{});
+  CHECK(std::isnan(f.max_rho_error_m));
+  LONGS_EQUAL(3, f.lines_total);
+}
+
+TEST(SlamExperiment, ALineFarFromThePathIsUnobservedAndLeavesTheErrorsFinite) {
+  Scenario s = thesis_scenario();
+  s.floor.lines.push_back({9.0, 0.0});  // 6 m beyond the path
+  SlamExperiment e(s, FloorImageMode::kFloorTexture);
+  const ExperimentResult r = e.run(1);
+  LONGS_EQUAL(1, r.lines_unobserved);
+  LONGS_EQUAL(0, r.lines_missed);
+  CHECK(r.landmarks.back().in_view == false);
+  CHECK(std::isfinite(r.max_rho_error_m));
+  CHECK(r.max_rho_error_m <= 0.02);
+  // Its band: one run, χ²₃ / 1.
+  CHECK(r.nees_band_95.low < 0.3);
+  CHECK(r.nees_band_95.high > 9.0);
+}
+
+TEST(SlamExperiment, LineVisibilityFollowsTheCameraFootprint) {
+  const Scenario s = thesis_scenario();
+  const CameraIntrinsics k = floor_camera_intrinsics(s.camera_floor);
+  const Eigen::Isometry3d T = floor_camera_mount(s.camera_floor.mount);
+  // The robot at the origin facing +x: the camera looks at the floor ahead, about 0.2-0.5 m.
+  LineVisibility v(k, T, {{0.25, 0.0}, {5.0, 0.0}, {0.25, kPi}}, 40.0);
+  CHECK(v.length_in_image_px({0.0, 0.0, 0.0}, {0.25, 0.0}) > 40.0);  // across the view
+  DOUBLES_EQUAL(0.0, v.length_in_image_px({0.0, 0.0, 0.0}, {5.0, 0.0}), 0.0);
+  DOUBLES_EQUAL(0.0, v.length_in_image_px({0.0, 0.0, 0.0}, {0.25, kPi}), 0.0);  // x = -0.25: behind the robot
+  v.add_pose({0.0, 0.0, 0.0});
+  CHECK(v.in_view()[0]);
+  CHECK_FALSE(v.in_view()[1]);
+  CHECK_FALSE(v.in_view()[2]);
+  v.add_pose({0.0, 0.0, kPi});  // turned around: now x = -0.25 is ahead
+  CHECK(v.in_view()[2]);
 }

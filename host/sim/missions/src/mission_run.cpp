@@ -10,10 +10,13 @@
 #include "coopnav/can/socketcan_open.hpp"
 #include "coopnav/common/angles.hpp"
 #include "coopnav/ir/ir_link.hpp"
+#include "coopnav/loop/floor_observer.hpp"
 #include "coopnav/rt/frame_exchange.hpp"
 #include "coopnav/rt/periodic_loop.hpp"
 #include "coopnav/runner/run_summary.hpp"
 #include "coopnav/sim/can_bridge.hpp"
+#include "coopnav/sim/floor_camera.hpp"
+#include "coopnav/sim/line_visibility.hpp"
 #include "coopnav/sim/locked_can_port.hpp"
 #include "coopnav/sim/mission_config.hpp"
 #include "coopnav/sim/slam_experiment.hpp"
@@ -222,6 +225,14 @@ void fill_map_figures(const loop::HostLoop& host, const WorldScenario& ws, Missi
   for (int i = 0; i < host.slam().landmark_count(); ++i) estimated.push_back(host.slam().landmark(i));
   ExperimentResult r;
   evaluate_map(estimated, {0.0, 0.0, 0.0}, ws.scenario.floor.lines, r);
+  // Which lines came into view: the floor camera's pinhole part at the recorded true poses.
+  const CameraFloorSpec& cam = ws.scenario.camera_floor;
+  LineVisibility visibility(floor_camera_intrinsics(cam), floor_camera_mount(cam.mount), ws.scenario.floor.lines,
+                            loop::default_hough_votes(cam.width_px, cam.height_px));
+  for (const telemetry::MissionSample& m : record.samples) visibility.add_pose(m.robot_true);
+  count_observed_lines(visibility.in_view(), r);
+  record.summary.map = map_figures(r, host.slam().counters());
+  record.summary.map.landmarks = host.slam().landmark_count();
   record.summary.max_rho_error_m = 0.0;
   record.summary.max_alpha_error_deg = 0.0;
   for (const LandmarkResult& l : r.landmarks) {
@@ -236,6 +247,10 @@ void fill_map_figures(const loop::HostLoop& host, const WorldScenario& ws, Missi
       record.summary.max_alpha_error_deg = std::max(record.summary.max_alpha_error_deg, rad_to_deg(l.alpha_error_rad));
     }
     record.lines.push_back(c);
+  }
+  if (!std::isfinite(r.max_rho_error_m)) {  // no line found: as the map figures (null)
+    record.summary.max_rho_error_m = r.max_rho_error_m;
+    record.summary.max_alpha_error_deg = rad_to_deg(r.max_alpha_error_rad);
   }
   record.summary.landmarks = host.slam().landmark_count();
 }

@@ -10,6 +10,7 @@
 #include "coopnav/common/angles.hpp"
 #include "coopnav/loop/floor_observer.hpp"
 #include "coopnav/sim/diffdrive_truth.hpp"
+#include "coopnav/sim/line_visibility.hpp"
 #include "coopnav/vision/floor_lines.hpp"
 
 namespace coopnav::sim {
@@ -21,17 +22,7 @@ namespace {
 
 // World rectangle the camera can see along the nominal path.
 FloorArea path_area(const Scenario& s, const FloorCamera& camera) {
-  double reach_m = 0.0;  // farthest floor point of the image corners from the robot origin
-  const CameraIntrinsics& k = camera.intrinsics();
-  for (const Eigen::Vector2d& uv :
-       {Eigen::Vector2d(-0.5, -0.5), Eigen::Vector2d(k.width_px - 0.5, -0.5), Eigen::Vector2d(-0.5, k.height_px - 0.5),
-        Eigen::Vector2d(k.width_px - 0.5, k.height_px - 0.5)}) {
-    const Eigen::Vector3d d = camera.T_robot_camera().linear() * unproject(k, uv);
-    if (!(d.z() < -1e-6)) throw std::invalid_argument("camera_floor: an image corner looks above the horizon");
-    const Eigen::Vector3d p =
-        camera.T_robot_camera().translation() - d * (camera.T_robot_camera().translation().z() / d.z());
-    reach_m = std::max(reach_m, p.head<2>().norm());
-  }
+  const double reach_m = floor_camera_reach_m(camera.intrinsics(), camera.T_robot_camera());
   const double margin_m = reach_m + 0.3;  // + the truth's drift from the nominal path
   Pose2D p = s.robot.start;
   FloorArea a{p.x_m, p.x_m, p.y_m, p.y_m};
@@ -125,6 +116,8 @@ ExperimentResult SlamExperiment::run(std::uint32_t seed, const std::function<voi
   r.iterations_planned = truth.iteration_count();
   r.steps.reserve(static_cast<std::size_t>(truth.iteration_count()));
   double sq_slam = 0.0, sq_odo = 0.0, nees_sum = 0.0;
+  LineVisibility visibility(camera_->intrinsics(), camera_->T_robot_camera(), scenario_.floor.lines,
+                            loop::default_hough_votes(camera_->intrinsics().width_px, camera_->intrinsics().height_px));
   TruthStep t;
   while (truth.step(t)) {
     filter_->predict(t.odometry);
@@ -133,6 +126,7 @@ ExperimentResult SlamExperiment::run(std::uint32_t seed, const std::function<voi
     s.iteration = truth.iterations_done();
     s.lines_detected = process_frame(t.T_world_robot, seed * 100003u + static_cast<std::uint32_t>(s.iteration), r);
     s.truth_world = t.T_world_robot;
+    visibility.add_pose(t.T_world_robot);
     s.truth_filter = coopnav::compose(T_filter_world, t.T_world_robot);
     s.estimate = filter_->pose();
     s.odometry_only = odometry_only;
@@ -155,25 +149,26 @@ ExperimentResult SlamExperiment::run(std::uint32_t seed, const std::function<voi
   r.robot_position_rmse_m = std::sqrt(sq_slam / n);
   r.odometry_only_position_rmse_m = std::sqrt(sq_odo / n);
   r.nees_mean = nees_sum / n;
+  r.nees_band_95 = estimation::nees_band_95(3, 1);  // one run (consistency.hpp)
   r.counters = filter_->counters();
   std::vector<Line2D> estimated;
   for (int i = 0; i < filter_->landmark_count(); ++i) estimated.push_back(filter_->landmark(i));
   evaluate_map(estimated, start, scenario_.floor.lines, r);
+  count_observed_lines(visibility.in_view(), r);
   return r;
 }
 
 void evaluate_map(const std::vector<Line2D>& estimated_filter, const Pose2D& true_start,
                   const std::vector<FloorLine>& truth_world, ExperimentResult& r) {
   constexpr double kMatchRhoM = 0.25, kMatchAlphaRad = 0.26;  // same window as the association
-  std::vector<bool> used(estimated_filter.size(), false);
   r.landmarks.clear();
   r.max_rho_error_m = 0.0;
   r.max_alpha_error_rad = 0.0;
+  int found = 0;
   for (const FloorLine& t : truth_world) {
     LandmarkResult lr;
     lr.truth_world = {t.rho_m, t.alpha_rad};
     double best_score = std::numeric_limits<double>::infinity();
-    std::size_t best = 0;
     for (std::size_t i = 0; i < estimated_filter.size(); ++i) {
       // Correct into the world: the filter frame's pose in the world is the true start.
       const Line2D w = estimation::landmark_from_measurement(true_start, estimated_filter[i]);
@@ -183,7 +178,6 @@ void evaluate_map(const std::vector<Line2D>& estimated_filter, const Pose2D& tru
       const double score = std::abs(d_rho) / kMatchRhoM + std::abs(d_alpha) / kMatchAlphaRad;
       if (score < best_score) {
         best_score = score;
-        best = i;
         lr.found = true;
         lr.estimate_filter = estimated_filter[i];
         lr.estimate_world = estimation::canonical(w);
@@ -192,16 +186,70 @@ void evaluate_map(const std::vector<Line2D>& estimated_filter, const Pose2D& tru
       }
     }
     if (lr.found) {
-      used[best] = true;
+      ++found;
       r.max_rho_error_m = std::max(r.max_rho_error_m, lr.rho_error_m);
       r.max_alpha_error_rad = std::max(r.max_alpha_error_rad, lr.alpha_error_rad);
-    } else {
-      r.max_rho_error_m = std::numeric_limits<double>::infinity();
-      r.max_alpha_error_rad = std::numeric_limits<double>::infinity();
     }
     r.landmarks.push_back(lr);
   }
-  r.spurious_landmarks = static_cast<int>(std::count(used.begin(), used.end(), false));
+  if (found == 0) {  // no error to report (NaN: null in summary.json)
+    r.max_rho_error_m = std::numeric_limits<double>::quiet_NaN();
+    r.max_alpha_error_rad = std::numeric_limits<double>::quiet_NaN();
+  }
+  // Spurious: a landmark within kSpuriousRhoM / kSpuriousAlphaRad of no true line.
+  r.spurious_landmarks = 0;
+  for (const Line2D& e : estimated_filter) {
+    const Line2D w = estimation::landmark_from_measurement(true_start, e);
+    bool near_truth = false;
+    for (const FloorLine& t : truth_world) {
+      double d_rho = 0.0, d_alpha = 0.0;
+      line_difference(w, {t.rho_m, t.alpha_rad}, d_rho, d_alpha);
+      near_truth = near_truth || (std::abs(d_rho) <= kSpuriousRhoM && std::abs(d_alpha) <= kSpuriousAlphaRad);
+    }
+    if (!near_truth) ++r.spurious_landmarks;
+  }
+  r.lines_unobserved = 0;
+  r.lines_missed = static_cast<int>(truth_world.size()) - found;
+}
+
+void count_observed_lines(const std::vector<bool>& in_view, ExperimentResult& r) {
+  r.lines_unobserved = 0;
+  r.lines_missed = 0;
+  for (std::size_t i = 0; i < r.landmarks.size() && i < in_view.size(); ++i) {
+    r.landmarks[i].in_view = in_view[i];
+    if (r.landmarks[i].found) continue;
+    if (in_view[i]) {
+      ++r.lines_missed;
+    } else {
+      ++r.lines_unobserved;
+    }
+  }
+}
+
+telemetry::SlamMapFigures map_figures(const ExperimentResult& map, const estimation::EkfSlamCounters& c) {
+  telemetry::SlamMapFigures f;
+  f.max_rho_error_m = map.max_rho_error_m;
+  f.max_alpha_error_deg = rad_to_deg(map.max_alpha_error_rad);
+  f.lines_total = static_cast<int>(map.landmarks.size());
+  f.lines_unobserved = map.lines_unobserved;
+  f.lines_missed = map.lines_missed;
+  f.spurious_landmarks = map.spurious_landmarks;
+  f.updates = c.updates;
+  f.new_landmarks = c.landmarks_added;
+  f.ambiguous = c.ambiguous_rejected;
+  f.rejected_state_full = c.landmarks_rejected;
+  f.rejected_duplicate = c.duplicates_rejected;
+  f.rejected_invalid = c.invalid_measurements;
+  return f;
+}
+
+telemetry::SlamMapFigures map_figures(const ExperimentResult& r) {
+  telemetry::SlamMapFigures f = map_figures(r, r.counters);
+  f.landmarks = r.steps.empty() ? 0 : r.steps.back().landmarks;
+  f.nees_mean = r.nees_mean;
+  f.nees_band_low = r.nees_band_95.low;
+  f.nees_band_high = r.nees_band_95.high;
+  return f;
 }
 
 }  // namespace coopnav::sim

@@ -87,6 +87,11 @@ struct EkfSlamCounters {
   std::uint64_t ambiguous_rejected = 0;
   std::uint64_t duplicates_rejected = 0;
   std::uint64_t invalid_measurements = 0;
+  // Σ of the normalised innovation squared νᵀ S⁻¹ ν of the updates (NIS, 2 dof):
+  // nis_sum / updates is the mean NIS. Gated at mahalanobis_gate, so its
+  // expected value for a consistent filter is that of a χ²₂ truncated at the
+  // gate (1.90 at the 99 % gate), not 2.
+  double nis_sum = 0.0;
 };
 
 struct Association {

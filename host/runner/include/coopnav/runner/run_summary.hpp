@@ -21,7 +21,10 @@
 // scenario, seed, humanoid_max_lateral_deviation_m,
 // humanoid_final_position_error_m, humanoid_final_heading_error_deg,
 // humanoid_open_loop_drift_hint_m, marker_lost_max_s, marker_lost_total_s,
-// max_rho_error_m, max_alpha_error_deg, robot_min_obstacle_clearance_m
+// the SLAM map's keys (telemetry/slam_map_figures.hpp: max_rho_error_m,
+// max_alpha_error_deg, lines_total, lines_unobserved, lines_missed,
+// spurious_landmarks, nees_mean, nees_band_95 (null in `sim`: no NEES is
+// computed there), association {...}), robot_min_obstacle_clearance_m
 // (null without obstacles). A non-finite number is written as
 // null, so the file is always valid JSON.
 //

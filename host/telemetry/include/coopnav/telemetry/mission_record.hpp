@@ -14,6 +14,7 @@
 
 #include "coopnav/estimation/pose2d.hpp"
 #include "coopnav/telemetry/path_figures.hpp"
+#include "coopnav/telemetry/slam_map_figures.hpp"
 
 namespace coopnav::telemetry {
 
@@ -67,6 +68,7 @@ struct MissionSummary {
   double max_rho_error_m = 0.0;  // SLAM map vs the true lines (found lines)
   double max_alpha_error_deg = 0.0;
   int landmarks = 0;
+  SlamMapFigures map;       // the map's summary keys (max_*_error above are the same figures)
   double duration_s = 0.0;  // simulated time of the run
   PathFigures path;         // of the true robot
   // Smallest distance from the true robot's footprint (a disc of the

@@ -19,10 +19,12 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "coopnav/estimation/consistency.hpp"
 #include "coopnav/estimation/ekf_slam.hpp"
 #include "coopnav/loop/floor_observer.hpp"
 #include "coopnav/sim/floor_camera.hpp"
 #include "coopnav/sim/scenario.hpp"
+#include "coopnav/telemetry/slam_map_figures.hpp"
 #include "coopnav/vision/floor_lines.hpp"
 #include "coopnav/vision/hough.hpp"
 
@@ -43,6 +45,7 @@ struct StepRecord {
 struct LandmarkResult {
   estimation::Line2D truth_world;
   bool found = false;                  // some landmark was matched to this line
+  bool in_view = false;                // the line crossed the image (LineVisibility) at some step
   estimation::Line2D estimate_filter;  // in the filter's frame ("Calculado")
   estimation::Line2D estimate_world;   // corrected with the true start pose ("Corrigido")
   double rho_error_m = 0.0;
@@ -55,12 +58,15 @@ struct ExperimentResult {
   int iterations_planned = 0;
   std::vector<StepRecord> steps;
   std::vector<LandmarkResult> landmarks;  // one per true floor line
-  int spurious_landmarks = 0;             // estimated landmarks matching no true line
-  double max_rho_error_m = 0.0;           // over found lines; +inf if a line was never found
+  int spurious_landmarks = 0;             // landmarks within kSpuriousRhoM / kSpuriousAlphaRad of no true line
+  double max_rho_error_m = 0.0;           // over the lines found in the map; NaN when none was
   double max_alpha_error_rad = 0.0;
+  int lines_unobserved = 0;           // true lines never in the camera's view (and not in the map)
+  int lines_missed = 0;               // true lines in view at some step but not in the map
+  double nees_mean = 0.0;             // time average of the robot-pose NEES (3 dof)
+  estimation::Chi2Band nees_band_95;  // its 95 % band (consistency.hpp)
   double robot_position_rmse_m = 0.0;
   double odometry_only_position_rmse_m = 0.0;
-  double nees_mean = 0.0;
   estimation::EkfSlamCounters counters;
   std::size_t hough_lines_dropped = 0;
   std::size_t conversions_rejected = 0;
@@ -105,9 +111,24 @@ class SlamExperiment {
   cv::Mat gray_;
 };
 
+// A landmark farther than this from every true line is spurious.
+inline constexpr double kSpuriousRhoM = 0.05;
+inline constexpr double kSpuriousAlphaRad = 0.05235987755982988;  // 3°
+
 // Matches estimated landmarks (filter frame) to the true lines after correcting
-// them with the true start pose; fills landmarks, spurious_landmarks and the max errors.
+// them with the true start pose (window 0.25 m / 15°, the closest one per line);
+// fills landmarks, spurious_landmarks, the max errors over the lines found and
+// lines_missed (every line not found; count_observed_lines splits it).
 void evaluate_map(const std::vector<estimation::Line2D>& estimated_filter, const coopnav::Pose2D& true_start,
                   const std::vector<FloorLine>& truth_world, ExperimentResult& result);
+
+// After evaluate_map: the lines not found are split into lines_unobserved
+// (never in view, LineVisibility) and lines_missed (in view); sets in_view.
+void count_observed_lines(const std::vector<bool>& in_view, ExperimentResult& result);
+
+// The summary figures of a run (max errors in degrees, counters, NEES band).
+telemetry::SlamMapFigures map_figures(const ExperimentResult& r);
+// The map figures from a filter's counters and evaluate_map / count_observed_lines' result (no NEES).
+telemetry::SlamMapFigures map_figures(const ExperimentResult& map, const estimation::EkfSlamCounters& c);
 
 }  // namespace coopnav::sim
