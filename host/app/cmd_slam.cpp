@@ -33,7 +33,8 @@ namespace fs = std::filesystem;
 
 constexpr const char* kUsage =
     "usage: coopnav slam SCENARIO --out DIR [--seed N] [--camera raycast|texture]\n"
-    "       coopnav slam --sweep [--seeds N]\n"
+    "       coopnav slam --sweep [--seeds N] [--turn-noise F] [--init-sigma M,DEG]\n"
+    "       coopnav slam --sweep-point K --out DIR [--seed N] [--camera raycast|texture]\n"
     "\n"
     "Runs the EKF-SLAM experiment of the thesis (§3.5) on a simulated floor: the robot\n"
     "follows the scenario's path, the filter (starting at 0,0,0) uses encoder odometry and\n"
@@ -51,6 +52,10 @@ constexpr const char* kUsage =
     "                   generated floors (grid rotation, tile size, camera size, pitch and\n"
     "                   height, odometry errors, three paths; docs/slam.md); prints its table\n"
     "  --seeds N        runs per sweep point, seeds 1..N (default 3)\n"
+    "  --sweep-point K  instead of SCENARIO: the sweep's point K (1..12, the table's '#')\n"
+    "  --turn-noise F   extra heading noise, sigma = F x |turn| per step (default 0: off)\n"
+    "  --init-sigma M,DEG  a line becomes a landmark only when its new covariance is within\n"
+    "                   M metres / DEG degrees (default: no limit)\n"
     "\n"
     "Prints Table 3.2 (real; filter frame; corrected with the true start pose; error).\n"
     "Ctrl-C (or SIGTERM) ends the run after the iteration in progress; the outputs of what ran\n"
@@ -99,6 +104,9 @@ void print_table(const coopnav::sim::ExperimentResult& r) {
         found, max_rho_m, rad_to_deg(max_alpha_rad));
     if (not_found > 0) std::printf("  lines not found: %d\n", not_found);
   }
+  for (const auto& l : r.spurious_world) {
+    std::printf("  spurious landmark (world): rho %.3f m, alpha %.2f deg\n", l.rho_m, rad_to_deg(l.alpha_rad));
+  }
   std::printf("  robot position RMSE: SLAM %.4f m, odometry only %.4f m (ratio %.2f; goal <= 0.5)\n",
               r.robot_position_rmse_m, r.odometry_only_position_rmse_m,
               r.robot_position_rmse_m / std::max(1e-12, r.odometry_only_position_rmse_m));
@@ -109,12 +117,14 @@ void print_table(const coopnav::sim::ExperimentResult& r) {
   const auto& c = r.counters;
   std::printf(
       "  landmarks: %d in the map, %d spurious; association: %llu updates, %llu new, %llu ambiguous, %llu "
-      "rejected (%llu state full, %llu duplicate, %llu invalid)\n",
+      "rejected (%llu state full, %llu duplicate, %llu invalid, %llu unconstrained)\n",
       r.steps.empty() ? 0 : r.steps.back().landmarks, r.spurious_landmarks, static_cast<unsigned long long>(c.updates),
       static_cast<unsigned long long>(c.landmarks_added), static_cast<unsigned long long>(c.ambiguous_rejected),
-      static_cast<unsigned long long>(c.landmarks_rejected + c.duplicates_rejected + c.invalid_measurements),
+      static_cast<unsigned long long>(c.landmarks_rejected + c.duplicates_rejected + c.invalid_measurements +
+                                      c.unconstrained_rejected),
       static_cast<unsigned long long>(c.landmarks_rejected), static_cast<unsigned long long>(c.duplicates_rejected),
-      static_cast<unsigned long long>(c.invalid_measurements));
+      static_cast<unsigned long long>(c.invalid_measurements),
+      static_cast<unsigned long long>(c.unconstrained_rejected));
 }
 
 void write_summary(const fs::path& dir, const coopnav::sim::ExperimentResult& r) {
@@ -210,9 +220,34 @@ void write_plots(const fs::path& dir, const coopnav::sim::ExperimentResult& r, c
   filter.save_png((dir / "map_filter_frame.png").string());
 }
 
+double parse_number(const std::string& s, const char* what) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != s.size() || !std::isfinite(v) || v < 0.0)
+    throw std::runtime_error(std::string(what) + ": expected a number >= 0, got '" + s + "'");
+  return v;
+}
+
+// --turn-noise F (fraction of each turn, σ) and --init-sigma M,DEG.
+void parse_filter_option(std::string_view a, const std::string& v, coopnav::sim::FilterSpec& f) {
+  if (a == "--turn-noise") {
+    f.rotation_noise_fraction = parse_number(v, "--turn-noise");
+    return;
+  }
+  const std::size_t comma = v.find(',');
+  if (comma == std::string::npos) throw std::runtime_error("--init-sigma: expected M,DEG (e.g. 0.01,1)");
+  f.init_max_sigma_rho_m = parse_number(v.substr(0, comma), "--init-sigma");
+  f.init_max_sigma_alpha_rad = coopnav::deg_to_rad(parse_number(v.substr(comma + 1), "--init-sigma"));
+}
+
 std::string ok_or_fail(bool ok) { return ok ? "" : " !"; }
 
-int sweep_main(int seeds) {
+int sweep_main(int seeds, const coopnav::sim::FilterSpec& options) {
   const std::vector<coopnav::sim::SweepPoint> points = coopnav::sim::default_sweep_points();
   std::vector<coopnav::sim::SweepRow> rows;
   const std::atomic<bool>& stop = coopnav::app::install_operator_stop();
@@ -221,7 +256,7 @@ int sweep_main(int seeds) {
     std::fprintf(stderr, "sweep: point %zu / %zu (%s, %.0f deg, %.2f m, %dx%d, pitch %.0f, h %.2f), %d seeds\n", i + 1,
                  points.size(), to_string(p.path), p.grid_rotation_deg, p.spacing_m, p.width_px, p.height_px,
                  p.pitch_deg, p.height_m, seeds);
-    rows.push_back(coopnav::sim::run_sweep_point(p, seeds));
+    rows.push_back(coopnav::sim::run_sweep_point(p, seeds, 1, &options));
   }
   std::printf(
       "\nSLAM sweep: %d seeds per point; goal: worst rho <= 0.02 m, alpha <= 1.0 deg, 0 spurious,\n"
@@ -257,8 +292,9 @@ int sweep_main(int seeds) {
 }
 
 int slam_main(int argc, char** argv) {
-  std::string scenario_arg, out_dir, seed_arg, camera = "raycast", seeds_arg;
+  std::string scenario_arg, out_dir, seed_arg, camera = "raycast", seeds_arg, sweep_point_arg;
   bool sweep = false;
+  coopnav::sim::FilterSpec options;  // the filter options only
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
     if (a == "--sweep") {
@@ -269,9 +305,18 @@ int slam_main(int argc, char** argv) {
       std::fputs(kUsage, stdout);
       return 0;
     }
-    if (a == "--out" || a == "--seed" || a == "--camera" || a == "--seeds") {
+    if (a == "--turn-noise" || a == "--init-sigma") {
       if (i + 1 >= argc) throw std::runtime_error(std::string(a) + " needs a value (see 'coopnav slam --help')");
-      (a == "--out" ? out_dir : a == "--seed" ? seed_arg : a == "--seeds" ? seeds_arg : camera) = argv[++i];
+      parse_filter_option(a, argv[++i], options);
+      continue;
+    }
+    if (a == "--out" || a == "--seed" || a == "--camera" || a == "--seeds" || a == "--sweep-point") {
+      if (i + 1 >= argc) throw std::runtime_error(std::string(a) + " needs a value (see 'coopnav slam --help')");
+      (a == "--out"           ? out_dir
+       : a == "--seed"        ? seed_arg
+       : a == "--seeds"       ? seeds_arg
+       : a == "--sweep-point" ? sweep_point_arg
+                              : camera) = argv[++i];
     } else if (!a.empty() && a[0] == '-') {
       throw std::runtime_error("unknown option '" + std::string(a) + "' (see 'coopnav slam --help')");
     } else if (scenario_arg.empty()) {
@@ -284,14 +329,26 @@ int slam_main(int argc, char** argv) {
     if (!scenario_arg.empty()) throw std::runtime_error("--sweep takes no SCENARIO (see 'coopnav slam --help')");
     const std::uint32_t n = seeds_arg.empty() ? 3u : coopnav::app::parse_u32(seeds_arg, "--seeds");
     if (n < 1 || n > 100) throw std::runtime_error("--seeds must be 1..100");
-    return sweep_main(static_cast<int>(n));
+    return sweep_main(static_cast<int>(n), options);
   }
-  if (scenario_arg.empty() || out_dir.empty()) {
+  if ((scenario_arg.empty() == sweep_point_arg.empty()) || out_dir.empty()) {
     std::fputs(kUsage, stderr);
     return 2;
   }
   if (camera != "raycast" && camera != "texture") throw std::runtime_error("--camera must be raycast or texture");
-  const coopnav::sim::Scenario sc = coopnav::sim::load_scenario(resolve_scenario(scenario_arg));
+  coopnav::sim::Scenario sc;
+  if (sweep_point_arg.empty()) {
+    sc = coopnav::sim::load_scenario(resolve_scenario(scenario_arg));
+  } else {
+    const auto points = coopnav::sim::default_sweep_points();
+    const std::uint32_t k = coopnav::app::parse_u32(sweep_point_arg, "--sweep-point");
+    if (k < 1 || k > points.size())
+      throw std::runtime_error("--sweep-point must be 1.." + std::to_string(points.size()));
+    sc = coopnav::sim::sweep_scenario(points[k - 1]);
+  }
+  sc.filter.rotation_noise_fraction = options.rotation_noise_fraction;
+  sc.filter.init_max_sigma_rho_m = options.init_max_sigma_rho_m;
+  sc.filter.init_max_sigma_alpha_rad = options.init_max_sigma_alpha_rad;
   const std::uint32_t seed = seed_arg.empty() ? sc.seed : parse_seed(seed_arg);
   const fs::path dir(out_dir);
   std::error_code ec;

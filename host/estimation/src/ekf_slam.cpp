@@ -85,7 +85,9 @@ PredictStatus EkfSlam::predict(const WheelIncrement& u) noexcept {
   Eigen::Matrix<double, 3, kFirstLandmarkOffset> A;
   A << G, Gc;
   rows_.leftCols(n).noalias() = A.lazyProduct(sigma_.topLeftCorner(kFirstLandmarkOffset, n));
-  const Eigen::Matrix3d sigma_rr = rows_.leftCols<kFirstLandmarkOffset>() * A.transpose() + V * M * V.transpose();
+  Eigen::Matrix3d sigma_rr = rows_.leftCols<kFirstLandmarkOffset>() * A.transpose() + V * M * V.transpose();
+  const double turn_sigma = config_.rotation_noise_fraction * std::abs(wrap_angle(after.yaw_rad - before.yaw_rad));
+  sigma_rr(2, 2) += turn_sigma * turn_sigma;
   const int m = n - kRobotStateDim;
   sigma_.block(0, kRobotStateDim, 3, m) = rows_.middleCols(kRobotStateDim, m);
   sigma_.block(kRobotStateDim, 0, m, 3) = rows_.middleCols(kRobotStateDim, m).transpose();
@@ -169,6 +171,10 @@ LineOutcome EkfSlam::process_line(const LineMeasurement& z) noexcept {
     ++counters_.ambiguous_rejected;
     return LineOutcome::kRejectedAmbiguous;
   }
+  if (!constrained(z)) {
+    ++counters_.unconstrained_rejected;
+    return LineOutcome::kRejectedUnconstrained;
+  }
   if (landmark_count_ >= config_.max_landmarks) {
     ++counters_.landmarks_rejected;
     return LineOutcome::kRejectedStateFull;
@@ -204,6 +210,16 @@ void EkfSlam::update(int i, const Eigen::Vector2d& nu, const SensorJacobian& H, 
   ph.noalias() = gain.lazyProduct(Q);  // reuse: K Q
   sigma.noalias() += ph.lazyProduct(gain.transpose());
   symmetrize();
+}
+
+bool EkfSlam::constrained(const LineMeasurement& z) const noexcept {
+  const Pose2D p = pose();
+  const InverseJacobian J = jacobian_inverse(p, z.line);
+  const Eigen::Matrix3d srr = sigma_.topLeftCorner<3, 3>();
+  const Eigen::Matrix2d P =
+      J.pose * srr * J.pose.transpose() + J.measurement * z.covariance * J.measurement.transpose();
+  return P(0, 0) <= config_.init_max_sigma_rho_m * config_.init_max_sigma_rho_m &&
+         P(1, 1) <= config_.init_max_sigma_alpha_rad * config_.init_max_sigma_alpha_rad;
 }
 
 void EkfSlam::add_landmark(const LineMeasurement& z) noexcept {

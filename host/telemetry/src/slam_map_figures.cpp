@@ -34,6 +34,7 @@ void write_slam_map_keys(JsonWriter& j, const SlamMapFigures& f) {
   j.key("rejected_state_full").value(integer(f.rejected_state_full));
   j.key("rejected_duplicate").value(integer(f.rejected_duplicate));
   j.key("rejected_invalid").value(integer(f.rejected_invalid));
+  j.key("rejected_unconstrained").value(integer(f.rejected_unconstrained));
   j.end_object();
 }
 

@@ -300,3 +300,34 @@ TEST(EkfSlam, CovarianceStaysSymmetricPositiveDefiniteOver100000Steps) {
   DOUBLES_EQUAL(truth.y_m, f->pose().y_m, 0.05);
   DOUBLES_EQUAL(0.0, wrap_angle(truth.yaw_rad - f->pose().yaw_rad), deg_to_rad(2.0));
 }
+
+TEST(EkfSlam, AnUnconstrainedNewLineIsRejectedAndCountedUntilAPreciseViewArrives) {
+  EkfSlamConfig c = make_config();
+  c.init_max_sigma_rho_m = 0.01;
+  c.init_max_sigma_alpha_rad = deg_to_rad(1.0);
+  auto f = make_filter(c);
+  const Line2D world{0.6, deg_to_rad(90.0)};
+  LineMeasurement weak = perfect_measurement({0.0, 0.0, 0.0}, world);
+  weak.covariance = Eigen::Vector2d(0.02 * 0.02, deg_to_rad(3.0) * deg_to_rad(3.0)).asDiagonal();
+  f->begin_frame();
+  CHECK(f->process_line(weak) == LineOutcome::kRejectedUnconstrained);
+  LONGS_EQUAL(0, f->landmark_count());
+  LONGS_EQUAL(1, f->counters().unconstrained_rejected);
+  f->begin_frame();
+  CHECK(f->process_line(perfect_measurement({0.0, 0.0, 0.0}, world)) == LineOutcome::kNewLandmark);
+  LONGS_EQUAL(1, f->landmark_count());
+}
+
+TEST(EkfSlam, TurnNoiseGrowsTheHeadingVarianceOnTurnsOnly) {
+  EkfSlamConfig c = make_config();
+  auto plain = make_filter(c);
+  c.rotation_noise_fraction = 0.02;
+  auto noisy = make_filter(c);
+  plain->predict(forward(0.1));
+  noisy->predict(forward(0.1));
+  DOUBLES_EQUAL(plain->pose_covariance()(2, 2), noisy->pose_covariance()(2, 2), 1e-18);
+  plain->predict(turn(deg_to_rad(30.0)));
+  noisy->predict(turn(deg_to_rad(30.0)));
+  const double extra = noisy->pose_covariance()(2, 2) - plain->pose_covariance()(2, 2);
+  DOUBLES_EQUAL(std::pow(0.02 * deg_to_rad(30.0), 2), extra, 1e-9);
+}

@@ -184,3 +184,108 @@ TEST(SlamExperiment, LineVisibilityFollowsTheCameraFootprint) {
   v.add_pose({0.0, 0.0, kPi});  // turned around: now x = -0.25 is ahead
   CHECK(v.in_view()[2]);
 }
+
+namespace {
+
+// A floor for the failure cases: thesis-3.5's camera and path, other lines.
+ExperimentResult run_on_floor(std::vector<FloorLine> lines, int max_landmarks = estimation::kMaxLandmarks,
+                              const std::vector<PathSegment>* path = nullptr, double line_width_m = 0.0) {
+  Scenario s = thesis_scenario();
+  s.floor.lines = std::move(lines);
+  if (path != nullptr) s.robot.path = *path;
+  if (line_width_m > 0.0) s.floor.appearance.line_width_m = line_width_m;
+  SlamExperiment e(s, FloorImageMode::kFloorTexture);
+  if (max_landmarks != estimation::kMaxLandmarks) {
+    estimation::EkfSlamConfig c = filter_config(s);
+    c.max_landmarks = max_landmarks;
+    e.mutable_filter() = estimation::EkfSlam(c);
+  }
+  return e.run(1);
+}
+
+// The robot-pose covariance's trace at each step.
+std::vector<double> pose_variance_trace(const ExperimentResult& r) {
+  std::vector<double> t;
+  for (const StepRecord& s : r.steps) t.push_back(s.covariance(0, 0) + s.covariance(1, 1));
+  return t;
+}
+
+}  // namespace
+
+TEST(SlamExperiment, FloorWithNoLinesInViewFallsBackToOdometryWithAGrowingCovariance) {
+  // One line 20 m away (a floor needs one): nothing is ever in view.
+  const ExperimentResult r = run_on_floor({{20.0, 0.0}});
+  LONGS_EQUAL(0, r.steps.back().landmarks);
+  LONGS_EQUAL(0, r.counters.landmarks_added);
+  LONGS_EQUAL(1, r.lines_unobserved);
+  CHECK(std::isnan(r.max_rho_error_m));  // the summary says: no map to judge (null)
+  // The estimate is dead reckoning (no update moved the calibration from 0):
+  // the odometry-only path, step by step, with a covariance that grew from
+  // the start (it need not grow at every step: on the way back the heading
+  // and calibration errors of the way out partly cancel, and Σ knows it).
+  for (const StepRecord& s : r.steps) {
+    DOUBLES_EQUAL(s.odometry_only.x_m, s.estimate.x_m, 1e-9);
+    DOUBLES_EQUAL(s.odometry_only.y_m, s.estimate.y_m, 1e-9);
+    DOUBLES_EQUAL(s.odometry_only.yaw_rad, s.estimate.yaw_rad, 1e-9);
+  }
+  const std::vector<double> t = pose_variance_trace(r);
+  CHECK(t.back() > 100.0 * t.front());
+  CHECK(r.steps.back().covariance(2, 2) > 100.0 * r.steps.front().covariance(2, 2));
+  CHECK(std::isfinite(r.nees_mean));
+}
+
+TEST(SlamExperiment, LinesTooDenseToSeparateInventNoLandmark) {
+  // Joints 3 mm wide every 8 mm in both directions around the start (a fine
+  // mesh, ~3 px pitch in the 160x120 image): no joint stands out. A short
+  // path (0.4 m, a 90° turn, 0.3 m) keeps the floor texture small.
+  std::vector<FloorLine> lines;
+  for (int i = 0; i < 200; ++i) {
+    lines.push_back({2.5 + 0.008 * i, 0.0});
+    lines.push_back({2.3 + 0.008 * i, kPi / 2});
+  }
+  const std::vector<PathSegment> path = {{PathSegment::Kind::kForward, 0.4, 0.0, 0.0},
+                                         {PathSegment::Kind::kRotate, 0.0, kPi / 2, 0.0},
+                                         {PathSegment::Kind::kForward, 0.3, 0.0, 0.0}};
+  const ExperimentResult r = run_on_floor(lines, estimation::kMaxLandmarks, &path, 0.003);
+  // Whatever the filter keeps must be a true line (all lines here are within
+  // 8 mm of another, so this only says nothing far off was made up) and the
+  // estimate must stay sound.
+  std::printf("\n  dense floor: %d landmarks, %d spurious, %llu updates, %llu ambiguous\n", r.steps.back().landmarks,
+              r.spurious_landmarks, static_cast<unsigned long long>(r.counters.updates),
+              static_cast<unsigned long long>(r.counters.ambiguous_rejected));
+  LONGS_EQUAL(0, r.spurious_landmarks);
+  for (const StepRecord& s : r.steps) CHECK(s.covariance.allFinite());
+}
+
+TEST(SlamExperiment, OneDirectionOfLinesLeavesTheAlongLineDirectionToOdometry) {
+  // Only the thesis's three lines at alpha = 0 (x = const in the world): the
+  // world y (along them) is never observed, and its variance grows.
+  const ExperimentResult r = run_on_floor({{1.08, 0.0}, {2.16, 0.0}, {3.24, 0.0}});
+  LONGS_EQUAL(0, r.spurious_landmarks);
+  CHECK(r.steps.back().landmarks <= 3);
+  CHECK(std::isfinite(r.max_rho_error_m));
+  // The filter's frame is rotated by the start's -110°: project Σ on the world's y.
+  const double a = deg_to_rad(-110.0);
+  const Eigen::Vector2d world_y_in_filter(std::sin(a), std::cos(a));  // R(-a) (0, 1)
+  const auto var_along = [&](const StepRecord& s) {
+    return world_y_in_filter.dot(s.covariance.topLeftCorner<2, 2>() * world_y_in_filter);
+  };
+  const Eigen::Vector2d world_x_in_filter(world_y_in_filter.y(), -world_y_in_filter.x());
+  const StepRecord& last = r.steps.back();
+  const double along = var_along(last);
+  const double across = world_x_in_filter.dot(last.covariance.topLeftCorner<2, 2>() * world_x_in_filter);
+  std::printf("\n  one direction: sigma along the lines %.4f m, across %.4f m\n", std::sqrt(along), std::sqrt(across));
+  CHECK(along > var_along(r.steps.front()));
+  CHECK(along > 4.0 * across);  // the lines bound the across direction only
+}
+
+TEST(SlamExperiment, MoreLinesThanCapacityAreCountedAndNeverWrittenPastTheState) {
+  // The thesis floor with a capacity of 3: the other lines are rejected and counted.
+  const ExperimentResult r = run_on_floor(thesis_scenario().floor.lines, 3);
+  LONGS_EQUAL(3, r.steps.back().landmarks);
+  CHECK(r.counters.landmarks_rejected > 0);
+  LONGS_EQUAL(0, r.spurious_landmarks);
+  CHECK(std::isfinite(r.max_rho_error_m));
+  CHECK(r.lines_missed >= 3);
+  for (const StepRecord& s : r.steps) CHECK(s.covariance.allFinite());
+}

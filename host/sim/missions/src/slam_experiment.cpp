@@ -61,6 +61,9 @@ estimation::EkfSlamConfig filter_config(const Scenario& s) {
   const double sr = s.filter.calibration_sigma_radius, sb = s.filter.calibration_sigma_baseline;
   c.odometry_param_sigma = {sr, sr, sb};
   c.initial_pose = {0.0, 0.0, 0.0};
+  c.rotation_noise_fraction = s.filter.rotation_noise_fraction;
+  c.init_max_sigma_rho_m = s.filter.init_max_sigma_rho_m;
+  c.init_max_sigma_alpha_rad = s.filter.init_max_sigma_alpha_rad;
   const double sxy = s.filter.initial_sigma_xy_m, syaw = s.filter.initial_sigma_yaw_rad;
   c.initial_pose_covariance = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
   return c;
@@ -198,6 +201,7 @@ void evaluate_map(const std::vector<Line2D>& estimated_filter, const Pose2D& tru
   }
   // Spurious: a landmark within kSpuriousRhoM / kSpuriousAlphaRad of no true line.
   r.spurious_landmarks = 0;
+  r.spurious_world.clear();
   for (const Line2D& e : estimated_filter) {
     const Line2D w = estimation::landmark_from_measurement(true_start, e);
     bool near_truth = false;
@@ -206,7 +210,10 @@ void evaluate_map(const std::vector<Line2D>& estimated_filter, const Pose2D& tru
       line_difference(w, {t.rho_m, t.alpha_rad}, d_rho, d_alpha);
       near_truth = near_truth || (std::abs(d_rho) <= kSpuriousRhoM && std::abs(d_alpha) <= kSpuriousAlphaRad);
     }
-    if (!near_truth) ++r.spurious_landmarks;
+    if (!near_truth) {
+      ++r.spurious_landmarks;
+      r.spurious_world.push_back(estimation::canonical(w));
+    }
   }
   r.lines_unobserved = 0;
   r.lines_missed = static_cast<int>(truth_world.size()) - found;
@@ -240,6 +247,7 @@ telemetry::SlamMapFigures map_figures(const ExperimentResult& map, const estimat
   f.rejected_state_full = c.landmarks_rejected;
   f.rejected_duplicate = c.duplicates_rejected;
   f.rejected_invalid = c.invalid_measurements;
+  f.rejected_unconstrained = c.unconstrained_rejected;
   return f;
 }
 

@@ -104,12 +104,17 @@ Scenario sweep_scenario(const SweepPoint& p) {
   return s;
 }
 
-SweepRow run_sweep_point(const SweepPoint& p, int runs, std::uint32_t first_seed) {
+SweepRow run_sweep_point(const SweepPoint& p, int runs, std::uint32_t first_seed, const FilterSpec* filter) {
   SweepRow row;
   row.point = p;
   row.runs = std::max(1, runs);
   row.nees_band_95 = estimation::nees_band_95(3, row.runs);
-  const Scenario sc = sweep_scenario(p);
+  Scenario sc = sweep_scenario(p);
+  if (filter != nullptr) {
+    sc.filter.rotation_noise_fraction = filter->rotation_noise_fraction;
+    sc.filter.init_max_sigma_rho_m = filter->init_max_sigma_rho_m;
+    sc.filter.init_max_sigma_alpha_rad = filter->init_max_sigma_alpha_rad;
+  }
   row.lines_total = static_cast<int>(sc.floor.lines.size());
   SlamExperiment e(sc, FloorImageMode::kFloorTexture);
   double nees_sum = 0.0, nis_sum = 0.0;
@@ -129,7 +134,8 @@ SweepRow run_sweep_point(const SweepPoint& p, int runs, std::uint32_t first_seed
     row.updates += r.counters.updates;
     row.new_landmarks += r.counters.landmarks_added;
     row.ambiguous += r.counters.ambiguous_rejected;
-    row.rejected += r.counters.landmarks_rejected + r.counters.duplicates_rejected + r.counters.invalid_measurements;
+    row.rejected += r.counters.landmarks_rejected + r.counters.duplicates_rejected + r.counters.invalid_measurements +
+                    r.counters.unconstrained_rejected;
   }
   if (found_any == 0) row.worst_rho_error_m = row.worst_alpha_error_deg = std::numeric_limits<double>::quiet_NaN();
   row.nees_mean = nees_sum / row.runs;

@@ -25,6 +25,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <span>
 
 #include <Eigen/Core>
@@ -59,6 +60,18 @@ struct EkfSlamConfig {
   double association_rho_window_m = 0.25;
   double association_alpha_window_rad = 0.26;  // 15°
   double mahalanobis_gate = kChi2Gate2Dof99;
+  // Rotation-aware prediction noise: the heading's variance grows by
+  // (rotation_noise_fraction · |Δθ|)² per step besides V M Vᵀ, for what turns
+  // add beyond the wheels' slip (scrub, a baseline that is not one number).
+  // 0 (off) by default: no gain measured in the sweep (docs/slam.md).
+  double rotation_noise_fraction = 0.0;
+  // A line becomes a landmark only when its inverse-model covariance (robot
+  // and measurement parts) is within these σ: otherwise it is rejected and
+  // counted (unconstrained_rejected); a later view initialises it. Off by
+  // default (infinite): measured in docs/slam.md, it removes the sweep's
+  // spurious far-view landmarks but leaves thesis-3.5 lines unmapped.
+  double init_max_sigma_rho_m = std::numeric_limits<double>::infinity();
+  double init_max_sigma_alpha_rad = std::numeric_limits<double>::infinity();
   int max_landmarks = kMaxLandmarks;  // <= kMaxLandmarks; lets a test fill the state quickly
 };
 
@@ -70,12 +83,13 @@ struct LineMeasurement {
 enum class PredictStatus { kOk, kRejectedNonFinite };
 
 enum class LineOutcome {
-  kUpdated,            // associated with a landmark and fused (Eq. 3.3, Joseph form)
-  kNewLandmark,        // appended to the state
-  kRejectedStateFull,  // a new line but the state holds max_landmarks
-  kRejectedAmbiguous,  // near a landmark in F (§3.3.3) but outside the Mahalanobis gate
-  kRejectedDuplicate,  // a second line of this frame matched an already updated landmark
-  kRejectedInvalid,    // non-finite values or a covariance that is not positive definite
+  kUpdated,                // associated with a landmark and fused (Eq. 3.3, Joseph form)
+  kNewLandmark,            // appended to the state
+  kRejectedStateFull,      // a new line but the state holds max_landmarks
+  kRejectedAmbiguous,      // near a landmark in F (§3.3.3) but outside the Mahalanobis gate
+  kRejectedDuplicate,      // a second line of this frame matched an already updated landmark
+  kRejectedInvalid,        // non-finite values or a covariance that is not positive definite
+  kRejectedUnconstrained,  // a new line whose landmark covariance exceeds init_max_sigma_*
 };
 
 struct EkfSlamCounters {
@@ -87,6 +101,7 @@ struct EkfSlamCounters {
   std::uint64_t ambiguous_rejected = 0;
   std::uint64_t duplicates_rejected = 0;
   std::uint64_t invalid_measurements = 0;
+  std::uint64_t unconstrained_rejected = 0;  // new lines too uncertain to initialise a landmark
   // Σ of the normalised innovation squared νᵀ S⁻¹ ν of the updates (NIS, 2 dof):
   // nis_sum / updates is the mean NIS. Gated at mahalanobis_gate, so its
   // expected value for a consistent filter is that of a χ²₂ truncated at the
@@ -140,6 +155,7 @@ class EkfSlam {
                       Eigen::Matrix2d& S) const noexcept;
   void update(int i, const Eigen::Vector2d& nu, const SensorJacobian& H, const Eigen::Matrix2d& S,
               const Eigen::Matrix2d& Q) noexcept;
+  bool constrained(const LineMeasurement& z) const noexcept;  // the new landmark's σ within init_max_sigma_*
   void add_landmark(const LineMeasurement& z) noexcept;
   void symmetrize() noexcept;
 

@@ -11,7 +11,8 @@
 //                                          χ² band (estimation/consistency.hpp);
 //                                          null where no NEES was computed
 //   association {updates, new, ambiguous, rejected, rejected_state_full,
-//                rejected_duplicate, rejected_invalid}   EkfSlam's counters
+//                rejected_duplicate, rejected_invalid, rejected_unconstrained}
+//                                          EkfSlam's counters
 //
 // Plain data and a writer: not real-time code (the writer allocates).
 #pragma once
@@ -40,7 +41,10 @@ struct SlamMapFigures {
   std::uint64_t rejected_state_full = 0;
   std::uint64_t rejected_duplicate = 0;
   std::uint64_t rejected_invalid = 0;
-  std::uint64_t rejected() const noexcept { return rejected_state_full + rejected_duplicate + rejected_invalid; }
+  std::uint64_t rejected_unconstrained = 0;
+  std::uint64_t rejected() const noexcept {
+    return rejected_state_full + rejected_duplicate + rejected_invalid + rejected_unconstrained;
+  }
 };
 
 // Writes the keys above into the object `j` is in (NaN → null).

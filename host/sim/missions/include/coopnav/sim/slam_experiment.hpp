@@ -57,9 +57,10 @@ struct ExperimentResult {
   bool stopped_early = false;  // `stop` was set: the steps are the iterations done
   int iterations_planned = 0;
   std::vector<StepRecord> steps;
-  std::vector<LandmarkResult> landmarks;  // one per true floor line
-  int spurious_landmarks = 0;             // landmarks within kSpuriousRhoM / kSpuriousAlphaRad of no true line
-  double max_rho_error_m = 0.0;           // over the lines found in the map; NaN when none was
+  std::vector<LandmarkResult> landmarks;           // one per true floor line
+  std::vector<estimation::Line2D> spurious_world;  // those landmarks, corrected into the world
+  int spurious_landmarks = 0;                      // landmarks within kSpuriousRhoM / kSpuriousAlphaRad of no true line
+  double max_rho_error_m = 0.0;                    // over the lines found in the map; NaN when none was
   double max_alpha_error_rad = 0.0;
   int lines_unobserved = 0;           // true lines never in the camera's view (and not in the map)
   int lines_missed = 0;               // true lines in view at some step but not in the map

@@ -64,7 +64,9 @@ struct SweepRow {
   std::uint64_t updates = 0, new_landmarks = 0, ambiguous = 0, rejected = 0;  // summed over runs
 };
 
-// Runs one point over seeds first_seed .. first_seed + runs - 1 (texture camera).
-SweepRow run_sweep_point(const SweepPoint& p, int runs, std::uint32_t first_seed = 1);
+// Runs one point over seeds first_seed .. first_seed + runs - 1 (texture
+// camera); `filter` carries the options of `coopnav slam` (turn noise, init σ).
+SweepRow run_sweep_point(const SweepPoint& p, int runs, std::uint32_t first_seed = 1,
+                         const FilterSpec* filter = nullptr);
 
 }  // namespace coopnav::sim

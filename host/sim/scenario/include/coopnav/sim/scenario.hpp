@@ -32,6 +32,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -110,6 +111,11 @@ struct FilterSpec {
   // of each wheel radius and of the baseline; EkfSlamConfig::odometry_param_sigma).
   double calibration_sigma_radius = 0.005;
   double calibration_sigma_baseline = 0.03;
+  // Not read from the file: `coopnav slam --turn-noise / --init-sigma` set
+  // them (EkfSlamConfig's rotation_noise_fraction, init_max_sigma_*; off by default).
+  double rotation_noise_fraction = 0.0;
+  double init_max_sigma_rho_m = std::numeric_limits<double>::infinity();
+  double init_max_sigma_alpha_rad = std::numeric_limits<double>::infinity();
 };
 
 struct Scenario {
