@@ -34,6 +34,7 @@ namespace fs = std::filesystem;
 constexpr const char* kUsage =
     "usage: coopnav slam SCENARIO --out DIR [--seed N] [--camera raycast|texture]\n"
     "       coopnav slam --sweep [--seeds N] [--turn-noise F] [--init-sigma M,DEG]\n"
+    "                    [--unique-gate D2]\n"
     "       coopnav slam --sweep-point K --out DIR [--seed N] [--camera raycast|texture]\n"
     "\n"
     "Runs the EKF-SLAM experiment of the thesis (§3.5) on a simulated floor: the robot\n"
@@ -54,6 +55,8 @@ constexpr const char* kUsage =
     "  --seeds N        runs per sweep point, seeds 1..N (default 3)\n"
     "  --sweep-point K  instead of SCENARIO: the sweep's point K (1..12, the table's '#')\n"
     "  --turn-noise F   extra heading noise, sigma = F x |turn| per step (default 0: off)\n"
+    "  --unique-gate D2 fuse a line outside the gate when its window holds one landmark and\n"
+    "                   d2 <= D2 (default 30; 9.21 = the gate: off)\n"
     "  --init-sigma M,DEG  a line becomes a landmark only when its new covariance is within\n"
     "                   M metres / DEG degrees (default: no limit)\n"
     "\n"
@@ -116,10 +119,12 @@ void print_table(const coopnav::sim::ExperimentResult& r) {
               r.lines_unobserved, r.lines_missed);
   const auto& c = r.counters;
   std::printf(
-      "  landmarks: %d in the map, %d spurious; association: %llu updates, %llu new, %llu ambiguous, %llu "
+      "  landmarks: %d in the map, %d spurious; association: %llu updates (%llu unique), %llu new, %llu ambiguous, "
+      "%llu "
       "rejected (%llu state full, %llu duplicate, %llu invalid, %llu unconstrained)\n",
       r.steps.empty() ? 0 : r.steps.back().landmarks, r.spurious_landmarks, static_cast<unsigned long long>(c.updates),
-      static_cast<unsigned long long>(c.landmarks_added), static_cast<unsigned long long>(c.ambiguous_rejected),
+      static_cast<unsigned long long>(c.unique_updates), static_cast<unsigned long long>(c.landmarks_added),
+      static_cast<unsigned long long>(c.ambiguous_rejected),
       static_cast<unsigned long long>(c.landmarks_rejected + c.duplicates_rejected + c.invalid_measurements +
                                       c.unconstrained_rejected),
       static_cast<unsigned long long>(c.landmarks_rejected), static_cast<unsigned long long>(c.duplicates_rejected),
@@ -239,6 +244,10 @@ void parse_filter_option(std::string_view a, const std::string& v, coopnav::sim:
     f.rotation_noise_fraction = parse_number(v, "--turn-noise");
     return;
   }
+  if (a == "--unique-gate") {
+    f.unique_candidate_gate = parse_number(v, "--unique-gate");
+    return;
+  }
   const std::size_t comma = v.find(',');
   if (comma == std::string::npos) throw std::runtime_error("--init-sigma: expected M,DEG (e.g. 0.01,1)");
   f.init_max_sigma_rho_m = parse_number(v.substr(0, comma), "--init-sigma");
@@ -305,7 +314,7 @@ int slam_main(int argc, char** argv) {
       std::fputs(kUsage, stdout);
       return 0;
     }
-    if (a == "--turn-noise" || a == "--init-sigma") {
+    if (a == "--turn-noise" || a == "--init-sigma" || a == "--unique-gate") {
       if (i + 1 >= argc) throw std::runtime_error(std::string(a) + " needs a value (see 'coopnav slam --help')");
       parse_filter_option(a, argv[++i], options);
       continue;
@@ -347,6 +356,7 @@ int slam_main(int argc, char** argv) {
     sc = coopnav::sim::sweep_scenario(points[k - 1]);
   }
   sc.filter.rotation_noise_fraction = options.rotation_noise_fraction;
+  sc.filter.unique_candidate_gate = options.unique_candidate_gate;
   sc.filter.init_max_sigma_rho_m = options.init_max_sigma_rho_m;
   sc.filter.init_max_sigma_alpha_rad = options.init_max_sigma_alpha_rad;
   const std::uint32_t seed = seed_arg.empty() ? sc.seed : parse_seed(seed_arg);

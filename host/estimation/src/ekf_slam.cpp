@@ -137,6 +137,13 @@ Association EkfSlam::associate(const LineMeasurement& z) const noexcept {
     if (!innovation_for(z, i, nu, H, S)) continue;
     const double d2 = nu.dot(inverse2(S) * nu);  // Mahalanobis gate
     const bool gated = d2 <= config_.mahalanobis_gate;
+    if (in_window) {
+      ++best.window_candidates;
+      if (best.window_best < 0 || d2 < best.window_best_d2) {
+        best.window_best = i;
+        best.window_best_d2 = d2;
+      }
+    }
     best.any_candidate = best.any_candidate || in_window || gated;
     if (gated && (best.landmark < 0 || d2 < best.mahalanobis_sq)) {
       best.landmark = i;
@@ -151,7 +158,12 @@ LineOutcome EkfSlam::process_line(const LineMeasurement& z) noexcept {
     ++counters_.invalid_measurements;
     return LineOutcome::kRejectedInvalid;
   }
-  const Association a = associate(z);
+  Association a = associate(z);
+  if (a.landmark < 0 && a.window_candidates == 1 && a.window_best_d2 <= config_.unique_candidate_gate) {
+    a.landmark = a.window_best;  // one landmark in the window: the same line, farther than the gate
+    a.mahalanobis_sq = a.window_best_d2;
+    if (!updated_this_frame_[static_cast<std::size_t>(a.landmark)]) ++counters_.unique_updates;
+  }
   if (a.landmark >= 0) {
     if (updated_this_frame_[static_cast<std::size_t>(a.landmark)]) {
       ++counters_.duplicates_rejected;

@@ -28,6 +28,7 @@ void write_slam_map_keys(JsonWriter& j, const SlamMapFigures& f) {
   }
   j.key("association").begin_object();
   j.key("updates").value(integer(f.updates));
+  j.key("updates_unique").value(integer(f.updates_unique));
   j.key("new").value(integer(f.new_landmarks));
   j.key("ambiguous").value(integer(f.ambiguous));
   j.key("rejected").value(integer(f.rejected()));

@@ -331,3 +331,45 @@ TEST(EkfSlam, TurnNoiseGrowsTheHeadingVarianceOnTurnsOnly) {
   const double extra = noisy->pose_covariance()(2, 2) - plain->pose_covariance()(2, 2);
   DOUBLES_EQUAL(std::pow(0.02 * deg_to_rad(30.0), 2), extra, 1e-9);
 }
+
+TEST(EkfSlam, ALineWithOneLandmarkInItsWindowIsFusedWithinTheLooserGateOnly) {
+  EkfSlamConfig c = make_config();
+  CHECK(c.unique_candidate_gate > c.mahalanobis_gate);
+  const auto z_off = [](double sigmas) {
+    LineMeasurement z = perfect_measurement({0, 0, 0}, {1.0, 0.0});
+    z.line.rho_m += sigmas * 0.005;
+    return z;
+  };
+  {
+    auto f = make_filter(c);
+    f->begin_frame();
+    f->process_line(perfect_measurement({0, 0, 0}, {1.0, 0.0}));
+    // ~3.5 σ of S (σ² = Q + the landmark's ≈ 2 Q): d² ≈ 12, outside 9.21, inside 30.
+    f->begin_frame();
+    CHECK(f->process_line(z_off(3.5 * std::sqrt(2.0))) == LineOutcome::kUpdated);
+    LONGS_EQUAL(1, f->counters().unique_updates);
+    LONGS_EQUAL(0, f->counters().ambiguous_rejected);
+  }
+  {
+    c.unique_candidate_gate = c.mahalanobis_gate;  // off: the same line is rejected
+    auto f = make_filter(c);
+    f->begin_frame();
+    f->process_line(perfect_measurement({0, 0, 0}, {1.0, 0.0}));
+    f->begin_frame();
+    CHECK(f->process_line(z_off(3.5 * std::sqrt(2.0))) == LineOutcome::kRejectedAmbiguous);
+  }
+  {
+    // Two landmarks 0.3 m apart, a coarse line half-way (σρ 4 cm: d² ≈ 14 to
+    // each, inside 30): both are in its window, an ambiguity of identity, rejected.
+    auto f = make_filter(make_config());
+    f->begin_frame();
+    f->process_line(perfect_measurement({0, 0, 0}, {1.0, 0.0}));
+    f->process_line(perfect_measurement({0, 0, 0}, {1.3, 0.0}));
+    LONGS_EQUAL(2, f->landmark_count());
+    f->begin_frame();
+    LineMeasurement z = perfect_measurement({0, 0, 0}, {1.15, 0.0});
+    z.covariance(0, 0) = 0.04 * 0.04;
+    CHECK(f->process_line(z) == LineOutcome::kRejectedAmbiguous);
+    LONGS_EQUAL(0, f->counters().unique_updates);
+  }
+}

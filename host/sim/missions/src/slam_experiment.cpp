@@ -62,6 +62,7 @@ estimation::EkfSlamConfig filter_config(const Scenario& s) {
   c.odometry_param_sigma = {sr, sr, sb};
   c.initial_pose = {0.0, 0.0, 0.0};
   c.rotation_noise_fraction = s.filter.rotation_noise_fraction;
+  c.unique_candidate_gate = s.filter.unique_candidate_gate;
   c.init_max_sigma_rho_m = s.filter.init_max_sigma_rho_m;
   c.init_max_sigma_alpha_rad = s.filter.init_max_sigma_alpha_rad;
   const double sxy = s.filter.initial_sigma_xy_m, syaw = s.filter.initial_sigma_yaw_rad;
@@ -242,6 +243,7 @@ telemetry::SlamMapFigures map_figures(const ExperimentResult& map, const estimat
   f.lines_missed = map.lines_missed;
   f.spurious_landmarks = map.spurious_landmarks;
   f.updates = c.updates;
+  f.updates_unique = c.unique_updates;
   f.new_landmarks = c.landmarks_added;
   f.ambiguous = c.ambiguous_rejected;
   f.rejected_state_full = c.landmarks_rejected;

@@ -112,6 +112,7 @@ SweepRow run_sweep_point(const SweepPoint& p, int runs, std::uint32_t first_seed
   Scenario sc = sweep_scenario(p);
   if (filter != nullptr) {
     sc.filter.rotation_noise_fraction = filter->rotation_noise_fraction;
+    sc.filter.unique_candidate_gate = filter->unique_candidate_gate;
     sc.filter.init_max_sigma_rho_m = filter->init_max_sigma_rho_m;
     sc.filter.init_max_sigma_alpha_rad = filter->init_max_sigma_alpha_rad;
   }

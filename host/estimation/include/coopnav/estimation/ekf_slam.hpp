@@ -46,6 +46,8 @@ inline constexpr int kMaxStateDim = kFirstLandmarkOffset + kLandmarkDim * kMaxLa
 
 // 99 % quantile of χ² with 2 degrees of freedom: the Mahalanobis gate.
 inline constexpr double kChi2Gate2Dof99 = 9.2103;
+// The looser gate for a line with a single landmark in its window (EkfSlamConfig).
+inline constexpr double kUniqueCandidateGate = 30.0;
 
 struct EkfSlamConfig {
   DiffDriveGeometry geometry;    // nominal geometry (what the filter believes)
@@ -65,6 +67,13 @@ struct EkfSlamConfig {
   // add beyond the wheels' slip (scrub, a baseline that is not one number).
   // 0 (off) by default: no gain measured in the sweep (docs/slam.md).
   double rotation_noise_fraction = 0.0;
+  // An ambiguous line (outside the gate) whose §3.3.3 window holds exactly
+  // one landmark is fused with it when its d² is within this looser gate (on
+  // a tile floor the spacing exceeds the window, so one candidate is not an
+  // ambiguity of identity, only of size: rejecting it leaves the error that
+  // pushed it out of the gate uncorrected). mahalanobis_gate: off. The
+  // sweep's measurement (docs/slam.md): 20 -> 12 goal misses at 30, 14 at 60.
+  double unique_candidate_gate = kUniqueCandidateGate;
   // A line becomes a landmark only when its inverse-model covariance (robot
   // and measurement parts) is within these σ: otherwise it is rejected and
   // counted (unconstrained_rejected); a later view initialises it. Off by
@@ -102,6 +111,7 @@ struct EkfSlamCounters {
   std::uint64_t duplicates_rejected = 0;
   std::uint64_t invalid_measurements = 0;
   std::uint64_t unconstrained_rejected = 0;  // new lines too uncertain to initialise a landmark
+  std::uint64_t unique_updates = 0;          // of `updates`: through unique_candidate_gate
   // Σ of the normalised innovation squared νᵀ S⁻¹ ν of the updates (NIS, 2 dof):
   // nis_sum / updates is the mean NIS. Gated at mahalanobis_gate, so its
   // expected value for a consistent filter is that of a χ²₂ truncated at the
@@ -113,6 +123,9 @@ struct Association {
   int landmark = -1;            // index, or -1 when none passed the gate
   double mahalanobis_sq = 0.0;  // of the chosen landmark
   bool any_candidate = false;   // some landmark was inside the §3.3.3 window or the gate
+  int window_candidates = 0;    // landmarks inside the §3.3.3 window
+  int window_best = -1;         // the one of them with the smallest d²
+  double window_best_d2 = 0.0;
 };
 
 class EkfSlam {

@@ -10,7 +10,7 @@
 //   nees_mean, nees_band_95 [low, high]    time-averaged robot-pose NEES and its
 //                                          χ² band (estimation/consistency.hpp);
 //                                          null where no NEES was computed
-//   association {updates, new, ambiguous, rejected, rejected_state_full,
+//   association {updates, updates_unique, new, ambiguous, rejected, rejected_state_full,
 //                rejected_duplicate, rejected_invalid, rejected_unconstrained}
 //                                          EkfSlam's counters
 //
@@ -36,6 +36,7 @@ struct SlamMapFigures {
   double nees_band_low = std::numeric_limits<double>::quiet_NaN();
   double nees_band_high = std::numeric_limits<double>::quiet_NaN();
   std::uint64_t updates = 0;
+  std::uint64_t updates_unique = 0;  // of updates: one landmark in the window, the looser gate
   std::uint64_t new_landmarks = 0;
   std::uint64_t ambiguous = 0;
   std::uint64_t rejected_state_full = 0;

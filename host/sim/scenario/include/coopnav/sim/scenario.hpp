@@ -111,9 +111,10 @@ struct FilterSpec {
   // of each wheel radius and of the baseline; EkfSlamConfig::odometry_param_sigma).
   double calibration_sigma_radius = 0.005;
   double calibration_sigma_baseline = 0.03;
-  // Not read from the file: `coopnav slam --turn-noise / --init-sigma` set
+  // Not read from the file: `coopnav slam --turn-noise / --init-sigma / --unique-gate` set
   // them (EkfSlamConfig's rotation_noise_fraction, init_max_sigma_*; off by default).
   double rotation_noise_fraction = 0.0;
+  double unique_candidate_gate = 30.0;  // estimation::kUniqueCandidateGate; 9.2103 (the gate): off
   double init_max_sigma_rho_m = std::numeric_limits<double>::infinity();
   double init_max_sigma_alpha_rad = std::numeric_limits<double>::infinity();
 };
