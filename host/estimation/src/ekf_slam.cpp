@@ -85,7 +85,9 @@ PredictStatus EkfSlam::predict(const WheelIncrement& u) noexcept {
   Eigen::Matrix<double, 3, kFirstLandmarkOffset> A;
   A << G, Gc;
   rows_.leftCols(n).noalias() = A.lazyProduct(sigma_.topLeftCorner(kFirstLandmarkOffset, n));
-  const Eigen::Matrix3d sigma_rr = rows_.leftCols<kFirstLandmarkOffset>() * A.transpose() + V * M * V.transpose();
+  Eigen::Matrix3d sigma_rr = rows_.leftCols<kFirstLandmarkOffset>() * A.transpose() + V * M * V.transpose();
+  const double turn_sigma = config_.rotation_noise_fraction * std::abs(wrap_angle(after.yaw_rad - before.yaw_rad));
+  sigma_rr(2, 2) += turn_sigma * turn_sigma;
   const int m = n - kRobotStateDim;
   sigma_.block(0, kRobotStateDim, 3, m) = rows_.middleCols(kRobotStateDim, m);
   sigma_.block(kRobotStateDim, 0, m, 3) = rows_.middleCols(kRobotStateDim, m).transpose();
@@ -135,6 +137,13 @@ Association EkfSlam::associate(const LineMeasurement& z) const noexcept {
     if (!innovation_for(z, i, nu, H, S)) continue;
     const double d2 = nu.dot(inverse2(S) * nu);  // Mahalanobis gate
     const bool gated = d2 <= config_.mahalanobis_gate;
+    if (in_window) {
+      ++best.window_candidates;
+      if (best.window_best < 0 || d2 < best.window_best_d2) {
+        best.window_best = i;
+        best.window_best_d2 = d2;
+      }
+    }
     best.any_candidate = best.any_candidate || in_window || gated;
     if (gated && (best.landmark < 0 || d2 < best.mahalanobis_sq)) {
       best.landmark = i;
@@ -149,7 +158,12 @@ LineOutcome EkfSlam::process_line(const LineMeasurement& z) noexcept {
     ++counters_.invalid_measurements;
     return LineOutcome::kRejectedInvalid;
   }
-  const Association a = associate(z);
+  Association a = associate(z);
+  if (a.landmark < 0 && a.window_candidates == 1 && a.window_best_d2 <= config_.unique_candidate_gate) {
+    a.landmark = a.window_best;  // one landmark in the window: the same line, farther than the gate
+    a.mahalanobis_sq = a.window_best_d2;
+    if (!updated_this_frame_[static_cast<std::size_t>(a.landmark)]) ++counters_.unique_updates;
+  }
   if (a.landmark >= 0) {
     if (updated_this_frame_[static_cast<std::size_t>(a.landmark)]) {
       ++counters_.duplicates_rejected;
@@ -162,11 +176,16 @@ LineOutcome EkfSlam::process_line(const LineMeasurement& z) noexcept {
     update(a.landmark, nu, H, S, z.covariance);
     updated_this_frame_[static_cast<std::size_t>(a.landmark)] = true;
     ++counters_.updates;
+    counters_.nis_sum += a.mahalanobis_sq;
     return LineOutcome::kUpdated;
   }
   if (a.any_candidate) {
     ++counters_.ambiguous_rejected;
     return LineOutcome::kRejectedAmbiguous;
+  }
+  if (!constrained(z)) {
+    ++counters_.unconstrained_rejected;
+    return LineOutcome::kRejectedUnconstrained;
   }
   if (landmark_count_ >= config_.max_landmarks) {
     ++counters_.landmarks_rejected;
@@ -203,6 +222,16 @@ void EkfSlam::update(int i, const Eigen::Vector2d& nu, const SensorJacobian& H, 
   ph.noalias() = gain.lazyProduct(Q);  // reuse: K Q
   sigma.noalias() += ph.lazyProduct(gain.transpose());
   symmetrize();
+}
+
+bool EkfSlam::constrained(const LineMeasurement& z) const noexcept {
+  const Pose2D p = pose();
+  const InverseJacobian J = jacobian_inverse(p, z.line);
+  const Eigen::Matrix3d srr = sigma_.topLeftCorner<3, 3>();
+  const Eigen::Matrix2d P =
+      J.pose * srr * J.pose.transpose() + J.measurement * z.covariance * J.measurement.transpose();
+  return P(0, 0) <= config_.init_max_sigma_rho_m * config_.init_max_sigma_rho_m &&
+         P(1, 1) <= config_.init_max_sigma_alpha_rad * config_.init_max_sigma_alpha_rad;
 }
 
 void EkfSlam::add_landmark(const LineMeasurement& z) noexcept {

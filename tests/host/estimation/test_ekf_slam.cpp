@@ -140,6 +140,17 @@ TEST(EkfSlam, ReobservationUpdatesTheLandmarkAndShrinksItsCovariance) {
   CHECK(f->landmark_covariance(0)(0, 0) < var_before);
   LONGS_EQUAL(1, f->landmark_count());
   LONGS_EQUAL(1, f->counters().updates);
+  // The update's NIS is counted (a perfect measurement: small, inside the gate).
+  CHECK(f->counters().nis_sum >= 0.0);
+  CHECK(f->counters().nis_sum < kChi2Gate2Dof99);
+  // A measurement 2 σ off in ρ adds about 4 / (1 + prior share) to the NIS sum.
+  const double before = f->counters().nis_sum;
+  f->predict(forward(0.0));
+  f->begin_frame();
+  LineMeasurement z = perfect_measurement({0.10, 0.0, 0.0}, world);
+  z.line.rho_m += 2.0 * 0.005;
+  CHECK(f->process_line(z) == LineOutcome::kUpdated);
+  CHECK(f->counters().nis_sum - before > 1.5);
 }
 
 TEST(EkfSlam, AssociationPicksTheMatchingLineOfAGrid) {
@@ -288,4 +299,77 @@ TEST(EkfSlam, CovarianceStaysSymmetricPositiveDefiniteOver100000Steps) {
   DOUBLES_EQUAL(truth.x_m, f->pose().x_m, 0.05);
   DOUBLES_EQUAL(truth.y_m, f->pose().y_m, 0.05);
   DOUBLES_EQUAL(0.0, wrap_angle(truth.yaw_rad - f->pose().yaw_rad), deg_to_rad(2.0));
+}
+
+TEST(EkfSlam, AnUnconstrainedNewLineIsRejectedAndCountedUntilAPreciseViewArrives) {
+  EkfSlamConfig c = make_config();
+  c.init_max_sigma_rho_m = 0.01;
+  c.init_max_sigma_alpha_rad = deg_to_rad(1.0);
+  auto f = make_filter(c);
+  const Line2D world{0.6, deg_to_rad(90.0)};
+  LineMeasurement weak = perfect_measurement({0.0, 0.0, 0.0}, world);
+  weak.covariance = Eigen::Vector2d(0.02 * 0.02, deg_to_rad(3.0) * deg_to_rad(3.0)).asDiagonal();
+  f->begin_frame();
+  CHECK(f->process_line(weak) == LineOutcome::kRejectedUnconstrained);
+  LONGS_EQUAL(0, f->landmark_count());
+  LONGS_EQUAL(1, f->counters().unconstrained_rejected);
+  f->begin_frame();
+  CHECK(f->process_line(perfect_measurement({0.0, 0.0, 0.0}, world)) == LineOutcome::kNewLandmark);
+  LONGS_EQUAL(1, f->landmark_count());
+}
+
+TEST(EkfSlam, TurnNoiseGrowsTheHeadingVarianceOnTurnsOnly) {
+  EkfSlamConfig c = make_config();
+  auto plain = make_filter(c);
+  c.rotation_noise_fraction = 0.02;
+  auto noisy = make_filter(c);
+  plain->predict(forward(0.1));
+  noisy->predict(forward(0.1));
+  DOUBLES_EQUAL(plain->pose_covariance()(2, 2), noisy->pose_covariance()(2, 2), 1e-18);
+  plain->predict(turn(deg_to_rad(30.0)));
+  noisy->predict(turn(deg_to_rad(30.0)));
+  const double extra = noisy->pose_covariance()(2, 2) - plain->pose_covariance()(2, 2);
+  DOUBLES_EQUAL(std::pow(0.02 * deg_to_rad(30.0), 2), extra, 1e-9);
+}
+
+TEST(EkfSlam, ALineWithOneLandmarkInItsWindowIsFusedWithinTheLooserGateOnly) {
+  EkfSlamConfig c = make_config();
+  CHECK(c.unique_candidate_gate > c.mahalanobis_gate);
+  const auto z_off = [](double sigmas) {
+    LineMeasurement z = perfect_measurement({0, 0, 0}, {1.0, 0.0});
+    z.line.rho_m += sigmas * 0.005;
+    return z;
+  };
+  {
+    auto f = make_filter(c);
+    f->begin_frame();
+    f->process_line(perfect_measurement({0, 0, 0}, {1.0, 0.0}));
+    // ~3.5 σ of S (σ² = Q + the landmark's ≈ 2 Q): d² ≈ 12, outside 9.21, inside 30.
+    f->begin_frame();
+    CHECK(f->process_line(z_off(3.5 * std::sqrt(2.0))) == LineOutcome::kUpdated);
+    LONGS_EQUAL(1, f->counters().unique_updates);
+    LONGS_EQUAL(0, f->counters().ambiguous_rejected);
+  }
+  {
+    c.unique_candidate_gate = c.mahalanobis_gate;  // off: the same line is rejected
+    auto f = make_filter(c);
+    f->begin_frame();
+    f->process_line(perfect_measurement({0, 0, 0}, {1.0, 0.0}));
+    f->begin_frame();
+    CHECK(f->process_line(z_off(3.5 * std::sqrt(2.0))) == LineOutcome::kRejectedAmbiguous);
+  }
+  {
+    // Two landmarks 0.3 m apart, a coarse line half-way (σρ 4 cm: d² ≈ 14 to
+    // each, inside 30): both are in its window, an ambiguity of identity, rejected.
+    auto f = make_filter(make_config());
+    f->begin_frame();
+    f->process_line(perfect_measurement({0, 0, 0}, {1.0, 0.0}));
+    f->process_line(perfect_measurement({0, 0, 0}, {1.3, 0.0}));
+    LONGS_EQUAL(2, f->landmark_count());
+    f->begin_frame();
+    LineMeasurement z = perfect_measurement({0, 0, 0}, {1.15, 0.0});
+    z.covariance(0, 0) = 0.04 * 0.04;
+    CHECK(f->process_line(z) == LineOutcome::kRejectedAmbiguous);
+    LONGS_EQUAL(0, f->counters().unique_updates);
+  }
 }
