@@ -28,13 +28,28 @@ using namespace coopnav::pose;
 
 namespace {
 
-constexpr int kViews = 5000;
-constexpr int kTimingRepeats = 20;
+// 20000 views: the two solvers' figures differ by less than 1 % where both
+// choose the same branch, and with 5000 views the sampling noise of a
+// percentile was of that order (ratios 0.986-1.023 over view sets).
+constexpr int kViews = 20000;
+constexpr int kTimingViews = 2000;  // the first views, timed
+constexpr int kTimingRepeats = 20;  // solvers alternated per repeat, so a change of the machine's load hits all
 
 struct View {
   Eigen::Isometry3d T_true;
   std::array<Eigen::Vector2d, 4> px;
+  // A prediction of the pose, as a tracker would give it: the truth turned by
+  // kPreviousAngleDeg about a random axis and moved kPreviousOffset_m.
+  Eigen::Isometry3d T_previous;
 };
+
+constexpr double kPreviousAngleDeg = 5.0;
+constexpr double kPreviousOffset_m = 0.05;
+
+Eigen::Vector3d random_unit(std::mt19937& rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  return Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
+}
 
 // The marker 1..3 m away, anywhere in a 640x480 image, facing the camera within 60°.
 std::vector<View> make_views(const CameraIntrinsics& k, const ModelPoints& model, double sigma_px, std::mt19937& rng) {
@@ -57,6 +72,10 @@ std::vector<View> make_views(const CameraIntrinsics& k, const ModelPoints& model
       ok = project(k, v.T_true * model[i], v.px[i]);
       v.px[i] += Eigen::Vector2d(noise(rng), noise(rng));
     }
+    v.T_previous = v.T_true;
+    v.T_previous.linear() =
+        Eigen::AngleAxisd(deg_to_rad(kPreviousAngleDeg), random_unit(rng)).toRotationMatrix() * v.T_true.linear();
+    v.T_previous.translation() += kPreviousOffset_m * random_unit(rng);
     if (ok) views.push_back(v);
   }
   return views;
@@ -83,21 +102,31 @@ ImagePoints normalised(const CameraIntrinsics& k, const std::array<Eigen::Vector
   return x;
 }
 
-template <typename Solve>
-double time_per_call_us(const std::vector<View>& views, Solve&& solve) {
-  const auto t0 = std::chrono::steady_clock::now();
+// Microseconds per call of each solver over the first kTimingViews views,
+// the solvers alternated per repeat.
+template <typename... Solve>
+std::array<double, sizeof...(Solve)> time_per_call_us(const std::vector<View>& views, Solve&&... solve) {
+  std::array<double, sizeof...(Solve)> us{};
+  const std::size_t n = std::min(views.size(), static_cast<std::size_t>(kTimingViews));
   for (int r = 0; r < kTimingRepeats; ++r) {
-    for (const View& v : views) solve(v);
+    std::size_t s = 0;
+    (
+        [&] {
+          const auto t0 = std::chrono::steady_clock::now();
+          for (std::size_t i = 0; i < n; ++i) solve(views[i]);
+          const auto t1 = std::chrono::steady_clock::now();
+          us[s++] += std::chrono::duration<double, std::micro>(t1 - t0).count();
+        }(),
+        ...);
   }
-  const auto t1 = std::chrono::steady_clock::now();
-  return std::chrono::duration<double, std::micro>(t1 - t0).count() /
-         (kTimingRepeats * static_cast<double>(views.size()));
+  for (double& u : us) u /= kTimingRepeats * static_cast<double>(n);
+  return us;
 }
 
 // The goal rows: value / IPPE's for each figure, and whether each is <= 1.
-bool print_ratios(const Errors& e, const Errors& ref, double us, double us_ref) {
+bool print_ratios(const char* name, const Errors& e, const Errors& ref, double us, double us_ref) {
   bool ok = true;
-  std::printf("  two-branch / IPPE      ");
+  std::printf("  %-22s ", name);
   const double qs[] = {0.5, 0.9, 0.99};
   const char* names[] = {"median", "p90", "p99"};
   for (int m = 0; m < 2; ++m) {
@@ -140,13 +169,13 @@ int main() {
 
   std::printf("P4P on %d noisy views of a 0.20 x 0.16 m rhombus, 1..3 m, 640x480, f = 600 px\n", kViews);
   std::mt19937 rng(42);
-  bool goals_met = true;
+  bool goals_met = true, goals_previous_met = true;
   for (const double sigma : {0.5, 1.0}) {
     const std::vector<View> views = make_views(k, model, sigma, rng);
     PlanarPoseConfig planar_config;
     planar_config.vertex_sigma = sigma / k.fx;
-    Errors kamata, refined, planar, ippe;
-    PlanarPoseCounters counters;
+    Errors kamata, refined, planar, planar_previous, ippe;
+    PlanarPoseCounters counters, counters_previous;
     for (const View& v : views) {
       const ImagePoints x = normalised(k, v.px);
       Eigen::Isometry3d T;
@@ -163,6 +192,11 @@ int main() {
         planar.add(pr.T_camera_marker, v.T_true);
       } else {
         ++planar.failures;
+      }
+      if (solve_planar_pose(model, x, &v.T_previous, planar_config, pr, &counters_previous) == PlanarPoseStatus::kOk) {
+        planar_previous.add(pr.T_camera_marker, v.T_true);
+      } else {
+        ++planar_previous.failures;
       }
       std::vector<cv::Point2d> image;
       for (const auto& p : v.px) image.emplace_back(p.x(), p.y());
@@ -181,42 +215,51 @@ int main() {
       ippe.add(Tc, v.T_true);
     }
     volatile double sink = 0.0;
-    const double us_kamata = time_per_call_us(views, [&](const View& v) {
-      Eigen::Isometry3d T;
-      solve_kamata_p4p(model, normalised(k, v.px), T);
-      sink = sink + T.translation().z();
-    });
-    const double us_refined = time_per_call_us(views, [&](const View& v) {
-      Eigen::Isometry3d T;
-      const ImagePoints x = normalised(k, v.px);
-      if (solve_kamata_p4p(model, x, T) == P4PStatus::kOk) refine_pose_gauss_newton(model, x, T);
-      sink = sink + T.translation().z();
-    });
-    const double us_planar = time_per_call_us(views, [&](const View& v) {
-      PlanarPoseResult pr;
-      solve_planar_pose(model, normalised(k, v.px), nullptr, planar_config, pr);
-      sink = sink + pr.T_camera_marker.translation().z();
-    });
     std::vector<cv::Point2d> image(4);
-    const double us_ippe = time_per_call_us(views, [&](const View& v) {
-      for (std::size_t i = 0; i < 4; ++i) image[i] = cv::Point2d(v.px[i].x(), v.px[i].y());
-      cv::Vec3d rvec, tvec;
-      cv::solvePnP(object, image, K, cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_IPPE);
-      sink = sink + tvec[2];
-    });
+    const auto us = time_per_call_us(
+        views,
+        [&](const View& v) {
+          Eigen::Isometry3d T;
+          solve_kamata_p4p(model, normalised(k, v.px), T);
+          sink = sink + T.translation().z();
+        },
+        [&](const View& v) {
+          Eigen::Isometry3d T;
+          const ImagePoints x = normalised(k, v.px);
+          if (solve_kamata_p4p(model, x, T) == P4PStatus::kOk) refine_pose_gauss_newton(model, x, T);
+          sink = sink + T.translation().z();
+        },
+        [&](const View& v) {
+          PlanarPoseResult pr;
+          solve_planar_pose(model, normalised(k, v.px), nullptr, planar_config, pr);
+          sink = sink + pr.T_camera_marker.translation().z();
+        },
+        [&](const View& v) {
+          for (std::size_t i = 0; i < 4; ++i) image[i] = cv::Point2d(v.px[i].x(), v.px[i].y());
+          cv::Vec3d rvec, tvec;
+          cv::solvePnP(object, image, K, cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_IPPE);
+          sink = sink + tvec[2];
+        });
+    const double us_kamata = us[0], us_refined = us[1], us_planar = us[2], us_ippe = us[3];
     std::printf("\n sigma = %.1f px\n", sigma);
     print_row("Kamata", kamata, us_kamata);
     print_row("Kamata + Gauss-Newton", refined, us_refined);
     print_row("Kamata + two-branch", planar, us_planar);
+    print_row("two-branch, previous", planar_previous, us_planar);
     print_row("cv::solvePnP IPPE", ippe, us_ippe);
-    goals_met = print_ratios(planar, ippe, us_planar, us_ippe) && goals_met;
+    goals_met = print_ratios("two-branch / IPPE", planar, ippe, us_planar, us_ippe) && goals_met;
+    goals_previous_met =
+        print_ratios("previous / IPPE", planar_previous, ippe, us_planar, us_ippe) && goals_previous_met;
     std::printf(
         "  two-branch: Kamata's branch not chosen %u, close %u, single minimum %u, started from Kamata's pose %u of "
         "%d\n",
         counters.flipped_chosen, counters.close, counters.single, counters.kamata_seeded, kViews);
+    std::printf("  with a previous pose (%.0f deg, %.0f mm off the truth): decided by it %u of %d\n", kPreviousAngleDeg,
+                1000.0 * kPreviousOffset_m, counters_previous.decided_by_previous, kViews);
     std::printf("  time ratio IPPE / Kamata = %.2f, IPPE / (Kamata + GN) = %.2f\n", us_ippe / us_kamata,
                 us_ippe / us_refined);
   }
-  std::printf("\ngoals %s\n", goals_met ? "met" : "MISSED");
+  std::printf("\ngoals (single frame, no previous pose) %s\n", goals_met ? "met" : "MISSED");
+  std::printf("goals (with a previous pose deciding close choices) %s\n", goals_previous_met ? "met" : "MISSED");
   return goals_met ? 0 : 1;
 }

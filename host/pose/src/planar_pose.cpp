@@ -19,8 +19,8 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 constexpr double kMinDepth_m = 1e-9;
 constexpr double kInitialLambda = 1e-3;
 constexpr double kMaxLambda = 1e8;
-constexpr double kConvergedRelativeDecrease = 1e-6;  // predicted SSR decrease below this fraction: converged
-constexpr double kConvergedStepSq = 1e-20;           // |xi|² below this: converged
+constexpr double kConvergedDecrement = 1e-8;  // Gauss–Newton decrement below this fraction of the SSR: converged
+constexpr double kConvergedStepSq = 1e-20;    // |xi|² below this: converged
 
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) noexcept { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -147,9 +147,13 @@ struct Candidate {
 };
 
 // Levenberg–Marquardt (Marquardt's diagonal scaling) on R <- exp(ω)·R,
-// t <- t + v. Stops when a step's predicted decrease (Gauss–Newton model) is
-// below kConvergedRelativeDecrease of the SSR, or at the cap. On return c.n
-// holds the normal equations at c's pose. Returns iterations used.
+// t <- t + v. Converged when the Gauss–Newton decrement gᵀH⁻¹g — the SSR
+// decrease the *undamped* linear model predicts at the current pose — is
+// below kConvergedDecrement of the SSR, or at the cap. (Testing the damped
+// step's predicted decrease instead stopped early after a rejected step,
+// when the grown damping shrinks the step, up to 0.9 mm short of the minimum
+// in tests/bench/bench_p4p.cpp's views.) On return c.n holds the normal
+// equations at c's pose. Returns iterations used.
 int refine(const ModelPoints& p, const ImagePoints& x, Candidate& c, int max_iterations) noexcept {
   if (!evaluate(p, x, c.R, c.t, c.n)) {
     c.valid = false;
@@ -159,16 +163,22 @@ int refine(const ModelPoints& p, const ImagePoints& x, Candidate& c, int max_ite
   c.valid = true;
   double lambda = kInitialLambda;
   int it = 0;
+  bool moved = true;  // the pose changed since the last convergence test
   Normal trial;
   while (it < max_iterations) {
+    if (moved) {
+      const Eigen::LLT<Matrix6d> llt(c.n.H);
+      if (llt.info() == Eigen::Success) {
+        const double decrement = c.n.g.dot(llt.solve(c.n.g));
+        if (!(decrement > kConvergedDecrement * c.ssr)) break;
+      }
+      moved = false;
+    }
     ++it;
     Matrix6d A = c.n.H;
     A.diagonal() *= 1.0 + lambda;
     const Vector6d xi = -A.llt().solve(c.n.g);
-    if (!xi.allFinite()) break;
-    // Predicted decrease of the linearised model: −(2·gᵀxi + xiᵀ·H·xi).
-    const double predicted = -(2.0 * c.n.g.dot(xi) + xi.dot(c.n.H * xi));
-    if (predicted <= kConvergedRelativeDecrease * c.ssr || xi.squaredNorm() < kConvergedStepSq) break;
+    if (!xi.allFinite() || xi.squaredNorm() < kConvergedStepSq) break;
     const Eigen::Matrix3d R = so3_exp(xi.head<3>()) * c.R;
     const Eigen::Vector3d t = c.t + xi.tail<3>();
     if (evaluate(p, x, R, t, trial) && trial.ssr <= c.ssr) {
@@ -176,6 +186,7 @@ int refine(const ModelPoints& p, const ImagePoints& x, Candidate& c, int max_ite
       c.t = t;
       c.ssr = trial.ssr;
       c.n = trial;
+      moved = true;
       lambda = std::max(lambda * 0.1, 1e-12);
     } else {
       lambda *= 10.0;

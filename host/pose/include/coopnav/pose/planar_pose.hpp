@@ -94,8 +94,8 @@ struct PlanarPoseConfig {
   double close_chi2 = 4.0;
   // Two refined candidates whose rotations differ by less than this are one minimum.
   double distinct_rotation_rad = 0.01;
-  int seed_iterations = 20;  // LM cap for the seed branch's candidate
-  int flip_iterations = 12;  // LM cap for the other candidate
+  int seed_iterations = 30;  // LM cap for the seed branch's candidate
+  int flip_iterations = 30;  // LM cap for the other candidate
   // The candidates of the homography analysis (step 2); off: Kamata's pose and its flip only.
   bool homography_seed = true;
   // Kamata's closed form (step 1); off: the branches are labelled by the first candidate of step 2.
