@@ -72,6 +72,10 @@ navigation:
   sequencer: {reference_speed_m_s: 0.05, curve_step_deg: 30, heading_done_deg: 4}
   position: {kp_distance_1_s: 0.8, ki_distance_1_s2: 0.05, kp_heading_1_s: 2.0, ki_heading_1_s2: 0.1,
              max_speed_m_s: 0.25}
+  # The humanoid's gait (measured: walk 1 m and time it, turn 360 deg on the
+  # spot): the motion model of its pose filter.
+  gait: {walk_speed_m_s: 0.08, backward_speed_m_s: 0.06, turn_rate_deg_s: 20, speed_time_constant_ms: 150,
+         command_latency_ms: 150}
   obstacles:                # axis-aligned boxes on the floor, world frame
     - {x_min_m: 1.5, y_min_m: 0.6, x_max_m: 1.9, y_max_m: 1.0}
 can:

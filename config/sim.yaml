@@ -77,6 +77,10 @@ navigation:
     max_speed_m_s: 0.3
     arrive_radius_m: 0.03
     drive_heading_limit_deg: 70
+  # The humanoid's gait: the motion model of its pose filter. `coopnav sim`
+  # replaces the speeds with the scenario's `humanoid` (an exact calibration).
+  gait: {walk_speed_m_s: 0.08, backward_speed_m_s: 0.06, turn_rate_deg_s: 20, speed_time_constant_ms: 150,
+         command_latency_ms: 150}
 can:
   interface: inprocess      # the simulator's in-process bus (vcan0 with coopnav sim --can vcan0)
   heartbeat_timeout_ms: 300

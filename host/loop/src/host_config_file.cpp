@@ -434,7 +434,7 @@ class Parser {
 
     const YAML::Node m = section(root, "", "navigation", kOpt);
     if (!m) return;
-    keys(m, "navigation", {"humanoid", "follower", "sequencer", "position", "obstacles"});
+    keys(m, "navigation", {"humanoid", "follower", "sequencer", "position", "gait", "obstacles"});
     constexpr double kToDeg = 180.0 / kPi;
 
     if (const YAML::Node h = section(m, "navigation", "humanoid", kOpt)) {  // §4.6, Fig. 4.6
@@ -450,6 +450,22 @@ class Parser {
               "the hysteresis v > v_done keeps the IR command from chattering");
       ordered(h, k, "walk_start_m", p.walk_start_m, "walk_done_m", p.walk_done_m, 1.0,
               "the hysteresis l > l_done keeps the IR command from chattering");
+    }
+
+    if (const YAML::Node g = section(m, "navigation", "gait", kOpt)) {  // the humanoid filter's motion model
+      const std::string k = "navigation.gait";
+      auto& p = s.humanoid_filter.gait;
+      keys(g, k,
+           {"walk_speed_m_s", "backward_speed_m_s", "turn_rate_deg_s", "speed_time_constant_ms", "command_latency_ms"});
+      number(g, k, "walk_speed_m_s", kPositive, kOpt, p.walk_speed_m_s);
+      number(g, k, "backward_speed_m_s", kPositive, kOpt, p.backward_speed_m_s);
+      angle(g, k, "turn_rate_deg_s", open_closed(0.0, 360.0), kOpt, p.turn_rate_rad_s);
+      double tau_ms = p.speed_time_constant_s * 1e3;
+      number(g, k, "speed_time_constant_ms", kNonNegative, kOpt, tau_ms);
+      p.speed_time_constant_s = tau_ms * 1e-3;
+      double latency_ms = p.command_latency_s * 1e3;
+      number(g, k, "command_latency_ms", closed(0.0, 2000.0), kOpt, latency_ms);
+      p.command_latency_s = latency_ms * 1e-3;
     }
 
     if (const YAML::Node f = section(m, "navigation", "follower", kOpt)) {  // §4.7, Fig. 4.8

@@ -62,10 +62,7 @@ pose::HumanoidPoseSetup humanoid_pose_setup(const HostConfig& c) {
   s.marker_mount = c.camera_marker.marker_mount;
   s.marker = c.camera_marker.marker;
   s.vertex_sigma_px = c.camera_marker.vertex_sigma_px;
-  // The loop's marker solver is Kamata + refinement: with the two-branch
-  // solver curve90's map ended 0.148 m off (0.052 m with this one) and the
-  // mission took 8 s longer (docs/pose.md, "Limits").
-  s.solver = pose::MarkerSolver::kKamataRefined;
+  s.solver = pose::MarkerSolver::kTwoBranch;
   return s;
 }
 
@@ -110,7 +107,7 @@ HostLoop::HostLoop(const HostConfig& config, LoopIo io)
       odometry_(ekf_slam_config(config).geometry),
       detector_(std::make_unique<vision::RhombusDetector>()),
       telemetry_(std::make_unique<TelemetryRing>()),
-      pose_setup_(humanoid_pose_setup(config)),
+      humanoid_(humanoid_pose_setup(config), config.navigation.humanoid_filter, config.ir.tracking_lost_stop_ns),
       navigator_(config.navigation.humanoid),
       follower_(config.navigation.follower),
       position_(position_params(config)) {
@@ -140,22 +137,19 @@ void HostLoop::observe_marker(const rt::CameraFrame& frame, std::int64_t now_ns)
   vision::RhombusDetection d;
   if (detector_->detect(frame.image, d) != vision::RhombusStatus::kFound) return;
   ++counters_.marker_found;
-  const coopnav::Pose2D R = slam_->pose();
-  pose::HumanoidPoseEstimate est;
-  // Thesis §4.8: the humanoid in the world through the robot's SLAM pose and the head's angles.
-  if (pose::solve_humanoid_pose(pose_setup_, d.vertices_px, R, boards_.pan_rad(), boards_.tilt_rad(), est) !=
-      pose::HumanoidPoseStatus::kOk) {
-    ++counters_.pose_failures;
-    return;
+  const std::uint64_t alternatives = humanoid_.counters().pose_alternative;
+  switch (humanoid_.observe(d.vertices_px, slam_->pose(), slam_->pose_covariance(), boards_.pan_rad(),
+                            boards_.tilt_rad(), now_ns)) {
+    case MarkerObservation::kNoPose: ++counters_.pose_failures; return;  // the filter coasts
+    case MarkerObservation::kRejected: ++counters_.pose_rejected; break;
+    case MarkerObservation::kTaken: break;
   }
-  humanoid_ = est.world_humanoid;
-  humanoid_known_ = true;
+  counters_.pose_alternative += humanoid_.counters().pose_alternative - alternatives;
   humanoid_fresh_ = true;
-  humanoid_seen_ns_ = now_ns;
 }
 
 double HostLoop::tilt_towards_marker(double distance_m) const noexcept {
-  const double eye_z = pose_setup_.pan_tilt.pivot_robot_m.z() + config_.camera_marker.p_pan_tilt_camera_m.z();
+  const double eye_z = humanoid_.setup().pan_tilt.pivot_robot_m.z() + config_.camera_marker.p_pan_tilt_camera_m.z();
   const double drop = eye_z - config_.camera_marker.marker_mount.centre_height_m;
   return std::clamp(std::atan2(drop, std::max(0.1, distance_m)), -kPanTiltLimitRad, kPanTiltLimitRad);
 }
@@ -179,7 +173,7 @@ void HostLoop::navigate(std::int64_t now_ns, double dt_s, bool ir_up) noexcept {
   const std::int64_t since_start = now_ns - start_ns_;
   const coopnav::Pose2D R = slam_->pose();
   left_cmd_ = right_cmd_ = 0.0;
-  if (!humanoid_known_) {
+  if (!humanoid_.known()) {
     // Searching: stand still, sweep the head; give up after the timeout.
     pan_cmd_rad_ = kSearchPanAmplitudeRad * std::sin(2.0 * kPi * seconds(since_start) / kSearchPanPeriodS);
     tilt_cmd_rad_ = tilt_towards_marker(config_.navigation.follower.distance_m);
@@ -189,20 +183,21 @@ void HostLoop::navigate(std::int64_t now_ns, double dt_s, bool ir_up) noexcept {
       end(MissionOutcome::kAborted, AbortReason::kMarkerNeverFound, now_ns);
     return;
   }
-  const bool tracking = now_ns - humanoid_seen_ns_ <= config_.ir.tracking_lost_stop_ns;
+  const bool tracking = humanoid_.tracking(now_ns);
+  const coopnav::Pose2D H = humanoid_.pose();  // filtered
   const bool robot_ready = follower_.mode() == navigation::FollowerMode::kFollowing && tracking;
   // An IR link that is down means the humanoid obeys nothing: the mission
   // waits (the sequencer is not advanced), the humanoid is treated as stopped.
   navigation::MissionDirective directive;
   directive.humanoid = navigation::HumanoidAction::kStop;
   if (ir_up && tracking) {
-    directive = sequencer_->update(dt_s, humanoid_, robot_ready);
+    directive = sequencer_->update(dt_s, H, robot_ready);
     if (directive.reposition_robot) {
-      follower_.begin_curve_reposition(R, humanoid_, directive.next_step_yaw_rad, directive.final_yaw_rad);
+      follower_.begin_curve_reposition(R, H, directive.next_step_yaw_rad, directive.final_yaw_rad);
     }
   }
   navigation::FollowerOutput fo =
-      follower_.update(R, humanoid_, directive.humanoid == navigation::HumanoidAction::kFollowReference);
+      follower_.update(R, H, directive.humanoid == navigation::HumanoidAction::kFollowReference);
   // A plan that should see the marker from where the robot is, and does not:
   // the motion ends at once (it resumes from following when the marker is back).
   if (fo.mode == navigation::FollowerMode::kRepositioning && fo.marker_expected && !tracking) {
@@ -211,15 +206,15 @@ void HostLoop::navigate(std::int64_t now_ns, double dt_s, bool ir_up) noexcept {
   }
   follower_mode_ = fo.mode;
   pan_cmd_rad_ = std::clamp(fo.pan_rad, -kPanTiltLimitRad, kPanTiltLimitRad);
-  tilt_cmd_rad_ = tilt_towards_marker(std::hypot(humanoid_.x_m - R.x_m, humanoid_.y_m - R.y_m));
+  tilt_cmd_rad_ = tilt_towards_marker(std::hypot(H.x_m - R.x_m, H.y_m - R.y_m));
 
   navigation::NavigatorDecision decision;
   if (!ir_up || !tracking || fo.stop_humanoid || directive.humanoid == navigation::HumanoidAction::kStop) {
     decision = navigator_.stop();
   } else if (directive.humanoid == navigation::HumanoidAction::kTurnTo) {
-    decision = navigator_.turn_to(humanoid_, directive.target_yaw_rad);
+    decision = navigator_.turn_to(H, directive.target_yaw_rad);
   } else {
-    decision = navigator_.update(humanoid_, directive.reference);
+    decision = navigator_.update(H, directive.reference);
   }
   command_humanoid(decision.command);
 
@@ -268,7 +263,9 @@ rt::CycleResult HostLoop::cycle(std::uint64_t index, std::int64_t now_ns) noexce
       ++counters_.floor_frames_too_old;
     }
   }
-  if (const rt::CameraFrame* m = io_.marker_frames.acquire()) observe_marker(*m, now_ns);  // 4.
+  // 4. The humanoid's filter moves under the command in force, then takes the marker's pose.
+  humanoid_.predict(last_command_, dt_s);
+  if (const rt::CameraFrame* m = io_.marker_frames.acquire()) observe_marker(*m, now_ns);
 
   // Safety before navigation.
   const std::int64_t hb_timeout = config_.can.heartbeat_timeout_ns;
@@ -314,9 +311,11 @@ rt::CycleResult HostLoop::cycle(std::uint64_t index, std::int64_t now_ns) noexce
   s.t_ns = now_ns;
   s.cycle = index;
   s.robot = slam_->pose();
-  s.humanoid = humanoid_;
+  s.humanoid = humanoid_.raw();
   s.humanoid_valid = humanoid_fresh_;
-  s.marker_seen_recently = humanoid_known_ && now_ns - humanoid_seen_ns_ <= config_.ir.tracking_lost_stop_ns;
+  s.humanoid_filtered = humanoid_.pose();
+  s.humanoid_filtered_valid = humanoid_.filter().initialised();
+  s.marker_seen_recently = humanoid_.tracking(now_ns);
   s.pan_rad = boards_.pan_rad();
   s.tilt_rad = boards_.tilt_rad();
   s.command = last_command_;

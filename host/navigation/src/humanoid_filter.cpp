@@ -35,10 +35,31 @@ void HumanoidPoseFilter::reset() noexcept {
   consecutive_rejections_ = 0;
   s_.setZero();
   P_.setZero();
+  in_force_ = requested_ = ir::HumanoidCommand::kStop;
+  pending_s_ = 0.0;
 }
 
 void HumanoidPoseFilter::predict(ir::HumanoidCommand command, double dt_s) noexcept {
-  if (!initialised_ || !(dt_s > 0.0) || !std::isfinite(dt_s)) return;
+  if (!(dt_s > 0.0) || !std::isfinite(dt_s)) return;
+  if (command != requested_) {  // a new command: in force after the latency
+    requested_ = command;
+    pending_s_ = config_.gait.command_latency_s;
+  }
+  if (requested_ != in_force_ && pending_s_ < dt_s) {
+    // The step is split where the command takes effect.
+    if (pending_s_ > 0.0) step(in_force_, pending_s_);
+    const double rest = dt_s - std::max(0.0, pending_s_);
+    in_force_ = requested_;
+    pending_s_ = 0.0;
+    if (rest > 0.0) step(in_force_, rest);
+    return;
+  }
+  pending_s_ -= dt_s;
+  step(in_force_, dt_s);
+}
+
+void HumanoidPoseFilter::step(ir::HumanoidCommand command, double dt_s) noexcept {
+  if (!initialised_) return;
   const HumanoidFilterConfig& c = config_;
   const Motion m = motion_of(command, c.gait);
   const double th = s_(2), v = s_(3);

@@ -10,3 +10,9 @@ coopnav_add_test(NAME test_odometry_history
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_odometry_history.cpp
   LIBS coopnav_loop coopnav_allocation_counter coopnav_warnings
   LABELS unit TIMEOUT 60)
+# The loop's humanoid pose path: marker pose, floor pose, gated filter; degenerate vertices.
+coopnav_add_test(NAME test_humanoid_tracker
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_humanoid_tracker.cpp
+  LIBS coopnav_loop coopnav_allocation_counter coopnav_warnings
+  LABELS unit TIMEOUT 60)
+target_include_directories(test_humanoid_tracker PRIVATE ${CMAKE_SOURCE_DIR}/tests/host/pose)

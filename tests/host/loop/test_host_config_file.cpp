@@ -506,3 +506,30 @@ TEST(HostConfigFile, LengthsAndEchoedValuesAreBounded) {
     STRCMP_CONTAINS("/dev/zero: cannot read: larger than 1024 KiB", e.what());
   }
 }
+
+// navigation.gait: the humanoid pose filter's motion model, read with its
+// units; unknown and out-of-range keys are named.
+TEST(HostConfigFile, GaitSectionSetsThePoseFiltersMotionModel) {
+  std::string text = read_text(kSimPath);
+  const std::string from =
+      "gait: {walk_speed_m_s: 0.08, backward_speed_m_s: 0.06, turn_rate_deg_s: 20, "
+      "speed_time_constant_ms: 150,\n         command_latency_ms: 150}";
+  const std::size_t pos = text.find(from);
+  CHECK_TEXT(pos != std::string::npos, "config/sim.yaml has no navigation.gait line");
+  text.replace(pos, from.size(),
+               "gait: {walk_speed_m_s: 0.11, backward_speed_m_s: 0.05, turn_rate_deg_s: 30, speed_time_constant_ms: "
+               "250, command_latency_ms: 120}");
+  const HostConfig c = parse_host_config(text, "sim.yaml");
+  const navigation::HumanoidGait& g = c.navigation.humanoid_filter.gait;
+  DOUBLES_EQUAL(0.11, g.walk_speed_m_s, 1e-15);
+  DOUBLES_EQUAL(0.05, g.backward_speed_m_s, 1e-15);
+  DOUBLES_EQUAL(deg_to_rad(30.0), g.turn_rate_rad_s, 1e-15);
+  DOUBLES_EQUAL(0.25, g.speed_time_constant_s, 1e-15);
+  DOUBLES_EQUAL(0.12, g.command_latency_s, 1e-15);
+  expect_rejected("walk_speed_m_s: 0.08", "walk_speed_m_s: 0", "navigation.gait.walk_speed_m_s", "must be > 0");
+  expect_rejected("turn_rate_deg_s: 20", "turn_rate_deg_s: -20", "navigation.gait.turn_rate_deg_s", "got -20");
+  expect_rejected("command_latency_ms: 150", "command_latency_ms: 5000", "navigation.gait.command_latency_ms",
+                  "got 5000");
+  expect_rejected("speed_time_constant_ms: 150", "speed_time_constant_ms: 150, walk_speed: 1",
+                  "navigation.gait.walk_speed", "unknown key");
+}

@@ -182,3 +182,22 @@ TEST(HumanoidFilter, PredictAndUpdateDoNotAllocate) {
   }
   LONGS_EQUAL(0, allocations.stop().allocations);
 }
+
+// gait.command_latency_s: a command acts that long after predict() first sees
+// it (the step is split where it takes effect); a stop likewise.
+TEST(HumanoidFilter, ACommandTakesEffectAfterTheLatency) {
+  HumanoidFilterConfig c;
+  c.gait.turn_rate_rad_s = 0.35;
+  c.gait.command_latency_s = 0.15;
+  HumanoidPoseFilter f(c);
+  const Pose2D start{0.0, 0.0, 0.0};
+  f.update(start, measurement_covariance());
+  for (int i = 0; i < 7; ++i) f.predict(HumanoidCommand::kTurnLeft, kDt);  // 0.14 s: not yet
+  DOUBLES_EQUAL(0.0, f.pose().yaw_rad, 1e-12);
+  f.predict(HumanoidCommand::kTurnLeft, kDt);  // 0.16 s: turning for the last 0.01 s
+  DOUBLES_EQUAL(0.35 * 0.01, f.pose().yaw_rad, 1e-9);
+  for (int i = 0; i < 42; ++i) f.predict(HumanoidCommand::kTurnLeft, kDt);  // to 1.0 s
+  DOUBLES_EQUAL(0.35 * (1.0 - 0.15), f.pose().yaw_rad, 1e-9);
+  for (int i = 0; i < 10; ++i) f.predict(HumanoidCommand::kStop, kDt);  // the stop acts 0.15 s later
+  DOUBLES_EQUAL(0.35 * (1.0 - 0.15 + 0.15), f.pose().yaw_rad, 1e-9);
+}

@@ -142,6 +142,7 @@ TEST(MissionRunner, NoWheelBoardOnTheBusAbortsWithEveryCycleRecordedAndTheHumano
                                           "humanoid_wait_time_s",
                                           "loop",
                                           "counters",
+                                          "marker_pose",
                                           "cameras",
                                           "boards",
                                           "can",
@@ -161,12 +162,36 @@ TEST(MissionRunner, NoWheelBoardOnTheBusAbortsWithEveryCycleRecordedAndTheHumano
   truth.seed = 9;
   truth.humanoid_final_position_error_m = 0.125;
   truth.path.robot_rotation_total_deg = 42.5;  // the path figures are the truth's when it is given
+  truth.humanoid_pose_error.raw_median_m = 0.008;
+  truth.humanoid_pose_error.filtered_max_m = 0.003;
   const JsonValue t =
       parse_json(runner::summary_json({"sim", "sim.yaml", r, mission.host(), {}, {}, trajectory.rows(), &truth}));
-  for (const char* k :
-       {"scenario", "seed", "humanoid_max_lateral_deviation_m", "humanoid_final_position_error_m",
-        "humanoid_final_heading_error_deg", "marker_lost_max_s", "max_rho_error_m", "robot_min_obstacle_clearance_m"})
+  for (const char* k : {"scenario",
+                        "seed",
+                        "humanoid_max_lateral_deviation_m",
+                        "humanoid_final_position_error_m",
+                        "humanoid_final_heading_error_deg",
+                        "marker_lost_max_s",
+                        "max_rho_error_m",
+                        "robot_min_obstacle_clearance_m",
+                        "humanoid_pose_error_samples",
+                        "humanoid_pose_error_raw_median_m",
+                        "humanoid_pose_error_raw_max_m",
+                        "humanoid_pose_error_filtered_median_m",
+                        "humanoid_pose_error_filtered_max_m",
+                        "humanoid_pose_error_raw_median_deg",
+                        "humanoid_pose_error_raw_max_deg",
+                        "humanoid_pose_error_filtered_median_deg",
+                        "humanoid_pose_error_filtered_max_deg",
+                        "humanoid_pose_error_raw_relative_median_m",
+                        "humanoid_pose_error_raw_relative_max_m",
+                        "humanoid_pose_error_filtered_relative_median_m",
+                        "humanoid_pose_error_filtered_relative_max_m"})
     CHECK_TEXT(keys(t).count(k) == 1, k);
+  DOUBLES_EQUAL(0.008, t.at("humanoid_pose_error_raw_median_m").number, 0.0);
+  DOUBLES_EQUAL(0.003, t.at("humanoid_pose_error_filtered_max_m").number, 0.0);
+  for (const char* k : {"solved", "degenerate", "flipped_chosen", "close", "decided_by_previous", "single_minimum"})
+    CHECK_TEXT(keys(s.at("marker_pose")).count(k) == 1, k);
   DOUBLES_EQUAL(0.125, t.at("humanoid_final_position_error_m").number, 0.0);
   DOUBLES_EQUAL(42.5, t.at("robot_rotation_total_deg").number, 0.0);
   // On the robot: the estimate's figures (it stood: nothing turned or driven).

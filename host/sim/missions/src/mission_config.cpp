@@ -41,6 +41,12 @@ loop::HostConfig mission_host_config(const WorldScenario& ws, const loop::HostCo
   c.camera_marker.pan_tilt = m.pan_tilt;
   c.camera_marker.p_pan_tilt_camera_m = m.p_pan_tilt_camera_m;
 
+  // The pose filter's motion model: the humanoid's gait, as an exact calibration would give it.
+  c.navigation.humanoid_filter.gait.walk_speed_m_s = w.humanoid.params.walk_speed_m_s;
+  c.navigation.humanoid_filter.gait.backward_speed_m_s = w.humanoid.params.backward_speed_m_s;
+  c.navigation.humanoid_filter.gait.turn_rate_rad_s = w.humanoid.params.turn_rate_rad_s;
+  c.navigation.humanoid_filter.gait.command_latency_s = w.humanoid.params.command_latency_s;
+  c.navigation.humanoid_filter.gait.speed_time_constant_s = 0.0;  // the simulated gait starts and stops at once
   c.mission.humanoid_start = w.humanoid.start;
   c.mission.legs = w.mission;
   c.navigation.obstacles.clear();

@@ -73,6 +73,15 @@ class Recorder {
     if (s.outcome == loop::MissionOutcome::kRunning) {
       record.summary.humanoid_max_lateral_deviation_m =
           std::max(record.summary.humanoid_max_lateral_deviation_m, path_.project(H.x_m, H.y_m).distance_m);
+      if (s.humanoid_valid && s.humanoid_filtered_valid) {
+        raw_m_.push_back(std::hypot(s.humanoid.x_m - H.x_m, s.humanoid.y_m - H.y_m));
+        raw_deg_.push_back(std::abs(rad_to_deg(wrap_angle(s.humanoid.yaw_rad - H.yaw_rad))));
+        filtered_m_.push_back(std::hypot(s.humanoid_filtered.x_m - H.x_m, s.humanoid_filtered.y_m - H.y_m));
+        filtered_deg_.push_back(std::abs(rad_to_deg(wrap_angle(s.humanoid_filtered.yaw_rad - H.yaw_rad))));
+        const coopnav::Pose2D truth_rel = relative(R, H);
+        raw_rel_m_.push_back(distance_m(relative(s.robot, s.humanoid), truth_rel));
+        filtered_rel_m_.push_back(distance_m(relative(s.robot, s.humanoid_filtered), truth_rel));
+      }
     }
     if (count_++ % static_cast<std::uint64_t>(every_) != 0) return;
     MissionSample m;
@@ -90,7 +99,35 @@ class Recorder {
     record.samples.push_back(m);
   }
 
+  // The humanoid_pose_error figures of the cycles seen so far.
+  telemetry::HumanoidPoseErrors pose_errors() const {
+    telemetry::HumanoidPoseErrors e;
+    e.samples = raw_m_.size();
+    median_max(raw_m_, e.raw_median_m, e.raw_max_m);
+    median_max(filtered_m_, e.filtered_median_m, e.filtered_max_m);
+    median_max(raw_deg_, e.raw_median_deg, e.raw_max_deg);
+    median_max(filtered_deg_, e.filtered_median_deg, e.filtered_max_deg);
+    median_max(raw_rel_m_, e.raw_relative_median_m, e.raw_relative_max_m);
+    median_max(filtered_rel_m_, e.filtered_relative_median_m, e.filtered_relative_max_m);
+    return e;
+  }
+
  private:
+  static void median_max(std::vector<double> v, double& median, double& max) {
+    if (v.empty()) return;
+    std::sort(v.begin(), v.end());
+    median = v[v.size() / 2];
+    max = v.back();
+  }
+  // (x, y) of b in a's frame.
+  static coopnav::Pose2D relative(const coopnav::Pose2D& a, const coopnav::Pose2D& b) {
+    const double c = std::cos(a.yaw_rad), sn = std::sin(a.yaw_rad), dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
+    return {c * dx + sn * dy, -sn * dx + c * dy, 0.0};
+  }
+  static double distance_m(const coopnav::Pose2D& a, const coopnav::Pose2D& b) {
+    return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m);
+  }
+  std::vector<double> raw_m_, raw_deg_, filtered_m_, filtered_deg_, raw_rel_m_, filtered_rel_m_;
   const navigation::MissionPath& path_;
   std::int64_t lost_after_ns_;
   int every_;
@@ -345,6 +382,7 @@ MissionRun run_mission(const WorldScenario& ws, const loop::HostConfig& base, co
   const coopnav::Pose2D end = host.path().end_pose();
   s.humanoid_final_position_error_m = std::hypot(H.x_m - end.x_m, H.y_m - end.y_m);
   s.humanoid_final_heading_error_deg = std::abs(rad_to_deg(wrap_angle(H.yaw_rad - end.yaw_rad)));
+  s.humanoid_pose_error = recorder.pose_errors();
   s.ir_commands_sent = r.ir.commands_sent;
   s.duration_s = world.time_s();
   fill_map_figures(host, ws, record);

@@ -19,6 +19,7 @@
 #include "coopnav/common/camera_model.hpp"
 #include "coopnav/estimation/pose2d.hpp"
 #include "coopnav/navigation/follower.hpp"
+#include "coopnav/navigation/humanoid_filter.hpp"
 #include "coopnav/navigation/humanoid_navigator.hpp"
 #include "coopnav/navigation/mission_path.hpp"
 #include "coopnav/navigation/mission_sequencer.hpp"
@@ -94,9 +95,12 @@ struct SlamSection {
 
 // navigation: {humanoid: {...HumanoidNavigatorParams}, follower: {...FollowerParams},
 //   sequencer: {...SequencerParams}, position: {...PolarControllerParams gains and limits},
+//   gait: {walk_speed_m_s, backward_speed_m_s, turn_rate_deg_s, speed_time_constant_ms, command_latency_ms}
+//   (the humanoid's gait, the motion model of its pose filter: HumanoidGait),
 //   obstacles: [{x_min_m, y_min_m, x_max_m, y_max_m}...]}
 struct NavigationSection {
   navigation::HumanoidNavigatorParams humanoid{};
+  navigation::HumanoidFilterConfig humanoid_filter{};  // gait: from navigation.gait; the noises: defaults
   navigation::FollowerParams follower{};
   navigation::SequencerParams sequencer{};
   navigation::PolarControllerParams position{};  // wheel_radius_m / wheel_base_m come from robot:

@@ -5,10 +5,14 @@
 //  1. drain CAN: wheel odometry, pan-tilt status, heartbeats (BoardLink);
 //  2. EKF predict with the encoder increments (Eq. 3.8–3.10, 3.15–3.17);
 //  3. a fresh floor frame: FloorObserver → EKF updates (Eq. 3.25–3.27, §3.4.2);
-//  4. a fresh marker frame: rhombus vertices (Tables 4.1, 4.2) → Kamata P4P
-//     (Eq. 2.34–2.74) + SVD re-orthonormalisation (Eq. 4.1–4.2) → the
-//     humanoid's floor pose through the robot's estimated pose and the pan-tilt
-//     angles (pose/humanoid_pose.hpp);
+//  4. the humanoid's pose filter predicts under the IR command in force
+//     (navigation/humanoid_filter.hpp); a fresh marker frame: rhombus vertices
+//     (Tables 4.1, 4.2) → the two-branch planar pose seeded by Kamata's P4P
+//     (Eq. 2.34–2.74, 4.1–4.2; pose/planar_pose.hpp: both minima refined, the
+//     close choices decided by the filter's pose) → the humanoid's floor pose
+//     and its covariance through the robot's SLAM pose and covariance and the
+//     pan-tilt angles (pose/humanoid_pose.hpp) → the filter's gated update.
+//     Navigation uses the filtered pose; the raw one goes to telemetry;
 //  5. navigation: the mission sequencer (§4.5, the moving reference P_F), the
 //     humanoid's heuristic states (§4.6, Fig. 4.6) → an IR command, the
 //     follower (§4.7, Fig. 4.8) → the robot's reference and the pan angle, the
@@ -53,6 +57,7 @@
 #include "coopnav/loop/board_link.hpp"
 #include "coopnav/loop/floor_observer.hpp"
 #include "coopnav/loop/host_config.hpp"
+#include "coopnav/loop/humanoid_tracker.hpp"
 #include "coopnav/loop/ir_channel.hpp"
 #include "coopnav/loop/odometry_history.hpp"
 #include "coopnav/navigation/follower.hpp"
@@ -98,8 +103,10 @@ struct CycleSnapshot {
   std::int64_t t_ns = 0;
   std::uint64_t cycle = 0;
   coopnav::Pose2D robot;                 // EKF estimate
-  coopnav::Pose2D humanoid;              // last marker pose
+  coopnav::Pose2D humanoid;              // last marker pose (raw, unfiltered)
   bool humanoid_valid = false;           // a marker pose arrived this cycle
+  coopnav::Pose2D humanoid_filtered;     // the pose filter's estimate (what navigation used)
+  bool humanoid_filtered_valid = false;  // the filter is initialised
   bool marker_seen_recently = false;     // within ir.tracking_lost_stop
   double pan_rad = 0.0, tilt_rad = 0.0;  // as the board reports them
   ir::HumanoidCommand command = ir::HumanoidCommand::kStop;
@@ -119,7 +126,9 @@ struct LoopCounters {
   std::uint64_t floor_frames_too_old = 0;  // exposed before the odometry history: no floor update
   std::uint64_t marker_frames = 0;
   std::uint64_t marker_found = 0;
-  std::uint64_t pose_failures = 0;
+  std::uint64_t pose_failures = 0;       // no marker pose from the vertices (degenerate: see marker_pose())
+  std::uint64_t pose_rejected = 0;       // a marker pose (and its other minimum) outside the filter's gate
+  std::uint64_t pose_alternative = 0;    // the marker's other minimum passed the gate instead
   std::uint64_t ir_command_changes = 0;  // distinct consecutive commands handed to the IR link
   std::uint64_t ir_requests_dropped = 0;
   std::uint64_t telemetry_dropped = 0;
@@ -158,6 +167,9 @@ class HostLoop {
   const estimation::EkfSlam& slam() const noexcept { return *slam_; }
   const BoardLink& boards() const noexcept { return boards_; }
   const navigation::MissionPath& path() const noexcept { return path_; }
+  // The two-branch solver's outcomes (by status, the branch chosen, close choices).
+  const pose::PlanarPoseCounters& marker_pose() const noexcept { return humanoid_.marker_pose(); }
+  const HumanoidTracker& humanoid() const noexcept { return humanoid_; }
   // The telemetry consumer pops here (one other thread).
   TelemetryRing& telemetry() noexcept { return *telemetry_; }
   // The number of IR commands the link is to have sent (the initial `stop` at
@@ -179,9 +191,9 @@ class HostLoop {
   OdometryHistory odometry_;  // floor frames are used from their exposure's pose
   std::unique_ptr<vision::RhombusDetector> detector_;
   std::unique_ptr<TelemetryRing> telemetry_;
-  pose::HumanoidPoseSetup pose_setup_;
   navigation::MissionPath path_;
   std::unique_ptr<navigation::MissionSequencer> sequencer_;
+  HumanoidTracker humanoid_;  // the marker pose and its filter (fixed size)
   navigation::HumanoidNavigator navigator_;
   navigation::Follower follower_;
   navigation::PolarController position_;
@@ -191,10 +203,7 @@ class HostLoop {
   std::int64_t end_ns_ = 0;
   MissionOutcome outcome_ = MissionOutcome::kRunning;
   AbortReason abort_ = AbortReason::kNone;
-  bool humanoid_known_ = false;
-  bool humanoid_fresh_ = false;
-  std::int64_t humanoid_seen_ns_ = 0;
-  coopnav::Pose2D humanoid_{};
+  bool humanoid_fresh_ = false;  // a marker pose arrived this cycle
   std::int64_t ir_lost_since_ns_ = -1;
   std::int64_t blocked_since_ns_ = -1;
   // The IR link sends `stop` when it starts: that is the command in force.

@@ -6,7 +6,9 @@
 //   kStop / kTurnLeft / kTurnRight: v → 0, with a first-order lag
 //   (v += (v_cmd − v)·(1 − exp(−dt/τ)), τ = speed_time_constant_s: the gait's start
 //   and stop); θ turns at ±turn_rate while a turn is in force;
-//   x += v·cos θ·dt, y += v·sin θ·dt.
+//   x += v·cos θ·dt, y += v·sin θ·dt. A command takes effect
+//   command_latency_s after predict() first sees it (IR transmission and the
+//   gait's start); a newer command arriving before that replaces it at once.
 // Process noise (per second, added as Q·dt): the speed's and heading's random
 // walk, a relative scatter of the turn rate while turning, and sideways slip
 // proportional to the speed.
@@ -20,7 +22,7 @@
 // consecutive rejections the filter restarts from the next measurement (it
 // has lost the humanoid, e.g. after a missed command).
 //
-// Memory: sizeof(HumanoidPoseFilter) = 304 bytes on x86-64, fixed. Every call O(1) (4x4 and
+// Memory: sizeof(HumanoidPoseFilter) = 320 bytes on x86-64, fixed. Every call O(1) (4x4 and
 // 3x3 matrices), no allocation, no exceptions, real-time safe.
 #pragma once
 
@@ -40,6 +42,7 @@ struct HumanoidGait {
   double backward_speed_m_s = 0.06;
   double turn_rate_rad_s = 0.35;
   double speed_time_constant_s = 0.15;  // lag of the speed behind the command
+  double command_latency_s = 0.0;       // from the command's hand-over to its effect
 };
 
 struct HumanoidFilterConfig {
@@ -79,7 +82,7 @@ class HumanoidPoseFilter {
   explicit HumanoidPoseFilter(const HumanoidFilterConfig& config = HumanoidFilterConfig{}) noexcept;
 
   // Forget the state (the next measurement initialises).
-  void reset() noexcept;
+  void reset() noexcept;  // the command state too (kStop in force)
 
   // Advance by dt_s (> 0, else nothing happens) under `command`. No-op before initialisation.
   void predict(ir::HumanoidCommand command, double dt_s) noexcept;
@@ -102,12 +105,16 @@ class HumanoidPoseFilter {
   bool innovation(const Pose2D& z, const Eigen::Matrix3d& R, Eigen::Vector3d& y, Eigen::Matrix3d& S,
                   double& d2) const noexcept;
   void initialise(const Pose2D& z, const Eigen::Matrix3d& R) noexcept;
+  void step(ir::HumanoidCommand in_force, double dt_s) noexcept;
   void correct(const Eigen::Vector3d& y, const Eigen::Matrix3d& S, const Eigen::Matrix3d& R) noexcept;
 
   HumanoidFilterConfig config_;
   State s_ = State::Zero();
   Covariance P_ = Covariance::Zero();
   bool initialised_ = false;
+  ir::HumanoidCommand in_force_ = ir::HumanoidCommand::kStop;   // what the humanoid does now
+  ir::HumanoidCommand requested_ = ir::HumanoidCommand::kStop;  // the last command handed over
+  double pending_s_ = 0.0;                                      // until requested_ takes effect
   int consecutive_rejections_ = 0;
   HumanoidFilterCounters counters_{};
 };

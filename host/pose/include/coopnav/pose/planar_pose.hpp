@@ -25,7 +25,7 @@
 //   4. refines both (Levenberg–Marquardt on the eight reprojection residuals,
 //      R <- exp(ω)·R, t <- t + v — a rotation about the marker origin, which
 //      keeps the valley between the two minima straight — stopped when the
-//      predicted decrease is below 1e-6 of the SSR, or at a cap);
+//      Gauss–Newton decrement gᵀH⁻¹g is below 1e-8 of the SSR, or at a cap);
 //   5. picks the one with the smaller sum of squared residuals; when the two
 //      are *close* — (SSR_other − SSR_best)/σ² below `close_chi2`, i.e. a
 //      likelihood ratio above exp(−close_chi2/2) — and a previous pose is

@@ -10,7 +10,8 @@
 // wall_cycles_over_period, exec_p50_us, exec_p99_us, exec_p999_us,
 // exec_max_us, exec_mean_us, exec_cpu_p50_us, exec_cpu_p99_us,
 // exec_cpu_max_us, wakeup_p99_us, wakeup_max_us, rt (null in lock-step)},
-// counters {the loop's LoopCounters}, cameras {floor, marker: frames_published,
+// counters {the loop's LoopCounters}, marker_pose {solved, degenerate,
+// flipped_chosen, close, decided_by_previous, single_minimum}, cameras {floor, marker: frames_published,
 // frames_overwritten, read_failures, convert_errors, last_error}, boards
 // {frames_received, frames_rejected, odometry_frames, send_failures,
 // drain_limit_hits: the loop's CAN side, BoardLinkCounters}, can
@@ -20,7 +21,9 @@
 // requests_dropped, stalled}. The simulator adds its truth (`truth` given):
 // scenario, seed, humanoid_max_lateral_deviation_m,
 // humanoid_final_position_error_m, humanoid_final_heading_error_deg,
-// humanoid_open_loop_drift_hint_m, marker_lost_max_s, marker_lost_total_s,
+// humanoid_open_loop_drift_hint_m, humanoid_pose_error_{samples,
+// raw_median_m, raw_max_m, filtered_median_m, filtered_max_m, the same in
+// _deg, raw_relative_median_m, ... filtered_relative_max_m}, marker_lost_max_s, marker_lost_total_s,
 // max_rho_error_m, max_alpha_error_deg, robot_min_obstacle_clearance_m
 // (null without obstacles). A non-finite number is written as
 // null, so the file is always valid JSON.

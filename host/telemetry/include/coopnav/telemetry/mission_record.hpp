@@ -51,6 +51,21 @@ struct LineComparison {
   double estimate_rho_m = 0.0, estimate_alpha_rad = 0.0;  // world frame
 };
 
+// The humanoid's estimated pose against the truth, over the cycles of the
+// running mission in which a marker pose arrived: the raw marker pose and the
+// pose filter's estimate (what navigation used) in the same cycles.
+struct HumanoidPoseErrors {
+  std::uint64_t samples = 0;
+  double raw_median_m = 0.0, raw_max_m = 0.0;  // position error
+  double filtered_median_m = 0.0, filtered_max_m = 0.0;
+  double raw_median_deg = 0.0, raw_max_deg = 0.0;  // heading error
+  double filtered_median_deg = 0.0, filtered_max_deg = 0.0;
+  // The position relative to the robot (estimate in the SLAM pose's frame
+  // against the truth in the true robot's): the error without SLAM's.
+  double raw_relative_median_m = 0.0, raw_relative_max_m = 0.0;
+  double filtered_relative_median_m = 0.0, filtered_relative_max_m = 0.0;
+};
+
 struct MissionSummary {
   std::string scenario;  // name or path
   std::uint32_t seed = 0;
@@ -60,7 +75,8 @@ struct MissionSummary {
   double humanoid_final_position_error_m = 0.0;   // to the path's end point
   double humanoid_final_heading_error_deg = 0.0;  // to the path's final heading
   double humanoid_open_loop_drift_hint_m =
-      0.0;                         // (optional) the scenario's open-loop drift over its length, 0 if unknown
+      0.0;  // (optional) the scenario's open-loop drift over its length, 0 if unknown
+  HumanoidPoseErrors humanoid_pose_error{};
   double marker_lost_max_s = 0.0;  // longest gap without a marker pose, outside P_D repositioning
   double marker_lost_total_s = 0.0;
   std::uint64_t ir_commands_sent = 0;
