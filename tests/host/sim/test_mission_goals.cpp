@@ -27,6 +27,31 @@ CHECK(g_first_seed >= 1 && g_first_seed <= g_last_seed);
 }
 ;
 
+namespace {
+
+// The humanoid pose filter (docs/pose.md, "In the loop"): relative to the
+// robot — the part of the error the marker pose and the filter are
+// responsible for, SLAM's own error taken out — the filtered pose's median
+// error is at most half the raw marker pose's. Not asserted, because not met
+// on every seed (README, "The humanoid's pose"): the largest relative error
+// halved (curve90 seed 6: 0.76×), and anything against the world truth,
+// whose error is mostly SLAM's, common to both.
+std::string pose_filter_failures(const telemetry::MissionSummary& s) {
+  const telemetry::HumanoidPoseErrors& e = s.humanoid_pose_error;
+  std::printf(
+      "\n  humanoid pose error, raw / filtered: world median %.4f / %.4f m, max %.4f / %.4f m; relative to the robot "
+      "median %.4f / %.4f m, max %.4f / %.4f m; heading median %.2f / %.2f deg, max %.2f / %.2f deg (%llu poses)",
+      e.raw_median_m, e.filtered_median_m, e.raw_max_m, e.filtered_max_m, e.raw_relative_median_m,
+      e.filtered_relative_median_m, e.raw_relative_max_m, e.filtered_relative_max_m, e.raw_median_deg,
+      e.filtered_median_deg, e.raw_max_deg, e.filtered_max_deg, static_cast<unsigned long long>(e.samples));
+  std::string f;
+  if (e.samples < 100) f += "fewer than 100 marker poses; ";
+  if (!(e.filtered_relative_median_m <= 0.5 * e.raw_relative_median_m)) f += "filtered relative median > raw / 2; ";
+  return f;
+}
+
+}  // namespace
+
 // Thesis Figs. 4.15–4.18: ~0.24 m of lateral drift over 5 m. Ours, with a
 // humanoid whose open-loop drift is >= 0.5 m over 5 m (test_scenario_mission
 // checks that of the bundled file): <= 0.10 m lateral and final, every seed.
@@ -55,6 +80,8 @@ TEST(MissionGoals, Straight5mStaysWithinTenCentimetresForEverySeed) {
     CHECK(s.humanoid_final_heading_error_deg <= 5.0);
     CHECK(s.marker_lost_max_s <= 2.0);
     CHECK(s.path.robot_rotation_total_deg <= 60.0);  // no turn in the mission: the robot turns little
+    const std::string pose = pose_filter_failures(s);
+    CHECK_TEXT(pose.empty(), pose.c_str());
   }
 }
 
@@ -65,6 +92,7 @@ struct Goals {
   double rotation_budget_deg = 0.0;  // 2 × Σ|turn| + 90°, or less
   double manoeuvre_time_max_s = 1e9;
   bool has_obstacles = false;
+  bool pose_filter = false;  // check the humanoid pose filter's goal (measured on straight5m and curve90)
 };
 
 void check_mission_goals(const char* name, const Goals& goals) {
@@ -99,6 +127,10 @@ void check_mission_goals(const char* name, const Goals& goals) {
     expect(s.path.manoeuvre_time_s <= goals.manoeuvre_time_max_s, "manoeuvre time over the goal");
     if (goals.has_obstacles) expect(s.robot_min_obstacle_clearance_m > 0.0, "the footprint touched a box");
     expect(s.loop.overruns == 0, "overruns");  // lock-step at the default period
+    if (goals.pose_filter) {
+      const std::string pose = pose_filter_failures(s);
+      expect(pose.empty(), pose.c_str());
+    }
   }
   CHECK_TEXT(failures.empty(), failures.c_str());
 }
@@ -107,7 +139,7 @@ void check_mission_goals(const char* name, const Goals& goals) {
 
 // curve90: ≤ 2 × 90 + 90 = 270° of rotation (1029° before the planner) and
 // at most half the 35.3 s of manoeuvres measured before it (seed 1).
-TEST(MissionGoals, Curve90MeetsTheGoals) { check_mission_goals("curve90", {270.0, 17.6}); }
+TEST(MissionGoals, Curve90MeetsTheGoals) { check_mission_goals("curve90", {270.0, 17.6, false, true}); }
 
 // uturn180: ≤ 2 × 180 + 90 = 450°.
 TEST(MissionGoals, Uturn180MeetsTheGoals) { check_mission_goals("uturn180", {450.0}); }

@@ -20,7 +20,7 @@
 //
 // Memory: fixed size (sizeof = 848 bytes on x86-64: the filter, the solver setup, counters),
 // no allocation after construction. predict() O(1) (4x4 matrices); observe()
-// O(1): one two-branch solve (at most 100 LM iterations on 8 residuals), one
+// O(1): one two-branch solve (at most 60 LM iterations on 8 residuals), one
 // 3x3 covariance chain, one filter update. noexcept, real-time safe.
 #pragma once
 
