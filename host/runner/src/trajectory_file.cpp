@@ -77,6 +77,10 @@ void append_trajectory_row(std::string& out, const loop::CycleSnapshot& s, const
   put(out, static_cast<long long>(s.floor_lines));
   put(out, s.left_cmd_rad_s);
   put(out, s.right_cmd_rad_s);
+  const bool filtered = s.humanoid_filtered_valid;
+  put(out, filtered ? s.humanoid_filtered.x_m : kNan);
+  put(out, filtered ? s.humanoid_filtered.y_m : kNan);
+  put(out, filtered ? deg(s.humanoid_filtered.yaw_rad) : kNan);
   if (truth != nullptr) {
     put(out, truth->robot.x_m);
     put(out, truth->robot.y_m);

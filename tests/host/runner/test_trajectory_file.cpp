@@ -40,6 +40,8 @@ loop::CycleSnapshot snapshot(std::uint64_t i) {
   s.robot = {0.1 * static_cast<double>(i) + 1.0 / 3.0, -2.0 / 7.0, deg_to_rad(450.0)};  // 450° -> 90°
   s.humanoid = {1.5, 0.25, deg_to_rad(-30.0)};
   s.humanoid_valid = i % 2 == 0;
+  s.humanoid_filtered = {1.25, 0.5, deg_to_rad(-20.0)};
+  s.humanoid_filtered_valid = i > 2;
   s.marker_seen_recently = true;
   s.pan_rad = deg_to_rad(10.0);
   s.tilt_rad = deg_to_rad(-20.0);
@@ -101,6 +103,9 @@ TEST(TrajectoryFile, ValuesReadBackExactlyAndAnglesAreWrappedDegrees) {
   DOUBLES_EQUAL(4.0, value("cycle"), 0.0);
   DOUBLES_EQUAL(1.0, value("humanoid_est_valid"), 0.0);
   DOUBLES_EQUAL(1.5, value("humanoid_est_x_m"), 0.0);
+  DOUBLES_EQUAL(1.25, value("humanoid_filt_x_m"), 0.0);
+  DOUBLES_EQUAL(0.5, value("humanoid_filt_y_m"), 0.0);
+  DOUBLES_EQUAL(-20.0, value("humanoid_filt_yaw_deg"), 1e-12);
   DOUBLES_EQUAL(static_cast<double>(ir::HumanoidCommand::kWalkForward), value("humanoid_command"), 0.0);
   DOUBLES_EQUAL(std::hypot(s.robot.x_m - 1.0, s.robot.y_m - 2.0), value("robot_est_error_m"), 1e-15);
 
@@ -112,6 +117,12 @@ TEST(TrajectoryFile, ValuesReadBackExactlyAndAnglesAreWrappedDegrees) {
   STRCMP_EQUAL("0", g[column("humanoid_est_valid", false)].c_str());
   STRCMP_EQUAL("nan", g[column("humanoid_est_x_m", false)].c_str());
   STRCMP_EQUAL("nan", g[column("humanoid_est_yaw_deg", false)].c_str());
+  // Before the filter's first pose its columns are nan.
+  row.clear();
+  runner::append_trajectory_row(row, snapshot(1), nullptr);
+  const std::vector<std::string> h = split(row, ',');
+  STRCMP_EQUAL("nan", h[column("humanoid_filt_x_m", false)].c_str());
+  STRCMP_EQUAL("nan", h[column("humanoid_filt_yaw_deg", false)].c_str());
 }
 
 TEST(TrajectoryFile, RowsLiveInThePartFileUntilCloseRenamesIt) {

@@ -31,7 +31,7 @@
 
 namespace coopnav::runner {
 
-inline constexpr std::array<std::string_view, 21> kTrajectoryColumns = {
+inline constexpr std::array<std::string_view, 24> kTrajectoryColumns = {
     "t_s",
     "cycle",
     "outcome",  // loop::MissionOutcome: 0 running, 1 completed, 2 aborted
@@ -53,6 +53,9 @@ inline constexpr std::array<std::string_view, 21> kTrajectoryColumns = {
     "floor_lines",
     "left_cmd_rad_s",
     "right_cmd_rad_s",
+    "humanoid_filt_x_m",  // the humanoid pose filter's estimate (what navigation uses); nan before its first pose
+    "humanoid_filt_y_m",
+    "humanoid_filt_yaw_deg",
 };
 
 inline constexpr std::array<std::string_view, 7> kTruthColumns = {
