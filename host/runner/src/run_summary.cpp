@@ -86,6 +86,20 @@ std::string summary_json(const SummaryInputs& in) {
     j.key("humanoid_final_position_error_m").value(s->humanoid_final_position_error_m);
     j.key("humanoid_final_heading_error_deg").value(s->humanoid_final_heading_error_deg);
     j.key("humanoid_open_loop_drift_hint_m").value(s->humanoid_open_loop_drift_hint_m);
+    const telemetry::HumanoidPoseErrors& e = s->humanoid_pose_error;
+    j.key("humanoid_pose_error_samples").value(integer(e.samples));
+    j.key("humanoid_pose_error_raw_median_m").value(e.raw_median_m);
+    j.key("humanoid_pose_error_raw_max_m").value(e.raw_max_m);
+    j.key("humanoid_pose_error_filtered_median_m").value(e.filtered_median_m);
+    j.key("humanoid_pose_error_filtered_max_m").value(e.filtered_max_m);
+    j.key("humanoid_pose_error_raw_median_deg").value(e.raw_median_deg);
+    j.key("humanoid_pose_error_raw_max_deg").value(e.raw_max_deg);
+    j.key("humanoid_pose_error_filtered_median_deg").value(e.filtered_median_deg);
+    j.key("humanoid_pose_error_filtered_max_deg").value(e.filtered_max_deg);
+    j.key("humanoid_pose_error_raw_relative_median_m").value(e.raw_relative_median_m);
+    j.key("humanoid_pose_error_raw_relative_max_m").value(e.raw_relative_max_m);
+    j.key("humanoid_pose_error_filtered_relative_median_m").value(e.filtered_relative_median_m);
+    j.key("humanoid_pose_error_filtered_relative_max_m").value(e.filtered_relative_max_m);
     j.key("marker_lost_max_s").value(s->marker_lost_max_s);
     j.key("marker_lost_total_s").value(s->marker_lost_total_s);
     // The SLAM map against the true lines (slam_map_figures.hpp): one block.
@@ -117,10 +131,22 @@ std::string summary_json(const SummaryInputs& in) {
   j.key("marker_frames").value(integer(c.marker_frames));
   j.key("marker_found").value(integer(c.marker_found));
   j.key("pose_failures").value(integer(c.pose_failures));
+  j.key("pose_rejected").value(integer(c.pose_rejected));
+  j.key("pose_alternative").value(integer(c.pose_alternative));
   j.key("ir_command_changes").value(integer(c.ir_command_changes));
   j.key("ir_requests_dropped").value(integer(c.ir_requests_dropped));
   j.key("telemetry_dropped").value(integer(c.telemetry_dropped));
   j.key("estops_sent").value(integer(c.estops_sent));
+  j.end_object();
+  // The two-branch marker solver: which branch, how often the choice was close.
+  const pose::PlanarPoseCounters& mp = in.host.marker_pose();
+  j.key("marker_pose").begin_object();
+  j.key("solved").value(integer(mp.by_status[static_cast<std::size_t>(pose::PlanarPoseStatus::kOk)]));
+  j.key("degenerate").value(integer(in.host.counters().pose_failures));
+  j.key("flipped_chosen").value(integer(mp.flipped_chosen));
+  j.key("close").value(integer(mp.close));
+  j.key("decided_by_previous").value(integer(mp.decided_by_previous));
+  j.key("single_minimum").value(integer(mp.single));
   j.end_object();
   j.key("cameras").begin_object();
   write_camera(j, "floor", in.floor);

@@ -25,7 +25,7 @@
 //   4. refines both (Levenberg–Marquardt on the eight reprojection residuals,
 //      R <- exp(ω)·R, t <- t + v — a rotation about the marker origin, which
 //      keeps the valley between the two minima straight — stopped when the
-//      predicted decrease is below 1e-6 of the SSR, or at a cap);
+//      Gauss–Newton decrement gᵀH⁻¹g is below 1e-8 of the SSR, or at a cap);
 //   5. picks the one with the smaller sum of squared residuals; when the two
 //      are *close* — (SSR_other − SSR_best)/σ² below `close_chi2`, i.e. a
 //      likelihood ratio above exp(−close_chi2/2) — and a previous pose is
@@ -94,8 +94,8 @@ struct PlanarPoseConfig {
   double close_chi2 = 4.0;
   // Two refined candidates whose rotations differ by less than this are one minimum.
   double distinct_rotation_rad = 0.01;
-  int seed_iterations = 20;  // LM cap for the seed branch's candidate
-  int flip_iterations = 12;  // LM cap for the other candidate
+  int seed_iterations = 30;  // LM cap for the seed branch's candidate
+  int flip_iterations = 30;  // LM cap for the other candidate
   // The candidates of the homography analysis (step 2); off: Kamata's pose and its flip only.
   bool homography_seed = true;
   // Kamata's closed form (step 1); off: the branches are labelled by the first candidate of step 2.
