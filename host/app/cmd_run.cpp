@@ -34,6 +34,7 @@
 #include <exception>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -46,7 +47,8 @@
 #include "coopnav/common/angles.hpp"
 #include "coopnav/common/monotonic.hpp"
 #include "coopnav/ir/ir_link.hpp"
-#include "coopnav/live/mission_recorder.hpp"
+#include "coopnav/live/live_server.hpp"
+#include "coopnav/live/mission_feed.hpp"
 #include "coopnav/loop/host_config_file.hpp"
 #include "coopnav/navigation/mission_sequencer.hpp"
 #include "coopnav/rt/frame_exchange.hpp"
@@ -70,7 +72,7 @@ constexpr long kSignalPollNs = 50'000'000;  // how often the main thread looks f
 constexpr std::int64_t kProgressEveryNs = 1'000'000'000;
 
 constexpr const char* kHelp =
-    "usage: coopnav run --config FILE [--out DIR] [--record FILE.mcap] [--quiet]\n"
+    "usage: coopnav run --config FILE [--out DIR] [--record FILE.mcap] [--foxglove [ADDR:]PORT] [--quiet]\n"
     "\n"
     "Runs the mission of the configuration on the real robot: the host loop on a real-time\n"
     "thread (the file's loop.rt settings; refused steps are printed, not fatal) against the\n"
@@ -84,7 +86,11 @@ constexpr const char* kHelp =
     "                 estimates and commands) and summary.json (outcome, loop timing, counters);\n"
     "                 without --out nothing is written\n"
     "  --record FILE  also record the run to FILE in MCAP (Foxglove, `mcap`): /robot/pose,\n"
-    "                 /humanoid/pose, /tf, /state, /log, on a thread of its own (docs/telemetry.md)\n"
+    "                 /humanoid/pose, /tf, /state, /log, /map, /loop/timing, the camera images\n"
+    "                 (JPEG, 10 Hz), on a thread of its own (docs/telemetry.md)\n"
+    "  --foxglove [ADDR:]PORT  serve the live view on PORT (127.0.0.1 unless ADDR is given): the\n"
+    "                 Foxglove WebSocket protocol and the operator page at http://ADDR:PORT/\n"
+    "                 (STOP there stops as SIGINT does); docs/live.md. A port in use: exit 2\n"
     "  --quiet        no progress line\n"
     "\n"
     "Start-up checks, each failure one line: the file and its keys, then the output folder (these\n"
@@ -100,6 +106,7 @@ struct Options {
   std::string config_path;
   std::string out_dir;
   std::string record_path;
+  std::optional<coopnav::live::ListenAddress> foxglove;
   bool quiet = false;
 };
 
@@ -120,6 +127,12 @@ Options parse_options(int argc, char** argv, bool& help) {
       o.out_dir = value();
     } else if (a == "--record") {
       o.record_path = value();
+    } else if (a == "--foxglove") {
+      try {
+        o.foxglove = coopnav::live::parse_listen_address(value());
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+      }
     } else if (a == "--quiet") {
       o.quiet = true;
     } else {
@@ -257,8 +270,6 @@ int run(int argc, char** argv) {
 
   camera::CaptureThread floor_capture(*floor_camera, camera::PixelFormat::kGray, floor_frames);
   camera::CaptureThread marker_capture(*marker_camera, camera::PixelFormat::kBgr, marker_frames);
-  floor_capture.start();
-  marker_capture.start();
 
   std::printf(
       "coopnav run %s: CAN %s, floor camera %s %dx%d, marker camera %s %dx%d, IRTrans %s:%u, period %.1f ms%s%s\n",
@@ -268,27 +279,42 @@ int run(int argc, char** argv) {
       o.out_dir.empty() ? "" : " -> ", o.out_dir.c_str());
   std::fflush(stdout);
 
-  // The recording (its file opened now: a path that cannot be written is a start-up error).
-  std::unique_ptr<coopnav::live::MissionRecorder> recorder;
-  if (!o.record_path.empty()) {
-    coopnav::live::RecorderOptions ro;
-    ro.path = o.record_path;
-    ro.pan_tilt = config.camera_marker.pan_tilt;
-    recorder = std::make_unique<coopnav::live::MissionRecorder>(ro);
-    recorder->log(coopnav::monotonic_ns(), coopnav::live::LogLevel::kInfo, "coopnav run " + o.config_path);
+  // The recording and the live view (opened now: a file that cannot be
+  // written or a port in use is a start-up error). The STOP of the operator
+  // page sets the same flag as SIGINT.
+  std::atomic<bool> stop{false};
+  coopnav::app::LiveView view;
+  if (!o.record_path.empty() || o.foxglove) {
+    coopnav::live::FeedOptions fo;
+    fo.record_path = o.record_path;
+    fo.pan_tilt = config.camera_marker.pan_tilt;
+    fo.period_ms = static_cast<double>(config.loop.period_ns) * 1e-6;
+    fo.ideal_path = coopnav::live::ideal_path_of(config);
+    fo.floor_width_px = kf.width_px;
+    fo.floor_height_px = kf.height_px;
+    fo.marker_width_px = km.width_px;
+    fo.marker_height_px = km.height_px;
+    fo.floor_detector = loop::floor_observer_config(config);
+    view = coopnav::app::start_live_view(fo, o.foxglove, [&stop] {
+      if (!stop.exchange(true, std::memory_order_relaxed))
+        std::fprintf(stderr, "\ncoopnav run: STOP from the operator page: stopping (robot stands, humanoid `stop`)\n");
+    });
+    view.feed->log(coopnav::monotonic_ns(), coopnav::live::LogLevel::kInfo, "coopnav run " + o.config_path);
+    floor_frames.set_tap(view.feed->floor_tap());
+    marker_frames.set_tap(view.feed->marker_tap());
   }
 
+  floor_capture.start();  // after set_tap()
+  marker_capture.start();
+
   // 7. The loop (real time), this thread beside it until the mission ends.
-  std::atomic<bool> stop{false};
   RobotEnvironment environment(stop_signals, stop, mission, floor_capture, marker_capture, o.quiet);
   coopnav::runner::RunOptions run_options;
   run_options.stop_requested = &stop;
   run_options.trajectory = trajectory.get();
-  if (recorder) {
-    run_options.on_snapshot = [&](const loop::CycleSnapshot& s) { recorder->push(s, nullptr, nullptr); };
-  }
+  view.attach(run_options);
   const coopnav::runner::RunReport report = mission.run(environment, run_options);
-  if (recorder) coopnav::app::finish_recording(*recorder, o.record_path, report, coopnav::monotonic_ns());
+  coopnav::app::finish_live_view(view, report, coopnav::monotonic_ns());
   floor_capture.stop();
   marker_capture.stop();
   if (!o.quiet) std::fputs("\n", stderr);

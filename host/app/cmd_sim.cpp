@@ -4,21 +4,27 @@
 // then writes summary.json, trajectory.csv and the plots.
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <thread>
 
 #include "command.hpp"
 #include "coopnav/common/file_replace.hpp"
-#include "coopnav/live/mission_recorder.hpp"
+#include "coopnav/live/live_server.hpp"
+#include "coopnav/live/mission_feed.hpp"
 #include "coopnav/loop/host_config_file.hpp"
 #include "coopnav/runner/run_summary.hpp"
 #include "coopnav/runner/trajectory_file.hpp"
+#include "coopnav/sim/mission_config.hpp"
 #include "coopnav/sim/mission_run.hpp"
 #include "coopnav/sim/world_spec.hpp"
 #include "coopnav/telemetry/mission_report.hpp"
@@ -30,7 +36,7 @@ namespace {
 
 constexpr const char* kHelp =
     "usage: coopnav sim SCENARIO --out DIR [--seed N] [--config FILE] [--realtime] [--can IFACE]\n"
-    "                 [--frame-age-ms A] [--record FILE.mcap] [--quiet]\n"
+    "                 [--frame-age-ms A] [--record FILE.mcap] [--foxglove [ADDR:]PORT] [--pace X] [--quiet]\n"
     "\n"
     "Runs the scenario's mission in the world simulator: the real host loop (SLAM on the floor\n"
     "camera, the marker camera's rhombus -> Kamata P4P, navigation) against the real board\n"
@@ -55,7 +61,14 @@ constexpr const char* kHelp =
     "                 it), as a webcam's do; 0 (default) to the shorter frame period\n"
     "  --record FILE  also record the run to FILE in MCAP (Foxglove, `mcap`): /robot/pose,\n"
     "                 /humanoid/pose, /tf, /state, /log and the true poses (/truth/...);\n"
-    "                 docs/telemetry.md\n"
+    "                 the camera images (JPEG, 10 Hz), /map, /loop/timing; docs/telemetry.md\n"
+    "  --foxglove [ADDR:]PORT  serve the live view on PORT (127.0.0.1 unless ADDR is given): the\n"
+    "                 Foxglove WebSocket protocol (foxglove.websocket.v1, the same channels as\n"
+    "                 --record) and the operator page at http://ADDR:PORT/ (cameras, top view,\n"
+    "                 state, STOP); docs/live.md. A port in use is a start-up error\n"
+    "  --pace X       lock-step: let simulated time run at most X times the wall clock (the\n"
+    "                 world waits between cycles; results unchanged); default 1 with\n"
+    "                 --foxglove, so a viewer can follow, else 0 (as fast as possible)\n"
     "  --quiet        no progress line\n"
     "\n"
     "Ctrl-C (or SIGTERM) stops the mission as the operator would: it ends \"stopped by the\n"
@@ -68,6 +81,8 @@ constexpr const char* kHelp =
 
 int run_sim(int argc, char** argv) {
   std::string scenario_arg, out_dir, config_arg = "sim", can_iface, record_path;
+  std::optional<coopnav::live::ListenAddress> foxglove;
+  double pace = -1.0;
   coopnav::sim::MissionRunOptions options;
   bool quiet = false, seed_given = false;
   for (int i = 1; i < argc; ++i) {
@@ -90,6 +105,14 @@ int run_sim(int argc, char** argv) {
       options.can_interface = value();
     } else if (a == "--record") {
       record_path = value();
+    } else if (a == "--foxglove") {
+      foxglove = coopnav::live::parse_listen_address(value());
+    } else if (a == "--pace") {
+      const std::string v = value();
+      char* end = nullptr;
+      pace = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(pace >= 0.0) || !std::isfinite(pace))
+        throw std::runtime_error("--pace '" + v + "': expected a number >= 0");
     } else if (a == "--realtime") {
       options.realtime = true;
     } else if (a == "--frame-age-ms") {
@@ -144,25 +167,49 @@ int run_sim(int argc, char** argv) {
   const std::string summary_path = out_dir + "/summary.json";
   coopnav::runner::TrajectoryFile trajectory(trajectory_path, /*with_truth=*/true);
   options.trajectory = &trajectory;
-  std::unique_ptr<coopnav::live::MissionRecorder> recorder;
-  if (!record_path.empty()) {
-    coopnav::live::RecorderOptions ro;
-    ro.path = record_path;
-    ro.truth = true;
-    ro.pan_tilt = ws.world.camera_marker.pan_tilt;
-    recorder = std::make_unique<coopnav::live::MissionRecorder>(ro);
-    recorder->log(0, coopnav::live::LogLevel::kInfo,
-                  "coopnav sim " + scenario_path + " seed " + std::to_string(options.seed));
-    options.on_snapshot = [&](const coopnav::loop::CycleSnapshot& s, const coopnav::runner::CycleTruth& t) {
-      recorder->push(s, &t.robot, &t.humanoid);
+  // The recording and the live view: one feed (host/live), started before the
+  // run so that a port in use or an unwritable file is a start-up error.
+  coopnav::app::LiveView view;
+  if (!record_path.empty() || foxglove) {
+    const coopnav::loop::HostConfig config = coopnav::sim::mission_host_config(ws, base, 0);
+    coopnav::live::FeedOptions fo;
+    fo.record_path = record_path;
+    fo.truth = true;
+    fo.pan_tilt = config.camera_marker.pan_tilt;
+    fo.period_ms = static_cast<double>(config.loop.period_ns) * 1e-6;
+    fo.ideal_path = coopnav::live::ideal_path_of(config);
+    for (const auto& l : ws.scenario.floor.lines) fo.true_lines.push_back({l.rho_m, l.alpha_rad});
+    fo.floor_width_px = config.camera_floor.intrinsics.width_px;
+    fo.floor_height_px = config.camera_floor.intrinsics.height_px;
+    fo.marker_width_px = config.camera_marker.intrinsics.width_px;
+    fo.marker_height_px = config.camera_marker.intrinsics.height_px;
+    fo.floor_detector = coopnav::loop::floor_observer_config(config);
+    view = coopnav::app::start_live_view(fo, foxglove, [] { coopnav::app::request_operator_stop(); });
+    coopnav::live::MissionFeed* feed = view.feed.get();
+    feed->log(0, coopnav::live::LogLevel::kInfo,
+              "coopnav sim " + scenario_path + " seed " + std::to_string(options.seed));
+    // Lock-step pacing: the world waits (wall clock) before it hands the
+    // next turn, so simulated time runs at most `pace` times real time.
+    if (pace < 0.0) pace = foxglove ? 1.0 : 0.0;
+    const bool paced = !options.realtime && pace > 0.0;
+    options.on_snapshot = [feed, paced, pace, start = std::chrono::steady_clock::now()](
+                              const coopnav::loop::CycleSnapshot& s, const coopnav::runner::CycleTruth& t) {
+      feed->push(s, &t.robot, &t.humanoid);
+      if (paced)
+        std::this_thread::sleep_until(
+            start + std::chrono::nanoseconds(static_cast<std::int64_t>(static_cast<double>(s.t_ns) / pace)));
     };
+    options.on_timing = [feed](const coopnav::runner::CycleTiming& t) {
+      feed->push_timing(t.cycle, t.t_ns, t.wall_ns, t.cpu_ns);
+    };
+    options.on_map = [feed](const coopnav::loop::MapSnapshot& m) { feed->push_map(m); };
+    options.floor_tap = feed->floor_tap();
+    options.marker_tap = feed->marker_tap();
   }
   const coopnav::sim::MissionRun record = coopnav::sim::run_mission(ws, base, options);
   if (!quiet && terminal) std::fputs("\n", stderr);
   trajectory.close();
-  if (recorder)
-    coopnav::app::finish_recording(*recorder, record_path, record.report,
-                                   static_cast<std::int64_t>(record.summary.duration_s * 1e9));
+  coopnav::app::finish_live_view(view, record.report, static_cast<std::int64_t>(record.summary.duration_s * 1e9));
   coopnav::replace_file_contents(summary_path, record.summary_json);
   coopnav::telemetry::write_mission_plots(record, out_dir);
   const coopnav::telemetry::MissionSummary& s = record.summary;

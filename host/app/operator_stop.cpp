@@ -18,6 +18,8 @@ extern "C" void on_stop_signal(int) { g_stop.store(true, std::memory_order_relax
 
 }  // namespace
 
+void request_operator_stop() noexcept { g_stop.store(true, std::memory_order_relaxed); }
+
 const std::atomic<bool>& install_operator_stop() {
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;

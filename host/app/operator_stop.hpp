@@ -17,4 +17,8 @@ namespace coopnav::app {
 // Throws std::runtime_error when sigaction fails.
 const std::atomic<bool>& install_operator_stop();
 
+// The same stop as the first Ctrl-C, from a thread (the live view's STOP,
+// /operator/stop): sets the flag install_operator_stop() returned.
+void request_operator_stop() noexcept;
+
 }  // namespace coopnav::app

@@ -47,3 +47,27 @@ target_compile_definitions(test_record_interop PRIVATE
   COOPNAV_NODE="${NODE}"
   COOPNAV_MCAP_JUDGE="${CMAKE_CURRENT_SOURCE_DIR}/read_mcap.cjs"
   COOPNAV_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/tools/scenarios")
+
+# `coopnav sim --foxglove` judged by @foxglove/ws-protocol's client (over the
+# `ws` package) and @foxglove/schemas (ajv), through tests/interop/live_client.cjs;
+# the images by OpenCV's decoder.
+coopnav_add_test(NAME test_live_interop
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_live_interop.cpp
+  LIBS coopnav_test_support opencv_core opencv_imgcodecs
+  LABELS interop
+  TIMEOUT 300)
+add_dependencies(test_live_interop coopnav)
+target_compile_definitions(test_live_interop PRIVATE
+  COOPNAV_EXE="$<TARGET_FILE:coopnav>"
+  COOPNAV_NODE="${NODE}"
+  COOPNAV_LIVE_JUDGE="${CMAKE_CURRENT_SOURCE_DIR}/live_client.cjs"
+  COOPNAV_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/tools/scenarios")
+find_program(CHROMIUM chromium)
+if(CHROMIUM)
+  target_compile_definitions(test_live_interop PRIVATE
+    COOPNAV_CHROMIUM="${CHROMIUM}"
+    COOPNAV_PAGE_JUDGE="${CMAKE_CURRENT_SOURCE_DIR}/operator_page.cjs"
+    COOPNAV_ARTEFACT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+else()
+  message(WARNING "chromium not found (run tools/setup): the operator page's test is left out")
+endif()

@@ -110,6 +110,7 @@ HostLoop::HostLoop(const HostConfig& config, LoopIo io)
       odometry_(ekf_slam_config(config).geometry),
       detector_(std::make_unique<vision::RhombusDetector>()),
       telemetry_(std::make_unique<TelemetryRing>()),
+      maps_(std::make_unique<MapRing>()),
       pose_setup_(humanoid_pose_setup(config)),
       navigator_(config.navigation.humanoid),
       follower_(config.navigation.follower),
@@ -330,6 +331,17 @@ rt::CycleResult HostLoop::cycle(std::uint64_t index, std::int64_t now_ns) noexce
   s.left_cmd_rad_s = left_cmd_;
   s.right_cmd_rad_s = right_cmd_;
   if (!telemetry_->push(s)) ++counters_.telemetry_dropped;
+  if (index % kMapSnapshotEveryCycles == 0) {
+    MapSnapshot& m = map_scratch_;
+    m.t_ns = now_ns;
+    m.count = slam_->landmark_count();
+    for (int i = 0; i < m.count; ++i) {
+      m.lines[static_cast<std::size_t>(i)] = slam_->landmark(i);
+      const Eigen::Matrix2d c = slam_->landmark_covariance(i);
+      m.covariance[static_cast<std::size_t>(i)] = {c(0, 0), c(0, 1), c(1, 1)};
+    }
+    maps_->push(m);  // full: the live view missed one (it keeps the last)
+  }
 
   if (outcome_ != MissionOutcome::kRunning && now_ns - end_ns_ >= kStopCyclesAfterEnd * config_.loop.period_ns) {
     return rt::CycleResult::kStop;

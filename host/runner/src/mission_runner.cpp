@@ -31,8 +31,8 @@ struct CycleTimes {
 
 // The loop on `clock`, each cycle timed on the wall clock and in CPU time.
 template <typename Clock>
-void run_loop(Clock& clock, loop::HostLoop& host, std::int64_t period_ns, const RunOptions& options,
-              CycleTimes& times) {
+void run_loop(Clock& clock, loop::HostLoop& host, std::int64_t period_ns, const RunOptions& options, CycleTimes& times,
+              SpscRing<CycleTiming, 1024>& timings) {
   rt::PeriodicLoop<Clock> executive(clock, period_ns);
   const rt::MonotonicClock wall;
   executive.run([&](std::uint64_t index, std::int64_t deadline) {
@@ -41,8 +41,10 @@ void run_loop(Clock& clock, loop::HostLoop& host, std::int64_t period_ns, const 
     const std::int64_t t0 = wall.now_ns();
     const rt::CycleResult r = host.cycle(index, deadline);
     const std::int64_t dt = wall.now_ns() - t0;
-    times.cpu.add(thread_cpu_ns() - c0);
+    const std::int64_t cpu = thread_cpu_ns() - c0;
+    times.cpu.add(cpu);
     times.wall.add(dt);
+    if (options.on_timing) timings.push({index, deadline, dt, cpu});
     if (dt > period_ns) ++times.wall_over_period;
     return r;
   });
@@ -89,7 +91,9 @@ MissionRunner::MissionRunner(const loop::HostConfig& config, Devices devices)
       devices_(devices),
       ir_channel_(devices.ir),
       host_(std::make_unique<loop::HostLoop>(
-          config_, loop::LoopIo{devices.can, devices.floor_frames, devices.marker_frames, ir_channel_})) {}
+          config_, loop::LoopIo{devices.can, devices.floor_frames, devices.marker_frames, ir_channel_})),
+      timings_(std::make_unique<SpscRing<CycleTiming, 1024>>()),
+      map_scratch_(std::make_unique<loop::MapSnapshot>()) {}
 
 void MissionRunner::drain(const RunOptions& options) {
   loop::CycleSnapshot s;
@@ -105,6 +109,13 @@ void MissionRunner::drain(const RunOptions& options) {
     if (options.on_snapshot) options.on_snapshot(s);
     path_.add(s.t_ns, s.robot, manoeuvring(s), humanoid_waiting(s));
     last_ = s;
+  }
+  CycleTiming t;
+  while (timings_->pop(t)) {
+    if (options.on_timing) options.on_timing(t);
+  }
+  while (host_->map_snapshots().pop(*map_scratch_)) {
+    if (options.on_map) options.on_map(*map_scratch_);
   }
 }
 
@@ -133,7 +144,7 @@ RunReport MissionRunner::run(Environment& environment, const RunOptions& options
   if (options.lock_step) {
     rt::LockStepClock clock;
     std::thread loop_thread([&] {
-      run_loop(clock, *host_, period_ns, options, times);
+      run_loop(clock, *host_, period_ns, options, times, *timings_);
       clock.finish();
     });
     std::int64_t deadline = 0;
@@ -164,7 +175,7 @@ RunReport MissionRunner::run(Environment& environment, const RunOptions& options
       report.rt = rt::apply_rt_setup(config_.loop.rt);
       rt::print_rt_setup_report(config_.loop.rt, report.rt, stderr);
       rt::MonotonicClock clock;
-      run_loop(clock, *host_, period_ns, options, times);
+      run_loop(clock, *host_, period_ns, options, times, *timings_);
       loop_done.store(true, std::memory_order_release);
     });
     while (!loop_done.load(std::memory_order_acquire)) {

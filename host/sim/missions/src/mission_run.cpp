@@ -265,6 +265,8 @@ MissionRun run_mission(const WorldScenario& ws, const loop::HostConfig& base, co
   const CameraIntrinsics& km = config.camera_marker.intrinsics;
   rt::FrameExchange floor_frames(kf.height_px, kf.width_px, CV_8UC1);
   rt::FrameExchange marker_frames(km.height_px, km.width_px, CV_8UC3);
+  floor_frames.set_tap(options.floor_tap);
+  marker_frames.set_tap(options.marker_tap);
 
   // The real IR client; in lock-step it runs stepped: repeats, backoff and
   // reconnects on the loop's clock (service_at between cycles).
@@ -335,6 +337,8 @@ MissionRun run_mission(const WorldScenario& ws, const loop::HostConfig& base, co
     if (options.on_snapshot) options.on_snapshot(s, {world.T_world_robot(), world.T_world_humanoid()});
   };
   run_options.on_loop_thread = options.on_loop_thread;
+  run_options.on_timing = options.on_timing;
+  run_options.on_map = options.on_map;
   result.report = mission.run(environment, run_options);
 
   telemetry::MissionSummary& s = record.summary;

@@ -45,6 +45,7 @@
 // the IR thread and the telemetry consumer are other threads.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -113,6 +114,17 @@ struct CycleSnapshot {
   double left_cmd_rad_s = 0.0, right_cmd_rad_s = 0.0;
 };
 
+// The SLAM map for the live view (host/live's /map), every
+// kMapSnapshotEveryCycles cycles (plain data; a ring slot, about 2 KB).
+inline constexpr std::uint64_t kMapSnapshotEveryCycles = 25;
+struct MapSnapshot {
+  std::int64_t t_ns = 0;
+  int count = 0;
+  std::array<estimation::Line2D, estimation::kMaxLandmarks> lines{};
+  // Each landmark's covariance: var(rho) [m^2], cov(rho, alpha), var(alpha) [rad^2].
+  std::array<std::array<double, 3>, estimation::kMaxLandmarks> covariance{};
+};
+
 struct LoopCounters {
   std::uint64_t cycles = 0;
   std::uint64_t floor_frames = 0;
@@ -136,6 +148,7 @@ struct LoopIo {
 class HostLoop {
  public:
   using TelemetryRing = SpscRing<CycleSnapshot, kTelemetryCapacity>;
+  using MapRing = SpscRing<MapSnapshot, 4>;
 
   // Start-up: allocates everything. Throws std::invalid_argument with a
   // message naming the configuration key for what cannot work (a mission that
@@ -160,6 +173,8 @@ class HostLoop {
   const navigation::MissionPath& path() const noexcept { return path_; }
   // The telemetry consumer pops here (one other thread).
   TelemetryRing& telemetry() noexcept { return *telemetry_; }
+  // The map every kMapSnapshotEveryCycles cycles; a full ring drops (one other thread pops).
+  MapRing& map_snapshots() noexcept { return *maps_; }
   // The number of IR commands the link is to have sent (the initial `stop` at
   // start-up plus every change): lock-step simulation waits for it.
   std::uint64_t ir_commands_expected() const noexcept { return 1 + counters_.ir_command_changes; }
@@ -179,6 +194,8 @@ class HostLoop {
   OdometryHistory odometry_;  // floor frames are used from their exposure's pose
   std::unique_ptr<vision::RhombusDetector> detector_;
   std::unique_ptr<TelemetryRing> telemetry_;
+  std::unique_ptr<MapRing> maps_;
+  MapSnapshot map_scratch_{};
   pose::HumanoidPoseSetup pose_setup_;
   navigation::MissionPath path_;
   std::unique_ptr<navigation::MissionSequencer> sequencer_;

@@ -14,6 +14,11 @@
 // allocation free, one atomic exchange each: real-time safe. The producer
 // must write into back().image in place (same size and type: cv::Mat keeps the
 // buffer), never assign a new Mat to it.
+//
+// A tap (set_tap(), before the producer starts) sees every frame on the
+// producer's thread as publish() hands it over: the live view's camera
+// channels (host/live FrameTap) copy one now and then from there, so the loop
+// side is untouched.
 #pragma once
 
 #include <array>
@@ -30,6 +35,17 @@ struct CameraFrame {
   std::uint64_t sequence = 0;  // 1, 2, ... in publish order
 };
 
+// A second reader of the frames on the producer's thread: offer() gets the
+// frame publish() is about to hand over. It must return at once (copy it or
+// skip it) and keep no reference to it.
+class FrameTap {
+ public:
+  virtual void offer(const CameraFrame& frame) noexcept = 0;
+
+ protected:
+  ~FrameTap() = default;
+};
+
 class FrameExchange {
  public:
   FrameExchange(int rows, int cols, int cv_type) {
@@ -44,6 +60,7 @@ class FrameExchange {
     CameraFrame& f = frames_[back_];
     f.stamp_ns = stamp_ns;
     f.sequence = ++published_;
+    if (tap_ != nullptr) tap_->offer(f);
     const std::uint32_t old = middle_.exchange(back_ | kFresh, std::memory_order_acq_rel);
     if ((old & kFresh) != 0) overwritten_.fetch_add(1, std::memory_order_relaxed);
     back_ = old & kIndexMask;
@@ -60,6 +77,9 @@ class FrameExchange {
   std::uint64_t frames_published() const noexcept { return published_; }  // producer thread only
   std::uint64_t frames_overwritten() const noexcept { return overwritten_.load(std::memory_order_relaxed); }
 
+  // Before the producer starts; null: none.
+  void set_tap(FrameTap* tap) noexcept { tap_ = tap; }
+
  private:
   static constexpr std::uint32_t kFresh = 4;
   static constexpr std::uint32_t kIndexMask = 3;
@@ -68,6 +88,7 @@ class FrameExchange {
   std::atomic<std::uint32_t> middle_{1};  // shared: index | kFresh
   std::uint32_t front_ = 2;               // consumer's
   std::uint64_t published_ = 0;
+  FrameTap* tap_ = nullptr;
   std::atomic<std::uint64_t> overwritten_{0};
 };
 

@@ -53,6 +53,7 @@
 #include "coopnav/rt/rt_setup.hpp"
 #include "coopnav/runner/trajectory_file.hpp"
 #include "coopnav/shared/can_port.hpp"
+#include "coopnav/shared/spsc_ring.hpp"
 #include "coopnav/telemetry/mission_record.hpp"
 #include "coopnav/telemetry/path_figures.hpp"
 
@@ -85,6 +86,16 @@ class Environment {
   virtual void keep_pace(std::int64_t elapsed_ns) { (void)elapsed_ns; }
 };
 
+// One cycle's execution time, measured on the loop thread (the live view's
+// /loop/timing); pushed into a ring after the cycle, drained with the
+// telemetry.
+struct CycleTiming {
+  std::uint64_t cycle = 0;
+  std::int64_t t_ns = 0;     // the cycle's deadline
+  std::int64_t wall_ns = 0;  // execution, wall clock
+  std::int64_t cpu_ns = 0;   // execution, the loop thread's CPU time
+};
+
 struct RunOptions {
   bool lock_step = false;
   // Set from another thread or a signal handler: the next cycle ends the
@@ -96,6 +107,10 @@ struct RunOptions {
   std::function<CycleTruth()> truth;
   // Every drained snapshot, in order, after the trajectory row.
   std::function<void(const loop::CycleSnapshot&)> on_snapshot;
+  // Every cycle's timing (may be null; a full ring drops), and the map every
+  // loop::kMapSnapshotEveryCycles cycles (may be null), on run()'s thread.
+  std::function<void(const CycleTiming&)> on_timing;
+  std::function<void(const loop::MapSnapshot&)> on_map;
   // On the LOOP thread before each cycle with its index, and once with
   // kLoopThreadEnded when the loop has ended. Must not allocate.
   std::function<void(std::uint64_t)> on_loop_thread;
@@ -142,6 +157,8 @@ class MissionRunner {
   loop::IrLinkChannel ir_channel_;
   std::unique_ptr<loop::HostLoop> host_;
   loop::CycleSnapshot last_{};
+  std::unique_ptr<SpscRing<CycleTiming, 1024>> timings_;
+  std::unique_ptr<loop::MapSnapshot> map_scratch_;
   telemetry::PathFigureMeter path_;
 };
 

@@ -92,6 +92,13 @@ struct MissionRunOptions {
   // Every drained snapshot with the truth at its cycle, on the world thread
   // (e.g. a recorder's push(); must return quickly).
   std::function<void(const loop::CycleSnapshot&, const runner::CycleTruth&)> on_snapshot;
+  // The runner's cycle timings and map snapshots (runner::RunOptions), on the world thread.
+  std::function<void(const runner::CycleTiming&)> on_timing;
+  std::function<void(const loop::MapSnapshot&)> on_map;
+  // Taps on the two cameras' frame exchanges (the live view's images), called
+  // on the world thread as frames are handed over; null: none.
+  rt::FrameTap* floor_tap = nullptr;
+  rt::FrameTap* marker_tap = nullptr;
 };
 
 using runner::kLoopThreadEnded;

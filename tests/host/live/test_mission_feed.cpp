@@ -1,18 +1,24 @@
-// MissionRecorder (host/live) without a reader: what it counts, what one cycle
+// MissionFeed (host/live) recording, without a reader: what it counts, what one cycle
 // becomes (the messages' JSON, parsed back), and a disk that fills (the
 // recording stops with the reason, push() never blocks or fails the caller's
 // work). What the robotics tools make of the files: tests/interop.
 #include <CppUTest/TestHarness.h>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "coopnav/live/live_server.hpp"
 #include "coopnav/live/mission_channels.hpp"
-#include "coopnav/live/mission_recorder.hpp"
+#include "coopnav/live/mission_feed.hpp"
 #include "strict_json.hpp"
 
 using namespace coopnav;
@@ -82,7 +88,7 @@ TEST(MissionChannels, TheStateNamesThePhaseTheCommandAndTheOutcome) {
   }
 }
 
-TEST_GROUP(MissionRecorder) {
+TEST_GROUP(MissionFeed) {
   std::filesystem::path dir;
   void setup() override {
     dir = std::filesystem::temp_directory_path() / ("coopnav_live_" + std::to_string(getpid()));
@@ -91,37 +97,107 @@ TEST_GROUP(MissionRecorder) {
   void teardown() override { std::filesystem::remove_all(dir); }
 };
 
-TEST(MissionRecorder, EveryCycleBecomesItsMessages) {
-  live::RecorderOptions o;
-  o.path = (dir / "r.mcap").string();
+TEST(MissionFeed, EveryCycleBecomesItsMessages) {
+  live::FeedOptions o;
+  o.record_path = (dir / "r.mcap").string();
   o.truth = true;
-  live::MissionRecorder r(o);
+  o.map_period_ns = 1'000'000'000;
+  live::MissionFeed r(o);
   r.log(0, live::LogLevel::kInfo, "start");
   const Pose2D truth{1.0, 2.0, 0.0};
   for (std::uint64_t c = 0; c < 300; ++c) CHECK(r.push(snapshot(c, c % 5 == 0), &truth, &truth));
-  const live::RecorderReport report = r.finish();
+  const live::FeedReport report = r.finish();
   STRCMP_EQUAL("", report.error.c_str());
   UNSIGNED_LONGS_EQUAL(300, report.snapshots);
   UNSIGNED_LONGS_EQUAL(0, report.snapshots_dropped);
-  // robot pose, tf, state, two truths per cycle; a humanoid pose every fifth; one log.
-  UNSIGNED_LONGS_EQUAL(300 * 5 + 60 + 1, report.messages);
-  UNSIGNED_LONGS_EQUAL(std::filesystem::file_size(o.path), report.bytes);
+  // robot pose, tf, state, two truths per cycle; a humanoid pose every fifth; one log;
+  // /map once a second of the cycles' time (0 .. 5.98 s: 6).
+  UNSIGNED_LONGS_EQUAL(300 * 5 + 60 + 1 + 6, report.messages);
+  UNSIGNED_LONGS_EQUAL(std::filesystem::file_size(o.record_path), report.bytes);
   UNSIGNED_LONGS_EQUAL(report.bytes, r.finish().bytes);  // idempotent
 }
 
-TEST(MissionRecorder, AFullDiskStopsTheRecordingWithTheReason) {
-  live::RecorderOptions o;
-  o.path = "/dev/full";
+TEST(MissionFeed, ADiskFullAtTheStartIsAStartUpErrorWithTheReason) {
+  live::FeedOptions o;
+  o.record_path = "/dev/full";  // the schemas and channels alone exceed the stream's buffer
   o.chunk_bytes = 4096;
-  live::MissionRecorder r(o);
-  for (std::uint64_t c = 0; c < 500; ++c) r.push(snapshot(c, true), nullptr, nullptr);
-  const live::RecorderReport report = r.finish();
-  STRCMP_CONTAINS("/dev/full", report.error.c_str());
-  STRCMP_CONTAINS(std::strerror(ENOSPC), report.error.c_str());
+  try {
+    live::MissionFeed r(o);
+    FAIL("no error");
+  } catch (const std::runtime_error& e) {
+    STRCMP_CONTAINS("/dev/full", e.what());
+    STRCMP_CONTAINS(std::strerror(ENOSPC), e.what());
+  }
 }
 
-TEST(MissionRecorder, APathThatCannotBeWrittenIsAStartUpError) {
-  live::RecorderOptions o;
-  o.path = (dir / "no" / "such" / "r.mcap").string();
-  CHECK_THROWS(std::runtime_error, live::MissionRecorder{o});
+// A write that fails mid-run (here: the file size limit, EFBIG, as a disk
+// that fills): the recording stops with the reason, the feed goes on.
+TEST(MissionFeed, AWriteThatFailsMidRunStopsTheRecordingAndTheFeedGoesOn) {
+  live::FeedOptions o;
+  o.record_path = (dir / "r.mcap").string();
+  o.chunk_bytes = 4096;
+  rlimit old{};
+  getrlimit(RLIMIT_FSIZE, &old);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = old;
+  small.rlim_cur = 64 * 1024;
+  setrlimit(RLIMIT_FSIZE, &small);
+  live::FeedReport report;
+  {
+    live::MissionFeed r(o);
+    for (std::uint64_t c = 0; c < 2000; ++c) {
+      r.push(snapshot(c, true), nullptr, nullptr);
+      if (c % 500 == 0) usleep(30000);  // the feed thread keeps up
+    }
+    report = r.finish();
+  }
+  setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, old_handler);
+  STRCMP_CONTAINS(o.record_path.c_str(), report.error.c_str());
+  STRCMP_CONTAINS(std::strerror(EFBIG), report.error.c_str());
+  UNSIGNED_LONGS_EQUAL(2000, report.snapshots);                   // every cycle still taken
+  CHECK(std::filesystem::file_size(o.record_path) <= 64 * 1024);  // nothing after the failure
+}
+
+TEST(MissionFeed, APathThatCannotBeWrittenIsAStartUpError) {
+  live::FeedOptions o;
+  o.record_path = (dir / "no" / "such" / "r.mcap").string();
+  CHECK_THROWS(std::runtime_error, live::MissionFeed{o});
+}
+
+TEST_GROUP(ListenAddress){};
+
+TEST(ListenAddress, APortAloneIsLoopbackAndAnAddressMayBeGiven) {
+  const live::ListenAddress a = live::parse_listen_address("8765");
+  STRCMP_EQUAL("127.0.0.1", a.address.c_str());
+  LONGS_EQUAL(8765, a.port);
+  const live::ListenAddress b = live::parse_listen_address("0.0.0.0:9000");
+  STRCMP_EQUAL("0.0.0.0", b.address.c_str());
+  LONGS_EQUAL(9000, b.port);
+  const live::ListenAddress c = live::parse_listen_address("[::1]:9001");
+  STRCMP_EQUAL("::1", c.address.c_str());
+  LONGS_EQUAL(9001, c.port);
+  for (const char* bad : {"", "x", "70000", "localhost:80", "1.2.3.4:", "12a", ":80"}) {
+    CHECK_THROWS(std::invalid_argument, live::parse_listen_address(bad));
+  }
+}
+
+TEST_GROUP(FeedTopics){};
+
+TEST(FeedTopics, TheServerAdvertisesTheRecordingsTopicsInOrder) {
+  live::FeedOptions o;
+  LONGS_EQUAL(7, live::feed_topics(o).size());  // no truth, no cameras
+  o.truth = true;
+  o.floor_width_px = 160;
+  o.floor_height_px = 120;
+  o.marker_width_px = 320;
+  o.marker_height_px = 240;
+  const std::vector<live::ServerChannel> channels = live::server_channels(o);
+  LONGS_EQUAL(live::kTopicCount, channels.size());
+  STRCMP_EQUAL("/robot/pose", channels.front().topic.c_str());
+  STRCMP_EQUAL("foxglove.CompressedImage", channels[7].schema_name.c_str());
+  for (const live::ServerChannel& c : channels) {
+    const auto schema = parse_json(c.schema);  // every schema is JSON
+    CHECK(schema.keys.size() >= 3);
+  }
 }

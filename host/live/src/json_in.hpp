@@ -1,0 +1,39 @@
+// json_in.hpp — a small strict JSON reader (RFC 8259) for what clients send
+// the live server: bounded depth (kMaxDepth), input bounded by the caller.
+// Numbers as double; strings with \uXXXX escapes decoded to UTF-8 (lone
+// surrogates refused). Not real-time code: allocates.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace coopnav::live::json_in {
+
+inline constexpr int kMaxDepth = 16;
+
+struct Value {
+  enum class Type { kNull, kBool, kNumber, kString, kArray, kObject } type = Type::kNull;
+  bool boolean = false;
+  double number = 0.0;
+  std::string text;
+  std::vector<Value> items;                           // array
+  std::vector<std::pair<std::string, Value>> fields;  // object, in order
+
+  const Value* find(std::string_view key) const noexcept {
+    for (const auto& f : fields)
+      if (f.first == key) return &f.second;
+    return nullptr;
+  }
+  bool is_object() const noexcept { return type == Type::kObject; }
+  bool is_array() const noexcept { return type == Type::kArray; }
+  bool is_string() const noexcept { return type == Type::kString; }
+  bool is_number() const noexcept { return type == Type::kNumber; }
+};
+
+// The whole text as one value, or nullopt (with `error` saying where and why).
+std::optional<Value> parse(std::string_view text, std::string* error = nullptr);
+
+}  // namespace coopnav::live::json_in
