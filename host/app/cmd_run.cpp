@@ -45,6 +45,7 @@
 #include "coopnav/camera/v4l2_source.hpp"
 #include "coopnav/can/socketcan_open.hpp"
 #include "coopnav/common/angles.hpp"
+#include "coopnav/common/file_replace.hpp"
 #include "coopnav/common/monotonic.hpp"
 #include "coopnav/ir/ir_link.hpp"
 #include "coopnav/live/live_server.hpp"
@@ -314,7 +315,7 @@ int run(int argc, char** argv) {
   run_options.trajectory = trajectory.get();
   view.attach(run_options);
   const coopnav::runner::RunReport report = mission.run(environment, run_options);
-  coopnav::app::finish_live_view(view, report, coopnav::monotonic_ns());
+  const std::int64_t end_ns = coopnav::monotonic_ns();
   floor_capture.stop();
   marker_capture.stop();
   if (!o.quiet) std::fputs("\n", stderr);
@@ -327,18 +328,21 @@ int run(int argc, char** argv) {
               static_cast<unsigned long long>(fs.frames_published), static_cast<unsigned long long>(fs.read_failures),
               static_cast<unsigned long long>(fs.convert_errors), static_cast<unsigned long long>(ms.frames_published),
               static_cast<unsigned long long>(ms.read_failures), static_cast<unsigned long long>(ms.convert_errors));
+  std::string summary;  // recorded as /run/summary too (coopnav replay)
   if (trajectory) {
     trajectory->close();
     const std::string summary_path = o.out_dir + "/summary.json";
-    coopnav::runner::write_summary(summary_path, {"run",
-                                                  o.config_path,
-                                                  report,
-                                                  mission.host(),
-                                                  {fs, floor_frames.frames_overwritten()},
-                                                  {ms, marker_frames.frames_overwritten()},
-                                                  trajectory->rows()});
+    summary = coopnav::runner::summary_json({"run",
+                                             o.config_path,
+                                             report,
+                                             mission.host(),
+                                             {fs, floor_frames.frames_overwritten()},
+                                             {ms, marker_frames.frames_overwritten()},
+                                             trajectory->rows()});
+    coopnav::replace_file_contents(summary_path, summary);
     std::printf("wrote: %s %s\n", trajectory->path().c_str(), summary_path.c_str());
   }
+  coopnav::app::finish_live_view(view, report, end_ns, summary);
   return report.outcome == loop::MissionOutcome::kCompleted ? kExitCompleted : kExitAborted;
 }
 

@@ -209,7 +209,8 @@ int run_sim(int argc, char** argv) {
   const coopnav::sim::MissionRun record = coopnav::sim::run_mission(ws, base, options);
   if (!quiet && terminal) std::fputs("\n", stderr);
   trajectory.close();
-  coopnav::app::finish_live_view(view, record.report, static_cast<std::int64_t>(record.summary.duration_s * 1e9));
+  coopnav::app::finish_live_view(view, record.report, static_cast<std::int64_t>(record.summary.duration_s * 1e9),
+                                 record.summary_json);
   coopnav::replace_file_contents(summary_path, record.summary_json);
   coopnav::telemetry::write_mission_plots(record, out_dir);
   const coopnav::telemetry::MissionSummary& s = record.summary;

@@ -43,8 +43,10 @@ LiveView start_live_view(live::FeedOptions options, const std::optional<live::Li
   return v;
 }
 
-void finish_live_view(LiveView& view, const runner::RunReport& report, std::int64_t t_ns) {
+void finish_live_view(LiveView& view, const runner::RunReport& report, std::int64_t t_ns,
+                      const std::string& summary_json) {
   if (!view.feed) return;
+  if (!summary_json.empty()) view.feed->record_summary(t_ns, summary_json);
   if (report.outcome == loop::MissionOutcome::kCompleted) {
     view.feed->log(t_ns, live::LogLevel::kInfo, "mission completed");
   } else {

@@ -35,6 +35,8 @@ LiveView start_live_view(live::FeedOptions options, const std::optional<live::Li
 // Logs the outcome at end_t_ns (the run's clock), finishes the feed and the
 // recording, stops the server; prints "recorded: FILE (...)" and the live
 // view's counts on stdout, or why the recording stopped on stderr.
-void finish_live_view(LiveView& view, const runner::RunReport& report, std::int64_t end_t_ns);
+// `summary_json` (may be empty): the run's summary.json, recorded as /run/summary.
+void finish_live_view(LiveView& view, const runner::RunReport& report, std::int64_t end_t_ns,
+                      const std::string& summary_json);
 
 }  // namespace coopnav::app

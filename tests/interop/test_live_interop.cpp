@@ -205,6 +205,42 @@ TEST(LiveInterop, APortInUseIsOneLineAndExit2AtStartUp) {
   CHECK_TEXT(lines <= 2, r.output.c_str());  // the error line (after the blank line that ends a progress line)
 }
 
+// `coopnav replay` of a recording: trajectory.csv and summary.json rebuilt
+// byte for byte the run's; served live again, every message still valid.
+TEST(LiveInterop, AReplayRebuildsTheRunsOutputsAndServesTheRecordingLive) {
+  TempDir dir;
+  const std::string scenario = write_scenario(dir, "0.8");
+  const std::string p = dir.path();
+  const std::string exe = std::string("'") + COOPNAV_EXE + "'";
+  const coopnav::test::CommandOutput sim = coopnav::test::run_command(
+      exe + " sim '" + scenario + "' --out '" + p + "/run' --record '" + p + "/run.mcap' --quiet 2>&1");
+  CHECK_TEXT(sim.exit_code == 0 || sim.exit_code == 1, sim.output.c_str());
+  const coopnav::test::CommandOutput replay =
+      coopnav::test::run_command(exe + " replay '" + p + "/run.mcap' --out '" + p + "/rep' --speed 0 2>&1");
+  LONGS_EQUAL_TEXT(0, replay.exit_code, replay.output.c_str());
+  STRCMP_CONTAINS("(complete)", replay.output.c_str());
+  const std::string run_csv = read_text(p + "/run/trajectory.csv");
+  CHECK(run_csv.size() > 1000);
+  CHECK_TEXT(run_csv == read_text(p + "/rep/trajectory.csv"), "trajectory.csv differs");
+  CHECK_TEXT(read_text(p + "/run/summary.json") == read_text(p + "/rep/summary.json"), "summary.json differs");
+  CHECK(!cv::imread(p + "/rep/top_view.png").empty());
+
+  BoundPort free_port(false);
+  const int port = free_port.port;
+  free_port.close();
+  const coopnav::test::CommandOutput live =
+      coopnav::test::run_command("PORT=" + std::to_string(port) + "; " + exe + " replay '" + p +
+                                 "/run.mcap' --foxglove 127.0.0.1:$PORT --speed 8 > '" + p +
+                                 "/replay.log' 2>&1 & r=$!; " + node("judge $PORT 4 '" + p + "'") + "; wait $r");
+  const JsonValue j = coopnav::test::parse_json(live.output);
+  for (std::size_t i = 0; i < j.keys.size(); ++i) CHECK_TEXT(j.keys[i] != "error", j.items[i].text.c_str());
+  LONGS_EQUAL_TEXT(0, j.at("invalid").items.size(), "messages that fail their schema");
+  CHECK(count_of(j.at("counts"), "/robot/pose") > 50);
+  CHECK(count_of(j.at("counts"), "/camera/marker") > 5);
+  std::printf("\nreplay: trajectory.csv (%zu bytes) and summary.json as the run's; %.0f /robot/pose served at 8x\n",
+              run_csv.size(), count_of(j.at("counts"), "/robot/pose"));
+}
+
 #ifdef COOPNAV_CHROMIUM
 // Headless Chromium opens the operator page during `coopnav sim --realtime`:
 // the images and the top view update (the page's counters), a screenshot is

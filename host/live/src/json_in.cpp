@@ -1,4 +1,4 @@
-#include "json_in.hpp"
+#include "coopnav/live/json_in.hpp"
 
 #include <charconv>
 #include <cstdint>

@@ -18,8 +18,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "coopnav/live/json_in.hpp"
 #include "coopnav/telemetry/json_writer.hpp"
-#include "json_in.hpp"
 
 namespace coopnav::live {
 

@@ -38,6 +38,9 @@ constexpr std::string_view kLog =
     R"(,"level":{"type":"integer","enum":[0,1,2,3,4,5]},"message":{"type":"string"},"name":{"type":"string"},)"
     R"("file":{"type":"string"},"line":{"type":"integer","minimum":0}}})";
 
+// The cycle's values exactly (shortest round-trip decimals): `coopnav replay` rebuilds trajectory.csv from them.
+#define COOPNAV_POSE2D \
+  R"({"type":"object","properties":{"x_m":{"type":"number"},"y_m":{"type":"number"},"yaw_rad":{"type":"number"}}})"
 constexpr std::string_view kState =
     R"({"title":"coopnav.State","description":"The host loop's state after one cycle, docs/telemetry.md","type":"object",)"
     R"("properties":{"timestamp":)" COOPNAV_TIME R"(,"cycle":{"type":"integer","minimum":0},)"
@@ -45,7 +48,10 @@ constexpr std::string_view kState =
     R"("ir_command":{"type":"string"},"ir_connected":{"type":"boolean"},"marker_seen_recently":{"type":"boolean"},)"
     R"("landmarks":{"type":"integer","minimum":0},"floor_lines":{"type":"integer","minimum":0},)"
     R"("wheel_cmd_rad_s":{"type":"object","properties":{"left":{"type":"number"},"right":{"type":"number"}}},)"
-    R"("outcome":{"type":"string","enum":["running","completed","aborted"]},"abort_reason":{"type":"string"}},)"
+    R"("outcome":{"type":"string","enum":["running","completed","aborted"]},"abort_reason":{"type":"string"},)"
+    R"("t_ns":{"type":"integer"},"robot":)" COOPNAV_POSE2D R"(,"humanoid":)" COOPNAV_POSE2D
+    R"(,"humanoid_valid":{"type":"boolean"},"pan_rad":{"type":"number"},"tilt_rad":{"type":"number"},)"
+    R"("truth":{"type":"object","properties":{"robot":)" COOPNAV_POSE2D R"(,"humanoid":)" COOPNAV_POSE2D R"(}}},)"
     R"("required":["timestamp","cycle","phase","follower","ir_command","outcome"]})";
 
 #define COOPNAV_COLOR \
@@ -91,9 +97,14 @@ constexpr std::string_view kLoopTiming =
     R"("feed_cycles_dropped":{"type":"integer","minimum":0}},)"
     R"("required":["timestamp","cycles","period_ms","exec_wall_us","exec_cpu_us","over_period"]})";
 
+constexpr std::string_view kRunSummary =
+    R"({"title":"coopnav.RunSummary","description":"The run's summary.json (docs/telemetry.md), recorded once at the end","type":"object",)"
+    R"("properties":{"command":{"type":"string"},"outcome":{"type":"string"}},"required":["command","outcome"]})";
+
 #undef COOPNAV_PERCENTILES
 #undef COOPNAV_COLOR
 #undef COOPNAV_POINT3
+#undef COOPNAV_POSE2D
 #undef COOPNAV_TIME
 #undef COOPNAV_VECTOR3
 #undef COOPNAV_QUATERNION
@@ -158,6 +169,7 @@ std::string_view schema_name(Schema s) noexcept {
     case Schema::kSceneUpdate: return "foxglove.SceneUpdate";
     case Schema::kCompressedImage: return "foxglove.CompressedImage";
     case Schema::kLoopTiming: return "coopnav.LoopTiming";
+    case Schema::kRunSummary: return "coopnav.RunSummary";
   }
   return "";
 }
@@ -171,6 +183,7 @@ std::string_view schema_text(Schema s) noexcept {
     case Schema::kSceneUpdate: return kSceneUpdate;
     case Schema::kCompressedImage: return kCompressedImage;
     case Schema::kLoopTiming: return kLoopTiming;
+    case Schema::kRunSummary: return kRunSummary;
   }
   return "";
 }
@@ -188,6 +201,7 @@ TopicSpec topic_spec(Topic t) noexcept {
     case Topic::kCameraMarker: return {"/camera/marker", Schema::kCompressedImage, false};
     case Topic::kTruthRobotPose: return {"/truth/robot/pose", Schema::kPoseInFrame, true};
     case Topic::kTruthHumanoidPose: return {"/truth/humanoid/pose", Schema::kPoseInFrame, true};
+    case Topic::kRunSummary: return {"/run/summary", Schema::kRunSummary, false};
   }
   return {"", Schema::kLog, false};
 }
@@ -217,7 +231,14 @@ std::string frame_transforms_json(const loop::CycleSnapshot& s, const pose::PanT
   return j.str();
 }
 
-std::string state_json(const loop::CycleSnapshot& s) {
+namespace {
+void pose2d(telemetry::JsonWriter& j, std::string_view key, const Pose2D& p) {
+  j.key(key).begin_object().key("x_m").value(p.x_m).key("y_m").value(p.y_m).key("yaw_rad").value(p.yaw_rad);
+  j.end_object();
+}
+}  // namespace
+
+std::string state_json(const loop::CycleSnapshot& s, const Pose2D* true_robot, const Pose2D* true_humanoid) {
   telemetry::JsonWriter j;
   j.begin_object();
   time(j, "timestamp", s.t_ns);
@@ -233,6 +254,16 @@ std::string state_json(const loop::CycleSnapshot& s) {
   j.end_object();
   j.key("outcome").value(outcome_name(s.outcome));
   j.key("abort_reason").value(s.abort == loop::AbortReason::kNone ? "" : loop::to_string(s.abort));
+  j.key("t_ns").value(static_cast<long long>(s.t_ns));
+  pose2d(j, "robot", s.robot);
+  pose2d(j, "humanoid", s.humanoid);
+  j.key("humanoid_valid").value(s.humanoid_valid).key("pan_rad").value(s.pan_rad).key("tilt_rad").value(s.tilt_rad);
+  if (true_robot != nullptr && true_humanoid != nullptr) {
+    j.key("truth").begin_object();
+    pose2d(j, "robot", *true_robot);
+    pose2d(j, "humanoid", *true_humanoid);
+    j.end_object();
+  }
   j.end_object();
   return j.str();
 }

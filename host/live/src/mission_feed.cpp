@@ -158,6 +158,15 @@ void MissionFeed::push_timing(std::uint64_t cycle, std::int64_t t_ns, std::int64
 
 void MissionFeed::push_map(const loop::MapSnapshot& map) noexcept { maps_->push(map); }
 
+void MissionFeed::record_summary(std::int64_t t_ns, const std::string& summary_json) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    summary_ = {t_ns, LogLevel::kInfo, summary_json};
+    has_summary_ = true;
+  }
+  wake_.notify_one();
+}
+
 void MissionFeed::log(std::int64_t t_ns, LogLevel level, const std::string& message) {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
@@ -188,7 +197,8 @@ void MissionFeed::encode(const Item& item) {
     emit(Topic::kRobotPose, s.t_ns, pose_in_frame_json(s.t_ns, "world", s.robot), live);
     if (s.humanoid_valid) emit(Topic::kHumanoidPose, s.t_ns, pose_in_frame_json(s.t_ns, "world", s.humanoid), live);
     emit(Topic::kTf, s.t_ns, frame_transforms_json(s, options_.pan_tilt), live);
-    emit(Topic::kState, s.t_ns, state_json(s), live);
+    emit(Topic::kState, s.t_ns, item.has_truth ? state_json(s, &item.true_robot, &item.true_humanoid) : state_json(s),
+         live);
     if (item.has_truth && options_.truth) {
       emit(Topic::kTruthRobotPose, s.t_ns, pose_in_frame_json(s.t_ns, "world", item.true_robot), live);
       emit(Topic::kTruthHumanoidPose, s.t_ns, pose_in_frame_json(s.t_ns, "world", item.true_humanoid), live);
@@ -362,6 +372,7 @@ FeedReport MissionFeed::finish() {
   stop_.store(true);
   wake_.notify_one();
   if (thread_.joinable()) thread_.join();
+  if (has_summary_) emit(Topic::kRunSummary, summary_.t_ns, summary_.message, false);
   report_.snapshots_dropped = ring_->dropped();
   if (floor_tap_) report_.images_skipped += floor_tap_->frames_skipped();
   if (marker_tap_) report_.images_skipped += marker_tap_->frames_skipped();
@@ -382,6 +393,7 @@ std::vector<Topic> feed_topics(const FeedOptions& options) {
     if (topic_spec(topic).truth_only && !options.truth) continue;
     if (topic == Topic::kCameraFloor && options.floor_width_px <= 0) continue;
     if (topic == Topic::kCameraMarker && options.marker_width_px <= 0) continue;
+    if (topic == Topic::kRunSummary && options.record_path.empty()) continue;
     topics.push_back(topic);
   }
   return topics;

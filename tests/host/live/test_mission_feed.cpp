@@ -193,7 +193,7 @@ TEST(FeedTopics, TheServerAdvertisesTheRecordingsTopicsInOrder) {
   o.marker_width_px = 320;
   o.marker_height_px = 240;
   const std::vector<live::ServerChannel> channels = live::server_channels(o);
-  LONGS_EQUAL(live::kTopicCount, channels.size());
+  LONGS_EQUAL(live::kTopicCount - 1, channels.size());  // /run/summary: the recording only
   STRCMP_EQUAL("/robot/pose", channels.front().topic.c_str());
   STRCMP_EQUAL("foxglove.CompressedImage", channels[7].schema_name.c_str());
   for (const live::ServerChannel& c : channels) {

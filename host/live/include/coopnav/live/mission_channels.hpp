@@ -41,9 +41,10 @@ enum class Schema : std::uint8_t {
   kLog,
   kSceneUpdate,
   kCompressedImage,
-  kLoopTiming
+  kLoopTiming,
+  kRunSummary
 };
-inline constexpr int kSchemaCount = 7;
+inline constexpr int kSchemaCount = 8;
 
 // Every channel of a mission, in this order (the recording's channel ids and
 // the live server's are their index + 1 among those present).
@@ -59,8 +60,9 @@ enum class Topic : std::uint8_t {
   kCameraMarker,
   kTruthRobotPose,  // simulator only
   kTruthHumanoidPose,
+  kRunSummary,  // the recording only: summary.json, once at the end (coopnav replay)
 };
-inline constexpr int kTopicCount = 11;
+inline constexpr int kTopicCount = 12;
 struct TopicSpec {
   std::string_view topic;
   Schema schema;
@@ -79,7 +81,11 @@ std::string pose_in_frame_json(std::int64_t t_ns, std::string_view frame_id, con
 // world→robot, robot→pan_tilt (the head at the snapshot's pan and tilt about
 // the mount's pivot, pose::T_robot_pan_tilt), world→humanoid.
 std::string frame_transforms_json(const loop::CycleSnapshot& s, const pose::PanTiltMount& mount);
-std::string state_json(const loop::CycleSnapshot& s);
+// With the snapshot's values exactly (t_ns, robot, humanoid, humanoid_valid,
+// pan_rad, tilt_rad) and, in the simulator, the truth: `coopnav replay`
+// rebuilds trajectory.csv from /state alone.
+std::string state_json(const loop::CycleSnapshot& s, const Pose2D* true_robot = nullptr,
+                       const Pose2D* true_humanoid = nullptr);
 std::string log_json(std::int64_t t_ns, LogLevel level, std::string_view message);
 
 // foxglove.CompressedImage: `data` the JPEG's bytes (base64 in the JSON).

@@ -136,6 +136,8 @@ class MissionFeed {
   void push_timing(std::uint64_t cycle, std::int64_t t_ns, std::int64_t wall_ns, std::int64_t cpu_ns) noexcept;
   void push_map(const loop::MapSnapshot& map) noexcept;
   void log(std::int64_t t_ns, LogLevel level, const std::string& message);
+  // The run's summary.json text, recorded as /run/summary when the feed finishes.
+  void record_summary(std::int64_t t_ns, const std::string& summary_json);
 
   // Encodes what is queued, closes the recording (summary and footer), joins
   // the thread. Idempotent.
@@ -181,6 +183,8 @@ class MissionFeed {
   std::mutex mutex_;  // notes_, and the wake-up of the feed thread
   std::condition_variable wake_;
   std::vector<Note> notes_;
+  Note summary_{};
+  bool has_summary_ = false;
   // Feed thread.
   std::vector<Pose2D> robot_track_, humanoid_track_, true_robot_track_, true_humanoid_track_;
   std::vector<std::int64_t> wall_window_, cpu_window_;

@@ -1,5 +1,5 @@
-// json_in.hpp — a small strict JSON reader (RFC 8259) for what clients send
-// the live server: bounded depth (kMaxDepth), input bounded by the caller.
+// coopnav/live/json_in.hpp — a small strict JSON reader (RFC 8259) for what clients send
+// the live server and what `coopnav replay` reads back: bounded depth (kMaxDepth), input bounded by the caller.
 // Numbers as double; strings with \uXXXX escapes decoded to UTF-8 (lone
 // surrogates refused). Not real-time code: allocates.
 #pragma once
