@@ -26,7 +26,7 @@ target_link_libraries(coopnav_allocation_counter PRIVATE coopnav_warnings)
 add_library(coopnav_test_support OBJECT ${CMAKE_SOURCE_DIR}/tests/support/strict_json.cpp
                                         ${CMAKE_SOURCE_DIR}/tests/support/run_command.cpp)
 target_include_directories(coopnav_test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests/support)
-target_link_libraries(coopnav_test_support PRIVATE coopnav_warnings)
+target_link_libraries(coopnav_test_support PUBLIC coopnav_telemetry PRIVATE coopnav_warnings)
 
 function(coopnav_add_test)
   cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS;ARGS" ${ARGN})

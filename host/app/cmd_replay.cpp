@@ -20,12 +20,13 @@
 #include "command.hpp"
 #include "coopnav/common/file_replace.hpp"
 #include "coopnav/ir/ir_codes.hpp"
-#include "coopnav/live/json_in.hpp"
 #include "coopnav/live/live_server.hpp"
 #include "coopnav/live/operator_page.hpp"
 #include "coopnav/loop/host_loop.hpp"
 #include "coopnav/navigation/mission_sequencer.hpp"
+#include "coopnav/runner/mission_sample.hpp"
 #include "coopnav/runner/trajectory_file.hpp"
+#include "coopnav/telemetry/json_reader.hpp"
 #include "coopnav/telemetry/mcap_reader.hpp"
 #include "coopnav/telemetry/mission_report.hpp"
 
@@ -33,7 +34,7 @@ namespace {
 
 namespace live = coopnav::live;
 namespace loop = coopnav::loop;
-using coopnav::live::json_in::Value;
+using coopnav::telemetry::json_in::Value;
 
 constexpr const char* kHelp =
     "usage: coopnav replay FILE.mcap [--foxglove [ADDR:]PORT] [--speed X] [--out DIR]\n"
@@ -111,13 +112,16 @@ bool snapshot_of(const Value& v, loop::CycleSnapshot& s, coopnav::runner::CycleT
   s.outcome = enum_of(
       text(v, "outcome"), 3,
       [](loop::MissionOutcome o) {
-        return o == loop::MissionOutcome::kRunning ? "running" : o == loop::MissionOutcome::kCompleted ? "completed" : "aborted";
+        return o == loop::MissionOutcome::kRunning     ? "running"
+               : o == loop::MissionOutcome::kCompleted ? "completed"
+                                                       : "aborted";
       },
       loop::MissionOutcome::kRunning);
   const std::string abort = text(v, "abort_reason");
-  s.abort = abort.empty() ? loop::AbortReason::kNone
-                          : enum_of(abort, 8, [](loop::AbortReason a) { return loop::to_string(a); },
-                                    loop::AbortReason::kNone);
+  s.abort = abort.empty()
+                ? loop::AbortReason::kNone
+                : enum_of(
+                      abort, 8, [](loop::AbortReason a) { return loop::to_string(a); }, loop::AbortReason::kNone);
   has_truth = false;
   if (const Value* tr = v.find("truth"); tr != nullptr && tr->is_object()) {
     truth = {pose_of(tr->find("robot")), pose_of(tr->find("humanoid"))};
@@ -195,9 +199,9 @@ int run_replay(int argc, char** argv) {
     for (const coopnav::telemetry::McapMessage& m : mcap.messages) {
       const std::string& topic = mcap.channel(m.channel_id)->topic;
       if (topic == "/run/summary") summary = m.data;
-      if (topic == "/map") last_map = live::json_in::parse(m.data);
+      if (topic == "/map") last_map = coopnav::telemetry::json_in::parse(m.data);
       if (state == by_topic.end() || m.channel_id != state->second) continue;
-      const std::optional<Value> v = live::json_in::parse(m.data);
+      const std::optional<Value> v = coopnav::telemetry::json_in::parse(m.data);
       loop::CycleSnapshot s;
       coopnav::runner::CycleTruth t;
       bool has_truth = false;
@@ -215,19 +219,9 @@ int run_replay(int argc, char** argv) {
       } else {
         trajectory.add(s);
       }
-      coopnav::telemetry::MissionSample m;
-      m.t_s = static_cast<double>(s.t_ns) * 1e-9;
-      m.robot_true = with_truth ? truths[k].robot : s.robot;
-      m.robot_estimate = s.robot;
-      m.humanoid_true = with_truth ? truths[k].humanoid : s.humanoid;
-      m.humanoid_estimate = s.humanoid;
-      m.humanoid_estimate_valid = s.humanoid_valid;
-      m.pan_rad = s.pan_rad;
-      m.humanoid_command = static_cast<int>(s.command);
-      m.follower_mode = static_cast<int>(s.follower);
-      m.mission_phase = static_cast<int>(s.phase);
-      m.landmarks = s.landmarks;
-      record.samples.push_back(m);
+      record.samples.push_back(coopnav::runner::mission_sample(s, static_cast<double>(s.t_ns) * 1e-9,
+                                                               with_truth ? truths[k].robot : s.robot,
+                                                               with_truth ? truths[k].humanoid : s.humanoid));
     }
     trajectory.close();
     if (last_map) record.ideal_path = ideal_path_of(*last_map);
@@ -237,7 +231,8 @@ int run_replay(int argc, char** argv) {
       std::printf(" %s/summary.json", out_dir.c_str());
     }
     coopnav::telemetry::write_mission_plots(record, out_dir);
-    for (const std::string& f : coopnav::telemetry::mission_plot_files()) std::printf(" %s/%s", out_dir.c_str(), f.c_str());
+    for (const std::string& f : coopnav::telemetry::mission_plot_files())
+      std::printf(" %s/%s", out_dir.c_str(), f.c_str());
     std::printf("\n");
     if (summary.empty())
       std::fprintf(stderr, "coopnav replay: %s has no /run/summary (a run cut short): summary.json not written\n",

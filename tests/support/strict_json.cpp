@@ -1,182 +1,63 @@
+// The tests' JSON reader is the project's (telemetry/json_reader.hpp), its
+// values copied into JsonValue, the shape the tests were written against.
 #include "strict_json.hpp"
 
-#include <cstdlib>
 #include <stdexcept>
+#include <string>
+
+#include "coopnav/telemetry/json_reader.hpp"
 
 namespace coopnav::test {
 
 namespace {
 
-class Parser {
- public:
-  explicit Parser(std::string_view text) : s_(text) {}
+using telemetry::json_in::Value;
 
-  JsonValue document() {
-    JsonValue v = value();
-    skip_space();
-    if (i_ != s_.size()) fail("trailing text");
-    return v;
-  }
-
- private:
-  [[noreturn]] void fail(const std::string& what) const {
-    throw std::runtime_error("invalid JSON at offset " + std::to_string(i_) + ": " + what);
-  }
-  void skip_space() {
-    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t' || s_[i_] == '\n' || s_[i_] == '\r')) ++i_;
-  }
-  char peek() const { return i_ < s_.size() ? s_[i_] : '\0'; }
-  void expect(std::string_view word) {
-    if (s_.substr(i_, word.size()) != word) fail("expected '" + std::string(word) + "'");
-    i_ += word.size();
-  }
-  static bool digit(char c) { return c >= '0' && c <= '9'; }
-
-  JsonValue value() {
-    skip_space();
-    JsonValue v;
-    const char c = peek();
-    if (c == '{') return object();
-    if (c == '[') return array();
-    if (c == '"') {
-      v.kind = JsonValue::Kind::kString;
-      v.text = string();
-    } else if (c == 't') {
-      expect("true");
-      v.kind = JsonValue::Kind::kBool;
-      v.boolean = true;
-    } else if (c == 'f') {
-      expect("false");
-      v.kind = JsonValue::Kind::kBool;
-    } else if (c == 'n') {
-      expect("null");
-    } else {
-      v.kind = JsonValue::Kind::kNumber;
-      v.number = number();
-    }
-    return v;
-  }
-
-  double number() {
-    const std::size_t start = i_;
-    if (peek() == '-') ++i_;
-    if (peek() == '0') {
-      ++i_;
-    } else if (digit(peek())) {
-      while (digit(peek())) ++i_;
-    } else {
-      fail("expected a value");
-    }
-    if (peek() == '.') {
-      ++i_;
-      if (!digit(peek())) fail("digit expected after '.'");
-      while (digit(peek())) ++i_;
-    }
-    if (peek() == 'e' || peek() == 'E') {
-      ++i_;
-      if (peek() == '+' || peek() == '-') ++i_;
-      if (!digit(peek())) fail("digit expected in the exponent");
-      while (digit(peek())) ++i_;
-    }
-    return std::strtod(std::string(s_.substr(start, i_ - start)).c_str(), nullptr);
-  }
-
-  std::string string() {
-    ++i_;  // opening quote
-    std::string out;
-    while (true) {
-      if (i_ >= s_.size()) fail("unterminated string");
-      const char c = s_[i_++];
-      if (c == '"') return out;
-      if (static_cast<unsigned char>(c) < 0x20) fail("control character in a string");
-      if (c != '\\') {
-        out += c;
-        continue;
+JsonValue copy(const Value& v) {
+  JsonValue out;
+  switch (v.type) {
+    case Value::Type::kNull: out.kind = JsonValue::Kind::kNull; break;
+    case Value::Type::kBool:
+      out.kind = JsonValue::Kind::kBool;
+      out.boolean = v.boolean;
+      break;
+    case Value::Type::kNumber:
+      out.kind = JsonValue::Kind::kNumber;
+      out.number = v.number;
+      break;
+    case Value::Type::kString:
+      out.kind = JsonValue::Kind::kString;
+      out.text = v.text;
+      break;
+    case Value::Type::kArray:
+      out.kind = JsonValue::Kind::kArray;
+      for (const Value& item : v.items) out.items.push_back(copy(item));
+      break;
+    case Value::Type::kObject:
+      out.kind = JsonValue::Kind::kObject;
+      for (const auto& [key, item] : v.fields) {
+        out.keys.push_back(key);
+        out.items.push_back(copy(item));
       }
-      const char e = peek();
-      ++i_;
-      switch (e) {
-        case '"': out += '"'; break;
-        case '\\': out += '\\'; break;
-        case '/': out += '/'; break;
-        case 'b': out += '\b'; break;
-        case 'f': out += '\f'; break;
-        case 'n': out += '\n'; break;
-        case 'r': out += '\r'; break;
-        case 't': out += '\t'; break;
-        case 'u': {
-          if (i_ + 4 > s_.size()) fail("short \\u escape");
-          const unsigned long code = std::strtoul(std::string(s_.substr(i_, 4)).c_str(), nullptr, 16);
-          i_ += 4;
-          out += code < 0x80 ? static_cast<char>(code) : '?';  // tests only need ASCII
-          break;
-        }
-        default: fail("bad escape");
-      }
-    }
+      break;
   }
-
-  JsonValue array() {
-    ++i_;
-    JsonValue v;
-    v.kind = JsonValue::Kind::kArray;
-    skip_space();
-    if (peek() == ']') {
-      ++i_;
-      return v;
-    }
-    while (true) {
-      v.items.push_back(value());
-      skip_space();
-      if (peek() == ']') {
-        ++i_;
-        return v;
-      }
-      if (peek() != ',') fail("expected ',' or ']'");
-      ++i_;
-    }
-  }
-
-  JsonValue object() {
-    ++i_;
-    JsonValue v;
-    v.kind = JsonValue::Kind::kObject;
-    skip_space();
-    if (peek() == '}') {
-      ++i_;
-      return v;
-    }
-    while (true) {
-      skip_space();
-      if (peek() != '"') fail("expected a key");
-      v.keys.push_back(string());
-      skip_space();
-      if (peek() != ':') fail("expected ':'");
-      ++i_;
-      v.items.push_back(value());
-      skip_space();
-      if (peek() == '}') {
-        ++i_;
-        return v;
-      }
-      if (peek() != ',') fail("expected ',' or '}'");
-      ++i_;
-    }
-  }
-
-  std::string_view s_;
-  std::size_t i_ = 0;
-};
+  return out;
+}
 
 }  // namespace
 
 const JsonValue& JsonValue::at(std::string_view key) const {
-  if (kind != Kind::kObject) throw std::runtime_error("JSON value is not an object");
-  for (std::size_t k = 0; k < keys.size(); ++k)
-    if (keys[k] == key) return items[k];
-  throw std::runtime_error("JSON object has no key '" + std::string(key) + "'");
+  if (kind != Kind::kObject) throw std::runtime_error("JSON: not an object (looking for '" + std::string(key) + "')");
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    if (keys[i] == key) return items[i];
+  throw std::runtime_error("JSON: no key '" + std::string(key) + "'");
 }
 
-JsonValue parse_json(std::string_view text) { return Parser(text).document(); }
+JsonValue parse_json(std::string_view text) {
+  std::string error;
+  const auto v = telemetry::json_in::parse(text, &error);
+  if (!v) throw std::runtime_error("invalid JSON: " + error);
+  return copy(*v);
+}
 
 }  // namespace coopnav::test

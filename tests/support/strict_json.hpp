@@ -1,8 +1,9 @@
-// strict_json.hpp — the tests' one JSON (RFC 8259) reader (summary.json, what
-// the third-party judges print; library coopnav_test_support): it
-// rejects what the RFC rejects (NaN, Infinity, trailing commas, leading
-// zeros, unescaped control characters, trailing text) by throwing
-// std::runtime_error with the offset. Not for production use: recursive, allocates.
+// strict_json.hpp — the tests' JSON (RFC 8259) reader (summary.json, what
+// the third-party judges print; library coopnav_test_support): the
+// project's own reader (coopnav/telemetry/json_reader.hpp) in the shape the
+// tests use. It rejects what the RFC rejects (NaN, Infinity, trailing
+// commas, leading zeros, unescaped control characters, trailing text) by
+// throwing std::runtime_error with the offset. Allocates.
 #pragma once
 
 #include <string>

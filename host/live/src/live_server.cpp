@@ -18,10 +18,12 @@
 #include <stdexcept>
 #include <thread>
 
-#include "coopnav/live/json_in.hpp"
+#include "coopnav/telemetry/json_reader.hpp"
 #include "coopnav/telemetry/json_writer.hpp"
 
 namespace coopnav::live {
+
+namespace json_in = telemetry::json_in;
 
 namespace beast = boost::beast;
 namespace http = beast::http;

@@ -91,7 +91,7 @@ const char* to_string(AbortReason reason) noexcept {
     case AbortReason::kIrServerLost: return "the IRTrans server was unreachable for ir.server_lost_abort_ms";
     case AbortReason::kMissionTimeout: return "the mission did not end within mission.timeout_s";
     case AbortReason::kBadMission: return "the mission path could not be built";
-    case AbortReason::kOperatorStop: return "stopped by the operator (SIGINT/SIGTERM)";
+    case AbortReason::kOperatorStop: return "stopped by the operator (Ctrl-C, SIGTERM or the live view's STOP)";
     case AbortReason::kNoReachablePose:
       return "no collision-free pose that sees the marker could be reached within mission.reposition_timeout_ms "
              "(the robot held still, the humanoid stood)";

@@ -27,7 +27,8 @@ class Fields {
   std::uint64_t uint(int bytes) {
     if (!take(static_cast<std::size_t>(bytes))) return 0;
     std::uint64_t v = 0;
-    for (int k = 0; k < bytes; ++k) v |= std::uint64_t{p_[i_ - static_cast<std::size_t>(bytes) + static_cast<std::size_t>(k)]} << (8 * k);
+    for (int k = 0; k < bytes; ++k)
+      v |= std::uint64_t{p_[i_ - static_cast<std::size_t>(bytes) + static_cast<std::size_t>(k)]} << (8 * k);
     return v;
   }
   std::string str() { return raw(uint(4)); }

@@ -200,7 +200,8 @@ TEST(CmdRun, HelpDescribesOptionsAndExitStatus) {
   TempDir dir;
   const Run r = run_coopnav(dir, "--help");
   LONGS_EQUAL(0, r.status);
-  CHECK(contains(r.out, "usage: coopnav run --config FILE [--out DIR] [--record FILE.mcap] [--quiet]"));
+  CHECK(contains(
+      r.out, "usage: coopnav run --config FILE [--out DIR] [--record FILE.mcap] [--foxglove [ADDR:]PORT] [--quiet]"));
   CHECK(contains(r.out, "--record FILE  also record the run to FILE in MCAP"));
   CHECK(contains(r.out, "SIGINT/SIGTERM"));
   CHECK(contains(r.out, "Exit status: 0 mission completed, 1 mission aborted"));

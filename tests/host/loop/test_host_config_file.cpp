@@ -356,7 +356,7 @@ TEST(HostConfigFile, ThresholdsAndCountsAreRanged) {
   expect_rejected("threshold: 110", "threshold: 110\n  local_threshold: {block_px: 31, percent: 0}",
                   "camera_floor.local_threshold.percent", "[1, 100]", "percent");
   expect_rejected("threshold: 110", "threshold: 110\n  local_threshold: {percent: 60}",
-                  "camera_floor.local_threshold.block_px", "missing");
+                  "camera_floor.local_threshold.block_px", "missing", "local_threshold");
   expect_rejected("max_landmarks: 48", "max_landmarks: 49", "slam.max_landmarks", "[1, 48]");
   expect_rejected("candidate_steps: 36", "candidate_steps: 0", "navigation.follower.candidate_steps", "[1, 360]");
 }

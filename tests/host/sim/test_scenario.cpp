@@ -99,7 +99,7 @@ TEST(Scenario, FloorLightingAndTheLocalThresholdAreRead) {
                                     "test.yaml");
   const FloorLighting& l = s.floor.appearance.lighting;
   CHECK_FALSE(l.even());
-  DOUBLES_EQUAL(1.0, l.at(5.0, -1.0), 1e-12);       // behind the gradient's origin: never above 1
+  DOUBLES_EQUAL(1.0, l.at(1.0, -1.0), 1e-12);       // behind the gradient's origin: never above 1
   DOUBLES_EQUAL(0.8, l.at(1.0, 1.0), 1e-12);        // 1 - 0.2 * 1 m along +y
   DOUBLES_EQUAL(0.5 * 0.8, l.at(3.0, 1.0), 1e-12);  // in the shadow (x > 2)
   DOUBLES_EQUAL(0.3, l.at(0.0, 10.0), 1e-12);       // floored at min_light

@@ -13,6 +13,7 @@
 #include "coopnav/loop/floor_observer.hpp"
 #include "coopnav/rt/frame_exchange.hpp"
 #include "coopnav/rt/periodic_loop.hpp"
+#include "coopnav/runner/mission_sample.hpp"
 #include "coopnav/runner/run_summary.hpp"
 #include "coopnav/sim/can_bridge.hpp"
 #include "coopnav/sim/floor_camera.hpp"
@@ -87,19 +88,7 @@ class Recorder {
       }
     }
     if (count_++ % static_cast<std::uint64_t>(every_) != 0) return;
-    MissionSample m;
-    m.t_s = t_s;
-    m.robot_true = world.T_world_robot();
-    m.robot_estimate = s.robot;
-    m.humanoid_true = H;
-    m.humanoid_estimate = s.humanoid;
-    m.humanoid_estimate_valid = s.humanoid_valid;
-    m.pan_rad = s.pan_rad;
-    m.humanoid_command = static_cast<int>(s.command);
-    m.follower_mode = static_cast<int>(s.follower);
-    m.mission_phase = static_cast<int>(s.phase);
-    m.landmarks = s.landmarks;
-    record.samples.push_back(m);
+    record.samples.push_back(runner::mission_sample(s, t_s, world.T_world_robot(), H));
   }
 
   // The humanoid_pose_error figures of the cycles seen so far.

@@ -1,5 +1,10 @@
-// coopnav/live/json_in.hpp — a small strict JSON reader (RFC 8259) for what clients send
-// the live server and what `coopnav replay` reads back: bounded depth (kMaxDepth), input bounded by the caller.
+// coopnav/telemetry/json_reader.hpp — the project's one strict JSON reader
+// (RFC 8259): what clients send the live server, what `coopnav replay` reads
+// back, and in the tests summary.json and what the third-party judges print
+// (tests/support strict_json.hpp adapts it). It rejects what the RFC rejects
+// (NaN, Infinity, trailing commas, leading zeros, unescaped control
+// characters, text after the value); bounded depth (kMaxDepth), input
+// bounded by the caller.
 // Numbers as double; strings with \uXXXX escapes decoded to UTF-8 (lone
 // surrogates refused). Not real-time code: allocates.
 #pragma once
@@ -10,9 +15,9 @@
 #include <utility>
 #include <vector>
 
-namespace coopnav::live::json_in {
+namespace coopnav::telemetry::json_in {
 
-inline constexpr int kMaxDepth = 16;
+inline constexpr int kMaxDepth = 64;
 
 struct Value {
   enum class Type { kNull, kBool, kNumber, kString, kArray, kObject } type = Type::kNull;
@@ -36,4 +41,4 @@ struct Value {
 // The whole text as one value, or nullopt (with `error` saying where and why).
 std::optional<Value> parse(std::string_view text, std::string* error = nullptr);
 
-}  // namespace coopnav::live::json_in
+}  // namespace coopnav::telemetry::json_in

@@ -1,9 +1,9 @@
-#include "coopnav/live/json_in.hpp"
+#include "coopnav/telemetry/json_reader.hpp"
 
 #include <charconv>
 #include <cstdint>
 
-namespace coopnav::live::json_in {
+namespace coopnav::telemetry::json_in {
 
 namespace {
 
@@ -231,4 +231,4 @@ std::optional<Value> parse(std::string_view text, std::string* error) {
   return v;
 }
 
-}  // namespace coopnav::live::json_in
+}  // namespace coopnav::telemetry::json_in
