@@ -87,6 +87,8 @@ bool snapshot_of(const Value& v, loop::CycleSnapshot& s, coopnav::runner::CycleT
     return f != nullptr && f->boolean;
   };
   s.humanoid_valid = flag("humanoid_valid");
+  s.humanoid_filtered = pose_of(v.find("humanoid_filtered"));
+  s.humanoid_filtered_valid = flag("humanoid_filtered_valid");
   s.marker_seen_recently = flag("marker_seen_recently");
   s.ir_connected = flag("ir_connected");
   s.pan_rad = number(v.find("pan_rad"));

@@ -50,7 +50,8 @@ constexpr std::string_view kState =
     R"("wheel_cmd_rad_s":{"type":"object","properties":{"left":{"type":"number"},"right":{"type":"number"}}},)"
     R"("outcome":{"type":"string","enum":["running","completed","aborted"]},"abort_reason":{"type":"string"},)"
     R"("t_ns":{"type":"integer"},"robot":)" COOPNAV_POSE2D R"(,"humanoid":)" COOPNAV_POSE2D
-    R"(,"humanoid_valid":{"type":"boolean"},"pan_rad":{"type":"number"},"tilt_rad":{"type":"number"},)"
+    R"(,"humanoid_valid":{"type":"boolean"},"humanoid_filtered":)" COOPNAV_POSE2D
+    R"(,"humanoid_filtered_valid":{"type":"boolean"},"pan_rad":{"type":"number"},"tilt_rad":{"type":"number"},)"
     R"("truth":{"type":"object","properties":{"robot":)" COOPNAV_POSE2D R"(,"humanoid":)" COOPNAV_POSE2D R"(}}},)"
     R"("required":["timestamp","cycle","phase","follower","ir_command","outcome"]})";
 
@@ -257,7 +258,10 @@ std::string state_json(const loop::CycleSnapshot& s, const Pose2D* true_robot, c
   j.key("t_ns").value(static_cast<long long>(s.t_ns));
   pose2d(j, "robot", s.robot);
   pose2d(j, "humanoid", s.humanoid);
-  j.key("humanoid_valid").value(s.humanoid_valid).key("pan_rad").value(s.pan_rad).key("tilt_rad").value(s.tilt_rad);
+  j.key("humanoid_valid").value(s.humanoid_valid);
+  pose2d(j, "humanoid_filtered", s.humanoid_filtered);
+  j.key("humanoid_filtered_valid").value(s.humanoid_filtered_valid);
+  j.key("pan_rad").value(s.pan_rad).key("tilt_rad").value(s.tilt_rad);
   if (true_robot != nullptr && true_humanoid != nullptr) {
     j.key("truth").begin_object();
     pose2d(j, "robot", *true_robot);
