@@ -55,7 +55,7 @@ coopnav_add_test(NAME test_live_interop
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_live_interop.cpp
   LIBS coopnav_test_support opencv_core opencv_imgcodecs
   LABELS interop
-  TIMEOUT 300)
+  TIMEOUT 1200)  # about 80 s in a release build; tools/check runs it in the ASan build beside other tests
 add_dependencies(test_live_interop coopnav)
 target_compile_definitions(test_live_interop PRIVATE
   COOPNAV_EXE="$<TARGET_FILE:coopnav>"
