@@ -24,7 +24,8 @@ const std::atomic<bool>& install_operator_stop() {
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESETHAND | SA_RESTART;  // the second signal: the default action (the process ends)
+  sa.sa_flags =
+      static_cast<int>(SA_RESETHAND | SA_RESTART);  // the second signal: the default action (the process ends)
   for (const int sig : {SIGINT, SIGTERM}) {
     if (sigaction(sig, &sa, nullptr) != 0) {
       throw std::runtime_error(std::string("cannot install the Ctrl-C handler: ") + std::strerror(errno));

@@ -35,10 +35,8 @@ JsonValue copy(const Value& v) {
       break;
     case Value::Type::kObject:
       out.kind = JsonValue::Kind::kObject;
-      for (const auto& [key, item] : v.fields) {
-        out.keys.push_back(key);
-        out.items.push_back(copy(item));
-      }
+      out.keys = v.keys;
+      for (const Value& item : v.items) out.items.push_back(copy(item));
       break;
   }
   return out;

@@ -123,8 +123,8 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
       Out o;
       o.binary = true;
       o.header[0] = 0x01;
-      for (int k = 0; k < 4; ++k) o.header[1 + k] = static_cast<std::uint8_t>(sub >> (8 * k));
-      for (int k = 0; k < 8; ++k) o.header[5 + k] = static_cast<std::uint8_t>(t_ns >> (8 * k));
+      for (std::size_t k = 0; k < 4; ++k) o.header[1 + k] = static_cast<std::uint8_t>(sub >> (8 * k));
+      for (std::size_t k = 0; k < 8; ++k) o.header[5 + k] = static_cast<std::uint8_t>(t_ns >> (8 * k));
       o.body = payload;
       if (enqueue(std::move(o))) {
         server_.messages_sent.fetch_add(1, std::memory_order_relaxed);
@@ -396,7 +396,8 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     if (data.size() < 5 || static_cast<std::uint8_t>(data[0]) != 0x01)
       return drop("a binary message that is not client message data (opcode 0x01)");
     std::uint32_t id = 0;
-    for (int k = 0; k < 4; ++k) id |= static_cast<std::uint32_t>(static_cast<std::uint8_t>(data[1 + k])) << (8 * k);
+    for (std::size_t k = 0; k < 4; ++k)
+      id |= static_cast<std::uint32_t>(static_cast<std::uint8_t>(data[1 + k])) << (8 * k);
     if (stop_channels_.count(id) == 0)
       return drop("message data on channel " + std::to_string(id) + ", not advertised");
     server_.operator_stops.fetch_add(1, std::memory_order_relaxed);

@@ -198,8 +198,9 @@ class Reader {
       if (i_ >= t_.size() || t_[i_] != ':') return fail("expected :");
       ++i_;
       ws();
-      v.fields.emplace_back(std::move(key), Value{});
-      if (!value(v.fields.back().second, depth + 1)) return false;
+      v.keys.push_back(std::move(key));
+      v.items.emplace_back();
+      if (!value(v.items.back(), depth + 1)) return false;
       ws();
       if (i_ >= t_.size()) return fail("unterminated object");
       if (t_[i_] == ',') {

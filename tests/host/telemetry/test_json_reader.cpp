@@ -17,8 +17,9 @@ TEST(JsonReader, ReadsEveryKindOfValueInOrder) {
                            "s": "x\"\\\/\b\f\n\r\t\u00e9\ud83d\ude00"} )");
   CHECK(v.has_value());
   CHECK(v->is_object());
-  LONGS_EQUAL(3, v->fields.size());
-  STRCMP_EQUAL("a", v->fields[0].first.c_str());
+  LONGS_EQUAL(3, v->keys.size());
+  LONGS_EQUAL(3, v->items.size());
+  STRCMP_EQUAL("a", v->keys[0].c_str());
   const Value* a = v->find("a");
   CHECK(a != nullptr && a->is_array());
   DOUBLES_EQUAL(-2500.0, a->items[1].number, 0.0);

@@ -9,10 +9,10 @@
 // surrogates refused). Not real-time code: allocates.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 namespace coopnav::telemetry::json_in {
@@ -24,12 +24,15 @@ struct Value {
   bool boolean = false;
   double number = 0.0;
   std::string text;
-  std::vector<Value> items;                           // array
-  std::vector<std::pair<std::string, Value>> fields;  // object, in order
+  // An array's elements; an object's values, keys[k] naming items[k], in
+  // the text's order. (Two vectors: a std::pair<std::string, Value> member
+  // would need Value complete here.)
+  std::vector<Value> items;
+  std::vector<std::string> keys;
 
   const Value* find(std::string_view key) const noexcept {
-    for (const auto& f : fields)
-      if (f.first == key) return &f.second;
+    for (std::size_t k = 0; k < keys.size(); ++k)
+      if (keys[k] == key) return &items[k];
     return nullptr;
   }
   bool is_object() const noexcept { return type == Type::kObject; }
