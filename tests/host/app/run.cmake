@@ -4,7 +4,7 @@
 coopnav_add_test(NAME test_cmd_run
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_cmd_run.cpp
   LIBS coopnav_ir coopnav_warnings
-  LABELS unit TIMEOUT 60)
+  LABELS unit TIMEOUT 240)  # seven runs of the executable: 12 s alone in the ASan build, over 60 s beside a build
 add_dependencies(test_cmd_run coopnav)
 target_compile_definitions(test_cmd_run PRIVATE COOPNAV_EXE="$<TARGET_FILE:coopnav>"
                                                 COOPNAV_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
