@@ -620,7 +620,7 @@ TEST(RunHil, SigkillOfTheHostLeavesTheWheelsToTheBoardsWatchdogs) {
   // Nothing was renamed: the killed run leaves its trajectory in .part, whole rows.
   const Csv t = read_csv(rig.dir_ / "run" / "trajectory.csv.part");
   CHECK_FALSE(fs::exists(rig.dir_ / "run" / "trajectory.csv"));
-  CHECK(t.header.size() == 21);
+  CHECK(t.header.size() == 24);  // trajectory_header(false): with the pose filter's three humanoid_filt_* columns
   std::printf("trajectory.csv.part after SIGKILL: %zu whole rows\n", t.rows.size());
 }
 
@@ -629,8 +629,8 @@ TEST(RunHil, SigkillOfTheHostLeavesTheWheelsToTheBoardsWatchdogs) {
 // the e-stop (0x003, 8 bytes) and the left wheel's odometry id with a wrong
 // length (0x181, 2 bytes) — 4000 frames/s each asked (about a 1 Mbit/s bus
 // between them; the emulated VM delivers what it can). The loop counts and
-// drops them and acts on none: no e-stop, no odometry from them (the robot,
-// standing, stays where it is), the mission goes on to the operator's stop.
+// drops them and acts on none: no e-stop, no odometry from them (the
+// estimate stays on the straight line), the mission goes on to the operator's stop.
 TEST(RunHil, ABabblingNodeIsCountedAndIgnored) {
   Rig rig;
   rig.start_run();
@@ -652,8 +652,13 @@ TEST(RunHil, ABabblingNodeIsCountedAndIgnored) {
   const double rejected = std::strtod(summary.c_str() + at + 18, nullptr);
   std::printf("frames rejected by the loop: %.0f\n", rejected);
   CHECK(rejected > 1000);
-  // The robot stood: its odometry took nothing from the babbler.
+  // Its odometry took nothing from the babbler: random left-wheel ticks
+  // would turn the estimate off the mission's straight line. (The robot may
+  // follow the humanoid meanwhile: the follower steers on the filtered pose,
+  // which walks with the IR command in force.)
   const Csv t = read_csv(rig.dir_ / "run" / "trajectory.csv");
   const auto& last = t.rows.back();
-  CHECK(std::hypot(last[t.col("robot_est_x_m")], last[t.col("robot_est_y_m")]) < 0.05);
+  CHECK(std::abs(last[t.col("robot_est_y_m")]) < 0.05);
+  CHECK(std::abs(last[t.col("robot_est_yaw_deg")]) < 5.0);
+  CHECK(last[t.col("robot_est_x_m")] < 1.0);
 }
