@@ -5,8 +5,8 @@
 // (NaN, Infinity, trailing commas, leading zeros, unescaped control
 // characters, text after the value); bounded depth (kMaxDepth), input
 // bounded by the caller.
-// Numbers as double; strings with \uXXXX escapes decoded to UTF-8 (lone
-// surrogates refused). Not real-time code: allocates.
+// Numbers are doubles. Strings decode \uXXXX escapes to UTF-8 and refuse a
+// surrogate without its pair. Not real-time code: allocates.
 #pragma once
 
 #include <cstddef>
